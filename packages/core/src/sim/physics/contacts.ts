@@ -18,11 +18,14 @@ import type { StaticFixtures } from './static-fixtures';
  * body gets against static shapes) so a car at top speed cannot pass through a wall; two cars
  * closing fast are made `bullet`s for the tick so they cannot pass through each other either.
  *
- * Why a fresh planck world per contact cluster and tick, instead of one persistent world: Box2D
+ * Why the planck bodies are built afresh per contact cluster and tick, instead of living on: Box2D
  * keeps history that is not in our state (cached contacts and their warm-start impulses, the
  * broad-phase tree's shape, hence the order contacts are solved in), so a world restored from a
  * snapshot would drift from the one that ran on. Built from our state each tick, the step is a
- * pure function of the snapshot and `restore()` is exact. Building is cheap because it is rare:
+ * pure function of the snapshot and `restore()` is exact. One planck world is reused, emptied after
+ * every cluster (all its bodies destroyed, so no contact, proxy or body is left and the next cluster
+ * starts as in a new world): a new world per cluster made garbage enough to cost a server about a
+ * quarter of its time in the collector. Building is cheap because it is rare:
  * a car gets a planck body only when its box at mid-tick, grown by its motion over the tick, may
  * come near another car's (separating axes, relative motion) or a static shape;
  * every other car is integrated here with exactly planck's own update (x += h·v, angle += h·ω),
@@ -74,6 +77,9 @@ export class ContactSolver {
   /** Planck shapes are immutable once built and may be shared by fixtures of different worlds. */
   private readonly staticShapes: (Shape | undefined)[];
   private readonly boxes = new Map<string, BoxShape>();
+  /** The one planck world, empty between clusters; `post-solve` reports into `solving`. */
+  private readonly world: PlanckWorld;
+  private solving: ContactReport | null = null;
 
   constructor(
     private readonly statics: StaticFixtures,
@@ -83,6 +89,17 @@ export class ContactSolver {
     this.velocityIterations = velocityIterations;
     this.positionIterations = positionIterations;
     this.staticShapes = new Array(statics.shapes.length);
+    this.world = new PlanckWorld({ gravity: Vec2(0, 0), allowSleep: false });
+    this.world.on('post-solve', (contact, impulse) => {
+      const report = this.solving;
+      if (!report) return;
+      const a = contact.getFixtureA().getUserData() as BodyTag;
+      const b = contact.getFixtureB().getUserData() as BodyTag;
+      let strongest = 0;
+      for (const value of impulse.normalImpulses) strongest = Math.max(strongest, value);
+      reportTouch(report, a, b, strongest);
+      reportTouch(report, b, a, strongest);
+    });
   }
 
   private staticShape(index: number): Shape {
@@ -291,11 +308,13 @@ export class ContactSolver {
         dt;
       if (bullet[i] === 1 || travel > MIN_CONTINUOUS_TRAVEL) continuous = true;
     }
-    const world = new PlanckWorld({ gravity: Vec2(0, 0), allowSleep: false, continuousPhysics: continuous });
+    const world = this.world;
+    world.setContinuousPhysics(continuous);
     const shapeSet = new Set<number>();
     for (const i of members) for (const s of nearStatics[i]) shapeSet.add(s);
+    let ground: PlanckBody | null = null;
     if (shapeSet.size > 0) {
-      const ground = world.createBody({ type: 'static' });
+      ground = world.createBody({ type: 'static' });
       for (const s of [...shapeSet].sort((a, b) => a - b)) {
         ground.createFixture({
           shape: this.staticShape(s),
@@ -329,22 +348,15 @@ export class ContactSolver {
       body.setMassData({ mass: c.spec.mass, center: Vec2(0, 0), I: yawInertia(c.spec) });
       bodies.push(body);
     }
-    world.on('post-solve', (contact, impulse) => {
-      const a = contact.getFixtureA().getUserData() as BodyTag;
-      const b = contact.getFixtureB().getUserData() as BodyTag;
-      let strongest = 0;
-      for (const value of impulse.normalImpulses) strongest = Math.max(strongest, value);
-      for (const [self, other] of [
-        [a, b],
-        [b, a],
-      ]) {
-        if (self.car < 0) continue;
-        if (other.car < 0) report.touchedStatic[self.car] = true;
-        else report.touchedCar[self.car] = true;
-        report.impulse[self.car] = Math.max(report.impulse[self.car], strongest);
-      }
-    });
-    world.step(dt, this.velocityIterations, this.positionIterations);
+    this.solving = report;
+    try {
+      world.step(dt, this.velocityIterations, this.positionIterations);
+    } finally {
+      this.solving = null;
+      // Empty the world again (bodies take their fixtures, proxies and contacts with them).
+      for (const body of bodies) world.destroyBody(body);
+      if (ground) world.destroyBody(ground);
+    }
     members.forEach((i, k) => {
       const c = cars[i];
       const body = bodies[k];
@@ -462,6 +474,14 @@ function edgeSeparation(s: Sweep, i: number, x1: number, z1: number, x2: number,
     if (gap > best) best = gap;
   }
   return best;
+}
+
+/** Records in the report that car `self` (not a static shape) touched `other` with this impulse. */
+function reportTouch(report: ContactReport, self: BodyTag, other: BodyTag, impulse: number): void {
+  if (self.car < 0) return;
+  if (other.car < 0) report.touchedStatic[self.car] = true;
+  else report.touchedCar[self.car] = true;
+  report.impulse[self.car] = Math.max(report.impulse[self.car], impulse);
 }
 
 /** planck's position update for a body that touches nothing: c += h·v, a += h·ω (a = −θ). */
