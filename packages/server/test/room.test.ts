@@ -54,7 +54,16 @@ class FakeWorld implements RoomWorld {
   }
 }
 
-function makeRoom(worlds: FakeWorld[]) {
+/** Counts its race-status builds; the phase says whether a third car is in (to see a stale status). */
+class CountingWorld extends FakeWorld {
+  statusBuilds = 0;
+  override raceStatus() {
+    this.statusBuilds++;
+    return { phase: this.cars().length > 2 ? 'racing' : 'countdown', countdownTicksLeft: 0 };
+  }
+}
+
+function makeRoom(worlds: FakeWorld[], world: () => FakeWorld = () => new FakeWorld(30)) {
   return new Room({
     id: 1,
     name: 'Test',
@@ -71,9 +80,9 @@ function makeRoom(worlds: FakeWorld[]) {
     limits: defaultLimits,
     restartAfterTicks: 6,
     createWorld: () => {
-      const world = new FakeWorld(30);
-      worlds.push(world);
-      return world;
+      const created = world();
+      worlds.push(created);
+      return created;
     },
   });
 }
@@ -93,6 +102,23 @@ class Recorder implements RoomMember {
 }
 
 describe('room', () => {
+  it('builds the race status once per snapshot tick, and afresh when a car comes or goes', () => {
+    const worlds: FakeWorld[] = [];
+    const room = makeRoom(worlds, () => new CountingWorld(30));
+    const world = worlds[0] as CountingWorld;
+    room.join(new Recorder()); // a spectator: the 2 bots are the cars
+    for (let i = 0; i < 3; i++) room.tick(); // tick 3: the finish check and the snapshot
+    expect(world.statusBuilds).toBe(1);
+    expect(room.phase()).toBe('countdown');
+    expect(world.statusBuilds).toBe(1);
+    const p = room.join(new Recorder(), { name: 'P' })!; // P and 2 bots: 3 cars
+    expect(room.phase()).toBe('racing');
+    const q = room.join(new Recorder(), { name: 'Q' })!; // a bot gives way: 3 cars
+    room.removeCar(p);
+    room.removeCar(q); // the 2 bots again
+    expect(room.phase()).toBe('countdown');
+  });
+
   it('fills empty places with bots and gives them up to players', () => {
     const room = makeRoom([]);
     expect(room.summary()).toMatchObject({ players: 0, bots: 2 });
