@@ -3,10 +3,12 @@
  * server runs in this process and a child process connects headless bot clients (`BotClient`, the
  * same as `nvmc bots`, 8 per quick-joined room) through protocol v2. Over a measuring window it
  * records every room tick's duration, each room's achieved tick rate, payload bytes in and out, the
- * server's CPU and memory, and prints one JSON line per trial (64, 256, 1000 clients), then the
- * ceiling (most clients with every room at 60 Hz and tick p99 < 8 ms, searched room by room), then
- * what the book's v1 JSON STATE would need for the same rooms.
+ * server's CPU, main-thread busy share and memory, and prints one JSON line per trial (64, 256, 1000
+ * clients), then the ceiling (most clients with every room at 60 Hz and tick p99 < 8 ms, searched room
+ * by room), then what the book's v1 JSON STATE would need for the same rooms. An unmeasured warm-up
+ * trial runs first (`--warmup-seconds`, default 60; see WARMUP_CLIENTS).
  *
+ * Options: `--clients N` (one trial only, for profiling), `--warmup-seconds S` (0: none).
  * Child role: `tsx bench/server.bench.ts --load URL COUNT` (prints {"ready":…} once connected).
  */
 import { type ChildProcess, spawn } from 'node:child_process';
@@ -34,7 +36,15 @@ const TICK_HZ = 60;
 const SNAP_HZ = 20;
 const PER_ROOM = 8;
 /** After the last client joined, settle this long (and until every room is racing) before measuring. */
-const SETTLE_MS = 1500;
+const SETTLE_MS = 3000;
+/**
+ * Before the trials, one unmeasured run of WARMUP_CLIENTS for `--warmup-seconds` (default 60): V8 keeps
+ * re-optimising planck's solver for a minute or more (a rare contact path deoptimises a function, its
+ * recompilation takes 50–200 ms of a background thread), which a server that has run for a while has
+ * long finished. Without it the first trials measure the JIT, not the server (0.65 against 0.42 ms of
+ * CPU per room tick at 128 clients). The trials still start every room from the grid.
+ */
+const WARMUP_CLIENTS = 256;
 const MEASURE_MS = 5000;
 /** A half-second countdown, so the measured ticks are racing ticks (the real load), not cars on the grid. */
 const COUNTDOWN_TICKS = 30;
@@ -81,6 +91,8 @@ interface Trial {
   /** Event-loop delay over the window (stalls: GC, the OS giving the cores to other jobs), ms. */
   loopDelayP99Ms: number;
   loopDelayMaxMs: number;
+  /** Share of the window the server's event loop (the main thread) was busy, 0–1. */
+  mainThreadBusy: number;
   /** Server CPU per room tick (sim, snapshots, sockets, everything), ms: what a tick costs whatever the contention. */
   cpuMsPerRoomTick: number;
   clientsReady: number;
@@ -116,7 +128,7 @@ function waitForLine(child: ChildProcess): Promise<{ ready: number; failed: numb
   });
 }
 
-async function trial(clients: number): Promise<Trial> {
+async function trial(clients: number, settleMs = SETTLE_MS): Promise<Trial> {
   const tickSamples: number[] = [];
   let measuring = false;
   const server = await createGameServer({
@@ -150,7 +162,7 @@ async function trial(clients: number): Promise<Trial> {
   );
   try {
     const { ready } = await waitForLine(child);
-    await new Promise((done) => setTimeout(done, SETTLE_MS));
+    await new Promise((done) => setTimeout(done, settleMs));
     const rooms = multiplayer.context.lobby.all();
     const settleDeadline = performance.now() + 30_000;
     while (rooms.some((room) => room.phase() !== 'racing') && performance.now() < settleDeadline) {
@@ -166,6 +178,7 @@ async function trial(clients: number): Promise<Trial> {
     const bytesOut0 = metrics.bytesOut;
     const bytesIn0 = metrics.bytesIn;
     const cpu0 = process.cpuUsage();
+    const busy0 = performance.eventLoopUtilization();
     const loadCpu0 = processCpuSeconds(child.pid!);
     const t0 = performance.now();
     measuring = true;
@@ -184,6 +197,7 @@ async function trial(clients: number): Promise<Trial> {
     loopDelay.disable();
     const seconds = (performance.now() - t0) / 1000;
     const cpu = process.cpuUsage(cpu0);
+    const busy = performance.eventLoopUtilization(busy0);
     const loadCpu = processCpuSeconds(child.pid!) - loadCpu0;
     let below = 0;
     let dropped = 0;
@@ -219,6 +233,7 @@ async function trial(clients: number): Promise<Trial> {
       ticksDropped: dropped,
       loopDelayP99Ms: round(loopDelay.percentile(99) / 1e6, 1),
       loopDelayMaxMs: round(loopDelay.max / 1e6, 1),
+      mainThreadBusy: round(busy.utilization, 2),
       cpuMsPerRoomTick: round((cpu.user + cpu.system) / 1000 / Math.max(1, ticksRun), 3),
       clientsReady: ready,
       // Every player of a room gets the room's STATE at the snapshot rate.
@@ -235,6 +250,14 @@ const healthy = (t: Trial) => t.clientsReady === t.clients && t.roomsBelow60Hz =
 
 async function main(): Promise<void> {
   // `--clients N`: one trial only (for profiling).
+  const warmupAt = process.argv.indexOf('--warmup-seconds');
+  const warmupSeconds = warmupAt >= 0 ? Number(process.argv[warmupAt + 1]) : 60;
+  if (!Number.isFinite(warmupSeconds) || warmupSeconds < 0)
+    throw new Error(`--warmup-seconds: expected a number of seconds >= 0, got ${process.argv[warmupAt + 1]}`);
+  if (warmupSeconds > 0) {
+    const warm = await trial(WARMUP_CLIENTS, warmupSeconds * 1000);
+    console.log(JSON.stringify({ ...warm, bench: 'server.warmup', warmupSeconds }));
+  }
   const only = process.argv.indexOf('--clients');
   if (only >= 0) {
     console.log(JSON.stringify(await trial(Number(process.argv[only + 1]))));
