@@ -30,6 +30,11 @@ export interface MultiplayerOptions {
   v1Race?: LoadedRace;
   /** Bots in the v1 room (and in quick-joined rooms) filling empty places. */
   bots?: number;
+  /**
+   * Opens the v1 room ("Book race") at start, so it is in the lobby for v2 players before any book
+   * client logs in (`nvmc start`); otherwise it opens with the first v1 login.
+   */
+  openV1Room?: boolean;
   limits?: Partial<ServerLimits>;
   rates?: Partial<ServerRates>;
   log?: Logger;
@@ -188,6 +193,7 @@ export function attachMultiplayer(http: Server, options: MultiplayerOptions): Mu
   );
   idle.unref();
 
+  if (options.openV1Room) context.v1Room();
   metrics.roomsGauge = () => lobby.size;
   metrics.clientsGauge = () => sessions.size;
   loop.start();

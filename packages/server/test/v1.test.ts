@@ -189,3 +189,28 @@ describe('the v1 race named by the operator (nvmc start --v1-race)', () => {
     }
   });
 });
+
+describe('the v1 room opened at start (nvmc start)', () => {
+  it('is in the lobby for v2 players before any book client, and book clients land in it', async () => {
+    const server = await startTestServer({ openV1Room: true });
+    try {
+      const { client } = await V2TestClient.hello(server.wsUrl, 'Early');
+      client.send({ type: 'listRooms' });
+      const room = (await client.next('roomList')).rooms.find((r) => r.name === 'Book race');
+      expect(room).toMatchObject({ carModel: 'classic', players: 0 });
+      client.send({ type: 'joinRoom', roomId: room!.id, spectate: false });
+      const joined = await client.next('joined');
+      expect(joined.roomId).toBe(room!.id);
+      const book = await BookClient.open(server.v1Url);
+      book.send(LOGIN);
+      await book.next(LOGIN);
+      // The v2 player already driving is announced to the book client.
+      const join = await book.next(JOIN, (f) => String(joined.carId) in f.m.p);
+      expect(join.m.p[joined.carId].d.p).toHaveLength(3);
+      client.close();
+      book.socket.close();
+    } finally {
+      await server.close();
+    }
+  });
+});

@@ -56,7 +56,7 @@ export async function run(args: string[]): Promise<number> {
       host: values.host ?? '0.0.0.0',
       clientDir,
       racesDir,
-      multiplayer: { racesDir, v1Race, bots, rates: { snapshotHz } },
+      multiplayer: { racesDir, v1Race, bots, rates: { snapshotHz }, openV1Room: true },
     });
   } catch (error) {
     if (error instanceof RangeError) throw new UsageError(error.message);
