@@ -46,7 +46,7 @@ class FakeWorld implements RoomWorld {
   car(id: number): CarState | undefined {
     return this.list.find((c) => c.id === id);
   }
-  raceStatus() {
+  racePhase() {
     return { phase: this.tick >= this.finishAt ? 'finished' : 'racing', countdownTicksLeft: 0 };
   }
   drainEvents() {
@@ -54,11 +54,9 @@ class FakeWorld implements RoomWorld {
   }
 }
 
-/** Counts its race-status builds; the phase says whether a third car is in (to see a stale status). */
-class CountingWorld extends FakeWorld {
-  statusBuilds = 0;
-  override raceStatus() {
-    this.statusBuilds++;
+/** A race whose phase says whether a third car is in (so a room reading a stale phase would show). */
+class CarCountWorld extends FakeWorld {
+  override racePhase() {
     return { phase: this.cars().length > 2 ? 'racing' : 'countdown', countdownTicksLeft: 0 };
   }
 }
@@ -102,17 +100,14 @@ class Recorder implements RoomMember {
 }
 
 describe('room', () => {
-  it('builds the race status once per snapshot tick, and afresh when a car comes or goes', () => {
-    const worlds: FakeWorld[] = [];
-    const room = makeRoom(worlds, () => new CountingWorld(30));
-    const world = worlds[0] as CountingWorld;
+  it('reports the phase of the race as it is now, cars coming and going between ticks', () => {
+    const room = makeRoom([], () => new CarCountWorld(30));
     room.join(new Recorder()); // a spectator: the 2 bots are the cars
-    for (let i = 0; i < 3; i++) room.tick(); // tick 3: the finish check and the snapshot
-    expect(world.statusBuilds).toBe(1);
+    for (let i = 0; i < 3; i++) room.tick();
     expect(room.phase()).toBe('countdown');
-    expect(world.statusBuilds).toBe(1);
     const p = room.join(new Recorder(), { name: 'P' })!; // P and 2 bots: 3 cars
     expect(room.phase()).toBe('racing');
+    expect(room.summary().phase).toBe('racing');
     const q = room.join(new Recorder(), { name: 'Q' })!; // a bot gives way: 3 cars
     room.removeCar(p);
     room.removeCar(q); // the 2 bots again

@@ -319,17 +319,21 @@ export class World {
 
   /** Phase, standings and lap times (ticks). */
   raceStatus(): RaceStatus {
-    const cars = this.carList;
-    const done = cars.length > 0 && cars.every((c) => c.finishTick >= 0 || c.dnf);
-    const phase = this.currentTick < this.countdownTicks ? 'countdown' : done ? 'finished' : 'racing';
     return {
-      phase,
+      ...this.racePhase(),
       tick: this.currentTick,
       laps: this.laps,
       raceStartTick: this.countdownTicks,
-      countdownTicksLeft: Math.max(0, this.countdownTicks - this.currentTick),
-      standings: standingsOf(cars, this.countdownTicks),
+      standings: standingsOf(this.carList, this.countdownTicks),
     };
+  }
+
+  /** The phase of the race and the countdown left: the part of `raceStatus()` without the standings. */
+  racePhase(): Pick<RaceStatus, 'phase' | 'countdownTicksLeft'> {
+    const cars = this.carList;
+    const done = cars.length > 0 && cars.every((c) => c.finishTick >= 0 || c.dnf);
+    const phase = this.currentTick < this.countdownTicks ? 'countdown' : done ? 'finished' : 'racing';
+    return { phase, countdownTicksLeft: Math.max(0, this.countdownTicks - this.currentTick) };
   }
 
   private header(): Omit<WorldSnapshot, 'cars'> {

@@ -34,7 +34,8 @@ export interface RoomWorld {
   step(): void;
   cars(): readonly CarState[];
   car(id: number): CarState | undefined;
-  raceStatus(): { phase: string };
+  /** The race's phase and countdown (the World's `racePhase()`: no standings, which the room never reads). */
+  racePhase(): { phase: string; countdownTicksLeft?: number };
   drainEvents(): RaceEventLike[];
 }
 
@@ -133,11 +134,6 @@ export class Room {
   /** Ticks of the races before this one: room ticks keep increasing when a new race (World) starts. */
   private tickOffset = 0;
   private disposed = false;
-  private statusCache: {
-    world: RoomWorld;
-    tick: number;
-    status: { phase: string; countdownTicksLeft?: number };
-  } | null = null;
   spectators = 0;
   /** Ticks stepped since the room opened (for the achieved-rate figures). */
   ticksRun = 0;
@@ -179,7 +175,7 @@ export class Room {
   protected onTick(): void {
     // The race status builds the standings: look at it once per snapshot interval, not every tick.
     if (this.world.tick % this.options.snapshotEveryTicks !== 0) return;
-    const phase = this.raceStatus().phase;
+    const phase = this.world.racePhase().phase;
     if (phase === 'finished') {
       if (this.finishedAtTick < 0) this.finishedAtTick = this.world.tick;
       if (this.world.tick - this.finishedAtTick >= (this.options.restartAfterTicks ?? 600))
@@ -220,7 +216,7 @@ export class Room {
   }
 
   phase(): RoomPhase {
-    return roomPhase(this.raceStatus().phase);
+    return roomPhase(this.world.racePhase().phase);
   }
 
   summary(): RoomSummary {
@@ -291,7 +287,6 @@ export class Room {
   removeCar(carId: number): void {
     if (!this.slots.delete(carId)) return;
     this.world.removeCar(carId);
-    this.statusCache = null;
     this.balanceBots();
     this.onLeave(carId);
   }
@@ -419,7 +414,7 @@ export class Room {
     const netCars: NetCarState[] = cars
       .map((car) => netCarState(car, ranks.get(car.id) ?? 0, this.slots.get(car.id)?.connected === false))
       .sort((a, b) => a.id - b.id);
-    const status = this.raceStatus();
+    const status = this.world.racePhase();
     return {
       tick: this.currentTick,
       status: {
@@ -439,18 +434,6 @@ export class Room {
 
   // ── internals ────────────────────────────────────────────────────────────────────
 
-  /**
-   * The World's race status, built once per tick: it sorts the standings, and both the finish check
-   * and the snapshot of a snapshot tick need it.
-   */
-  private raceStatus(): { phase: string; countdownTicksLeft?: number } {
-    const cached = this.statusCache;
-    if (cached && cached.world === this.world && cached.tick === this.world.tick) return cached.status;
-    const status = this.world.raceStatus() as { phase: string; countdownTicksLeft?: number };
-    this.statusCache = { world: this.world, tick: this.world.tick, status };
-    return status;
-  }
-
   private get botSkill(): number {
     return this.options.botSkill ?? 0.8;
   }
@@ -462,7 +445,6 @@ export class Room {
 
   private addCarSlot(name: string, bot: boolean): number {
     const carId = this.nextCarId++;
-    this.statusCache = null;
     this.world.addCar(bot ? { id: carId, name, bot: { skill: this.botSkill } } : { id: carId, name });
     this.slots.set(carId, {
       carId,
@@ -487,7 +469,6 @@ export class Room {
       if (!last) break;
       this.slots.delete(last.carId);
       this.world.removeCar(last.carId);
-      this.statusCache = null;
       bots--;
     }
     while (bots < wanted) {
