@@ -54,7 +54,12 @@ export interface ContactReport {
 }
 
 export interface ContactOptions {
-  /** Extra reach of a car's swept box, metres (planck's polygon skin is 0.01, its linear slop 0.005). */
+  /**
+   * Extra reach of a car's swept box, metres: what planck needs to see a contact coming, its polygon
+   * skin (0.01 per shape, so 0.02 between two boxes) and linear slop (0.005). The swept box already
+   * covers the tick's motion exactly, so more only sends cars that touch nothing through planck
+   * (0.1 did: a quarter more cars clustered in bunched racing, for the same contacts).
+   */
   margin?: number;
   /** Box2D solver iterations (planck's defaults). */
   velocityIterations?: number;
@@ -83,7 +88,7 @@ export class ContactSolver {
 
   constructor(
     private readonly statics: StaticFixtures,
-    { margin = 0.1, velocityIterations = 8, positionIterations = 3 }: ContactOptions = {},
+    { margin = 0.03, velocityIterations = 8, positionIterations = 3 }: ContactOptions = {},
   ) {
     this.margin = margin;
     this.velocityIterations = velocityIterations;
