@@ -307,19 +307,22 @@ async function main(): Promise<void> {
       cpuPct: best?.cpuPct ?? null,
     }),
   );
-  // What one core could carry at the measured cost per room tick (a projection, printed as such).
-  const costs = results.map((t) => t.cpuMsPerRoomTick).sort((a, b) => a - b);
-  const cost = costs[Math.floor(costs.length / 2)];
-  const projectedRooms = Math.floor(1000 / TICK_HZ / cost);
-  console.log(
-    JSON.stringify({
-      bench: 'server.projection',
-      cpuMsPerRoomTickMedian: cost,
-      projectedRoomsPerCore: projectedRooms,
-      projectedClientsPerCore: projectedRooms * PER_ROOM,
-      note: 'one event loop = one core; a projection from CPU cost, not a measured ceiling',
-    }),
-  );
+  // Where the time of the ceiling trial went: the share of the main thread in use, and the CPU of
+  // one room tick there (whatever the contention), with what one core could carry at that cost.
+  if (best) {
+    const projectedRooms = Math.floor(1000 / TICK_HZ / best.cpuMsPerRoomTick);
+    console.log(
+      JSON.stringify({
+        bench: 'server.projection',
+        atClients: best.clients,
+        mainThreadBusy: best.mainThreadBusy,
+        cpuMsPerRoomTick: best.cpuMsPerRoomTick,
+        projectedRoomsPerCore: projectedRooms,
+        projectedClientsPerCore: projectedRooms * PER_ROOM,
+        note: 'the process CPU of a room tick at the ceiling (event loop, GC and JIT threads); a projection, not a measured ceiling',
+      }),
+    );
+  }
   const reference = best ?? results[0];
   console.log(
     JSON.stringify({
