@@ -346,6 +346,25 @@ export function snapshotBytes(shared: SharedSnapshotBytes, lastInputSeq: number)
   return bytes;
 }
 
+/**
+ * Where a snapshot's bytes split into what every client of the room gets alike and its own
+ * `lastInputSeq` (the inverse of `snapshotBytes`): the tick and base distance, and the offset of
+ * the shared tail after the sequence number. Null when the bytes are not a snapshot. Two snapshots
+ * of one room with the same tick, base distance and tail decode to the same state, so a process
+ * holding many clients of a room (the load generator's bots) can decode one and reuse it.
+ */
+export function snapshotParts(
+  bytes: Uint8Array,
+): { tick: number; baseDistance: number; tailOffset: number } | null {
+  if (bytes.length < 2 || bytes[0] !== PROTOCOL_VERSION || bytes[1] !== ServerMessageType.snapshot)
+    return null;
+  const reader = new ByteReader(bytes.subarray(2));
+  const tick = reader.varuint('snapshot.tick');
+  const baseDistance = reader.varuint('snapshot.baseDistance');
+  reader.varuint('snapshot.lastInputSeq');
+  return { tick, baseDistance, tailOffset: bytes.length - reader.remaining };
+}
+
 function encodeSnapshot(message: SnapshotMessage, baseline: NetSnapshotState | undefined): Uint8Array {
   return snapshotBytes(encodeSharedSnapshot(message, baseline), message.lastInputSeq);
 }

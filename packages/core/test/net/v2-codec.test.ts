@@ -10,6 +10,7 @@ import {
   encodeServerMessage,
   encodeSharedSnapshot,
   snapshotBytes,
+  snapshotParts,
 } from '../../src/net/v2-codec';
 import { clientMessage, serverMessage, snapshotWithBaseline } from './helpers/arbitraries';
 import { sampleBaseline, sampleClientMessages, sampleServerMessages } from './helpers/sample-messages';
@@ -80,6 +81,27 @@ describe('protocol v2 codecs', () => {
       }),
       { numRuns: 200 },
     );
+  });
+
+  it('splits a snapshot into its tick, base distance and the tail every client gets alike', () => {
+    fc.assert(
+      fc.property(snapshotWithBaseline, fc.nat({ max: 2 ** 40 }), ({ message, baseline }, otherSeq) => {
+        const shared = encodeSharedSnapshot(message, baseline);
+        const mine = snapshotBytes(shared, message.lastInputSeq);
+        const theirs = snapshotBytes(shared, otherSeq);
+        const a = snapshotParts(mine)!;
+        const b = snapshotParts(theirs)!;
+        expect(a.tick).toBe(message.tick);
+        expect(a.baseDistance).toBe(message.baseTick === null ? 0 : message.tick - message.baseTick);
+        expect(b.tick).toBe(a.tick);
+        expect(b.baseDistance).toBe(a.baseDistance);
+        expect(mine.subarray(a.tailOffset)).toEqual(shared.tail);
+        expect(theirs.subarray(b.tailOffset)).toEqual(shared.tail);
+      }),
+      { numRuns: 200 },
+    );
+    expect(snapshotParts(encodeServerMessage(sampleServerMessages.pong))).toBeNull();
+    expect(snapshotParts(new Uint8Array([]))).toBeNull();
   });
 
   it('refuses a delta snapshot whose baseline the client does not have', () => {

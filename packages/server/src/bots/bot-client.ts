@@ -10,6 +10,7 @@ import {
   quantiseUnit,
   type Race,
   type ServerMessage,
+  snapshotParts,
   snapshotState,
 } from '@nvmc/core';
 import WebSocket from 'ws';
@@ -38,17 +39,38 @@ export interface BotClientOptions {
 export class BotClientShared {
   readonly races = new Map<string, Promise<Race>>();
   readonly views = new Map<number, RoomView>();
+  /**
+   * The newest snapshot decoded in each room: its bots get the same bytes but for their own
+   * `lastInputSeq`, so one decoding serves them all (`snapshotParts` finds the shared part).
+   */
+  readonly decoded = new Map<number, DecodedSnapshot>();
+}
+
+interface DecodedSnapshot {
+  tick: number;
+  baseDistance: number;
+  /** The bytes after `lastInputSeq`: phase, countdown, cars, events. */
+  tail: Buffer;
+  state: NetSnapshotState;
 }
 
 export interface BotClientStats {
   snapshots: number;
+  /** Snapshots another bot of the process had decoded already (same bytes but the sequence number). */
+  sharedDecodes: number;
   bytesIn: number;
   bytesOut: number;
   messagesOut: number;
 }
 
 export class BotClient {
-  readonly stats: BotClientStats = { snapshots: 0, bytesIn: 0, bytesOut: 0, messagesOut: 0 };
+  readonly stats: BotClientStats = {
+    snapshots: 0,
+    sharedDecodes: 0,
+    bytesIn: 0,
+    bytesOut: 0,
+    messagesOut: 0,
+  };
   carId = 0;
   roomId = 0;
   /** Resolves when the client is in a room and driving; rejects on a refusal. */
@@ -97,6 +119,28 @@ export class BotClient {
 
   private onFrame(bytes: Uint8Array): void {
     this.stats.bytesIn += bytes.length;
+    const parts = this.view ? snapshotParts(bytes) : null;
+    if (parts) {
+      const decoded = this.shared.decoded.get(this.roomId);
+      const tail = Buffer.from(
+        bytes.buffer,
+        bytes.byteOffset + parts.tailOffset,
+        bytes.length - parts.tailOffset,
+      );
+      if (
+        decoded &&
+        decoded.tick === parts.tick &&
+        decoded.baseDistance === parts.baseDistance &&
+        decoded.tail.equals(tail) &&
+        (parts.baseDistance === 0 || this.baselines.has(parts.tick - parts.baseDistance))
+      ) {
+        // Another bot of this process decoded these very bytes (its own sequence number aside).
+        this.stats.snapshots++;
+        this.stats.sharedDecodes++;
+        this.onSnapshot(decoded.state);
+        return;
+      }
+    }
     let message: ServerMessage;
     try {
       message = decodeServerMessage(bytes, (tick) => this.baselines.get(tick));
@@ -118,10 +162,20 @@ export class BotClient {
         this.pendingResources.get(message.hash)?.(message.body);
         this.pendingResources.delete(message.hash);
         return;
-      case 'snapshot':
+      case 'snapshot': {
         this.stats.snapshots++;
-        this.onSnapshot(snapshotState(message));
+        const state = snapshotState(message);
+        if (parts && this.view) {
+          this.shared.decoded.set(this.roomId, {
+            tick: parts.tick,
+            baseDistance: parts.baseDistance,
+            tail: Buffer.from(bytes.subarray(parts.tailOffset)),
+            state,
+          });
+        }
+        this.onSnapshot(state);
         return;
+      }
       case 'error':
         this.fail(new Error(`bot ${this.options.name}: server error ${message.code}: ${message.message}`));
         return;
@@ -194,7 +248,10 @@ export class BotClient {
   private leaveView(): void {
     if (!this.view) return;
     this.view.release(this.carId);
-    if (this.view.drivenCount === 0) this.shared.views.delete(this.roomId);
+    if (this.view.drivenCount === 0) {
+      this.shared.views.delete(this.roomId);
+      this.shared.decoded.delete(this.roomId);
+    }
     this.view = null;
   }
 
