@@ -218,6 +218,8 @@ export function attachMultiplayer(http: Server, options: MultiplayerOptions): Mu
       clearInterval(idle);
       loop.stop();
       lobby.closeAll('shutdown');
+      // Players waiting out their reconnection grace have nothing to come back to.
+      context.players.forgetAll();
       for (const session of sessions) session.socketConnection.socket.close(code, reason);
       for (const server of Object.values(servers)) server.close();
       http.off('upgrade', onUpgrade);

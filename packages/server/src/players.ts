@@ -55,6 +55,11 @@ export class PlayerRegistry {
     this.byToken.delete(player.tokenHex);
   }
 
+  /** Forgets everyone (shutdown): no reconnection grace outlives the server. */
+  forgetAll(): void {
+    for (const player of this.all()) this.forget(player);
+  }
+
   all(): Player[] {
     return [...this.byId.values()];
   }

@@ -188,4 +188,17 @@ describe('reliability and security', () => {
     expect((await a.client.closed).code).toBe(1001);
     expect(await v1Closed).toBe(1001);
   });
+
+  it('keeps no reconnection grace past shutdown', async () => {
+    server = await startTestServer();
+    const { players } = server.multiplayer!.context;
+    const dropped = await playerInRoom(server, 'Dropped');
+    dropped.client.socket.terminate();
+    const deadline = Date.now() + 2000;
+    while (!players.all().some((p) => p.dropTimer) && Date.now() < deadline) await sleep(20);
+    expect(players.all().some((p) => p.dropTimer)).toBe(true);
+    await server.close();
+    server = undefined;
+    expect(players.size).toBe(0);
+  });
 });

@@ -285,7 +285,7 @@ export class Room {
 
   /** A player's car leaves the race for good. */
   removeCar(carId: number): void {
-    if (!this.slots.delete(carId)) return;
+    if (this.disposed || !this.slots.delete(carId)) return;
     this.world.removeCar(carId);
     this.balanceBots();
     this.onLeave(carId);
