@@ -249,7 +249,6 @@ async function trial(clients: number, settleMs = SETTLE_MS): Promise<Trial> {
 const healthy = (t: Trial) => t.clientsReady === t.clients && t.roomsBelow60Hz === 0 && t.tickMsP99 < 8;
 
 async function main(): Promise<void> {
-  // `--clients N`: one trial only (for profiling).
   const warmupAt = process.argv.indexOf('--warmup-seconds');
   const warmupSeconds = warmupAt >= 0 ? Number(process.argv[warmupAt + 1]) : 60;
   if (!Number.isFinite(warmupSeconds) || warmupSeconds < 0)
@@ -258,6 +257,7 @@ async function main(): Promise<void> {
     const warm = await trial(WARMUP_CLIENTS, warmupSeconds * 1000);
     console.log(JSON.stringify({ ...warm, bench: 'server.warmup', warmupSeconds }));
   }
+  // `--clients N`: one trial only (for profiling).
   const only = process.argv.indexOf('--clients');
   if (only >= 0) {
     console.log(JSON.stringify(await trial(Number(process.argv[only + 1]))));

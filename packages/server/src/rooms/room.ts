@@ -173,7 +173,7 @@ export class Room {
 
   /** After each simulation step. */
   protected onTick(): void {
-    // The race status builds the standings: look at it once per snapshot interval, not every tick.
+    // The finish check runs on snapshot ticks: a race's end is only seen in snapshots anyway.
     if (this.world.tick % this.options.snapshotEveryTicks !== 0) return;
     const phase = this.world.racePhase().phase;
     if (phase === 'finished') {
