@@ -25,4 +25,4 @@ export * from './sim/car-models/classic-physics';
 export * from './sim/car-spec';
 export * from './sim/inputs';
 export * from './sim/world';
-export { copyCar } from './sim/world-state';
+export { type BotState, copyCar } from './sim/world-state';

@@ -19,8 +19,8 @@ import { RoomView } from './room-view';
 /**
  * Headless protocol v2 clients that drive like the core's bots (`nvmc bots`, the server benchmark):
  * hello, join a room (or quick join), fetch the race by its hash, then on every snapshot acknowledge
- * it and send the bot's inputs for the ticks until the next one (tick-stamped, sequence-numbered,
- * the previous bundle repeated). Everything goes through the real protocol and the real codecs.
+ * it and send the bot's inputs for the ticks until the next one, each decided from the state the
+ * room view predicts for its tick (tick-stamped, sequence-numbered, the previous bundle repeated). Everything goes through the real protocol and the real codecs.
  */
 
 export interface BotClientOptions {
@@ -223,11 +223,16 @@ export class BotClient {
       this.send({ type: 'ack', tick: state.tick });
       return;
     }
-    this.view.update(state);
-    const chosen = this.view.input(this.carId);
+    const lead = this.options.leadTicks ?? 2;
+    this.view.update(state, lead, this.ticksPerSnapshot);
     const inputs: NetInput[] = [];
-    const first = Math.max(this.lastTick + 1, state.tick + (this.options.leadTicks ?? 2));
+    const first = Math.max(this.lastTick + 1, state.tick + lead);
+    let resetSent = false;
     for (let k = 0; k < this.ticksPerSnapshot; k++) {
+      const chosen = this.view.inputAt(this.carId, first + k);
+      // A reset acts on the press: send it once a bundle.
+      const reset: boolean = (chosen?.reset ?? false) && !resetSent;
+      resetSent ||= reset;
       inputs.push({
         seq: ++this.seq,
         tick: first + k,
@@ -235,8 +240,7 @@ export class BotClient {
         brake: quantiseUnit(chosen?.brake ?? 0),
         steer: quantiseSigned(chosen?.steer ?? 0),
         handbrake: chosen?.handbrake ?? false,
-        // A reset acts on the press: send it once.
-        reset: (chosen?.reset ?? false) && k === 0,
+        reset,
       });
     }
     this.lastTick = first + this.ticksPerSnapshot - 1;
