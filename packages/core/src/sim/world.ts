@@ -1,7 +1,7 @@
 import type { GridSlot, Race, SurfaceMaterial, Vec3 } from '../race/model';
 import { seedRandom } from '../random/prng';
 import { botInput, newBotState } from './bots/bot-driver';
-import { computeRacingLine, type RacingLine } from './bots/racing-line';
+import type { RacingLine } from './bots/racing-line';
 import { arcadeCarModel } from './car-models/arcade';
 import type { CarModel, CarModelName, WheelSurface } from './car-models/car-model';
 import { classicCarModel } from './car-models/classic';
@@ -9,9 +9,10 @@ import { carFrame } from './car-models/classic-physics';
 import { type CarSpec, resolveCarSpec } from './car-spec';
 import { type CarInput, neutralInput, sanitiseInput } from './inputs';
 import { ContactSolver } from './physics/contacts';
-import { StaticFixtures } from './physics/static-fixtures';
-import { emptyLocation, type SurfaceKind, TrackIndex } from './physics/surface';
-import { buildGates, type Gate } from './rules/checkpoints';
+import type { StaticFixtures } from './physics/static-fixtures';
+import { emptyLocation, type SurfaceKind, type TrackIndex } from './physics/surface';
+import { raceDerived } from './race-derived';
+import type { Gate } from './rules/checkpoints';
 import { type RaceEvent, RaceRules, startProgress } from './rules/race-rules';
 import { type RaceStatus, standingsOf } from './rules/standings';
 import { type CarState, copyCar, hashWorldState, type WorldSnapshot } from './world-state';
@@ -73,7 +74,7 @@ export class World {
   readonly countdownTicks: number;
   readonly dnfTimeoutTicks: number;
   readonly contacts: boolean;
-  /** Derived from the race once: point queries, gates, racing line, solid shapes. */
+  /** Derived from the race once, shared by the Worlds of one race: see raceDerived. */
   readonly track: TrackIndex;
   readonly gates: readonly Gate[];
   readonly racingLine: RacingLine;
@@ -118,10 +119,11 @@ export class World {
     this.dnfTimeoutTicks = dnfTimeoutTicks;
     this.contacts = contacts;
     this.model = carModels[carModel];
-    this.track = new TrackIndex(race);
-    this.gates = buildGates(race);
-    this.racingLine = computeRacingLine(race, this.track);
-    this.statics = new StaticFixtures(race);
+    const derived = raceDerived(race);
+    this.track = derived.track;
+    this.gates = derived.gates;
+    this.racingLine = derived.racingLine;
+    this.statics = derived.statics;
     this.solver = new ContactSolver(this.statics);
     this.rules = new RaceRules(this.gates, this.track, { laps, countdownTicks, dnfTimeoutTicks });
     this.startSegment = this.track.locate(

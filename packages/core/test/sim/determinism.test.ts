@@ -2,6 +2,7 @@ import { execFileSync } from 'node:child_process';
 import { fileURLToPath } from 'node:url';
 import { describe, expect, it } from 'vitest';
 import type { WorldSnapshot } from '../../src/sim/world';
+import { ovalRace } from './helpers/races';
 import { runScenario, scenarioWorld } from './helpers/scenario';
 
 const TICKS = 10_000;
@@ -53,6 +54,27 @@ describe('determinism of the World', () => {
     world.snapshot();
     expect(world.hash()).toBe(h);
     expect(world.hash()).toMatch(/^[0-9a-f]{16}$/);
+  });
+
+  it('shares what it derives from a race between Worlds of it, which then run as if alone', () => {
+    const race = ovalRace();
+    const alone = scenarioWorld(7, race);
+    const hashesAlone = runScenario(alone, 4000);
+    const a = scenarioWorld(7, race);
+    const b = scenarioWorld(8, race);
+    expect(a.track).toBe(b.track);
+    expect(a.statics).toBe(b.statics);
+    expect(a.racingLine).toBe(b.racingLine);
+    // Interleaved tick by tick, each World's history is its own.
+    const hashesA: string[] = [];
+    const hashesB: string[] = [];
+    while (a.tick < 4000) {
+      hashesA.push(...runScenario(a, a.tick + 1));
+      hashesB.push(...runScenario(b, b.tick + 1, 1000, 8));
+    }
+    expect(hashesA).toEqual(hashesAlone);
+    expect(hashesB).toEqual(runScenario(scenarioWorld(8, race), 4000, 1000, 8));
+    expect(scenarioWorld(7).track).not.toBe(a.track); // another race object, its own derivation
   });
 
   it('refuses a snapshot of another seed', () => {

@@ -8,8 +8,8 @@ import { ovalRace } from './races';
  * of random inputs on the oval (trees, a building, a tunnel: contacts happen), for `ticks` ticks.
  * Shared by the in-process test and the child process it spawns.
  */
-export function scenarioWorld(seed = 7): World {
-  const world = new World({ race: ovalRace(), seed, laps: 50, countdownTicks: 60 });
+export function scenarioWorld(seed = 7, race = ovalRace()): World {
+  const world = new World({ race, seed, laps: 50, countdownTicks: 60 });
   world.addCar({ id: 0 });
   world.addCar({ id: 1, bot: { skill: 1 } });
   world.addCar({ id: 2, bot: { skill: 0.6 } });
