@@ -78,6 +78,44 @@ describe('room loop', () => {
     expect(new Set(log)).toEqual(new Set([1, 2, 3]));
   });
 
+  it('ticks rooms added at any moment on one grid, so a pass runs them all and then flushes each once', () => {
+    const clock = fakeClock();
+    const log: string[] = [];
+    const loop = new RoomLoop({ clock: clock.read });
+    const flushing = (id: number): LoopRoom => ({
+      id,
+      tick: () => log.push(`tick ${id}`),
+      flush: () => log.push(`flush ${id}`),
+    });
+    loop.add(flushing(1));
+    clock.now = 5; // mid-period: room 2 starts on the boundary at 0
+    loop.add(flushing(2));
+    clock.now = 12;
+    loop.add(flushing(3));
+    loop.runDue();
+    expect(log.slice(0, 3).sort()).toEqual(['tick 1', 'tick 2', 'tick 3']);
+    expect(log.slice(3).sort()).toEqual(['flush 1', 'flush 2', 'flush 3']);
+    log.length = 0;
+    clock.now = 1000 / 60; // the next boundary: all three are due together
+    loop.runDue();
+    expect(log).toHaveLength(6);
+    log.length = 0;
+    clock.now = 50; // two ticks owed each (33.3 and 50 ms): still one flush each
+    loop.runDue();
+    expect(log.filter((l) => l.startsWith('tick'))).toHaveLength(6);
+    expect(log.filter((l) => l.startsWith('flush'))).toHaveLength(3);
+  });
+
+  it('reports a tick with its flush for the histogram', () => {
+    const clock = fakeClock();
+    const durations: number[] = [];
+    const loop = new RoomLoop({ clock: clock.read, onTick: (_, ms) => durations.push(ms) });
+    loop.add({ id: 1, tick: () => (clock.now += 2), flush: () => (clock.now += 3) });
+    clock.now = 50; // four ticks owed
+    loop.runDue();
+    expect(durations).toEqual([2, 2, 2, 5]);
+  });
+
   it('keeps ticking on a real timer and stops when told', async () => {
     const log: number[] = [];
     const loop = new RoomLoop();

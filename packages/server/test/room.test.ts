@@ -159,7 +159,10 @@ describe('room', () => {
     const room = makeRoom(worlds);
     const member = new Recorder();
     const car = room.join(member, { name: 'P' })!;
-    for (let i = 0; i < 45; i++) room.tick();
+    for (let i = 0; i < 45; i++) {
+      room.tick();
+      room.flush(); // as the room loop does after each pass
+    }
     expect(worlds).toHaveLength(2);
     expect(worlds[1].cars().map((c) => c.id)).toEqual(worlds[0].cars().map((c) => c.id));
     expect(worlds[1].car(car)).toBeDefined();

@@ -6,13 +6,20 @@
  * - rooms are served round-robin, one tick per room per round, so a room that owes several ticks
  *   cannot take its second before every other room had its first;
  * - a room more than `maxCatchUpTicks` behind drops the excess (the game slows for a moment instead of
- *   spiralling), and a pass that runs past a period yields to I/O before continuing.
+ *   spiralling), and a pass that runs past a period yields to I/O before continuing;
+ * - every room ticks on one shared grid of period boundaries (a room added mid-period starts on the
+ *   last boundary), so one pass runs every room's tick back to back and then flushes what they
+ *   queued (snapshots). Simulating rooms in between their socket writes and the event loop's input
+ *   reads cost a World step 2–3× its time in a quiet process (its code and data left the cache);
+ *   stepping all rooms together, then writing, keeps the simulation's working set warm.
  */
 
 export interface LoopRoom {
   readonly id: number;
-  /** One simulation tick (and whatever is due with it, e.g. snapshots). */
+  /** One simulation tick; what it has to send (snapshots) it may queue for `flush`. */
   tick(): void;
+  /** Sends what this pass's ticks queued; called once per pass, after every room's ticks. */
+  flush?(): void;
 }
 
 export interface RoomLoopOptions {
@@ -20,7 +27,10 @@ export interface RoomLoopOptions {
   maxCatchUpTicks?: number;
   /** Milliseconds, monotonic. */
   clock?: () => number;
-  /** Called after each room tick with its duration (ms), e.g. for the tick-time histogram. */
+  /**
+   * Called for each room tick with its duration (ms), e.g. for the tick-time histogram: the tick
+   * itself and, for a room's last tick of a pass, its flush.
+   */
   onTick?: (room: LoopRoom, milliseconds: number) => void;
   /** Called when a room drops ticks it could not catch up. */
   onDroppedTicks?: (room: LoopRoom, ticks: number) => void;
@@ -44,6 +54,8 @@ export class RoomLoop {
   private timer: ReturnType<typeof setTimeout> | undefined;
   private running = false;
   private nextFirst = 0;
+  /** The origin of the shared grid of tick boundaries. */
+  private readonly epoch: number;
 
   constructor({
     tickHz = 60,
@@ -58,10 +70,13 @@ export class RoomLoop {
     this.clock = clock;
     this.onTick = onTick;
     this.onDroppedTicks = onDroppedTicks;
+    this.epoch = this.clock();
   }
 
   add(room: LoopRoom): void {
-    this.rooms.set(room.id, { room, startedAt: this.clock(), ticksDone: 0, ticksDropped: 0 });
+    const now = this.clock();
+    const startedAt = this.epoch + Math.floor((now - this.epoch) / this.periodMs) * this.periodMs;
+    this.rooms.set(room.id, { room, startedAt, ticksDone: 0, ticksDropped: 0 });
     if (this.running && this.rooms.size === 1) this.schedule();
   }
 
@@ -114,6 +129,8 @@ export class RoomLoop {
     // Round-robin: first tick of every room, then second ticks, …, starting at a rotating room.
     const order = roundRobin(due, this.nextFirst++);
     let ran = 0;
+    // Per room ticked in this pass, the duration of its last tick (reported once its flush is added).
+    const ticked = new Map<Scheduled, number>();
     for (const entry of order) {
       if (!this.rooms.has(entry.room.id)) continue;
       if (ran > 0 && this.clock() - passStart > this.periodMs) break; // yield; the rest stays owed
@@ -123,7 +140,18 @@ export class RoomLoop {
       } finally {
         entry.ticksDone++;
         ran++;
-        this.onTick?.(entry.room, this.clock() - started);
+        const milliseconds = this.clock() - started;
+        const previous = ticked.get(entry);
+        if (previous !== undefined) this.onTick?.(entry.room, previous);
+        ticked.set(entry, milliseconds);
+      }
+    }
+    for (const [entry, tickMilliseconds] of ticked) {
+      const started = this.clock();
+      try {
+        entry.room.flush?.();
+      } finally {
+        this.onTick?.(entry.room, tickMilliseconds + this.clock() - started);
       }
     }
     return ran;

@@ -128,6 +128,7 @@ export class Room {
   private readonly members = new Set<RoomMember>();
   private readonly history: NetSnapshotState[] = [];
   private pendingEvents: NetRaceEvent[] = [];
+  private queuedSnapshots: { state: NetSnapshotState; events: NetRaceEvent[] }[] = [];
   private nextCarId = 1;
   private raceNumber = 0;
   private finishedAtTick = -1;
@@ -369,7 +370,7 @@ export class Room {
 
   // ── the tick ─────────────────────────────────────────────────────────────────────
 
-  /** One simulation step (called by the room loop); a snapshot every `snapshotEveryTicks`. */
+  /** One simulation step (called by the room loop); a snapshot every `snapshotEveryTicks`, sent by `flush`. */
   tick(): void {
     if (this.disposed) return;
     const tick = this.currentTick;
@@ -394,17 +395,31 @@ export class Room {
       if (this.pendingEvents.length < 512) this.pendingEvents.push(event);
     }
     this.onTick();
-    if (this.currentTick % this.options.snapshotEveryTicks === 0) this.sendSnapshot();
+    if (this.currentTick % this.options.snapshotEveryTicks === 0) this.queueSnapshot();
   }
 
-  private sendSnapshot(): void {
+  /** Takes the snapshot of this tick; `flush` sends it. */
+  private queueSnapshot(): void {
     const state = this.snapshotState();
     this.history.push(state);
     if (this.history.length > HISTORY) this.history.shift();
-    const events = this.pendingEvents;
+    this.queuedSnapshots.push({ state, events: this.pendingEvents });
     this.pendingEvents = [];
-    const frames = new SnapshotFrames(state, events);
-    for (const member of this.members) member.onSnapshot(this, state, events, frames);
+  }
+
+  /**
+   * Sends the snapshots the ticks since the last flush took (the room loop flushes every room once a
+   * pass, after all the rooms' ticks, so the simulation runs without socket writes in between).
+   */
+  flush(): void {
+    const queued = this.queuedSnapshots;
+    if (queued.length === 0) return;
+    this.queuedSnapshots = [];
+    if (this.disposed) return;
+    for (const { state, events } of queued) {
+      const frames = new SnapshotFrames(state, events);
+      for (const member of this.members) member.onSnapshot(this, state, events, frames);
+    }
   }
 
   /** The quantised state of every car now, sorted by id, with live race positions. */
