@@ -9,6 +9,8 @@
  * trial runs first (`--warmup-seconds`, default 60; see WARMUP_CLIENTS).
  *
  * Options: `--clients N` (one trial only, for profiling), `--warmup-seconds S` (0: none).
+ * `npm run bench:server` runs it with the young generation `npm start` gives the server
+ * (`--max-semi-space-size=64`, see packages/cli/bin/nvmc.js); the warm-up line reports the flags.
  * Child role: `tsx bench/server.bench.ts --load URL COUNT` (prints {"ready":…} once connected).
  */
 import { type ChildProcess, spawn } from 'node:child_process';
@@ -151,6 +153,8 @@ async function trial(clients: number, settleMs = SETTLE_MS): Promise<Trial> {
   const child = spawn(
     process.execPath,
     [
+      // The young generation nvmc's bin and `npm start` give the server and `nvmc bots` (see bin/nvmc.js).
+      '--max-semi-space-size=64',
       '--import',
       'tsx',
       fileURLToPath(import.meta.url),
@@ -255,7 +259,7 @@ async function main(): Promise<void> {
     throw new Error(`--warmup-seconds: expected a number of seconds >= 0, got ${process.argv[warmupAt + 1]}`);
   if (warmupSeconds > 0) {
     const warm = await trial(WARMUP_CLIENTS, warmupSeconds * 1000);
-    console.log(JSON.stringify({ ...warm, bench: 'server.warmup', warmupSeconds }));
+    console.log(JSON.stringify({ ...warm, bench: 'server.warmup', warmupSeconds, nodeFlags: process.execArgv }));
   }
   // `--clients N`: one trial only (for profiling).
   const only = process.argv.indexOf('--clients');

@@ -21,4 +21,10 @@ describe('nvmc start arguments', () => {
     expect(result.status).toBe(2);
     expect(result.stderr).toContain('unknown command "fly"');
   });
+
+  it('runs as an executable: its shebang starts Node with the server flags', () => {
+    const result = spawnSync(nvmc, ['fly'], { encoding: 'utf8' });
+    expect(result.status).toBe(2);
+    expect(result.stderr).toContain('unknown command "fly"');
+  });
 });
