@@ -106,6 +106,22 @@ describe('room loop', () => {
     expect(log.filter((l) => l.startsWith('flush'))).toHaveLength(3);
   });
 
+  it('rotates which room ticks first from pass to pass', () => {
+    const clock = fakeClock();
+    const log: number[] = [];
+    const loop = new RoomLoop({ clock: clock.read });
+    for (const id of [1, 2, 3]) loop.add(room(id, log));
+    const firsts: number[] = [];
+    for (let pass = 0; pass < 6; pass++) {
+      log.length = 0;
+      loop.runDue();
+      expect([...log].sort()).toEqual([1, 2, 3]);
+      firsts.push(log[0]);
+      clock.now += 1000 / 60;
+    }
+    expect(firsts).toEqual([1, 2, 3, 1, 2, 3]);
+  });
+
   it('reports a tick with its flush for the histogram', () => {
     const clock = fakeClock();
     const durations: number[] = [];

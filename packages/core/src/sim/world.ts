@@ -234,7 +234,7 @@ export class World {
       const ctx = { track: this.track, line: this.racingLine, cars, dt };
       // All bots decide from the same state before anything moves, so their order does not matter.
       const decisions = this.decisions;
-      decisions.length = cars.length;
+      if (decisions.length !== cars.length) decisions.length = cars.length;
       for (let k = 0; k < cars.length; k++) {
         const c = cars[k];
         decisions[k] = c.bot ? sanitiseInput(botInput(ctx, c, c.bot)).input : null;

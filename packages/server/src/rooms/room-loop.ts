@@ -110,6 +110,7 @@ export class RoomLoop {
   runDue(): number {
     const passStart = this.clock();
     const due: Scheduled[] = [];
+    let catchingUp = false;
     for (const entry of this.rooms.values()) {
       // Multiply before dividing so tick n is due at exactly n / tickHz seconds.
       let owed =
@@ -124,10 +125,12 @@ export class RoomLoop {
         this.onDroppedTicks?.(entry.room, dropped);
       }
       for (let i = 0; i < owed; i++) due.push(entry);
+      if (owed > 1) catchingUp = true;
     }
     if (due.length === 0) return 0;
-    // Round-robin: first tick of every room, then second ticks, …, starting at a rotating room.
-    const order = roundRobin(due, this.nextFirst++);
+    // Round-robin: first tick of every room, then second ticks, …, starting at a rotating room (the
+    // usual pass, every room owing one tick, is just the rooms rotated).
+    const order = catchingUp ? roundRobin(due, this.nextFirst++) : rotated(due, this.nextFirst++);
     let ran = 0;
     // Per room ticked in this pass, the duration of its last tick (reported once its flush is added).
     const ticked = new Map<Scheduled, number>();
@@ -173,6 +176,12 @@ export class RoomLoop {
       this.schedule();
     }, wait);
   }
+}
+
+/** The rooms of a pass in which each owes one tick, starting at `rotation` (what roundRobin gives then). */
+function rotated(due: Scheduled[], rotation: number): Scheduled[] {
+  const start = rotation % due.length;
+  return start === 0 ? due : [...due.slice(start), ...due.slice(0, start)];
 }
 
 function roundRobin(due: Scheduled[], rotation: number): Scheduled[] {

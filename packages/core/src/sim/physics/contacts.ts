@@ -139,7 +139,9 @@ export class ContactSolver {
     const n = cars.length;
     // One report, refilled every step (the World reads it before the next).
     const report = this.report;
-    report.touchedStatic.length = report.touchedCar.length = report.impulse.length = n;
+    // (Lengths set only when they change: setting an array's length is a runtime call even then.)
+    if (report.impulse.length !== n)
+      report.touchedStatic.length = report.touchedCar.length = report.impulse.length = n;
     report.touchedStatic.fill(false);
     report.touchedCar.fill(false);
     report.impulse.fill(0);
@@ -152,7 +154,7 @@ export class ContactSolver {
     const parent = this.scratchInts(n);
     for (let i = 0; i < n; i++) parent[i] = i;
     const order = this.order;
-    order.length = n;
+    if (order.length !== n) order.length = n;
     for (let i = 0; i < n; i++) order[i] = i;
     sortByLeftEdge(order, cx, bound);
     let paired = false;
@@ -186,7 +188,7 @@ export class ContactSolver {
     }
     // The static shapes each car's box can reach this tick (the grid answers for the circle).
     const nearStatics = this.nearStatics;
-    nearStatics.length = n;
+    if (nearStatics.length !== n) nearStatics.length = n;
     const scratch = this.nearScratch;
     for (let i = 0; i < n; i++) {
       scratch.length = 0;
