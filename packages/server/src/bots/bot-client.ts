@@ -218,7 +218,11 @@ export class BotClient {
 
   private onSnapshot(state: NetSnapshotState): void {
     this.baselines.set(state.tick, state);
-    for (const tick of this.baselines.keys()) if (tick < state.tick - 90) this.baselines.delete(tick);
+    // Oldest first (snapshots come in tick order): stop at the first one still recent enough.
+    for (const tick of this.baselines.keys()) {
+      if (tick >= state.tick - 90) break;
+      this.baselines.delete(tick);
+    }
     if (!this.view) {
       this.send({ type: 'ack', tick: state.tick });
       return;

@@ -62,9 +62,7 @@ export class RoomView {
   update(snapshot: NetSnapshotState, leadTicks: number, planTicks: number): void {
     if (snapshot.tick <= this.appliedTick) return;
     this.appliedTick = snapshot.tick;
-    const present = new Set<number>();
     for (const net of snapshot.cars) {
-      present.add(net.id);
       let car = this.world.car(net.id);
       if (!car) {
         const skill = this.driven.get(net.id);
@@ -72,8 +70,12 @@ export class RoomView {
       }
       applyNetCarState(car, net);
     }
-    for (const car of [...this.world.cars()]) {
-      if (!present.has(car.id) && !this.driven.has(car.id)) this.world.removeCar(car.id);
+    // Cars that left the room (the view holds every car of the snapshot, and the driven ones).
+    if (this.world.cars().length > snapshot.cars.length) {
+      const present = new Set(snapshot.cars.map((net) => net.id));
+      for (const car of [...this.world.cars()]) {
+        if (!present.has(car.id) && !this.driven.has(car.id)) this.world.removeCar(car.id);
+      }
     }
     const previous = this.plan;
     const previousStart = this.planStart;
