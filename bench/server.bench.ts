@@ -173,8 +173,16 @@ async function trial(clients: number, settleMs = SETTLE_MS): Promise<Trial> {
       await new Promise((done) => setTimeout(done, 100));
     }
     collectGarbage();
-    // Let the rooms catch up the ticks the collection held back before the window opens.
-    await new Promise((done) => setTimeout(done, 300));
+    // Let the rooms catch up the ticks the collection held back before the window opens: a loaded
+    // server has little time to spare for a backlog, so wait until every room is on time (at most
+    // one tick owed) or 5 s have passed, rather than a fixed moment.
+    const catchUpDeadline = performance.now() + 5000;
+    do {
+      await new Promise((done) => setTimeout(done, 100));
+    } while (
+      rooms.some((room) => (multiplayer.loop.owed(room.id) ?? 0) > 1) &&
+      performance.now() < catchUpDeadline
+    );
     const loopDelay = monitorEventLoopDelay({ resolution: 5 });
     loopDelay.enable();
     const startProgress = new Map(rooms.map((room) => [room.id, multiplayer.loop.progress(room.id)!]));
@@ -259,7 +267,9 @@ async function main(): Promise<void> {
     throw new Error(`--warmup-seconds: expected a number of seconds >= 0, got ${process.argv[warmupAt + 1]}`);
   if (warmupSeconds > 0) {
     const warm = await trial(WARMUP_CLIENTS, warmupSeconds * 1000);
-    console.log(JSON.stringify({ ...warm, bench: 'server.warmup', warmupSeconds, nodeFlags: process.execArgv }));
+    console.log(
+      JSON.stringify({ ...warm, bench: 'server.warmup', warmupSeconds, nodeFlags: process.execArgv }),
+    );
   }
   // `--clients N`: one trial only (for profiling).
   const only = process.argv.indexOf('--clients');

@@ -106,6 +106,21 @@ describe('room loop', () => {
     expect(log.filter((l) => l.startsWith('flush'))).toHaveLength(3);
   });
 
+  it('says how many ticks a room owes', () => {
+    const clock = fakeClock();
+    const loop = new RoomLoop({ clock: clock.read, maxCatchUpTicks: 5 });
+    loop.add(room(1, []));
+    expect(loop.owed(1)).toBe(1); // the tick at 0
+    loop.runDue();
+    expect(loop.owed(1)).toBe(0);
+    clock.now = 50;
+    expect(loop.owed(1)).toBe(3);
+    clock.now = 1000;
+    loop.runDue(); // 5 run, the rest dropped
+    expect(loop.owed(1)).toBe(0);
+    expect(loop.owed(2)).toBeUndefined();
+  });
+
   it('rotates which room ticks first from pass to pass', () => {
     const clock = fakeClock();
     const log: number[] = [];

@@ -94,6 +94,18 @@ export class RoomLoop {
     return entry && { ticks: entry.ticksDone, dropped: entry.ticksDropped };
   }
 
+  /** Ticks a room owes now (due by the clock and neither run nor dropped); 0 when it is on time. */
+  owed(roomId: number): number | undefined {
+    const entry = this.rooms.get(roomId);
+    return entry && Math.max(0, this.dueBy(entry, this.clock()) - entry.ticksDone - entry.ticksDropped);
+  }
+
+  /** Ticks a room should have run by `now` since it started on the grid. */
+  private dueBy(entry: Scheduled, now: number): number {
+    // Multiply before dividing so tick n is due at exactly n / tickHz seconds.
+    return Math.floor(((now - entry.startedAt) * this.tickHz) / 1000) + 1;
+  }
+
   start(): void {
     if (this.running) return;
     this.running = true;
@@ -112,12 +124,7 @@ export class RoomLoop {
     const due: Scheduled[] = [];
     let catchingUp = false;
     for (const entry of this.rooms.values()) {
-      // Multiply before dividing so tick n is due at exactly n / tickHz seconds.
-      let owed =
-        Math.floor(((passStart - entry.startedAt) * this.tickHz) / 1000) +
-        1 -
-        entry.ticksDone -
-        entry.ticksDropped;
+      let owed = this.dueBy(entry, passStart) - entry.ticksDone - entry.ticksDropped;
       if (owed > this.maxCatchUpTicks) {
         const dropped = owed - this.maxCatchUpTicks;
         entry.ticksDropped += dropped;
