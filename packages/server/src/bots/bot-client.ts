@@ -20,7 +20,8 @@ import { RoomView } from './room-view';
  * Headless protocol v2 clients that drive like the core's bots (`nvmc bots`, the server benchmark):
  * hello, join a room (or quick join), fetch the race by its hash, then on every snapshot acknowledge
  * it and send the bot's inputs for the ticks until the next one, each decided from the state the
- * room view predicts for its tick (tick-stamped, sequence-numbered, the previous bundle repeated). Everything goes through the real protocol and the real codecs.
+ * room view predicts for its tick (tick-stamped, sequence-numbered, the previous bundle repeated).
+ * Everything goes through the real protocol and the real codecs.
  */
 
 export interface BotClientOptions {

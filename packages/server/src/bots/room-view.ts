@@ -8,6 +8,11 @@ import {
   World,
 } from '@nvmc/core';
 
+/** A bot mind's copy (its random stream included), to put it back as it was. */
+function copyBotState(bot: BotState): BotState {
+  return { ...bot, random: { ...bot.random } };
+}
+
 /**
  * What headless bot clients in one process know of one room: a local `World` holding every car of
  * the room's latest snapshot, in which the cars these clients drive are the World's own bots. On a
@@ -22,10 +27,6 @@ import {
  * client of the room in the process, so the decisions cost one prediction per snapshot, not one
  * per client.
  */
-function copyBotState(bot: BotState): BotState {
-  return { ...bot, random: { ...bot.random } };
-}
-
 export class RoomView {
   private readonly world: World;
   private readonly driven = new Map<number, number>();

@@ -370,7 +370,10 @@ export class Room {
 
   // ── the tick ─────────────────────────────────────────────────────────────────────
 
-  /** One simulation step (called by the room loop); a snapshot every `snapshotEveryTicks`, sent by `flush`. */
+  /**
+   * One simulation step (called by the room loop); a snapshot every `snapshotEveryTicks`, which
+   * `flush` sends.
+   */
   tick(): void {
     if (this.disposed) return;
     const tick = this.currentTick;
