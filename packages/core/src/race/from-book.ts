@@ -14,9 +14,15 @@ import { trackFromCurbs } from './track';
  * A race from the book's file (already through the schema). The book gives curbs only: the
  * centreline is their midpoints; checkpoints, grid, surfaces and sky take the defaults. The id is a
  * hash of the race as the book would write it, so converting and converting back keeps it.
+ * Extensions are the file's top-level keys the book does not know (extensions.ts).
  * Returns undefined when an error was collected.
  */
-export function raceFromBook(c: IssueCollector, file: BookRaceFile, fileName?: string): Race | undefined {
+export function raceFromBook(
+  c: IssueCollector,
+  file: BookRaceFile,
+  extensions: Record<string, unknown> | undefined,
+  fileName?: string,
+): Race | undefined {
   const bbox = checkBBox(c, 'bbox', file.bbox) ? file.bbox : undefined;
   const track = trackFromCurbs(
     c,
@@ -66,6 +72,7 @@ export function raceFromBook(c: IssueCollector, file: BookRaceFile, fileName?: s
     groundSurface: defaultGroundSurface,
     materials: materials(),
     environment: env,
+    ...(extensions ? { extensions } : {}),
   };
   race.id = `book-${fnv1a32(JSON.stringify(raceToBookFile(race)))
     .toString(16)

@@ -12,9 +12,14 @@ import { trackFromCurbs, trackFromSpline, tunnelOverRange } from './track';
 /**
  * A race from an `nvmc-race/2` file (already through the schema): the track from its centreline
  * spline or its curbs, tunnels over centreline ranges or with curbs of their own, and whatever the
- * file leaves out from the defaults. Returns undefined when an error was collected.
+ * file leaves out from the defaults; `extensions` as extensions.ts gathered them. Returns undefined
+ * when an error was collected.
  */
-export function raceFromV2(c: IssueCollector, file: ParsedV2File): Race | undefined {
+export function raceFromV2(
+  c: IssueCollector,
+  file: ParsedV2File,
+  extensions: Record<string, unknown> | undefined,
+): Race | undefined {
   const bbox = checkBBox(c, 'bbox', file.bbox) ? file.bbox : undefined;
   const surface = file.track.surface ?? defaultTrackSurface;
   const track = file.track.centerline
@@ -86,5 +91,6 @@ export function raceFromV2(c: IssueCollector, file: ParsedV2File): Race | undefi
     groundSurface: file.groundSurface ?? defaultGroundSurface,
     materials: materials(file.materials),
     environment: env,
+    ...(extensions ? { extensions } : {}),
   };
 }

@@ -156,6 +156,12 @@ export interface Race {
   groundSurface: SurfaceMaterialName;
   materials: Record<SurfaceMaterialName, SurfaceMaterial>;
   environment: Environment;
+  /**
+   * Top-level keys of the file that its format does not know (a hand-written book file's notes, a
+   * newer tool's fields), kept as they were so converting does not lose them: v2 writes them under
+   * `extensions`, the book's format back at the top level. Absent when there are none.
+   */
+  extensions?: Record<string, unknown>;
 }
 
 /** A validation warning: the race loads, but something is odd (e.g. a tree outside the bbox). */

@@ -1,4 +1,5 @@
 import type * as z from 'zod';
+import { bookExtensions, v2Extensions } from './extensions';
 import { raceFromBook } from './from-book';
 import { raceFromV2 } from './from-v2';
 import type { Race, RaceSourceFormat, RaceWarning } from './model';
@@ -18,6 +19,12 @@ export interface ParsedRace {
   race: Race;
   format: RaceSourceFormat;
   warnings: RaceWarning[];
+  /**
+   * Points per curb as written in the file: a curb that repeats its first point at the end counts
+   * it, although the track drops it (the longer curb when only one closes explicitly). For a v2
+   * centreline, the sampled points.
+   */
+  trackPointsAsWritten: number;
 }
 
 export interface ParseRaceOptions {
@@ -33,12 +40,10 @@ function validate<T>(schema: z.ZodType<T>, value: unknown): T {
   return result.data;
 }
 
-function warnUnknownKeys(c: IssueCollector, value: Record<string, unknown>, known: readonly string[]): void {
-  for (const key of Object.keys(value)) {
-    if (known.includes(key)) continue;
-    const hint = key === 'arealights' || key === 'areaLights' ? ' (the book spells it "arealigths")' : '';
-    c.warn(key, `unknown key, ignored${hint}`);
-  }
+/** Points per curb as the file writes them (a closing copy of the first point counts); v2 centreline: samples. */
+function trackPointsAsWritten(track: { leftCurb?: number[]; rightCurb?: number[] }, race: Race): number {
+  if (!track.leftCurb || !track.rightCurb) return race.track.centerline.length;
+  return Math.max(track.leftCurb.length, track.rightCurb.length) / 3;
 }
 
 /** Parses and validates a race file (book format or nvmc-race/2); throws RaceError on any failure. */
@@ -51,11 +56,12 @@ export function parseRace(input: string | Uint8Array, options: ParseRaceOptions 
   const c = new IssueCollector();
   let race: Race | undefined;
   let format: RaceSourceFormat;
+  let track: { leftCurb?: number[]; rightCurb?: number[] };
   if (record.format === v2Format) {
     format = v2Format;
     const file = validate(v2RaceSchema, record);
-    warnUnknownKeys(c, record, v2RaceKeys);
-    race = raceFromV2(c, file);
+    track = file.track;
+    race = raceFromV2(c, file, v2Extensions(c, record, v2RaceKeys, file.extensions));
   } else if ('format' in record) {
     throw new RaceError([
       {
@@ -66,10 +72,10 @@ export function parseRace(input: string | Uint8Array, options: ParseRaceOptions 
   } else {
     format = 'book';
     const file = validate(bookRaceSchema, record);
-    warnUnknownKeys(c, record, bookRaceKeys);
-    race = raceFromBook(c, file, options.fileName);
+    track = file.track;
+    race = raceFromBook(c, file, bookExtensions(c, record, bookRaceKeys), options.fileName);
   }
   c.throwIfErrors();
   if (!race) throw new Error('race: internal error: no race and no error');
-  return { race, format, warnings: c.warnings };
+  return { race, format, warnings: c.warnings, trackPointsAsWritten: trackPointsAsWritten(track, race) };
 }

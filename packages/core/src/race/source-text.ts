@@ -5,7 +5,8 @@ import { RaceError } from './race-error';
  * From the bytes of a race file to a plain JavaScript value: size limit, UTF-8 decoding, the
  * assignment prefix of the book's `.js` files, a nesting limit, then a real JSON5 parser (which also
  * reads strict JSON). The book publishes its races as JavaScript (`NVMC.DefaultRace = { … };`, unquoted
- * keys, trailing commas; see shared/formats/book-race-format.md).
+ * keys, trailing commas; see shared/formats/book-race-format.md); hand-written files add comments,
+ * `var race = { … }` and `export const … = { … }` wrappers, numbers such as `.5`, `5.`, `+1` and `-0`.
  */
 
 /** Files larger than this are refused before anything is decoded or parsed. */
@@ -167,6 +168,15 @@ function blank(text: string, from: number, to: number): string {
   return text.slice(0, from) + text.slice(from, to).replace(/[^\n]/g, ' ') + text.slice(to);
 }
 
+/**
+ * Reads `-0` (which hand-written files have, e.g. a mirrored `-0, 0, -12`) as 0: the sign of a zero
+ * coordinate means nothing, and keeping it would make a file with `-0` a different race from the same
+ * file with `0`, and lose the sign when written back as JSON (which prints both as `0`).
+ */
+function positiveZero(_key: string, value: unknown): unknown {
+  return Object.is(value, -0) ? 0 : value;
+}
+
 /** Parses a race file (JSON, JSON5, or the book's JavaScript assignment) into a plain value. */
 export function readRaceSource(input: string | Uint8Array): unknown {
   let text = decode(input);
@@ -185,7 +195,7 @@ export function readRaceSource(input: string | Uint8Array): unknown {
   }
   if (prefixEnd > 0) text = blank(text, 0, prefixEnd);
   try {
-    return JSON5.parse(text);
+    return JSON5.parse(text, positiveZero);
   } catch (error) {
     if (error instanceof SyntaxError) fail(`not valid JSON5: ${error.message.replace(/^JSON5: /, '')}`);
     // JSON5 recurses per nesting level; a stack overflow is a file too deeply nested, not our bug.

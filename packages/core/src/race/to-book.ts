@@ -1,4 +1,5 @@
 import type { BookRaceFile } from './book-document';
+import { withClosingPoint } from './closed-curbs';
 import type { Building, Race, Vec3 } from './model';
 
 /**
@@ -15,15 +16,22 @@ function flatOutline(building: Building): number[] {
 
 const flat = (points: readonly Vec3[]): number[] => points.flat();
 
-/** The book's file for a race. */
-export function raceToBookFile(race: Race): BookRaceFile {
+/**
+ * The book's file for a race. The track's curbs close their loop explicitly, the first point
+ * repeated at the end, as the book's published races do, so the book's own clients read a file we
+ * write the way they read theirs. Extensions (keys the book does not know) come back at the top level.
+ */
+export function raceToBookFile(race: Race): BookRaceFile & Record<string, unknown> {
   const { weather } = race.environment;
   return {
     startPosition: [...race.startPosition],
     photoPosition: [...race.photoPosition],
     observerPosition: [...race.observerPosition],
     bbox: [...race.bbox],
-    track: { leftCurb: flat(race.track.leftCurb), rightCurb: flat(race.track.rightCurb) },
+    track: {
+      leftCurb: flat(withClosingPoint(race.track.leftCurb)),
+      rightCurb: flat(withClosingPoint(race.track.rightCurb)),
+    },
     tunnels: race.tunnels.map((t) => ({
       height: t.height,
       leftCurb: flat(t.leftCurb),
@@ -38,5 +46,6 @@ export function raceToBookFile(race: Race): BookRaceFile {
       cloudDensity: weather.cloudDensity,
       rainStrength: weather.rainStrength,
     },
+    ...race.extensions,
   };
 }

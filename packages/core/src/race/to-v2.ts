@@ -89,5 +89,6 @@ export function raceToV2File(race: Race): RaceFileV2 {
         rainStrength: weather.rainStrength,
       },
     },
+    ...(race.extensions ? { extensions: { ...race.extensions } } : {}),
   };
 }

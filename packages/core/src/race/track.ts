@@ -1,4 +1,5 @@
 import { checkNoZeroLengthSegments, checkStrip, checkTrackDoesNotCrossItself } from './checks';
+import { dropClosingPoint } from './closed-curbs';
 import { defaultSamplesPerSegment } from './defaults';
 import { distance } from './geometry';
 import type { SurfaceMaterialName, Track, Tunnel, Vec3 } from './model';
@@ -25,14 +26,29 @@ export function closedDistances(points: readonly Vec3[]): { distances: number[];
 /**
  * A track from its curbs, in the file's order (the order of the points is the direction of travel,
  * whichever winding that is): centreline = curb midpoints, width = distance between facing points.
+ * A curb that repeats its first point at the end (as the book's files do) loses the copy first
+ * (closed-curbs.ts); either curb may, or both: what matters is that point i of one still faces
+ * point i of the other.
  */
 export function trackFromCurbs(
   c: IssueCollector,
   path: string,
-  leftCurb: Vec3[],
-  rightCurb: Vec3[],
+  leftCurbAsWritten: Vec3[],
+  rightCurbAsWritten: Vec3[],
   surface: SurfaceMaterialName,
 ): Track | undefined {
+  const leftCurb = dropClosingPoint(c, `${path}.leftCurb`, leftCurbAsWritten);
+  const rightCurb = dropClosingPoint(c, `${path}.rightCurb`, rightCurbAsWritten);
+  const leftClosed = leftCurb.length !== leftCurbAsWritten.length;
+  const rightClosed = rightCurb.length !== rightCurbAsWritten.length;
+  if (leftCurb.length !== rightCurb.length && (leftClosed || rightClosed)) {
+    const count = (n: number, closed: boolean) => `${n} points${closed ? ' besides its closing point' : ''}`;
+    c.error(
+      `${path}.rightCurb`,
+      `${count(rightCurb.length, rightClosed)} but ${path}.leftCurb has ${count(leftCurb.length, leftClosed)} (the curbs must face point by point)`,
+    );
+    return undefined;
+  }
   if (!checkStrip(c, path, leftCurb, rightCurb, { closed: true })) return undefined;
   const centerline: Vec3[] = leftCurb.map((l, i) => {
     const r = rightCurb[i];

@@ -39,6 +39,12 @@ export interface RaceFileV2 {
     sky?: { zenithColor?: Vec3; horizonColor?: Vec3 };
     weather?: { sunLightDirection?: Vec3; cloudDensity?: number; rainStrength?: number };
   };
+  /**
+   * Top-level keys of a converted file that its format did not know (see `Race.extensions`), kept
+   * as they were. A name may not be one of the book's keys, nor `format`: converting to the book's
+   * format puts them back at its top level.
+   */
+  extensions?: Record<string, unknown>;
 }
 
 /**

@@ -197,14 +197,7 @@ describe('the book format: bad files', () => {
     ).toEqual(['track.leftCurb: 2 points, a closed strip needs at least 3']);
   });
 
-  it('refuses a track closed explicitly (the last point repeating the first) and other zero-length segments', () => {
-    const track = circleCurbs(8);
-    track.leftCurb.push(...track.leftCurb.slice(0, 3));
-    track.rightCurb.push(...track.rightCurb.slice(0, 3));
-    expect(issueLines(bookRace({ track }))).toEqual([
-      'track.leftCurb[8]: zero-length segment: the last point repeats the first (the loop closes by itself)',
-      'track.rightCurb[8]: zero-length segment: the last point repeats the first (the loop closes by itself)',
-    ]);
+  it('refuses zero-length segments inside a curb (a curb closed explicitly is fine: closed-curbs.test.ts)', () => {
     const doubled = circleCurbs(8);
     doubled.leftCurb.splice(3, 3, ...doubled.leftCurb.slice(0, 3));
     expect(issueLines(bookRace({ track: doubled }))).toEqual([
@@ -340,13 +333,14 @@ describe('the book format: warnings', () => {
     ]);
   });
 
-  it('warns about unknown keys, with a hint for the spelling of arealigths', () => {
+  it('warns about unknown keys, with a hint for the spelling of arealigths, and keeps them', () => {
     const file = bookRace({ arealights: [], extra: 1 });
-    const { warnings } = parseRace(JSON.stringify(file));
+    const { race, warnings } = parseRace(JSON.stringify(file));
     expect(warnings).toEqual([
-      { path: 'arealights', message: 'unknown key, ignored (the book spells it "arealigths")' },
-      { path: 'extra', message: 'unknown key, ignored' },
+      { path: 'arealights', message: 'unknown key, kept as an extension (the book spells it "arealigths")' },
+      { path: 'extra', message: 'unknown key, kept as an extension' },
     ]);
+    expect(race.extensions).toEqual({ arealights: [], extra: 1 });
   });
 
   it('warns when the start is off the track', () => {

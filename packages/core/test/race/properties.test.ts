@@ -7,7 +7,7 @@ import { type ParsedRace, parseRace } from '../../src/race/parse-race';
 import { RaceError } from '../../src/race/race-error';
 import { readRaceSource } from '../../src/race/source-text';
 import { raceToBookFile } from '../../src/race/to-book';
-import { bookRace, v2Race } from './race-samples';
+import { bookRace, closeCurbs, v2Race } from './race-samples';
 
 /** parseRace's contract: a race, or our RaceError with at least one issue; never anything else. */
 function raceOrRaceError(input: string | Uint8Array): ParsedRace | RaceError {
@@ -151,13 +151,22 @@ describe('parseRace on arbitrary input', () => {
 });
 
 describe('parseRace on valid races', () => {
-  it('loads every simple star-shaped track, and writes it back to the same book file', () => {
+  it('loads every simple star-shaped track, closed explicitly or not, and writes it back to the same book file', () => {
     fc.assert(
       fc.property(starTrack, (track) => {
-        const file = bookRace({ track, startPosition: track.leftCurb.slice(0, 3), tunnels: [] });
+        // As the book writes it: each curb's first point repeated at the end.
+        const file = bookRace({
+          track: closeCurbs(track),
+          startPosition: track.leftCurb.slice(0, 3),
+          tunnels: [],
+        });
         const result = raceOrRaceError(JSON.stringify(file));
         if (result instanceof RaceError) throw result;
         expect(readRaceSource(formatBookRace(raceToBookFile(result.race)))).toEqual(file);
+        // The same file with the loop left implicit is the same race.
+        const open = raceOrRaceError(JSON.stringify({ ...file, track }));
+        if (open instanceof RaceError) throw open;
+        expect(open.race).toEqual(result.race);
       }),
       { numRuns: 150 },
     );

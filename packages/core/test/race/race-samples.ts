@@ -24,6 +24,25 @@ export function circleCurbs(n: number, radius = 40, width = 8): { leftCurb: numb
   return { leftCurb, rightCurb };
 }
 
+/** Curbs closing their loop explicitly, as the book's files do: the first point repeated at the end. */
+export function closeCurbs(track: { leftCurb: number[]; rightCurb: number[] }): {
+  leftCurb: number[];
+  rightCurb: number[];
+} {
+  return {
+    leftCurb: [...track.leftCurb, ...track.leftCurb.slice(0, 3)],
+    rightCurb: [...track.rightCurb, ...track.rightCurb.slice(0, 3)],
+  };
+}
+
+/** Curbs without their last point (the closing copy of a curb that closes explicitly). */
+export function openCurbs(track: { leftCurb: number[]; rightCurb: number[] }): {
+  leftCurb: number[];
+  rightCurb: number[];
+} {
+  return { leftCurb: track.leftCurb.slice(0, -3), rightCurb: track.rightCurb.slice(0, -3) };
+}
+
 /** A valid book race, for tests to break one field at a time. */
 export function bookRace(overrides: Record<string, unknown> = {}): BookRaceFile & Record<string, unknown> {
   return {

@@ -1,20 +1,36 @@
 import { describe, expect, it } from 'vitest';
+import type { BookRaceFile } from '../../src/race/book-document';
 import { formatBookRace, formatV2Race } from '../../src/race/format-file';
 import { parseRace } from '../../src/race/parse-race';
 import { readRaceSource } from '../../src/race/source-text';
 import { raceToBookFile } from '../../src/race/to-book';
 import { raceToV2File } from '../../src/race/to-v2';
-import { bookRace, fixture, v2Race } from './race-samples';
+import { bookRace, circleCurbs, closeCurbs, fixture, v2Race } from './race-samples';
 
 const bookSources = {
   'book-synthetic.js': fixture('book-synthetic.js'),
   'book-oval.js': fixture('book-oval.js'),
+  'book-closed-curbs.js': fixture('book-closed-curbs.js'),
   'a generated circle with every field': new TextEncoder().encode(JSON.stringify(bookRace())),
+  'a generated circle closing its curbs': new TextEncoder().encode(
+    JSON.stringify(bookRace({ track: closeCurbs(circleCurbs(32)) })),
+  ),
 };
+
+/**
+ * The book file as our writer gives it back: the same, except that the track's curbs close their loop
+ * explicitly as the book's published files do (a file that leaves it implicit gains the copies).
+ */
+function asTheBookWrites(source: Uint8Array): BookRaceFile {
+  const file = readRaceSource(source) as BookRaceFile;
+  const { leftCurb } = file.track;
+  const closed = leftCurb.slice(0, 3).every((v, i) => v === leftCurb[leftCurb.length - 3 + i]);
+  return closed ? file : { ...file, track: closeCurbs(file.track) };
+}
 
 describe('book → v2 → book', () => {
   it.each(Object.entries(bookSources))('gives back every field and value of %s', (name, source) => {
-    const original = readRaceSource(source);
+    const original = asTheBookWrites(source);
     const fromBook = parseRace(source, { fileName: name }).race;
     const v2Text = formatV2Race(raceToV2File(fromBook));
     const fromV2 = parseRace(v2Text);
@@ -83,7 +99,7 @@ describe('v2 → race → v2', () => {
   it('writes a spline race as a book race with sampled curbs', () => {
     const race = parseRace(JSON.stringify(v2Race())).race;
     const book = raceToBookFile(race);
-    expect(book.track.leftCurb).toHaveLength(32 * 3);
+    expect(book.track.leftCurb).toHaveLength((32 + 1) * 3);
     expect(book.tunnels?.[0].leftCurb).toHaveLength(5 * 3);
     const reread = parseRace(formatBookRace(book)).race;
     expect(reread.track.centerline).toHaveLength(32);

@@ -27,13 +27,18 @@ describe.each(['city', 'countryside'])('loading the shipped race %s', (id) => {
     expect(race.buildings.every((b) => !b.listedClockwise)).toBe(true);
   });
 
-  it('is exported in the book format (races/book), up to date, and the book export loads with no warnings', () => {
+  it('is exported in the book format (races/book), up to date, and the book export loads warning only of its closed curbs', () => {
     const book = readBook(id);
     expect(book.startsWith('NVMC.DefaultRace = {')).toBe(true);
     expect(book).toBe(bookExport(text));
     const { race, format, warnings } = parseRace(book, { fileName: `${id}.js` });
     expect(format).toBe('book');
-    expect(warnings).toEqual([]);
+    // The export closes each curb as the book's published races do: the first point repeated at the end.
+    const closed = 'the last point repeats the first; the loop is closed once';
+    expect(warnings).toEqual([
+      { path: 'track.leftCurb', message: closed },
+      { path: 'track.rightCurb', message: closed },
+    ]);
     const v2 = parseRace(text).race;
     expect(race.track.leftCurb).toEqual(v2.track.leftCurb);
     expect(race.tunnels.length).toBe(v2.tunnels.length);

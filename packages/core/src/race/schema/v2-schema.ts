@@ -144,6 +144,7 @@ export const v2RaceSchema = z.object({
         .optional(),
     })
     .optional(),
+  extensions: z.record(z.string(), z.unknown()).optional(),
 });
 
 /** The keys the v2 format knows, for the "unknown key" warnings. */
