@@ -5,6 +5,7 @@ import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { parseRace } from '@nvmc/core';
 import { afterAll, describe, expect, it } from 'vitest';
+import { readRaceSource } from '../../core/src/race/source-text';
 import { run as convert } from '../src/commands/convert';
 import { run as validate } from '../src/commands/validate';
 import { UsageError } from '../src/usage-error';
@@ -14,6 +15,9 @@ const root = fileURLToPath(new URL('../../../', import.meta.url));
 const nvmc = join(root, 'packages/cli/bin/nvmc.js');
 const fixtures = join(root, 'packages/core/test/fixtures');
 const synthetic = join(fixtures, 'book-synthetic.js');
+/** A book-layout race whose curbs repeat their first point at the end (17 triples, 16 points). */
+const closedCurbs = join(fixtures, 'book-closed-curbs.js');
+const closedWarning = 'the last point repeats the first; the loop is closed once';
 const work = mkdtempSync(join(tmpdir(), 'nvmc-race-cli-'));
 
 const output = captureOutput();
@@ -73,6 +77,35 @@ describe('nvmc validate', () => {
     ]);
   });
 
+  it('accepts curbs that repeat their first point: exit 0, the counts as written, one warning per curb', async () => {
+    expect(await validate([closedCurbs])).toBe(0);
+    expect(output.stderr).toBe('');
+    expect(JSON.parse(output.stdout)).toEqual({
+      file: closedCurbs,
+      ok: true,
+      format: 'book',
+      counts: { trackPoints: 17, tunnels: 1, buildings: 1, trees: 3, lamps: 2, areaLights: 1 },
+      trackLength: parseRace(readFileSync(closedCurbs)).race.track.length,
+      warnings: [
+        { path: 'track.leftCurb', message: closedWarning },
+        { path: 'track.rightCurb', message: closedWarning },
+      ],
+    });
+  });
+
+  it('still refuses a zero-length segment inside a curb, naming its index', async () => {
+    const bad = join(work, 'interior-duplicate.js');
+    // Point 3 of the right curb written again as point 4.
+    writeFileSync(
+      bad,
+      readFileSync(closedCurbs, 'utf8').replace('0, 0, 36,  -21.43', '21.43, 0, 33.26,  -21.43'),
+    );
+    expect(await validate([bad])).toBe(1);
+    expect(output.stderr).toBe(
+      `error: ${bad}: track.rightCurb[3]: zero-length segment: point 4 is the same point\n`,
+    );
+  });
+
   it('needs at least one file', async () => {
     await expect(validate([])).rejects.toBeInstanceOf(UsageError);
     await expect(validate(['--strict', synthetic])).rejects.toBeInstanceOf(UsageError);
@@ -100,7 +133,32 @@ describe('nvmc convert', () => {
     expect(await convert([synthetic, '--to', 'book', '-o', out])).toBe(0);
     expect(JSON.parse(readFileSync(out, 'utf8')).arealigths).toHaveLength(1);
     expect(await convert([synthetic, '--to', 'book', '--style', 'json', '-o', '-'])).toBe(0);
-    expect(JSON.parse(output.stdout).track.leftCurb).toHaveLength(12);
+    // The example's 4 points per curb, and the first repeated at the end as the book writes it.
+    expect(JSON.parse(output.stdout).track.leftCurb).toHaveLength(15);
+  });
+
+  it('converts a book file with closed curbs: v2 without the duplicate, book with it, both read back the same', async () => {
+    const v2 = join(work, 'closed.json');
+    const book = join(work, 'closed-again.js');
+    expect(await convert([closedCurbs, '--to', 'v2', '-o', v2])).toBe(0);
+    expect(output.stderr).toBe(
+      ['leftCurb', 'rightCurb']
+        .map((curb) => `warning: ${closedCurbs}: track.${curb}: ${closedWarning}\n`)
+        .join(''),
+    );
+    const v2File = JSON.parse(readFileSync(v2, 'utf8'));
+    expect(v2File.track.leftCurb).toHaveLength(16 * 3);
+    expect(v2File.track.rightCurb).toHaveLength(16 * 3);
+    expect(await convert([v2, '--to', 'book', '-o', book])).toBe(0);
+    const original = parseRace(readFileSync(closedCurbs));
+    const fromV2 = parseRace(readFileSync(v2));
+    const again = parseRace(readFileSync(book));
+    expect(fromV2.warnings).toEqual([]);
+    expect(fromV2.race.track).toEqual(original.race.track);
+    expect(again.race).toEqual(original.race);
+    expect(again.trackPointsAsWritten).toBe(17);
+    // The file itself comes back, value for value: the closing points where the book puts them.
+    expect(readRaceSource(readFileSync(book))).toEqual(readRaceSource(readFileSync(closedCurbs)));
   });
 
   it('prints the errors of an invalid input and exits 1 without writing', async () => {

@@ -10,6 +10,7 @@ import {
   racesDir,
 } from '@nvmc/server';
 import { UsageError } from '../usage-error';
+import { issueLines } from './validate';
 
 /**
  * `nvmc start [--port N] [--host H] [--rebuild] [--v1-race FILE] [--snapshot-hz N] [--bots N]`:
@@ -67,8 +68,11 @@ export async function run(args: string[]): Promise<number> {
   return -1;
 }
 
-/** The race book clients drive: any race file our reader accepts (the book's format as published). */
-function loadV1Race(file: string): LoadedRace {
+/**
+ * The race book clients drive: any race file our reader accepts (the book's format as published,
+ * curbs closed explicitly or not). Its warnings go to stderr as `warning: FILE: PATH: REASON`.
+ */
+export function loadV1Race(file: string): LoadedRace {
   let text: string;
   try {
     text = readFileSync(file, 'utf8');
@@ -81,11 +85,15 @@ function loadV1Race(file: string): LoadedRace {
       .toLowerCase()
       .replace(/[^a-z0-9-]/g, '-')
       .slice(0, 40) || 'v1-race';
+  let loaded: ReturnType<typeof loadRaceText>;
   try {
-    return loadRaceText(raceId, text, file);
+    loaded = loadRaceText(raceId, text, file);
   } catch (error) {
     throw new UsageError(`--v1-race: ${file}: ${(error as Error).message}`);
   }
+  const { warnings, ...race } = loaded;
+  process.stderr.write(issueLines(file, warnings, 'warning'));
+  return race;
 }
 
 function parseInteger(text: string, source: string, min: number, max: number): number {

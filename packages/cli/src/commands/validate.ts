@@ -5,8 +5,8 @@ import { UsageError } from '../usage-error';
 
 /**
  * `nvmc validate FILE…`: checks race files (book format or nvmc-race/2). For each valid file one JSON
- * line on stdout; for an invalid one `error: FILE: PATH: REASON` lines on stderr. Exit code 0 only
- * when every file is valid.
+ * line on stdout (counts, track length, warnings as `{ path, message }`); for an invalid one
+ * `error: FILE: PATH: REASON` lines on stderr. Exit code 0 only when every file is valid, warnings or not.
  */
 
 /** Reads and parses one race file, refusing files over the size limit before reading them. */
@@ -40,14 +40,15 @@ export function issueLines(file: string, issues: readonly RaceIssue[], kind = 'e
   return issues.map((issue) => `${kind}: ${file}: ${issue.path}: ${issue.message}\n`).join('');
 }
 
-function summary(file: string, { race, format, warnings }: ParsedRace) {
+function summary(file: string, { race, format, warnings, trackPointsAsWritten }: ParsedRace) {
   return {
     file,
     ok: true,
     format,
     counts: {
-      // Points per curb for a book file, sampled centreline points for v2: one per curb pair either way.
-      trackPoints: race.track.centerline.length,
+      // Points per curb as the file writes them (a curb repeating its first point at the end counts
+      // it), sampled centreline points for a v2 centreline.
+      trackPoints: trackPointsAsWritten,
       tunnels: race.tunnels.length,
       buildings: race.buildings.length,
       trees: race.trees.length,

@@ -7,6 +7,7 @@ import {
   defaultClassicSpec,
   parseRace,
   type Race,
+  type RaceWarning,
   type RoomSummary,
 } from '@nvmc/core';
 import type { ServerLimits } from '../limits';
@@ -70,10 +71,14 @@ export function contentHash(text: string): string {
   return createHash('sha256').update(text).digest('hex').slice(0, 16);
 }
 
-/** Loads and checks a race file's text (book format or nvmc-race/2). */
-export function loadRaceText(raceId: string, text: string, fileName?: string): LoadedRace {
-  const { race } = parseRace(text, fileName ? { fileName } : {});
-  return { raceId, race, text, hash: contentHash(text) };
+/** Loads and checks a race file's text (book format or nvmc-race/2), with the reader's warnings. */
+export function loadRaceText(
+  raceId: string,
+  text: string,
+  fileName?: string,
+): LoadedRace & { warnings: RaceWarning[] } {
+  const { race, warnings } = parseRace(text, fileName ? { fileName } : {});
+  return { raceId, race, text, hash: contentHash(text), warnings };
 }
 
 export class Lobby {
