@@ -45,34 +45,122 @@ function overlap(a: RigidCar, b: RigidCar): number {
 const speed = fc.double({ min: -60, max: 60, noNaN: true });
 const spin = fc.double({ min: -6, max: 6, noNaN: true });
 const angle = fc.double({ min: -Math.PI, max: Math.PI, noNaN: true });
+/** A spin of 6 to 15 rad/s either way: a corner 2.4 m out sweeps 0.24 to 0.6 m in a tick. */
+const fastSpin = fc.oneof(
+  fc.double({ min: 6, max: 15, noNaN: true }),
+  fc.double({ min: -15, max: -6, noNaN: true }),
+);
+const slip = fc.double({ min: -20, max: 20, noNaN: true });
+
+/** Where `c` would be after a tick of free motion (no contacts): what the broad phase must foresee. */
+function movedFreely(c: RigidCar): RigidCar {
+  return {
+    ...c,
+    position: [c.position[0] + c.linearVelocity[0] * dt, 0, c.position[2] + c.linearVelocity[2] * dt],
+    orientation: c.orientation + c.angularVelocity * dt,
+  };
+}
+
+/**
+ * The distance along `bearing` at which car b (heading hb) first touches car a: overlap only falls
+ * as b moves out along a ray from a's centre (each separating-axis term is non-increasing), so
+ * bisection finds the contact distance to well under a millimetre.
+ */
+function touchingDistance(a: RigidCar, bearing: number, hb: number): number {
+  let inside = 0;
+  let outside = 10; // more than the two half diagonals together: always apart
+  while (outside - inside > 1e-7) {
+    const t = (inside + outside) / 2;
+    const b = car(a.position[0] + t * Math.sin(bearing), a.position[2] + t * Math.cos(bearing), hb, 0, 0, 0);
+    if (overlap(a, b) > 0) inside = t;
+    else outside = t;
+  }
+  return outside;
+}
+
+/**
+ * Car b placed `gap` beyond touching car a along `bearing`, closing on it by `approach` metres this
+ * tick plus a sideways slip: a pair built to meet, not random cars filtered for the rare ones that do.
+ */
+function pairAt(
+  [gap, approach, slip]: [number, number, number],
+  [bearing, ha, hb]: [number, number, number],
+  [vax, vaz, wa, wb]: [number, number, number, number],
+): [RigidCar, RigidCar] {
+  const a = car(-500, -30, ha, vax, vaz, wa);
+  const distance = touchingDistance(a, bearing, hb) + gap;
+  const ux = Math.sin(bearing);
+  const uz = Math.cos(bearing);
+  const closing = approach / dt;
+  const b = car(
+    -500 + distance * ux,
+    -30 + distance * uz,
+    hb,
+    vax - closing * ux + slip * uz,
+    vaz - closing * uz - slip * ux,
+    wb,
+  );
+  if (overlap(a, b) > 0) throw new Error('pairAt: the cars must start apart');
+  return [a, b];
+}
+
+/**
+ * Steps the pair and checks the broad phase's promise: a pair whose free motion overlaps at the end
+ * of the tick is solved together, and so is any pair left overlapping. Returns whether the first
+ * check was reached, for the counters below.
+ */
+function checkPair(a: RigidCar, b: RigidCar, reached: { count: number }): boolean {
+  const wouldOverlap = overlap(movedFreely(a), movedFreely(b)) > 0;
+  const report = new ContactSolver(statics).step([a, b], dt);
+  const solvedTogether = report.clusters === 1 && report.clusteredCars === 2;
+  // (Planck itself is discrete between moving cars: two cars solved together may still end a tick
+  // overlapping by up to a tick's motion, resolved on the next one.)
+  if (overlap(a, b) > 0.02 && !solvedTogether) return false;
+  if (!wouldOverlap) return true;
+  reached.count++;
+  return solvedTogether;
+}
+
+const runs = 400;
 
 describe('the contact step', () => {
-  it('never lets two cars overlap without solving them together (fast-check)', () => {
+  it('solves together every pair closing into each other this tick (fast-check)', () => {
+    // Closing by the gap and 2 cm to 1 m more; spin can turn a few pairs away, so the counter
+    // reports how many runs reached the check: 400 of 400 at seed 3 (2 of 400 before, when random
+    // pairs were filtered with fc.pre).
+    const reached = { count: 0 };
     fc.assert(
       fc.property(
-        fc.tuple(fc.double({ min: 2, max: 9, noNaN: true }), angle, angle, angle),
-        fc.tuple(speed, speed, speed, speed, spin, spin),
-        ([distance, bearing, ha, hb], [vax, vaz, vbx, vbz, wa, wb]) => {
-          const a = car(-500, -30, ha, vax, vaz, wa);
-          const b = car(
-            -500 + distance * Math.sin(bearing),
-            -30 + distance * Math.cos(bearing),
-            hb,
-            vbx,
-            vbz,
-            wb,
-          );
-          // Start apart: only what the tick's motion brings together counts.
-          fc.pre(overlap(a, b) < 0);
-          const report = new ContactSolver(statics).step([a, b], dt);
-          // (Planck itself is discrete between moving cars: two cars solved together may still end
-          // a tick overlapping by up to a tick's motion, resolved on the next one.)
-          if (overlap(a, b) > 0.02) return report.clusters === 1 && report.clusteredCars === 2;
-          return true;
-        },
+        fc.tuple(
+          fc.double({ min: 0, max: 1, noNaN: true }),
+          fc.double({ min: 0.02, max: 1, noNaN: true }),
+          slip,
+        ),
+        fc.tuple(angle, angle, angle),
+        fc.tuple(speed, speed, spin, spin),
+        ([gap, extra, sideways], headings, motion) =>
+          checkPair(...pairAt([gap, gap + extra, sideways], headings, motion), reached),
       ),
-      { numRuns: 400, seed: 3 },
+      { numRuns: runs, seed: 3 },
     );
+    expect(reached.count).toBeGreaterThanOrEqual(0.9 * runs);
+  });
+
+  it('solves together a pair that only their spin brings into contact (fast-check)', () => {
+    // The same velocity for both cars and a gap of 7 to 15 cm, beyond the broad phase's two 3 cm
+    // margins: only a corner swinging round can touch, so only the spin term of the reach can see
+    // it coming. Reached by the pairs that spin into each other: 283 of 400 at seed 5.
+    const reached = { count: 0 };
+    fc.assert(
+      fc.property(
+        fc.double({ min: 0.07, max: 0.15, noNaN: true }),
+        fc.tuple(angle, angle, angle),
+        fc.tuple(speed, speed, fastSpin, fastSpin),
+        (gap, headings, motion) => checkPair(...pairAt([gap, 0, 0], headings, motion), reached),
+      ),
+      { numRuns: runs, seed: 5 },
+    );
+    expect(reached.count).toBeGreaterThanOrEqual(0.6 * runs);
   });
 
   it('never lets a car cross the wall’s face unsolved (fast-check)', () => {
