@@ -95,6 +95,10 @@ export class ByteWriter {
 
   /** Length-prefixed UTF-8; `maxBytes` is the limit the reader will enforce. */
   string(value: string, maxBytes: number): this {
+    // A lone surrogate has no UTF-8 form (TextEncoder would write U+FFFD): refuse it rather than
+    // send a string the reader gives back changed.
+    if (loneSurrogate.test(value))
+      throw new ProtocolError('string: not well-formed UTF-16 (a lone surrogate)');
     const encoded = utf8.encode(value);
     if (encoded.length > maxBytes) {
       throw new ProtocolError(`string: ${encoded.length} bytes is over the limit of ${maxBytes}`);
@@ -107,6 +111,9 @@ export class ByteWriter {
     return this.buffer.slice(0, this.length);
   }
 }
+
+/** In a `u` regular expression a surrogate pair is one code point, so only lone halves match. */
+const loneSurrogate = /\p{Cs}/u;
 
 function checkInteger(value: number, min: number, max: number, kind: string): void {
   if (!Number.isInteger(value) || value < min || value > max) {

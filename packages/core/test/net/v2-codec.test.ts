@@ -12,7 +12,7 @@ import {
   snapshotBytes,
   snapshotParts,
 } from '../../src/net/v2-codec';
-import { clientMessage, serverMessage, snapshotWithBaseline } from './helpers/arbitraries';
+import { clientMessage, edgeUint, serverMessage, snapshotWithBaseline } from './helpers/arbitraries';
 import { sampleBaseline, sampleClientMessages, sampleServerMessages } from './helpers/sample-messages';
 
 const fixturePath = new URL('./fixtures/v2-messages.json', import.meta.url);
@@ -70,34 +70,42 @@ describe('protocol v2 codecs', () => {
 
   it('serves one shared snapshot encoding to clients with different input sequence numbers', () => {
     fc.assert(
-      fc.property(snapshotWithBaseline, fc.nat({ max: 2 ** 40 }), ({ message, baseline }, otherSeq) => {
-        const shared = encodeSharedSnapshot(message, baseline);
-        const lookup = (tick: number) => (tick === baseline?.tick ? baseline : undefined);
-        expect(snapshotBytes(shared, message.lastInputSeq)).toEqual(encodeServerMessage(message, baseline));
-        expect(decodeServerMessage(snapshotBytes(shared, otherSeq), lookup)).toEqual({
-          ...message,
-          lastInputSeq: otherSeq,
-        });
-      }),
+      fc.property(
+        snapshotWithBaseline,
+        edgeUint(Number.MAX_SAFE_INTEGER),
+        ({ message, baseline }, otherSeq) => {
+          const shared = encodeSharedSnapshot(message, baseline);
+          const lookup = (tick: number) => (tick === baseline?.tick ? baseline : undefined);
+          expect(snapshotBytes(shared, message.lastInputSeq)).toEqual(encodeServerMessage(message, baseline));
+          expect(decodeServerMessage(snapshotBytes(shared, otherSeq), lookup)).toEqual({
+            ...message,
+            lastInputSeq: otherSeq,
+          });
+        },
+      ),
       { numRuns: 200 },
     );
   });
 
   it('splits a snapshot into its tick, base distance and the tail every client gets alike', () => {
     fc.assert(
-      fc.property(snapshotWithBaseline, fc.nat({ max: 2 ** 40 }), ({ message, baseline }, otherSeq) => {
-        const shared = encodeSharedSnapshot(message, baseline);
-        const mine = snapshotBytes(shared, message.lastInputSeq);
-        const theirs = snapshotBytes(shared, otherSeq);
-        const a = snapshotParts(mine)!;
-        const b = snapshotParts(theirs)!;
-        expect(a.tick).toBe(message.tick);
-        expect(a.baseDistance).toBe(message.baseTick === null ? 0 : message.tick - message.baseTick);
-        expect(b.tick).toBe(a.tick);
-        expect(b.baseDistance).toBe(a.baseDistance);
-        expect(mine.subarray(a.tailOffset)).toEqual(shared.tail);
-        expect(theirs.subarray(b.tailOffset)).toEqual(shared.tail);
-      }),
+      fc.property(
+        snapshotWithBaseline,
+        edgeUint(Number.MAX_SAFE_INTEGER),
+        ({ message, baseline }, otherSeq) => {
+          const shared = encodeSharedSnapshot(message, baseline);
+          const mine = snapshotBytes(shared, message.lastInputSeq);
+          const theirs = snapshotBytes(shared, otherSeq);
+          const a = snapshotParts(mine)!;
+          const b = snapshotParts(theirs)!;
+          expect(a.tick).toBe(message.tick);
+          expect(a.baseDistance).toBe(message.baseTick === null ? 0 : message.tick - message.baseTick);
+          expect(b.tick).toBe(a.tick);
+          expect(b.baseDistance).toBe(a.baseDistance);
+          expect(mine.subarray(a.tailOffset)).toEqual(shared.tail);
+          expect(theirs.subarray(b.tailOffset)).toEqual(shared.tail);
+        },
+      ),
       { numRuns: 200 },
     );
     expect(snapshotParts(encodeServerMessage(sampleServerMessages.pong))).toBeNull();

@@ -11,34 +11,80 @@ import type {
 } from '../../../src/net/messages';
 import { carModelCodes, protocolLimits, raceEventCodes, roomPhaseCodes } from '../../../src/net/messages';
 
-/** fast-check generators of valid v2 messages (within every limit the codecs enforce). */
+/**
+ * fast-check generators of valid v2 messages (within every limit the codecs enforce), biased to the
+ * edges: every counted or sized field is 0, 1, limit − 1 or limit a good part of the time (fast-check's
+ * own bias stays near small values), integers reach 2^53 − 1, names reach 48 UTF-8 bytes. Limit + 1
+ * is in the refusal tests (v2-edges.test.ts), since a valid message cannot hold it.
+ */
 
 const utf8 = new TextEncoder();
-const name = fc
-  .string({ maxLength: 12, unit: 'grapheme' })
-  .filter((text) => utf8.encode(text).length <= protocolLimits.nameBytes);
-const uint = fc.nat({ max: 2 ** 40 });
+
+/** A count in [0, limit], half the time one of 0, 1, limit − 1, limit. */
+export function edgeCount(limit: number, min = 0): fc.Arbitrary<number> {
+  const edges = [...new Set([min, min + 1, limit - 1, limit])].filter((n) => n >= min && n <= limit);
+  return fc.oneof(fc.constantFrom(...edges), fc.integer({ min, max: limit }));
+}
+
+/** An integer in [0, max], often at 0, 1, max − 1 or max. */
+export function edgeUint(max: number): fc.Arbitrary<number> {
+  return fc.oneof(fc.constantFrom(0, 1, max - 1, max), fc.integer({ min: 0, max }));
+}
+
+/** Characters of 1 to 4 UTF-8 bytes, so a byte limit can fall in the middle of a character. */
+const widths = ['a', 'é', '€', '😀'];
+
+/** A string of exactly `bytes` UTF-8 bytes (well-formed: no lone surrogates). */
+export function stringOfBytes(bytes: number, seed = 0): string {
+  let text = '';
+  let left = bytes;
+  for (let i = seed; left > 0; i++) {
+    const char = widths[i % widths.length];
+    const size = utf8.encode(char).length;
+    text += size <= left ? char : 'a';
+    left -= size <= left ? size : 1;
+  }
+  return text;
+}
+
+/** A string of at most `maxBytes` UTF-8 bytes, often exactly 0, 1, max − 1 or max bytes. */
+export function edgeString(maxBytes: number): fc.Arbitrary<string> {
+  return fc.oneof(
+    fc.tuple(edgeCount(maxBytes), fc.nat({ max: 3 })).map(([bytes, seed]) => stringOfBytes(bytes, seed)),
+    fc
+      .string({ maxLength: maxBytes, unit: 'grapheme' })
+      .filter((text) => utf8.encode(text).length <= maxBytes),
+  );
+}
+
+const name = edgeString(protocolLimits.nameBytes);
+const uint = edgeUint(Number.MAX_SAFE_INTEGER);
 const smallUint = fc.nat({ max: 10_000 });
-const u8 = fc.nat({ max: 255 });
+const u8 = edgeUint(255);
 const token = fc.uint8Array({ minLength: 16, maxLength: 16 });
-const finite = fc.double({ noNaN: true, noDefaultInfinity: true });
+const finite = fc.oneof(
+  fc.constantFrom(0, -0, Number.MAX_VALUE, -Number.MAX_VALUE, Number.MIN_VALUE),
+  fc.double({ noNaN: true, noDefaultInfinity: true }),
+);
 
 const netInputFields = fc.record({
   throttle: u8,
   brake: u8,
-  steer: fc.integer({ min: -127, max: 127 }),
+  steer: fc.oneof(fc.constantFrom(-127, -126, 0, 126, 127), fc.integer({ min: -127, max: 127 })),
   handbrake: fc.boolean(),
   reset: fc.boolean(),
 });
 
 const inputs: fc.Arbitrary<NetInput[]> = fc
   .tuple(
-    smallUint,
-    smallUint,
-    fc.array(fc.tuple(netInputFields, fc.nat({ max: 3 }), fc.nat({ max: 3 })), {
-      minLength: 1,
-      maxLength: 8,
-    }),
+    edgeUint(Number.MAX_SAFE_INTEGER - 64),
+    edgeUint(Number.MAX_SAFE_INTEGER - 64),
+    edgeCount(protocolLimits.inputsPerMessage, 1).chain((count) =>
+      fc.array(fc.tuple(netInputFields, fc.nat({ max: 3 }), fc.nat({ max: 3 })), {
+        minLength: count,
+        maxLength: count,
+      }),
+    ),
   )
   .map(([seq0, tick0, list]) => {
     let seq = seq0;
@@ -59,11 +105,11 @@ export const clientMessage: fc.Arbitrary<ClientMessage> = fc.oneof(
   fc.record({
     type: fc.constant('createRoom' as const),
     name,
-    raceId: fc.string({ maxLength: 20 }),
-    laps: fc.integer({ min: 1, max: 99 }),
+    raceId: edgeString(protocolLimits.raceIdBytes),
+    laps: edgeCount(99, 1),
     carModel: fc.constantFrom(...carModelCodes),
-    maxPlayers: fc.integer({ min: 1, max: 64 }),
-    bots: fc.integer({ min: 0, max: 64 }),
+    maxPlayers: edgeCount(64, 1),
+    bots: edgeCount(64),
   }),
   fc.record({ type: fc.constant('joinRoom' as const), roomId: uint, spectate: fc.boolean() }),
   fc.constant({ type: 'leaveRoom' as const }),
@@ -72,12 +118,20 @@ export const clientMessage: fc.Arbitrary<ClientMessage> = fc.oneof(
   fc.record({ type: fc.constant('ack' as const), tick: uint }),
   fc.record({
     type: fc.constant('resourceRequest' as const),
-    hash: fc.string({ maxLength: 64, unit: 'binary-ascii' }),
+    hash: edgeString(protocolLimits.hashBytes),
   }),
 );
 
-const position = fc.integer({ min: -10_000_000, max: 10_000_000 });
-const velocity = fc.integer({ min: -100_000, max: 100_000 });
+/** An integer in [−limit, limit], often at ±limit, ±(limit − 1), 0 or ±1. */
+function edgeSigned(limit: number): fc.Arbitrary<number> {
+  return fc.oneof(
+    fc.constantFrom(-limit, -limit + 1, -1, 0, 1, limit - 1, limit),
+    fc.integer({ min: -limit, max: limit }),
+  );
+}
+
+const position = edgeSigned(10_000_000);
+const velocity = edgeSigned(100_000);
 
 function car(id: number): fc.Arbitrary<NetCarState> {
   return fc.record({
@@ -85,33 +139,42 @@ function car(id: number): fc.Arbitrary<NetCarState> {
     x: position,
     y: position,
     z: position,
-    yaw: fc.nat({ max: 65535 }),
+    yaw: edgeUint(65535),
     vx: velocity,
     vy: velocity,
     vz: velocity,
-    yawRate: fc.integer({ min: -100_000, max: 100_000 }),
-    lap: fc.nat({ max: 0xffff }),
-    checkpoint: fc.nat({ max: 0xffff }),
+    yawRate: edgeSigned(100_000),
+    lap: edgeUint(0xffff),
+    checkpoint: edgeUint(0xffff),
     rank: u8,
     flags: u8,
   });
 }
 
-/** Cars with unique ids in increasing order. */
-export const cars: fc.Arbitrary<NetCarState[]> = fc
-  .uniqueArray(fc.integer({ min: 1, max: 0xffff }), { maxLength: protocolLimits.carsPerSnapshot })
+/** Cars with unique ids (often 1, 2, 0xfffe, 0xffff) in increasing order, 0 to 64 of them. */
+export const cars: fc.Arbitrary<NetCarState[]> = edgeCount(protocolLimits.carsPerSnapshot)
+  .chain((count) =>
+    fc.uniqueArray(fc.oneof(fc.constantFrom(1, 2, 0xfffe, 0xffff), fc.integer({ min: 1, max: 0xffff })), {
+      minLength: count,
+      maxLength: count,
+    }),
+  )
   .chain((ids) => fc.tuple(...ids.sort((a, b) => a - b).map(car)));
 
 const event: fc.Arbitrary<NetRaceEvent> = fc.record({
   kind: fc.constantFrom(...raceEventCodes),
-  carId: smallUint,
+  carId: edgeUint(0xffff),
   tick: uint,
-  value: fc.integer({ min: -(2 ** 40), max: 2 ** 40 }),
+  // A varint carries [−2^52, 2^52 − 1] (its zigzag must stay a safe integer).
+  value: fc.oneof(
+    fc.constantFrom(-(2 ** 52), -(2 ** 52) + 1, -1, 0, 1, 2 ** 52 - 2, 2 ** 52 - 1),
+    fc.integer({ min: -(2 ** 52), max: 2 ** 52 - 1 }),
+  ),
 });
 
 export const snapshotState: fc.Arbitrary<NetSnapshotState> = fc.record({
   tick: uint,
-  status: fc.record({ phase: fc.constantFrom(...roomPhaseCodes), countdownTicks: smallUint }),
+  status: fc.record({ phase: fc.constantFrom(...roomPhaseCodes), countdownTicks: uint }),
   cars,
 });
 
@@ -124,8 +187,10 @@ export const snapshotWithBaseline: fc.Arbitrary<{ message: SnapshotMessage; base
     .tuple(
       snapshotState,
       smallUint,
-      fc.nat({ max: 2 ** 40 }),
-      fc.array(event, { maxLength: 6 }),
+      uint,
+      edgeCount(protocolLimits.eventsPerSnapshot).chain((count) =>
+        fc.array(event, { minLength: count, maxLength: count }),
+      ),
       fc.boolean(),
       fc.boolean(),
     )
@@ -157,7 +222,7 @@ export const snapshotWithBaseline: fc.Arbitrary<{ message: SnapshotMessage; base
 const room: fc.Arbitrary<RoomSummary> = fc.record({
   id: uint,
   name,
-  raceId: fc.string({ maxLength: 20 }),
+  raceId: edgeString(protocolLimits.raceIdBytes),
   players: u8,
   maxPlayers: u8,
   bots: u8,
@@ -166,6 +231,11 @@ const room: fc.Arbitrary<RoomSummary> = fc.record({
   laps: u8,
   carModel: fc.constantFrom(...carModelCodes),
 });
+
+/** An array of `item` with an edge-biased length in [0, limit]. */
+function edgeArray<T>(item: fc.Arbitrary<T>, limit: number): fc.Arbitrary<T[]> {
+  return edgeCount(limit).chain((count) => fc.array(item, { minLength: count, maxLength: count }));
+}
 
 export const serverMessage: fc.Arbitrary<ServerMessage> = fc.oneof(
   fc.record({
@@ -176,34 +246,38 @@ export const serverMessage: fc.Arbitrary<ServerMessage> = fc.oneof(
     tickRate: u8,
     snapshotRate: u8,
   }),
-  fc.record({ type: fc.constant('roomList' as const), rooms: fc.array(room, { maxLength: 5 }) }),
+  fc.record({
+    type: fc.constant('roomList' as const),
+    rooms: edgeArray(room, protocolLimits.roomsPerList),
+  }),
   fc.record({
     type: fc.constant('joined' as const),
     roomId: uint,
     carId: uint,
-    raceHash: fc.string({ maxLength: 64, unit: 'binary-ascii' }),
-    carSpecsHash: fc.string({ maxLength: 64, unit: 'binary-ascii' }),
+    raceHash: edgeString(protocolLimits.hashBytes),
+    carSpecsHash: edgeString(protocolLimits.hashBytes),
     laps: u8,
     carModel: fc.constantFrom(...carModelCodes),
     serverTick: uint,
   }),
   fc.record({
     type: fc.constant('resource' as const),
-    hash: fc.string({ maxLength: 64, unit: 'binary-ascii' }),
+    hash: edgeString(protocolLimits.hashBytes),
     kind: fc.constantFrom('race' as const, 'carSpecs' as const),
     body: fc.string({ maxLength: 200 }),
   }),
   fc.record({
     type: fc.constant('roster' as const),
-    cars: fc.array(fc.record({ carId: uint, name, bot: fc.boolean(), connected: fc.boolean() }), {
-      maxLength: 8,
-    }),
+    cars: edgeArray(
+      fc.record({ carId: uint, name, bot: fc.boolean(), connected: fc.boolean() }),
+      protocolLimits.carsPerSnapshot,
+    ),
   }),
   fc.record({ type: fc.constant('pong' as const), clientTime: finite, serverTime: finite, serverTick: uint }),
   fc.record({
     type: fc.constant('error' as const),
-    code: fc.nat({ max: 0xffff }),
-    message: fc.string({ maxLength: 60 }),
+    code: edgeUint(0xffff),
+    message: edgeString(protocolLimits.errorMessageBytes),
   }),
   fc.constant({ type: 'left' as const }),
 );
