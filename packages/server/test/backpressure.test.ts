@@ -7,6 +7,7 @@ import { V2Session } from '../src/endpoints/v2-endpoint';
 import { silentLogger } from '../src/log';
 import { attachMultiplayer } from '../src/multiplayer';
 import { racesDir } from '../src/paths';
+import { ManualTicks } from './helpers/manual-ticks';
 import { quickStartWorld } from './helpers/test-server';
 
 /** Just enough of a ws WebSocket to see what a session sends and to set how much is queued. */
@@ -30,6 +31,7 @@ class FakeSocket extends EventEmitter {
 describe('backpressure', () => {
   const http = createServer();
   const multiplayer = attachMultiplayer(http, { racesDir, log: silentLogger, createWorld: quickStartWorld });
+  const ticks = new ManualTicks(multiplayer);
   afterAll(() => multiplayer.close());
 
   it('skips snapshots while the socket has too much queued, then resumes', async () => {
@@ -48,19 +50,20 @@ describe('backpressure', () => {
       }),
     );
     const snapshots = () => socket.sent.filter((m) => m.type === 'snapshot').length;
-    await new Promise((done) => setTimeout(done, 300));
-    expect(snapshots()).toBeGreaterThanOrEqual(4);
+    // Simulated time: 18 ticks = 0.3 s, a snapshot every 3 ticks (20 Hz) = 6 snapshots.
+    await ticks.run(18);
+    expect(snapshots()).toBe(6);
 
     socket.bufferedAmount = multiplayer.context.limits.backpressureBytes + 1;
     const before = snapshots();
     const skipped = multiplayer.context.metrics.snapshotsSkipped;
-    await new Promise((done) => setTimeout(done, 400));
+    await ticks.run(24);
     expect(snapshots()).toBe(before);
-    expect(multiplayer.context.metrics.snapshotsSkipped - skipped).toBeGreaterThanOrEqual(6);
+    expect(multiplayer.context.metrics.snapshotsSkipped - skipped).toBe(8);
 
     socket.bufferedAmount = 0;
-    await new Promise((done) => setTimeout(done, 300));
-    expect(snapshots()).toBeGreaterThanOrEqual(before + 4);
+    await ticks.run(18);
+    expect(snapshots()).toBe(before + 6);
     // The race start happened while congested or after: its event is delivered either way.
     const events = socket.sent.flatMap((m) => (m.type === 'snapshot' ? m.events : []));
     expect(events.some((e) => e.kind === 'start')).toBe(true);
