@@ -1,34 +1,46 @@
 import { dequantisePosition, type NetInput, quantiseUnit } from '@nvmc/core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { ManualTicks, roundTrip } from './helpers/manual-ticks';
 import { startTestServer } from './helpers/test-server';
 import { V2TestClient } from './helpers/v2-test-client';
 
 type Server = Awaited<ReturnType<typeof startTestServer>>;
 
-/** Sends `ticks` inputs (throttle or not), bundling the last 3 as the protocol allows, one per tick. */
-async function drive(client: V2TestClient, fromTick: number, ticks: number, throttle: number, seq0: number) {
-  const inputs: NetInput[] = [];
-  for (let k = 0; k < ticks; k++) {
-    inputs.push({
-      seq: seq0 + k,
-      tick: fromTick + k,
-      throttle: quantiseUnit(throttle),
-      brake: 0,
-      steer: 0,
-      handbrake: false,
-      reset: false,
-    });
-    const ack = client.snapshots().at(-1)?.tick ?? 0;
-    client.send({ type: 'input', ackTick: ack, inputs: inputs.slice(-3) });
-    await new Promise((done) => setTimeout(done, 1000 / 60));
+/**
+ * Queues `ticks` inputs (throttle or not) for the ticks after `fromTick`, in bundles of 8 as the
+ * protocol allows, and waits until the server has them: the test then runs those ticks.
+ */
+async function sendInputs(
+  client: V2TestClient,
+  fromTick: number,
+  ticks: number,
+  throttle: number,
+  seq0: number,
+) {
+  const inputs: NetInput[] = Array.from({ length: ticks }, (_, k) => ({
+    seq: seq0 + k,
+    tick: fromTick + 1 + k,
+    throttle: quantiseUnit(throttle),
+    brake: 0,
+    steer: 0,
+    handbrake: false,
+    reset: false,
+  }));
+  const ack = client.snapshots().at(-1)?.tick ?? 0;
+  for (let k = 0; k < inputs.length; k += 8) {
+    client.send({ type: 'input', ackTick: ack, inputs: inputs.slice(k, k + 8) });
   }
+  await roundTrip(client);
   return seq0 + ticks;
 }
 
 describe('rooms over /ws (protocol v2)', () => {
   let server: Server;
+  // Simulated time: the test runs the rooms' ticks (a snapshot every 3 ticks at 20 Hz).
+  let ticks: ManualTicks;
   beforeAll(async () => {
     server = await startTestServer({ idleRoomMs: 60_000 });
+    ticks = new ManualTicks(server.multiplayer!);
   });
   afterAll(() => server.close());
 
@@ -53,7 +65,7 @@ describe('rooms over /ws (protocol v2)', () => {
     // Cleaned name (no markup) and bots filling the empty places up to 2.
     expect(roster.cars.find((c) => c.carId === joined.carId)?.name).toBe('Ada b');
     expect(roster.cars.filter((c) => c.bot).length).toBe(2);
-    const full = await client.next('snapshot');
+    const full = await ticks.until(client.next('snapshot'), 3);
     expect(full.cars.map((c) => c.id)).toContain(joined.carId);
     // The race and car specs are fetched by the hashes joined named.
     client.send({ type: 'resourceRequest', hash: joined.raceHash });
@@ -92,24 +104,38 @@ describe('rooms over /ws (protocol v2)', () => {
     b.send({ type: 'joinRoom', roomId: joinedA.roomId, spectate: false });
     const joinedB = await b.next('joined');
     expect(joinedB.roomId).toBe(joinedA.roomId);
-    const seenByA = await a.next('snapshot', (s) => s.cars.length === 2);
-    const seenByB = await b.next('snapshot', (s) => s.cars.length === 2);
+    const seenByA = await ticks.until(
+      a.next('snapshot', (s) => s.cars.length === 2),
+      6,
+    );
+    const seenByB = await ticks.until(
+      b.next('snapshot', (s) => s.cars.length === 2),
+      6,
+    );
     expect(seenByA.cars.map((c) => c.id).sort()).toEqual([joinedA.carId, joinedB.carId].sort());
     expect(seenByB.cars.map((c) => c.id).sort()).toEqual([joinedA.carId, joinedB.carId].sort());
 
-    // Wait for the countdown (3 s) to end, then only A drives.
-    const racing = await a.next('snapshot', (s) => s.status.phase === 'racing', 5000);
+    // Run the countdown (30 ticks in these tests) out, then only A drives, for 45 ticks.
+    const racing = await ticks.until(
+      a.next('snapshot', (s) => s.status.phase === 'racing'),
+      40,
+    );
     const startA = racing.cars.find((c) => c.id === joinedA.carId)!;
     const startB = racing.cars.find((c) => c.id === joinedB.carId)!;
-    await drive(a, racing.tick, 45, 1, 1);
-    const later = await a.nextNew('snapshot');
+    await sendInputs(a, racing.tick, 45, 1, 1);
+    const later = await ticks.until(
+      a.next('snapshot', (s) => s.tick >= racing.tick + 45),
+      50,
+    );
     const endA = later.cars.find((c) => c.id === joinedA.carId)!;
     const endB = later.cars.find((c) => c.id === joinedB.carId)!;
     const moved = (p: typeof startA, q: typeof startA) =>
       Math.hypot(dequantisePosition(q.x - p.x), dequantisePosition(q.z - p.z));
     expect(moved(startA, endA)).toBeGreaterThan(1);
     expect(moved(startB, endB)).toBeLessThan(0.01);
-    expect(later.lastInputSeq).toBeGreaterThan(30);
+    // Inputs seq 1…45 are stamped racing.tick + 1…45; an input stamped T drives the step to T + 1, so
+    // the snapshot of racing.tick + 45 has applied them up to seq 44.
+    expect(later.lastInputSeq).toBe(44);
     a.close();
     b.close();
   }, 9000);
@@ -126,24 +152,30 @@ describe('rooms over /ws (protocol v2)', () => {
       bots: 7,
     });
     const joined = await client.next('joined');
-    const first = await client.next('snapshot');
+    const first = await ticks.until(client.next('snapshot'), 3);
     expect(first.baseTick).toBeNull();
     // Deltas against acknowledged snapshots follow.
-    const delta = await client.next('snapshot', (s) => s.baseTick !== null);
+    const delta = await ticks.until(
+      client.next('snapshot', (s) => s.baseTick !== null),
+      12,
+    );
     expect(delta.tick).toBeGreaterThan(first.tick);
     // A second client that never acknowledges gets every snapshot in full: compare tick by tick.
     const { client: watcher } = await V2TestClient.hello(server.wsUrl, 'Watcher');
     watcher.autoAck = false;
     watcher.send({ type: 'joinRoom', roomId: joined.roomId, spectate: true });
     await watcher.next('joined');
-    await watcher.next('snapshot');
-    const deadline = Date.now() + 2500;
+    await ticks.until(watcher.next('snapshot'), 3);
     let compared = 0;
-    while (Date.now() < deadline && compared < 20) {
-      const full = await watcher.next('snapshot');
+    while (compared < 20) {
+      const full = await ticks.until(watcher.next('snapshot'), 3);
       expect(full.baseTick).toBeNull();
       const rebuilt =
-        client.baselines.get(full.tick) ?? (await client.next('snapshot', (s) => s.tick === full.tick));
+        client.baselines.get(full.tick) ??
+        (await ticks.until(
+          client.next('snapshot', (s) => s.tick === full.tick),
+          3,
+        ));
       expect(client.snapshots().find((s) => s.tick === full.tick)?.baseTick).not.toBeNull();
       expect({ tick: rebuilt.tick, status: rebuilt.status, cars: rebuilt.cars }).toEqual({
         tick: full.tick,
@@ -152,7 +184,7 @@ describe('rooms over /ws (protocol v2)', () => {
       });
       compared++;
     }
-    expect(compared).toBeGreaterThan(10);
+    expect(compared).toBe(20);
     // Delta frames are smaller than full ones.
     const deltaBytes = client.snapshotBytes.slice(2);
     const fullBytes = watcher.snapshotBytes.slice(1);
@@ -194,17 +226,22 @@ describe('snapshot rate', () => {
   it('is configurable from 10 to 60 Hz and refuses other values', async () => {
     await expect(startTestServer({ rates: { snapshotHz: 7 } })).rejects.toThrow(/snapshotHz 7/);
     const server = await startTestServer({ rates: { snapshotHz: 60 } });
+    const ticks = new ManualTicks(server.multiplayer!);
     try {
       const { client, welcome } = await V2TestClient.hello(server.wsUrl, 'Fast');
       expect(welcome.snapshotRate).toBe(60);
       client.send({ type: 'joinRoom', roomId: 0, spectate: false });
-      const first = await client.next('snapshot');
-      await new Promise((done) => setTimeout(done, 500));
-      const last = client.snapshots().at(-1)!;
-      // One snapshot per tick: consecutive ticks, about 30 in half a second.
-      const ticks = client.snapshots().map((s) => s.tick);
-      expect(ticks.slice(1).every((tick, i) => tick === ticks[i] + 1)).toBe(true);
-      expect(last.tick - first.tick).toBeGreaterThanOrEqual(24);
+      const first = await ticks.until(client.next('snapshot'), 2);
+      // One snapshot per tick: half a simulated second (30 ticks) gives 30 more, on consecutive ticks.
+      await ticks.until(
+        client.next('snapshot', (s) => s.tick === first.tick + 30),
+        35,
+      );
+      const received = client
+        .snapshots()
+        .map((s) => s.tick)
+        .filter((tick) => tick <= first.tick + 30);
+      expect(received).toEqual(Array.from({ length: 31 }, (_, i) => first.tick + i));
       client.close();
     } finally {
       await server.close();

@@ -1,4 +1,5 @@
 import type { Multiplayer } from '../../src/multiplayer';
+import type { V2TestClient } from './v2-test-client';
 
 /**
  * Simulated time for server tests: the room loop is stopped and the test runs the rooms' ticks
@@ -51,4 +52,16 @@ export class ManualTicks {
 /** One turn of the event loop, so that socket reads and writes pending now are done. */
 export function yieldToIo(): Promise<void> {
   return new Promise((done) => setImmediate(done));
+}
+
+let nextPing = 1;
+
+/**
+ * A ping answered: the server has handled everything the client sent before it (one socket keeps
+ * its order), so inputs sent earlier are queued in the room before the test runs the next tick.
+ */
+export async function roundTrip(client: V2TestClient): Promise<void> {
+  const clientTime = nextPing++;
+  client.send({ type: 'ping', clientTime });
+  await client.next('pong', (pong) => pong.clientTime === clientTime);
 }
