@@ -1,7 +1,8 @@
 import { encodeClientMessage, type NetInput } from '@nvmc/core';
-import { afterEach, describe, expect, it } from 'vitest';
+import { afterEach, describe, expect, it, vi } from 'vitest';
 import WebSocket from 'ws';
-import { closeCode, get, playerInRoom, rawSocket, sleep, snapshotsDuring } from './helpers/sockets';
+import { ManualTicks, roundTrip } from './helpers/manual-ticks';
+import { closeCode, get, playerInRoom, rawSocket, sleep } from './helpers/sockets';
 import { startTestServer } from './helpers/test-server';
 import { V2TestClient } from './helpers/v2-test-client';
 
@@ -10,15 +11,17 @@ type Server = Awaited<ReturnType<typeof startTestServer>>;
 describe('reliability and security', () => {
   let server: Server | undefined;
   afterEach(async () => {
+    vi.useRealTimers();
     await server?.close();
     server = undefined;
   });
 
   it('cuts off flooding, oversized and garbage clients while the others keep receiving at rate', async () => {
     server = await startTestServer();
+    const ticks = new ManualTicks(server.multiplayer!);
     const honest = await playerInRoom(server, 'Honest');
     const roomId = honest.joined.roomId;
-    await honest.client.next('snapshot');
+    await ticks.until(honest.client.next('snapshot'), 3);
 
     const flooder = await playerInRoom(server, 'Flood', roomId);
     const flooderClosed = flooder.client.closed;
@@ -41,22 +44,25 @@ describe('reliability and security', () => {
     const earlyClosed = closeCode(early);
     early.send(encodeClientMessage({ type: 'listRooms' }));
 
-    const alreadyReceived = honest.client.snapshots().length;
-    const received = await snapshotsDuring(honest.client, 1000);
-    expect((await flooderClosed).code).toBe(4001);
-    expect(await bigClosed).toBe(1009);
-    expect(await garbageClosed).toBe(4000);
-    expect(await textClosed).toBe(4000);
-    expect(await earlyClosed).toBe(4000);
-    // The honest client got every snapshot its room made meanwhile (one each 3 ticks, none skipped)
-    // at about 20 Hz (the lower bound leaves room for a loaded machine slowing the room itself).
-    const ticks = honest.client
+    // One simulated second (60 ticks) while the bad clients are cut off.
+    const from = honest.client.snapshots().at(-1)!.tick;
+    const closes = Promise.all([flooderClosed, bigClosed, garbageClosed, textClosed, earlyClosed]);
+    await ticks.until(
+      honest.client.next('snapshot', (s) => s.tick >= from + 60),
+      70,
+    );
+    const [flood, bigCode, garbageCode, textCode, earlyCode] = await ticks.until(closes, 600, 'the closes');
+    expect(flood.code).toBe(4001);
+    expect(bigCode).toBe(1009);
+    expect(garbageCode).toBe(4000);
+    expect(textCode).toBe(4000);
+    expect(earlyCode).toBe(4000);
+    // The honest client got every snapshot its room made in that second: 20, one each 3 ticks.
+    const received = honest.client
       .snapshots()
-      .slice(alreadyReceived - 1)
-      .map((s) => s.tick);
-    expect(ticks.slice(1).every((tick, i) => tick === ticks[i] + 3)).toBe(true);
-    expect(received).toBeGreaterThanOrEqual(14);
-    expect(received).toBeLessThanOrEqual(22);
+      .map((s) => s.tick)
+      .filter((tick) => tick > from && tick <= from + 60);
+    expect(received).toEqual(Array.from({ length: 20 }, (_, i) => from + 3 * (i + 1)));
     const metrics = await get(server.port, '/metrics');
     expect(metrics).toMatch(/nvmc_kicks_total\{reason="flood"\} 1/);
     expect(metrics).toMatch(/nvmc_kicks_total\{reason="garbage"\} 3/);
@@ -111,23 +117,44 @@ describe('reliability and security', () => {
     const gone = await watcher.client.next(
       'roster',
       (r) => !r.cars.some((c) => c.carId === first.joined.carId),
-      3000,
+      20_000, // hang guard: the grace is 1.5 s of real time (a reconnection timer)
     );
     expect(gone.cars.some((c) => c.carId === first.joined.carId)).toBe(false);
     watcher.client.close();
   });
 
   it('terminates a socket that stops answering heartbeats and one that never says hello', async () => {
+    // The heartbeat is a setInterval: faked, so the test says when each beat happens (timeouts
+    // and the sockets stay real).
+    vi.useFakeTimers({ toFake: ['setInterval', 'clearInterval'] });
     server = await startTestServer({ limits: { heartbeatMs: 100, helloTimeoutMs: 300 } });
     const silent = await rawSocket(server.wsUrl, { autoPong: false });
     const silentClosed = closeCode(silent);
+    let silentOpen = true;
+    void silentClosed.then(() => (silentOpen = false));
     silent.send(encodeClientMessage({ type: 'hello', protocol: 2, name: 'Silent' }));
     const alive = await V2TestClient.hello(server.wsUrl, 'Alive');
-    const started = Date.now();
-    expect(await silentClosed).toBe(1006);
-    expect(Date.now() - started).toBeLessThan(1000);
+    const beat = async () => {
+      await vi.advanceTimersByTimeAsync(100);
+      // The alive client's pong to this beat reaches the server before its next message does.
+      await roundTrip(alive.client);
+    };
+    // Two beats pinged the silent socket without an answer; the third terminates it.
+    await beat();
+    await beat();
+    expect(silentOpen).toBe(true);
+    await beat();
+    // Terminated by the server: the close reaches the client before two more round trips do.
+    const code = await Promise.race([
+      silentClosed,
+      roundTrip(alive.client).then(() => roundTrip(alive.client)),
+    ]);
+    expect(silentOpen).toBe(false);
+    expect(code).toBe(1006);
     const mute = await rawSocket(server.wsUrl);
     expect(await closeCode(mute)).toBe(4000);
+    // Many more beats: a socket that answers them is never terminated.
+    for (let i = 0; i < 5; i++) await beat();
     expect(alive.client.socket.readyState).toBe(WebSocket.OPEN);
     alive.client.close();
   });
@@ -174,8 +201,9 @@ describe('reliability and security', () => {
     const a = await playerInRoom(server, 'A');
     const v1 = await rawSocket(server.v1Url);
     const v1Closed = closeCode(v1);
+    const loggedIn = new Promise((done) => v1.once('message', done));
     v1.send(JSON.stringify({ c: 1, t: Date.now(), m: {} }));
-    await sleep(100);
+    await loggedIn;
     const health = JSON.parse(await get(server.port, '/healthz'));
     expect(health).toMatchObject({ ok: true, clients: 2 });
     expect(health.rooms).toBeGreaterThanOrEqual(2);
@@ -194,7 +222,8 @@ describe('reliability and security', () => {
     const { players } = server.multiplayer!.context;
     const dropped = await playerInRoom(server, 'Dropped');
     dropped.client.socket.terminate();
-    const deadline = Date.now() + 2000;
+    // (A hang guard only: the server notices the drop within a few event-loop turns.)
+    const deadline = Date.now() + 10_000;
     while (!players.all().some((p) => p.dropTimer) && Date.now() < deadline) await sleep(20);
     expect(players.all().some((p) => p.dropTimer)).toBe(true);
     await server.close();
