@@ -1,9 +1,11 @@
 import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { errorCodes } from '@nvmc/core';
 import WebSocket from 'ws';
 import { racesDir } from '../src/paths';
 import { loadRaceText } from '../src/rooms/lobby';
+import { ManualTicks } from './helpers/manual-ticks';
 import { startTestServer } from './helpers/test-server';
 import { V2TestClient } from './helpers/v2-test-client';
 
@@ -20,9 +22,13 @@ interface Frame {
 class BookClient {
   readonly frames: Frame[] = [];
   private cursor = 0;
+  private wake: (() => void) | undefined;
   readonly closed: Promise<number>;
   private constructor(readonly socket: WebSocket) {
-    socket.on('message', (data) => this.frames.push(JSON.parse(data.toString())));
+    socket.on('message', (data) => {
+      this.frames.push(JSON.parse(data.toString()));
+      this.wake?.();
+    });
     this.closed = new Promise((resolve) => socket.on('close', (code) => resolve(code)));
   }
 
@@ -38,10 +44,13 @@ class BookClient {
     this.socket.send(JSON.stringify({ c, t: Date.now(), m }));
   }
 
-  /** The next frame with code `c` (after the previous one returned) passing `test`. */
-  async next(c: number, test: (f: Frame) => boolean = () => true, timeoutMs = 4000): Promise<Frame> {
+  /**
+   * The next frame with code `c` (after the previous one returned) passing `test`; resolves as the
+   * frame arrives. `timeoutMs` is a hang guard only.
+   */
+  async next(c: number, test: (f: Frame) => boolean = () => true, timeoutMs = 20_000): Promise<Frame> {
     const deadline = Date.now() + timeoutMs;
-    while (Date.now() < deadline) {
+    for (;;) {
       for (; this.cursor < this.frames.length; this.cursor++) {
         const frame = this.frames[this.cursor];
         if (frame.c === c && test(frame)) {
@@ -49,15 +58,37 @@ class BookClient {
           return frame;
         }
       }
-      await new Promise((done) => setTimeout(done, 5));
+      if (Date.now() > deadline) throw new Error(`timed out waiting for code ${c}`);
+      await new Promise<void>((done) => {
+        const timer = setTimeout(done, 1000);
+        this.wake = () => {
+          clearTimeout(timer);
+          done();
+        };
+      });
     }
-    throw new Error(`timed out waiting for code ${c}`);
   }
 
   latest(c: number): Frame | undefined {
     return this.frames.filter((f) => f.c === c).at(-1);
   }
+
+  count(c: number): number {
+    return this.frames.filter((f) => f.c === c).length;
+  }
+
+  /**
+   * A PING answered: the server handled everything sent before it, and every frame it sent before
+   * the PONG (the STATEs of the ticks run so far) has arrived.
+   */
+  async roundTrip(): Promise<Frame> {
+    const t = ++pings;
+    this.socket.send(JSON.stringify({ c: PING, t, m: {} }));
+    return this.next(PONG, (f) => f.m.r === t);
+  }
 }
+
+let pings = 0;
 
 const LOGIN = 1;
 const LOGOUT = 2;
@@ -70,8 +101,11 @@ const STATE = 7;
 
 describe('the book protocol (v1) on /nvmc', () => {
   let server: Server;
+  // Simulated time: the test runs the rooms' ticks (STATE every 3 ticks, 20 Hz).
+  let ticks: ManualTicks;
   beforeAll(async () => {
     server = await startTestServer({ bots: 2 });
+    ticks = new ManualTicks(server.multiplayer!);
   });
   afterAll(() => server.close());
 
@@ -94,33 +128,41 @@ describe('the book protocol (v1) on /nvmc', () => {
     expect(Object.keys(join.m.p)).toHaveLength(2);
     for (const record of Object.values(join.m.p) as Frame['m'][]) expect(record.d.p).toHaveLength(3);
 
-    const state = await book.next(STATE);
+    // `t` is the server's wall clock (Unix ms) when it sent the frame: no earlier than the moment
+    // before the test ran the tick that made it, no later than its arrival.
+    const beforeTick = Date.now();
+    const state = await ticks.until(book.next(STATE), 3);
     expect(Object.keys(state.m.s.p).sort()).toEqual([me, ...Object.keys(join.m.p)].sort());
-    expect(Math.abs(state.t - Date.now())).toBeLessThan(1000);
+    expect(state.t).toBeGreaterThanOrEqual(beforeTick);
+    expect(state.t).toBeLessThanOrEqual(Date.now());
 
     const pingTime = Date.now() - 5;
     book.socket.send(JSON.stringify({ c: PING, t: pingTime, m: {} }));
     const pong = await book.next(PONG);
     expect(pong.m.r).toBe(pingTime);
-    expect(Math.abs(pong.t - Date.now())).toBeLessThan(1000);
+    expect(pong.t).toBeGreaterThanOrEqual(pingTime + 5);
+    expect(pong.t).toBeLessThanOrEqual(Date.now());
 
-    // After the countdown, accelerate and see the own car move while its input bits come back in STATE.
-    await new Promise((done) => setTimeout(done, 600));
+    // Run the countdown (30 ticks in these tests) out, then accelerate for 42 ticks (0.7 s) and see
+    // the own car move while its input bits come back in STATE.
+    await ticks.run(33);
+    await book.roundTrip();
     const before = book.latest(STATE)!.m.s.p[me].d.p as number[];
     book.send(INPUT, { s: 1, r: Date.now() });
-    await new Promise((done) => setTimeout(done, 700));
+    await book.roundTrip();
+    await ticks.run(42);
+    await book.roundTrip();
     const after = book.latest(STATE)!;
     expect(after.m.s.p[me].i.s).toBe(1);
     const p = after.m.s.p[me].d.p as number[];
     expect(Math.hypot(p[0] - before[0], p[2] - before[2])).toBeGreaterThan(0.5);
     book.send(INPUT, { s: 0, r: Date.now() });
 
-    // STATE comes at the snapshot rate (20 Hz).
-    const count = book.frames.filter((f) => f.c === STATE).length;
-    await new Promise((done) => setTimeout(done, 500));
-    const perHalfSecond = book.frames.filter((f) => f.c === STATE).length - count;
-    expect(perHalfSecond).toBeGreaterThanOrEqual(6);
-    expect(perHalfSecond).toBeLessThanOrEqual(12);
+    // STATE comes at the snapshot rate (20 Hz): exactly 10 in half a simulated second.
+    const count = book.count(STATE);
+    await ticks.run(30);
+    await book.roundTrip();
+    expect(book.count(STATE) - count).toBe(10);
 
     book.send(LOGOUT);
     await book.next(LOGOUT);
@@ -142,7 +184,10 @@ describe('the book protocol (v1) on /nvmc', () => {
     const joined = await client.next('joined');
     const joinOfV2 = await book.next(JOIN, (f) => String(joined.carId) in f.m.p);
     expect(joinOfV2.m.p[joined.carId].d.p).toHaveLength(3);
-    const seen = await client.next('snapshot', (s) => s.cars.length >= 2);
+    const seen = await ticks.until(
+      client.next('snapshot', (s) => s.cars.length >= 2),
+      6,
+    );
     expect(seen.cars.some((c) => c.id === joined.carId)).toBe(true);
     client.send({ type: 'leaveRoom' });
     const leave = await book.next(
@@ -154,12 +199,65 @@ describe('the book protocol (v1) on /nvmc', () => {
     book.socket.close();
   });
 
-  it('refuses what is not the book protocol', async () => {
-    for (const frame of ['not json', '{"c":"1"}', '{"c":6,"t":1,"m":{"s":99}}', '{"c":42,"t":1,"m":{}}']) {
-      const book = await BookClient.open(server.v1Url);
-      book.socket.send(frame);
-      expect(await book.closed, frame).toBe(4000);
+  it('refuses what is not the book protocol, closing with 4000 (4002 for INPUT before LOGIN) and the precise error', async () => {
+    // Each malformed frame (shared/formats/book-protocol-v1.md: {"c": integer, "t": number, "m":
+    // object}) closes its socket with 4000 and a reason naming what was wrong.
+    const table: [string | Buffer, string, number?][] = [
+      ['not json', 'v1: frame is not JSON'],
+      ['{"c":1', 'v1: frame is not JSON'],
+      ['null', 'v1: frame is not an object'],
+      ['[1,0,{}]', 'v1: frame is not an object'],
+      ['"LOGIN"', 'v1: frame is not an object'],
+      ['{"t":1,"m":{}}', 'v1: "c" is not an integer code'],
+      ['{"c":"1"}', 'v1: "c" is not an integer code'],
+      ['{"c":1.5}', 'v1: "c" is not an integer code'],
+      ['{"c":3,"t":"now"}', 'v1: "t" is not a finite number'],
+      ['{"c":3,"t":1e999}', 'v1: "t" is not a finite number'],
+      ['{"c":3,"t":null}', 'v1: "t" is not a finite number'],
+      ['{"c":3,"t":1,"m":[]}', 'v1: "m" is not an object'],
+      ['{"c":3,"t":1,"m":"x"}', 'v1: "m" is not an object'],
+      ['{"c":3,"t":1,"m":null}', 'v1: "m" is not an object'],
+      ['{"c":4,"t":1,"m":{}}', 'v1: PONG "m.r" is not a finite number'],
+      ['{"c":4,"t":1,"m":{"r":"1"}}', 'v1: PONG "m.r" is not a finite number'],
+      ['{"c":6,"t":1,"m":{}}', 'v1: INPUT "m.s" is not a bit mask in [0, 15]'],
+      ['{"c":6,"t":1,"m":{"s":16}}', 'v1: INPUT "m.s" is not a bit mask in [0, 15]'],
+      ['{"c":6,"t":1,"m":{"s":99}}', 'v1: INPUT "m.s" is not a bit mask in [0, 15]'],
+      ['{"c":6,"t":1,"m":{"s":-1}}', 'v1: INPUT "m.s" is not a bit mask in [0, 15]'],
+      ['{"c":6,"t":1,"m":{"s":1.5}}', 'v1: INPUT "m.s" is not a bit mask in [0, 15]'],
+      ['{"c":6,"t":1,"m":{"s":"1"}}', 'v1: INPUT "m.s" is not a bit mask in [0, 15]'],
+      ['{"c":6,"t":1,"m":{"s":1,"r":"x"}}', 'v1: INPUT "m.r" is not a finite number'],
+      ['{"c":6,"t":1,"m":{"s":1}}', 'INPUT before LOGIN', errorCodes.notInRoom],
+      ['{"c":7,"t":1,"m":{}}', 'v1: code 7 is not a client message'],
+      ['{"c":42,"t":1,"m":{}}', 'v1: code 42 is not a client message'],
+      ['{"c":-1,"t":1,"m":{}}', 'v1: code -1 is not a client message'],
+      [Buffer.from('{"c":1,"t":1,"m":{}}'), 'v1 frames are JSON text'],
+    ];
+    for (const [frame, reason, closeWith = errorCodes.badMessage] of table) {
+      const socket = new WebSocket(server.v1Url);
+      await new Promise((done) => socket.once('open', done));
+      const closed = new Promise<[number, string]>((done) =>
+        socket.once('close', (code, why) => done([code, why.toString()])),
+      );
+      socket.send(frame, { binary: Buffer.isBuffer(frame) });
+      const [code, why] = await closed;
+      expect(code, String(frame)).toBe(closeWith);
+      expect(why, String(frame)).toBe(reason);
     }
+    // At the edges of what is valid: nothing closes (a PING still gets its PONG after them).
+    const book = await BookClient.open(server.v1Url);
+    book.send(LOGIN);
+    await book.next(LOGIN);
+    for (const frame of [
+      '{"c":6,"t":1,"m":{"s":15}}',
+      '{"c":6,"m":{"s":0}}',
+      '{"c":0}',
+      '{"c":6,"t":0,"m":{"s":0,"r":1}}',
+    ]) {
+      book.socket.send(frame);
+    }
+    await book.roundTrip();
+    book.send(LOGOUT);
+    expect(await book.closed).toBe(1000);
   });
 });
 
