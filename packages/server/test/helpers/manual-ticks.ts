@@ -65,3 +65,15 @@ export async function roundTrip(client: V2TestClient): Promise<void> {
   client.send({ type: 'ping', clientTime });
   await client.next('pong', (pong) => pong.clientTime === clientTime);
 }
+
+/**
+ * Waits, running no ticks, until `condition` holds (what sockets still carry has arrived). The
+ * wall clock bounds only a hang, generously.
+ */
+export async function settle(condition: () => boolean, what: string, hangMs = 20_000): Promise<void> {
+  const deadline = Date.now() + hangMs;
+  while (!condition()) {
+    if (Date.now() > deadline) throw new Error(`${what}: still not so after ${hangMs} ms`);
+    await new Promise((done) => setTimeout(done, 1));
+  }
+}
