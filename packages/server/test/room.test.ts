@@ -1,7 +1,10 @@
 import type { CarInput, CarState, NetRaceEvent, NetSnapshotState, Race } from '@nvmc/core';
+import { decodeServerMessage } from '@nvmc/core';
 import { describe, expect, it } from 'vitest';
+import type { RaceEvent } from '../../core/src/sim/rules/race-rules';
 import { defaultLimits } from '../src/limits';
 import { Room, type RoomMember, type RoomWorld } from '../src/rooms/room';
+import type { SnapshotFrames } from '../src/rooms/snapshot-frames';
 
 /** A World stand-in: cars that never move, a race that is finished after `finishAt` ticks. */
 class FakeWorld implements RoomWorld {
@@ -85,13 +88,38 @@ function makeRoom(worlds: FakeWorld[], world: () => FakeWorld = () => new FakeWo
   });
 }
 
+/** A race in which, at tick 2, every kind of event the World's race rules emit happens. */
+class EventfulWorld extends FakeWorld {
+  override drainEvents(): RaceEvent[] {
+    if (this.tick !== 2) return super.drainEvents();
+    return [
+      { kind: 'checkpoint', tick: 1, carId: 1, checkpoint: 4 },
+      { kind: 'lap', tick: 1, carId: 2, lap: 2, lapTicks: 3000 },
+      { kind: 'wrongWay', tick: 1, carId: 1, wrongWay: true },
+      { kind: 'wrongWay', tick: 1, carId: 1, wrongWay: false },
+      { kind: 'finish', tick: 1, carId: 2, rank: 1, totalTicks: 9000 },
+      { kind: 'dnf', tick: 1, carId: 3 },
+      { kind: 'reset', tick: 1, carId: 1 },
+      { kind: 'missedCheckpoint', tick: 1, carId: 1, checkpoint: 5 },
+    ];
+  }
+}
+
 class Recorder implements RoomMember {
   readonly snapshots: NetSnapshotState[] = [];
   readonly events: NetRaceEvent[] = [];
   rosters = 0;
-  onSnapshot(_room: Room, state: NetSnapshotState, events: readonly NetRaceEvent[]): void {
+  /** The v2 bytes of each snapshot, in full (what a client without a baseline gets). */
+  readonly frames: Uint8Array[] = [];
+  onSnapshot(
+    _room: Room,
+    state: NetSnapshotState,
+    events: readonly NetRaceEvent[],
+    frames?: SnapshotFrames,
+  ): void {
     this.snapshots.push(state);
     this.events.push(...events);
+    if (frames) this.frames.push(frames.bytesFor(undefined, 0));
   }
   onRoster(): void {
     this.rosters++;
@@ -171,5 +199,48 @@ describe('room', () => {
     expect(room.currentTick).toBe(45);
     // Each race's start event, on the room's clock.
     expect(member.events.filter((e) => e.kind === 'start').map((e) => e.tick)).toEqual([1, 37]);
+  });
+
+  it('puts lap, checkpoint, finish, wrong way, reset and DNF on the wire with their values', () => {
+    const room = makeRoom([], () => new EventfulWorld(1000));
+    const member = new Recorder();
+    room.join(member);
+    for (let i = 0; i < 3; i++) {
+      room.tick();
+      room.flush();
+    }
+    // The snapshot of tick 3 carries the events of tick 2's step (stamped tick 1 by the World: the
+    // first race, so on the room's clock too). docs/protocol.md: kinds 0 lap (value = laps done),
+    // 1 checkpoint, 2 finish (value = place), 3 wrongWay (1/0), 4 reset, 6 dnf; the World's
+    // missedCheckpoint has no wire form and is dropped.
+    const expected: NetRaceEvent[] = [
+      { kind: 'checkpoint', carId: 1, tick: 1, value: 4 },
+      { kind: 'lap', carId: 2, tick: 1, value: 2 },
+      { kind: 'wrongWay', carId: 1, tick: 1, value: 1 },
+      { kind: 'wrongWay', carId: 1, tick: 1, value: 0 },
+      { kind: 'finish', carId: 2, tick: 1, value: 1 },
+      { kind: 'dnf', carId: 3, tick: 1, value: 0 },
+      { kind: 'reset', carId: 1, tick: 1, value: 0 },
+    ];
+    expect(member.events.filter((e) => e.kind !== 'start')).toEqual(expected);
+    const bytes = member.frames.at(-1)!;
+    const message = decodeServerMessage(bytes);
+    if (message.type !== 'snapshot') throw new Error('not a snapshot');
+    expect(message.events).toEqual([{ kind: 'start', carId: 0, tick: 1, value: 0 }, ...expected]);
+    // The events section, written by hand from docs/protocol.md (count varuint, then per event
+    // kind u8, carId varuint, tick varuint, value varint as zigzag: 0→0, 1→2, 2→4, 4→8): the last
+    // bytes of the frame.
+    const events = [
+      [8], // count
+      [5, 0, 1, 0], // start, car 0, tick 1, value 0
+      [1, 1, 1, 8], // checkpoint, car 1, tick 1, value 4
+      [0, 2, 1, 4], // lap, car 2, tick 1, value 2
+      [3, 1, 1, 2], // wrongWay on
+      [3, 1, 1, 0], // wrongWay off
+      [2, 2, 1, 2], // finish, car 2, place 1
+      [6, 3, 1, 0], // dnf, car 3
+      [4, 1, 1, 0], // reset, car 1
+    ].flat();
+    expect([...bytes.subarray(bytes.length - events.length)]).toEqual(events);
   });
 });
