@@ -1,7 +1,7 @@
 import { readFileSync, writeFileSync } from 'node:fs';
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import type { NetSnapshotState } from '../../src/net/messages';
+import type { ClientMessage, NetSnapshotState, ServerMessage } from '../../src/net/messages';
 import { ProtocolError } from '../../src/net/protocol-error';
 import {
   decodeClientMessage,
@@ -230,6 +230,97 @@ describe('protocol v2 golden bytes', () => {
     it(`encodes and decodes server ${name} exactly as the fixture`, () => {
       expect(hex(encodeServerMessage(message, sampleBaseline))).toBe(fixture[`server.${name}`]);
       expect(decodeServerMessage(fromHex(fixture[`server.${name}`]), () => sampleBaseline)).toEqual(message);
+    });
+  }
+});
+
+describe('protocol v2 bytes written by hand from docs/protocol.md', () => {
+  // Each expectation below was worked out from the field tables of docs/protocol.md (LEB128
+  // varuints, zigzag varints, little-endian u16/f64, length-prefixed UTF-8), not by running the
+  // encoder; the fixture file above is the encoder's own output and only guards against change.
+  const client: [string, ClientMessage, number[]][] = [
+    [
+      'hello without a token',
+      { type: 'hello', protocol: 2, name: 'Zoë' },
+      [0x02, 0x01, 0x02, 0x04, 0x5a, 0x6f, 0xc3, 0xab, 0x00], // ë is c3 ab; token length 0
+    ],
+    [
+      'joinRoom 300 as a spectator',
+      { type: 'joinRoom', roomId: 300, spectate: true },
+      [0x02, 0x04, 0xac, 0x02, 0x01], // 300 = 0x2c + 2·128 → ac 02
+    ],
+    [
+      'input: two inputs, the second as steps',
+      {
+        type: 'input',
+        ackTick: 1000,
+        inputs: [
+          { seq: 7, tick: 1000, throttle: 255, brake: 0, steer: -1, handbrake: true, reset: false },
+          { seq: 9, tick: 1002, throttle: 128, brake: 10, steer: 127, handbrake: false, reset: true },
+        ],
+      },
+      [
+        ...[0x02, 0x06, 0xe8, 0x07, 0x02], // ackTick 1000 = 0x68 + 7·128 → e8 07; count 2
+        ...[0x07, 0xe8, 0x07, 0xff, 0x00, 0xff, 0x01], // seq 7, tick 1000, 255, 0, −1, handbrake
+        ...[0x01, 0x02, 0x80, 0x0a, 0x7f, 0x02], // seq step − 1 = 1, tick step 2, 128, 10, 127, reset
+      ],
+    ],
+    [
+      'ping 1234.5 ms',
+      { type: 'ping', clientTime: 1234.5 },
+      [0x02, 0x07, 0, 0, 0, 0, 0, 0x4a, 0x93, 0x40], // 1234.5 = 0x40934a0000000000, little-endian
+    ],
+  ];
+  const server: [string, ServerMessage, number[]][] = [
+    [
+      'error 4003',
+      { type: 'error', code: 4003, message: 'full' },
+      [0x02, 0x88, 0xa3, 0x0f, 0x04, 0x66, 0x75, 0x6c, 0x6c], // 4003 = 0x0fa3 → a3 0f
+    ],
+    [
+      'roster of one connected player',
+      { type: 'roster', cars: [{ carId: 1, name: 'Ada', bot: false, connected: true }] },
+      [0x02, 0x85, 0x01, 0x01, 0x03, 0x41, 0x64, 0x61, 0x02], // flags: bit 1 connected
+    ],
+    [
+      'full snapshot of one car',
+      {
+        type: 'snapshot',
+        tick: 200,
+        baseTick: null,
+        lastInputSeq: 5,
+        status: { phase: 'racing', countdownTicks: 0 },
+        cars: [
+          {
+            id: 3,
+            ...{ x: 150, y: 0, z: -20, yaw: 16384, vx: 0, vy: 0, vz: 0, yawRate: 0 },
+            ...{ lap: 1, checkpoint: 0, rank: 1, flags: 4 },
+          },
+        ],
+        events: [],
+      },
+      [
+        ...[0x02, 0x86, 0xc8, 0x01, 0x00, 0x05], // tick 200 → c8 01, full (distance 0), seq 5
+        ...[0x02, 0x00, 0x01], // racing, countdown 0, one car
+        ...[0x02], // id gap 3 − 0 − 1
+        ...[0x87, 0x1a], // mask x z yaw lap rank flags = bits 0 1 2 8 10 11 = 3335 → 87 1a
+        ...[0xac, 0x02, 0x27], // x 150 → zigzag 300 → ac 02; z −20 → zigzag 39
+        ...[0x80, 0x80, 0x02], // yaw +16384 (against 0, the short way) → zigzag 32768
+        ...[0x02, 0x02, 0x08], // lap 1, rank 1, flags 4 (bot) → zigzag 2, 2, 8
+        ...[0x00], // no events
+      ],
+    ],
+  ];
+  for (const [what, message, bytes] of client) {
+    it(`client ${what}`, () => {
+      expect([...encodeClientMessage(message)]).toEqual(bytes);
+      expect(decodeClientMessage(Uint8Array.from(bytes))).toEqual(message);
+    });
+  }
+  for (const [what, message, bytes] of server) {
+    it(`server ${what}`, () => {
+      expect([...encodeServerMessage(message)]).toEqual(bytes);
+      expect(decodeServerMessage(Uint8Array.from(bytes))).toEqual(message);
     });
   }
 });
