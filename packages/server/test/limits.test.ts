@@ -1,5 +1,9 @@
+import { type CarInput, type CarState, encodeServerMessage, protocolLimits } from '@nvmc/core';
 import { describe, expect, it } from 'vitest';
-import { checkSnapshotHz, cleanPlayerName } from '../src/limits';
+import { checkSnapshotHz, cleanPlayerName, defaultLimits } from '../src/limits';
+import { racesDir } from '../src/paths';
+import { type CreateRoomRequest, Lobby, LobbyError } from '../src/rooms/lobby';
+import type { RoomMember, RoomWorld } from '../src/rooms/room';
 import { TokenBucket } from '../src/token-bucket';
 
 describe('token bucket', () => {
@@ -31,5 +35,123 @@ describe('snapshot rate', () => {
     expect(() => checkSnapshotHz(25)).toThrow(/snapshotHz 25/);
     expect(() => checkSnapshotHz(5)).toThrow();
     expect(() => checkSnapshotHz(120)).toThrow();
+  });
+});
+
+/** A World stand-in holding cars only: limits are about places, not driving. */
+class PlacesWorld implements RoomWorld {
+  tick = 0;
+  private readonly list: CarState[] = [];
+  addCar({ id, bot }: { id: number; bot?: { skill: number } }): CarState {
+    const car = {
+      id,
+      bot: bot ? {} : null,
+      position: [id, 0, 0],
+      linearVelocity: [0, 0, 0],
+    } as unknown as CarState;
+    this.list.push(car);
+    return car;
+  }
+  removeCar(id: number): void {
+    this.list.splice(
+      this.list.findIndex((c) => c.id === id),
+      1,
+    );
+  }
+  setInput(_id: number, _input: CarInput): void {}
+  step(): void {
+    this.tick++;
+  }
+  cars(): readonly CarState[] {
+    return this.list;
+  }
+  car(id: number): CarState | undefined {
+    return this.list.find((c) => c.id === id);
+  }
+  racePhase() {
+    return { phase: 'countdown', countdownTicksLeft: 100 };
+  }
+  drainEvents() {
+    return [];
+  }
+}
+
+const member: RoomMember = { onSnapshot() {}, onRoster() {}, onRoomClosed() {} };
+
+function lobby() {
+  return new Lobby({
+    racesDir,
+    defaultRaceId: 'city',
+    limits: defaultLimits,
+    snapshotEveryTicks: 3,
+    createWorld: () => new PlacesWorld(),
+    onRoomCreated() {},
+    onRoomClosed() {},
+  });
+}
+
+const request: CreateRoomRequest = {
+  name: '',
+  raceId: 'city',
+  laps: 1,
+  carModel: 'arcade',
+  maxPlayers: 8,
+  bots: 0,
+};
+
+/** The LobbyError `create` throws (anything else fails). */
+function refusal(create: () => unknown): LobbyError {
+  try {
+    create();
+  } catch (error) {
+    if (error instanceof LobbyError) return error;
+    throw error;
+  }
+  throw new Error('the room was created');
+}
+
+describe('server limits at and over the limit (defaults, docs/protocol.md)', () => {
+  it('opens 200 rooms and refuses the 201st with 4005 until one closes', () => {
+    const rooms = lobby();
+    const opened = Array.from({ length: defaultLimits.maxRooms }, () => rooms.create(request));
+    expect(rooms.size).toBe(200);
+    const error = refusal(() => rooms.create(request));
+    expect(error.code).toBe(4005);
+    expect(error.message).toBe('the server has its maximum of 200 rooms');
+    rooms.close(opened[17], 'test');
+    expect(rooms.create(request).id).toBe(201);
+    expect(() => rooms.create(request)).toThrow(LobbyError);
+  });
+
+  it('lets one player open 3 rooms, refuses the 4th, and counts only rooms still open', () => {
+    const rooms = lobby();
+    const mine = [1, 2, 3].map(() => rooms.create({ ...request, creatorId: 7 }));
+    const error = refusal(() => rooms.create({ ...request, creatorId: 7 }));
+    expect(error).toMatchObject({ code: 4005, message: 'a player may have at most 3 rooms open' });
+    expect(rooms.create({ ...request, creatorId: 8 })).toBeDefined(); // another player may
+    rooms.close(mine[0], 'test');
+    expect(rooms.create({ ...request, creatorId: 7 })).toBeDefined();
+  });
+
+  it('seats 16 players a room (asked for up to 64) and refuses the 17th; the roster holds them all', () => {
+    const rooms = lobby();
+    const room = rooms.create({ ...request, maxPlayers: 64, bots: 64 });
+    expect(room.summary()).toMatchObject({ maxPlayers: 16, players: 0, bots: 16 });
+    for (let i = 1; i <= 15; i++) expect(room.join(member, { name: `P${i}` })).not.toBeNull();
+    // 15 players and the one bot left of the 16 places.
+    expect(room.summary()).toMatchObject({ players: 15, bots: 1 });
+    expect(room.join(member, { name: 'P16' })).not.toBeNull();
+    expect(room.summary()).toMatchObject({ players: 16, bots: 0 });
+    expect(room.join(member, { name: 'P17' })).toBeNull();
+    expect(room.summary().players).toBe(16);
+    // Spectators are not cars: they join a full race, and the roster and snapshot stay at 16.
+    expect(room.join(member)).toBeNull();
+    const roster = room.roster();
+    expect(roster).toHaveLength(16);
+    expect(new Set(roster.map((entry) => entry.carId)).size).toBe(16);
+    expect(room.snapshotState().cars).toHaveLength(16);
+    // The largest roster and snapshot a room can make fit the protocol's 64 cars.
+    expect(defaultLimits.maxPlayersPerRoom).toBeLessThanOrEqual(protocolLimits.carsPerSnapshot);
+    expect(() => encodeServerMessage({ type: 'roster', cars: roster })).not.toThrow();
   });
 });

@@ -196,6 +196,32 @@ describe('reliability and security', () => {
     client.close();
   });
 
+  it('takes 32 spectators a room and refuses the 33rd; refuses a connection over the limit with 503', async () => {
+    server = await startTestServer({ limits: { maxConnections: 40 } });
+    const maker = await playerInRoom(server, 'Maker');
+    const roomId = maker.joined.roomId;
+    const spectators: V2TestClient[] = [];
+    for (let i = 0; i < server.multiplayer!.context.limits.maxSpectatorsPerRoom; i++) {
+      const { client } = await V2TestClient.hello(server.wsUrl, `S${i}`);
+      client.send({ type: 'joinRoom', roomId, spectate: true });
+      expect((await client.next('joined')).carId).toBe(0);
+      spectators.push(client);
+    }
+    expect(spectators).toHaveLength(32);
+    const late = (await V2TestClient.hello(server.wsUrl, 'Late')).client;
+    late.send({ type: 'joinRoom', roomId, spectate: true });
+    expect(await late.next('error')).toMatchObject({
+      code: 4003,
+      message: `room ${roomId} has no place for another spectator`,
+    });
+    // 1 maker + 32 spectators + 1 late = 34 connections; 6 more reach the limit of 40, the 41st is
+    // refused at the upgrade.
+    const more = await Promise.all(Array.from({ length: 6 }, () => rawSocket(server!.wsUrl)));
+    await expect(rawSocket(server.wsUrl)).rejects.toThrow('refused');
+    for (const socket of more) socket.close();
+    for (const client of [...spectators, late, maker.client]) client.close();
+  });
+
   it('closes every socket with 1001 on shutdown and reports rooms and clients first', async () => {
     server = await startTestServer();
     const a = await playerInRoom(server, 'A');
