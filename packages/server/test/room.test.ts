@@ -52,7 +52,7 @@ class FakeWorld implements RoomWorld {
   racePhase() {
     return { phase: this.tick >= this.finishAt ? 'finished' : 'racing', countdownTicksLeft: 0 };
   }
-  drainEvents() {
+  drainEvents(): RaceEvent[] {
     return this.tick === 1 ? [{ kind: 'start', tick: 1 }] : [];
   }
 }
