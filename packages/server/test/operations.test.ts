@@ -1,7 +1,8 @@
 import { describe, expect, it } from 'vitest';
 import { createLogger } from '../src/log';
 import { closeOnSignals } from '../src/shutdown';
-import { closeCode, playerInRoom, rawSocket, sleep } from './helpers/sockets';
+import { settle } from './helpers/manual-ticks';
+import { closeCode, playerInRoom, rawSocket } from './helpers/sockets';
 import { startTestServer } from './helpers/test-server';
 import { V2TestClient } from './helpers/v2-test-client';
 
@@ -22,7 +23,8 @@ describe('lobby housekeeping and admission', () => {
       const joined = await client.next('joined');
       client.send({ type: 'leaveRoom' });
       await client.next('left');
-      await sleep(600);
+      // Closed by the idle sweep (every 100 ms here) once empty for 200 ms; the wait is a hang guard.
+      await settle(() => !server.multiplayer!.context.lobby.find(joined.roomId), 'the idle room closed');
       client.send({ type: 'listRooms' });
       const list = await client.next('roomList');
       expect(list.rooms.some((r) => r.id === joined.roomId)).toBe(false);
@@ -39,7 +41,8 @@ describe('lobby housekeeping and admission', () => {
       old.send({ type: 'hello', protocol: 3, name: 'Future' });
       expect((await old.next('error')).message).toContain('protocol 3 is not supported');
       expect((await old.closed).code).toBe(4000);
-      await sleep(50);
+      // The client saw the close; wait (hang guard only) until the server has let the connection go.
+      await settle(() => server.multiplayer!.connectionCount === 0, 'the connection released');
       const first = await rawSocket(server.wsUrl);
       await expect(rawSocket(server.wsUrl)).rejects.toThrow('refused');
       first.close();
@@ -58,7 +61,7 @@ describe('logs', () => {
       const closed = closeCode(socket);
       socket.send(new Uint8Array([9, 9]));
       expect(await closed).toBe(4000);
-      await sleep(50);
+      await settle(() => lines.some((line) => line.includes('"connection.closed"')), 'the close logged');
       const events = lines.map((line) => JSON.parse(line));
       for (const event of events) {
         expect(event).toMatchObject({

@@ -1,5 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { type LoopRoom, RoomLoop } from '../src/rooms/room-loop';
+import { settle } from './helpers/manual-ticks';
 
 /** A fake monotonic clock the test advances by hand. */
 function fakeClock() {
@@ -152,10 +153,11 @@ describe('room loop', () => {
     const loop = new RoomLoop();
     loop.add(room(1, log));
     loop.start();
-    await new Promise((resolve) => setTimeout(resolve, 200));
+    // It ticks by itself (the wait is a hang guard; how fast is the fake-clock tests' business).
+    await settle(() => log.length > 5, 'six ticks on the real timer');
     loop.stop();
     const count = log.length;
-    expect(count).toBeGreaterThan(5);
+    // Stopped: three periods later, no tick more.
     await new Promise((resolve) => setTimeout(resolve, 50));
     expect(log.length).toBe(count);
   });
