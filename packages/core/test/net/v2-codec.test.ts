@@ -4,6 +4,7 @@ import { describe, expect, it } from 'vitest';
 import type { ClientMessage, NetSnapshotState, ServerMessage } from '../../src/net/messages';
 import { ProtocolError } from '../../src/net/protocol-error';
 import {
+  type BaselineLookup,
   decodeClientMessage,
   decodeServerMessage,
   encodeClientMessage,
@@ -25,15 +26,31 @@ function fromHex(text: string): Uint8Array {
   return Uint8Array.from(text.split(' ').map((b) => Number.parseInt(b, 16)));
 }
 
-/** Decoding either yields a message or a ProtocolError; any other exception fails the property. */
-function decodesOrRefuses(decode: () => unknown): boolean {
+/**
+ * Decoding either yields a valid message (one that encodes again: a client frame to the very same
+ * bytes, since every field has one encoding) or a ProtocolError naming the field ("net: what: …");
+ * any other exception, or a message the encoder refuses, fails the property.
+ */
+function decodesOrRefuses(
+  bytes: Uint8Array,
+  client: boolean,
+  lookup: BaselineLookup = () => undefined,
+): boolean {
+  let message: ClientMessage | ServerMessage;
   try {
-    decode();
-    return true;
+    message = client ? decodeClientMessage(bytes) : decodeServerMessage(bytes, lookup);
   } catch (error) {
-    if (error instanceof ProtocolError) return true;
-    throw error;
+    if (!(error instanceof ProtocolError)) throw error;
+    return /^net: [\w.]+[: ]/.test(error.message);
   }
+  if (client) return hex(encodeClientMessage(message as ClientMessage)) === hex(bytes);
+  const server = message as ServerMessage;
+  const again = encodeServerMessage(
+    server,
+    server.type === 'snapshot' && server.baseTick !== null ? lookup(server.baseTick) : undefined,
+  );
+  expect(decodeServerMessage(again, lookup)).toEqual(message);
+  return true;
 }
 
 describe('protocol v2 codecs', () => {
@@ -124,7 +141,7 @@ describe('protocol v2 codecs', () => {
       .map(([version, type, rest]) => Uint8Array.from([version, type, ...rest]));
     fc.assert(
       fc.property(fc.oneof(fc.uint8Array({ maxLength: 64 }), withHeader), (bytes) =>
-        decodesOrRefuses(() => decodeClientMessage(bytes)),
+        decodesOrRefuses(bytes, true),
       ),
       { numRuns: 3000 },
     );
@@ -137,7 +154,7 @@ describe('protocol v2 codecs', () => {
     const lookup = (tick: number) => (tick === sampleBaseline.tick ? sampleBaseline : undefined);
     fc.assert(
       fc.property(fc.oneof(fc.uint8Array({ maxLength: 96 }), withHeader), (bytes) =>
-        decodesOrRefuses(() => decodeServerMessage(bytes, lookup)),
+        decodesOrRefuses(bytes, false, lookup),
       ),
       { numRuns: 3000 },
     );
