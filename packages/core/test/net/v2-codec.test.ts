@@ -1,9 +1,10 @@
 import { readFileSync, writeFileSync } from 'node:fs';
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import type { NetSnapshotState } from '../../src/net/messages';
+import type { ClientMessage, NetSnapshotState, ServerMessage } from '../../src/net/messages';
 import { ProtocolError } from '../../src/net/protocol-error';
 import {
+  type BaselineLookup,
   decodeClientMessage,
   decodeServerMessage,
   encodeClientMessage,
@@ -12,7 +13,7 @@ import {
   snapshotBytes,
   snapshotParts,
 } from '../../src/net/v2-codec';
-import { clientMessage, serverMessage, snapshotWithBaseline } from './helpers/arbitraries';
+import { clientMessage, edgeUint, serverMessage, snapshotWithBaseline } from './helpers/arbitraries';
 import { sampleBaseline, sampleClientMessages, sampleServerMessages } from './helpers/sample-messages';
 
 const fixturePath = new URL('./fixtures/v2-messages.json', import.meta.url);
@@ -25,15 +26,31 @@ function fromHex(text: string): Uint8Array {
   return Uint8Array.from(text.split(' ').map((b) => Number.parseInt(b, 16)));
 }
 
-/** Decoding either yields a message or a ProtocolError; any other exception fails the property. */
-function decodesOrRefuses(decode: () => unknown): boolean {
+/**
+ * Decoding either yields a valid message (one that encodes again: a client frame to the very same
+ * bytes, since every field has one encoding) or a ProtocolError naming the field ("net: what: …");
+ * any other exception, or a message the encoder refuses, fails the property.
+ */
+function decodesOrRefuses(
+  bytes: Uint8Array,
+  client: boolean,
+  lookup: BaselineLookup = () => undefined,
+): boolean {
+  let message: ClientMessage | ServerMessage;
   try {
-    decode();
-    return true;
+    message = client ? decodeClientMessage(bytes) : decodeServerMessage(bytes, lookup);
   } catch (error) {
-    if (error instanceof ProtocolError) return true;
-    throw error;
+    if (!(error instanceof ProtocolError)) throw error;
+    return /^net: [\w.]+[: ]/.test(error.message);
   }
+  if (client) return hex(encodeClientMessage(message as ClientMessage)) === hex(bytes);
+  const server = message as ServerMessage;
+  const again = encodeServerMessage(
+    server,
+    server.type === 'snapshot' && server.baseTick !== null ? lookup(server.baseTick) : undefined,
+  );
+  expect(decodeServerMessage(again, lookup)).toEqual(message);
+  return true;
 }
 
 describe('protocol v2 codecs', () => {
@@ -70,34 +87,42 @@ describe('protocol v2 codecs', () => {
 
   it('serves one shared snapshot encoding to clients with different input sequence numbers', () => {
     fc.assert(
-      fc.property(snapshotWithBaseline, fc.nat({ max: 2 ** 40 }), ({ message, baseline }, otherSeq) => {
-        const shared = encodeSharedSnapshot(message, baseline);
-        const lookup = (tick: number) => (tick === baseline?.tick ? baseline : undefined);
-        expect(snapshotBytes(shared, message.lastInputSeq)).toEqual(encodeServerMessage(message, baseline));
-        expect(decodeServerMessage(snapshotBytes(shared, otherSeq), lookup)).toEqual({
-          ...message,
-          lastInputSeq: otherSeq,
-        });
-      }),
+      fc.property(
+        snapshotWithBaseline,
+        edgeUint(Number.MAX_SAFE_INTEGER),
+        ({ message, baseline }, otherSeq) => {
+          const shared = encodeSharedSnapshot(message, baseline);
+          const lookup = (tick: number) => (tick === baseline?.tick ? baseline : undefined);
+          expect(snapshotBytes(shared, message.lastInputSeq)).toEqual(encodeServerMessage(message, baseline));
+          expect(decodeServerMessage(snapshotBytes(shared, otherSeq), lookup)).toEqual({
+            ...message,
+            lastInputSeq: otherSeq,
+          });
+        },
+      ),
       { numRuns: 200 },
     );
   });
 
   it('splits a snapshot into its tick, base distance and the tail every client gets alike', () => {
     fc.assert(
-      fc.property(snapshotWithBaseline, fc.nat({ max: 2 ** 40 }), ({ message, baseline }, otherSeq) => {
-        const shared = encodeSharedSnapshot(message, baseline);
-        const mine = snapshotBytes(shared, message.lastInputSeq);
-        const theirs = snapshotBytes(shared, otherSeq);
-        const a = snapshotParts(mine)!;
-        const b = snapshotParts(theirs)!;
-        expect(a.tick).toBe(message.tick);
-        expect(a.baseDistance).toBe(message.baseTick === null ? 0 : message.tick - message.baseTick);
-        expect(b.tick).toBe(a.tick);
-        expect(b.baseDistance).toBe(a.baseDistance);
-        expect(mine.subarray(a.tailOffset)).toEqual(shared.tail);
-        expect(theirs.subarray(b.tailOffset)).toEqual(shared.tail);
-      }),
+      fc.property(
+        snapshotWithBaseline,
+        edgeUint(Number.MAX_SAFE_INTEGER),
+        ({ message, baseline }, otherSeq) => {
+          const shared = encodeSharedSnapshot(message, baseline);
+          const mine = snapshotBytes(shared, message.lastInputSeq);
+          const theirs = snapshotBytes(shared, otherSeq);
+          const a = snapshotParts(mine)!;
+          const b = snapshotParts(theirs)!;
+          expect(a.tick).toBe(message.tick);
+          expect(a.baseDistance).toBe(message.baseTick === null ? 0 : message.tick - message.baseTick);
+          expect(b.tick).toBe(a.tick);
+          expect(b.baseDistance).toBe(a.baseDistance);
+          expect(mine.subarray(a.tailOffset)).toEqual(shared.tail);
+          expect(theirs.subarray(b.tailOffset)).toEqual(shared.tail);
+        },
+      ),
       { numRuns: 200 },
     );
     expect(snapshotParts(encodeServerMessage(sampleServerMessages.pong))).toBeNull();
@@ -116,7 +141,7 @@ describe('protocol v2 codecs', () => {
       .map(([version, type, rest]) => Uint8Array.from([version, type, ...rest]));
     fc.assert(
       fc.property(fc.oneof(fc.uint8Array({ maxLength: 64 }), withHeader), (bytes) =>
-        decodesOrRefuses(() => decodeClientMessage(bytes)),
+        decodesOrRefuses(bytes, true),
       ),
       { numRuns: 3000 },
     );
@@ -129,7 +154,7 @@ describe('protocol v2 codecs', () => {
     const lookup = (tick: number) => (tick === sampleBaseline.tick ? sampleBaseline : undefined);
     fc.assert(
       fc.property(fc.oneof(fc.uint8Array({ maxLength: 96 }), withHeader), (bytes) =>
-        decodesOrRefuses(() => decodeServerMessage(bytes, lookup)),
+        decodesOrRefuses(bytes, false, lookup),
       ),
       { numRuns: 3000 },
     );
@@ -222,6 +247,97 @@ describe('protocol v2 golden bytes', () => {
     it(`encodes and decodes server ${name} exactly as the fixture`, () => {
       expect(hex(encodeServerMessage(message, sampleBaseline))).toBe(fixture[`server.${name}`]);
       expect(decodeServerMessage(fromHex(fixture[`server.${name}`]), () => sampleBaseline)).toEqual(message);
+    });
+  }
+});
+
+describe('protocol v2 bytes written by hand from docs/protocol.md', () => {
+  // Each expectation below was worked out from the field tables of docs/protocol.md (LEB128
+  // varuints, zigzag varints, little-endian u16/f64, length-prefixed UTF-8), not by running the
+  // encoder; the fixture file above is the encoder's own output and only guards against change.
+  const client: [string, ClientMessage, number[]][] = [
+    [
+      'hello without a token',
+      { type: 'hello', protocol: 2, name: 'Zoë' },
+      [0x02, 0x01, 0x02, 0x04, 0x5a, 0x6f, 0xc3, 0xab, 0x00], // ë is c3 ab; token length 0
+    ],
+    [
+      'joinRoom 300 as a spectator',
+      { type: 'joinRoom', roomId: 300, spectate: true },
+      [0x02, 0x04, 0xac, 0x02, 0x01], // 300 = 0x2c + 2·128 → ac 02
+    ],
+    [
+      'input: two inputs, the second as steps',
+      {
+        type: 'input',
+        ackTick: 1000,
+        inputs: [
+          { seq: 7, tick: 1000, throttle: 255, brake: 0, steer: -1, handbrake: true, reset: false },
+          { seq: 9, tick: 1002, throttle: 128, brake: 10, steer: 127, handbrake: false, reset: true },
+        ],
+      },
+      [
+        ...[0x02, 0x06, 0xe8, 0x07, 0x02], // ackTick 1000 = 0x68 + 7·128 → e8 07; count 2
+        ...[0x07, 0xe8, 0x07, 0xff, 0x00, 0xff, 0x01], // seq 7, tick 1000, 255, 0, −1, handbrake
+        ...[0x01, 0x02, 0x80, 0x0a, 0x7f, 0x02], // seq step − 1 = 1, tick step 2, 128, 10, 127, reset
+      ],
+    ],
+    [
+      'ping 1234.5 ms',
+      { type: 'ping', clientTime: 1234.5 },
+      [0x02, 0x07, 0, 0, 0, 0, 0, 0x4a, 0x93, 0x40], // 1234.5 = 0x40934a0000000000, little-endian
+    ],
+  ];
+  const server: [string, ServerMessage, number[]][] = [
+    [
+      'error 4003',
+      { type: 'error', code: 4003, message: 'full' },
+      [0x02, 0x88, 0xa3, 0x0f, 0x04, 0x66, 0x75, 0x6c, 0x6c], // 4003 = 0x0fa3 → a3 0f
+    ],
+    [
+      'roster of one connected player',
+      { type: 'roster', cars: [{ carId: 1, name: 'Ada', bot: false, connected: true }] },
+      [0x02, 0x85, 0x01, 0x01, 0x03, 0x41, 0x64, 0x61, 0x02], // flags: bit 1 connected
+    ],
+    [
+      'full snapshot of one car',
+      {
+        type: 'snapshot',
+        tick: 200,
+        baseTick: null,
+        lastInputSeq: 5,
+        status: { phase: 'racing', countdownTicks: 0 },
+        cars: [
+          {
+            id: 3,
+            ...{ x: 150, y: 0, z: -20, yaw: 16384, vx: 0, vy: 0, vz: 0, yawRate: 0 },
+            ...{ lap: 1, checkpoint: 0, rank: 1, flags: 4 },
+          },
+        ],
+        events: [],
+      },
+      [
+        ...[0x02, 0x86, 0xc8, 0x01, 0x00, 0x05], // tick 200 → c8 01, full (distance 0), seq 5
+        ...[0x02, 0x00, 0x01], // racing, countdown 0, one car
+        ...[0x02], // id gap 3 − 0 − 1
+        ...[0x87, 0x1a], // mask x z yaw lap rank flags = bits 0 1 2 8 10 11 = 3335 → 87 1a
+        ...[0xac, 0x02, 0x27], // x 150 → zigzag 300 → ac 02; z −20 → zigzag 39
+        ...[0x80, 0x80, 0x02], // yaw +16384 (against 0, the short way) → zigzag 32768
+        ...[0x02, 0x02, 0x08], // lap 1, rank 1, flags 4 (bot) → zigzag 2, 2, 8
+        ...[0x00], // no events
+      ],
+    ],
+  ];
+  for (const [what, message, bytes] of client) {
+    it(`client ${what}`, () => {
+      expect([...encodeClientMessage(message)]).toEqual(bytes);
+      expect(decodeClientMessage(Uint8Array.from(bytes))).toEqual(message);
+    });
+  }
+  for (const [what, message, bytes] of server) {
+    it(`server ${what}`, () => {
+      expect([...encodeServerMessage(message)]).toEqual(bytes);
+      expect(decodeServerMessage(Uint8Array.from(bytes))).toEqual(message);
     });
   }
 });

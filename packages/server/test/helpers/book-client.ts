@@ -12,9 +12,14 @@ export interface Frame {
 export class BookClient {
   readonly frames: Frame[] = [];
   private cursor = 0;
+  private wake: (() => void) | undefined;
+  private pings = 0;
   readonly closed: Promise<number>;
   private constructor(readonly socket: WebSocket) {
-    socket.on('message', (data) => this.frames.push(JSON.parse(data.toString())));
+    socket.on('message', (data) => {
+      this.frames.push(JSON.parse(data.toString()));
+      this.wake?.();
+    });
     this.closed = new Promise((resolve) => socket.on('close', (code) => resolve(code)));
   }
 
@@ -30,10 +35,13 @@ export class BookClient {
     this.socket.send(JSON.stringify({ c, t: Date.now(), m }));
   }
 
-  /** The next frame with code `c` (after the previous one returned) passing `test`. */
-  async next(c: number, test: (f: Frame) => boolean = () => true, timeoutMs = 4000): Promise<Frame> {
+  /**
+   * The next frame with code `c` (after the previous one returned) passing `test`; resolves as the
+   * frame arrives. `timeoutMs` is a hang guard only.
+   */
+  async next(c: number, test: (f: Frame) => boolean = () => true, timeoutMs = 20_000): Promise<Frame> {
     const deadline = Date.now() + timeoutMs;
-    while (Date.now() < deadline) {
+    for (;;) {
       for (; this.cursor < this.frames.length; this.cursor++) {
         const frame = this.frames[this.cursor];
         if (frame.c === c && test(frame)) {
@@ -41,13 +49,33 @@ export class BookClient {
           return frame;
         }
       }
-      await new Promise((done) => setTimeout(done, 5));
+      if (Date.now() > deadline) throw new Error(`timed out waiting for code ${c}`);
+      await new Promise<void>((done) => {
+        const timer = setTimeout(done, 1000);
+        this.wake = () => {
+          clearTimeout(timer);
+          done();
+        };
+      });
     }
-    throw new Error(`timed out waiting for code ${c}`);
   }
 
   latest(c: number): Frame | undefined {
     return this.frames.filter((f) => f.c === c).at(-1);
+  }
+
+  count(c: number): number {
+    return this.frames.filter((f) => f.c === c).length;
+  }
+
+  /**
+   * A PING answered: the server handled everything sent before it, and every frame it sent before
+   * the PONG (the STATEs of the ticks run so far) has arrived.
+   */
+  async roundTrip(): Promise<Frame> {
+    const t = ++this.pings;
+    this.socket.send(JSON.stringify({ c: bookCodes.PING, t, m: {} }));
+    return this.next(bookCodes.PONG, (f) => f.m.r === t);
   }
 }
 
