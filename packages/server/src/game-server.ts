@@ -1,6 +1,11 @@
 import { createServer, type IncomingMessage, type Server, type ServerResponse } from 'node:http';
+import { createServer as createHttpsServer } from 'node:https';
 import type { AddressInfo } from 'node:net';
+import { guardConnections } from './http/connection-guard';
+import { requestPath } from './http/request-path';
 import { staticFiles } from './http/static-files';
+import { defaultLimits } from './limits';
+import { createLogger } from './log';
 import { attachMultiplayer, type Multiplayer, type MultiplayerOptions } from './multiplayer';
 
 /** A request handler that answers true when it handled the request. */
@@ -19,8 +24,21 @@ export interface GameServerOptions {
   racesDir?: string;
   /** Extra handlers tried before the static files. */
   handlers?: RequestHandler[];
-  /** Rooms and the WebSocket endpoints /ws (v2) and /nvmc (v1) on the same port; omitted: HTTP only. */
+  /** Rooms and the WebSocket endpoints /ws (v2), /nvmc and / (v1) on the same port; omitted: HTTP only. */
   multiplayer?: MultiplayerOptions;
+  /**
+   * PEM certificate chain and private key: the server speaks HTTPS and `wss://` (Node's https
+   * server), so reconnection tokens never travel in clear. Omitted: plain HTTP (put a TLS reverse
+   * proxy in front, README "Deploying behind TLS").
+   */
+  tls?: { cert: string | Buffer; key: string | Buffer };
+  /**
+   * Serve `/metrics` on this other address (e.g. loopback, for a local Prometheus) instead of the
+   * public port. Omitted: `/metrics` is on the game's port.
+   */
+  metricsAddress?: { port: number; host?: string };
+  /** Serve the client's source maps (`*.map`); off by default, as they hold the full sources. */
+  sourceMaps?: boolean;
 }
 
 export interface GameServer {
@@ -30,6 +48,8 @@ export interface GameServer {
   http: Server;
   /** The rooms and endpoints, when the server was created with `multiplayer`. */
   multiplayer?: Multiplayer;
+  /** The http://host:port/metrics address when `/metrics` is served on its own address. */
+  metricsUrl?: string;
   /** Closes rooms and sockets (WebSocket close `code`, 1001 "going away" by default), then the port. */
   close(code?: number): Promise<void>;
 }
@@ -42,13 +62,18 @@ export async function createGameServer({
   racesDir,
   handlers = [],
   multiplayer: multiplayerOptions,
+  tls,
+  metricsAddress,
+  sourceMaps = false,
 }: GameServerOptions): Promise<GameServer> {
   const startedAt = Date.now();
   let multiplayer: Multiplayer | undefined;
+  const metricsHandler: RequestHandler = (request, response) =>
+    multiplayer ? multiplayer.metricsHandler(request, response) : false;
   const chain: RequestHandler[] = [
-    (request, response) => (multiplayer ? multiplayer.metricsHandler(request, response) : false),
+    ...(metricsAddress ? [] : [metricsHandler]),
     (request, response) => {
-      if (new URL(request.url ?? '/', 'http://localhost').pathname !== '/healthz') return false;
+      if (requestPath(request.url) !== '/healthz') return false;
       response.writeHead(200, { 'content-type': 'application/json' });
       response.end(
         JSON.stringify({
@@ -63,10 +88,10 @@ export async function createGameServer({
     },
     ...handlers,
     ...(racesDir ? [staticFiles({ root: racesDir, prefix: '/races/' })] : []),
-    staticFiles({ root: clientDir, prefix: '/' }),
+    staticFiles({ root: clientDir, prefix: '/', sourceMaps }),
   ];
 
-  const http = createServer(async (request, response) => {
+  const serve = async (request: IncomingMessage, response: ServerResponse) => {
     try {
       for (const handle of chain) if (await handle(request, response)) return;
       response.writeHead(404, { 'content-type': 'text/plain; charset=utf-8' });
@@ -75,30 +100,52 @@ export async function createGameServer({
       if (!response.headersSent) response.writeHead(500, { 'content-type': 'text/plain; charset=utf-8' });
       response.end(`server error: ${(error as Error).message}\n`);
     }
-  });
+  };
+  const http: Server = tls ? createHttpsServer({ cert: tls.cert, key: tls.key }, serve) : createServer(serve);
+  guardConnections(
+    http,
+    { ...defaultLimits, ...multiplayerOptions?.limits },
+    multiplayerOptions?.log ?? createLogger(),
+  );
 
   // Rooms first (bad options throw before the port is taken), then the port (a failure closes the rooms).
   if (multiplayerOptions) multiplayer = attachMultiplayer(http, multiplayerOptions);
+  // The connection guard listens to 'upgrade', which stops Node from closing upgrades itself; with
+  // no WebSocket endpoints, do what Node would.
+  else http.on('upgrade', (_request, socket) => socket.destroy());
+  let metricsServer: Server | undefined;
   try {
-    await new Promise<void>((listening, failed) => {
-      http.once('error', failed);
-      http.listen(port, host, () => {
-        http.off('error', failed);
-        listening();
+    await listen(http, port, host);
+    if (metricsAddress) {
+      metricsServer = createServer(async (request, response) => {
+        try {
+          if (await metricsHandler(request, response)) return;
+          response.writeHead(404, { 'content-type': 'text/plain; charset=utf-8' });
+          response.end('only /metrics here\n');
+        } catch {
+          if (!response.headersSent) response.writeHead(500);
+          response.end();
+        }
       });
-    });
+      await listen(metricsServer, metricsAddress.port, metricsAddress.host ?? '127.0.0.1');
+    }
   } catch (error) {
     multiplayer?.close();
+    if (http.listening) http.close();
     throw error;
   }
   const actualPort = (http.address() as AddressInfo).port;
   const shownHost =
     host === '0.0.0.0' || host === '::' ? 'localhost' : host === '127.0.0.1' ? 'localhost' : host;
+  const metricsInfo = metricsServer?.address() as AddressInfo | undefined;
   return {
-    url: `http://${shownHost}:${actualPort}/`,
+    url: `${tls ? 'https' : 'http'}://${shownHost}:${actualPort}/`,
     port: actualPort,
     http,
     multiplayer,
+    metricsUrl: metricsInfo
+      ? `http://${metricsAddress?.host ?? '127.0.0.1'}:${metricsInfo.port}/metrics`
+      : undefined,
     close: async (code = 1001) => {
       if (multiplayer) {
         multiplayer.close(code);
@@ -109,6 +156,23 @@ export async function createGameServer({
         http.close(() => closed());
         http.closeAllConnections();
       });
+      if (metricsServer) {
+        const server = metricsServer;
+        await new Promise<void>((closed) => {
+          server.close(() => closed());
+          server.closeAllConnections();
+        });
+      }
     },
   };
+}
+
+function listen(server: Server, port: number, host: string): Promise<void> {
+  return new Promise<void>((listening, failed) => {
+    server.once('error', failed);
+    server.listen(port, host, () => {
+      server.off('error', failed);
+      listening();
+    });
+  });
 }

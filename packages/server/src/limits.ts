@@ -1,3 +1,5 @@
+import { protocolLimits } from '@nvmc/core';
+
 /**
  * Every limit the multiplayer server enforces, with its default, in one place (as the ws library
  * names its options). A server is created with `{ ...defaultLimits, ...overrides }`.
@@ -31,6 +33,37 @@ export interface ServerLimits {
   maxRejectedInputs: number;
   /** Messages a client may send before hello (anything but hello closes the connection). */
   helloTimeoutMs: number;
+  /** Open rooms created from one IP address (every connection is a new player, so per player is not enough). */
+  maxRoomsPerAddress: number;
+  /** Room creations one address may make: sustained per minute … */
+  roomCreationsPerMinute: number;
+  /** … and the burst it allows; beyond, createRoom answers `error 4001` (the connection stays). */
+  roomCreationBurst: number;
+  /**
+   * Cars the server simulates at most, bots included: every room reserves its `maxPlayers` places
+   * when it is created, so the room table cannot outgrow what one loop ticks at 60 Hz.
+   */
+  maxSimulatedCars: number;
+  /** TCP connections the HTTP server accepts at once (Node's `server.maxConnections`). */
+  maxHttpConnections: number;
+  /** TCP connections (HTTP and WebSocket) from one IP address at once; more are answered 429 and closed. */
+  maxConnectionsPerAddress: number;
+  /** WebSocket connections from one IP address at once; more upgrades are answered 429. */
+  maxSocketsPerAddress: number;
+  /** Book (v1) logins from one IP address at once; more close with 4012. */
+  maxV1LoginsPerAddress: number;
+  /** A TCP connection that has not sent a complete request (or upgrade) within this is destroyed. */
+  firstRequestTimeoutMs: number;
+  /** Keep-alive: an idle HTTP connection is closed after this (Node's `keepAliveTimeout`). */
+  keepAliveTimeoutMs: number;
+  /** Keep-alive: requests served on one connection before it is closed (`maxRequestsPerSocket`). */
+  maxRequestsPerSocket: number;
+  /** Above this many bytes queued on a socket, only essential messages are sent (the rest dropped). */
+  sendDropBytes: number;
+  /** Above this many bytes queued on a socket, the connection is closed with 1008. */
+  sendCloseBytes: number;
+  /** Resources (race files, car specs) served to one connection at most; more close with 1008. */
+  maxResourceRequests: number;
 }
 
 export const defaultLimits: Readonly<ServerLimits> = {
@@ -50,6 +83,20 @@ export const defaultLimits: Readonly<ServerLimits> = {
   maxQueuedInputs: 120,
   maxRejectedInputs: 600,
   helloTimeoutMs: 10_000,
+  maxRoomsPerAddress: 6,
+  roomCreationsPerMinute: 12,
+  roomCreationBurst: 6,
+  maxSimulatedCars: 1024,
+  maxHttpConnections: 8192,
+  maxConnectionsPerAddress: 64,
+  maxSocketsPerAddress: 32,
+  maxV1LoginsPerAddress: 4,
+  firstRequestTimeoutMs: 10_000,
+  keepAliveTimeoutMs: 5000,
+  maxRequestsPerSocket: 1000,
+  sendDropBytes: 1024 * 1024,
+  sendCloseBytes: 4 * 1024 * 1024,
+  maxResourceRequests: 32,
 };
 
 /** How fast rooms run and talk. */
@@ -71,16 +118,35 @@ export function checkSnapshotHz(snapshotHz: number, tickHz = 60): number {
 }
 
 /**
- * Cleans a player name for showing to others: NFC, only letters, digits, spaces and `_-.'`
+ * Cleans a player or room name for showing to others: NFC, only letters, digits, spaces and `_-.'`
  * (no markup, no control or invisible characters), runs of spaces collapsed, at most `maxLength`
- * characters. Returns undefined when nothing is left.
+ * characters and — after normalisation, which can grow a string (U+FA6C, 3 bytes, becomes a 4-byte
+ * character) — at most `maxBytes` UTF-8 bytes, the protocol's field limit, so the result always
+ * encodes. Returns undefined when nothing is left.
  */
-export function cleanPlayerName(name: string, maxLength: number): string | undefined {
+export function cleanPlayerName(
+  name: string,
+  maxLength: number,
+  maxBytes: number = protocolLimits.nameBytes,
+): string | undefined {
   const cleaned = name
     .normalize('NFC')
     .replace(/[^\p{L}\p{N} _\-.']/gu, '')
     .replace(/\s+/g, ' ')
     .trim();
-  const characters = Array.from(cleaned).slice(0, maxLength).join('').trim();
+  const characters = cutToUtf8Bytes(Array.from(cleaned).slice(0, maxLength).join(''), maxBytes).trim();
   return characters.length > 0 ? characters : undefined;
+}
+
+/** The longest prefix of `text`, cut between code points, whose UTF-8 encoding fits in `maxBytes`. */
+export function cutToUtf8Bytes(text: string, maxBytes: number): string {
+  let bytes = 0;
+  let result = '';
+  for (const character of text) {
+    const size = Buffer.byteLength(character, 'utf8');
+    if (bytes + size > maxBytes) break;
+    bytes += size;
+    result += character;
+  }
+  return result;
 }

@@ -26,6 +26,8 @@ export class ServerMetrics {
   messagesIn = 0;
   snapshotsSent = 0;
   snapshotsSkipped = 0;
+  /** Messages not sent because their socket had more than `sendDropBytes` queued. */
+  messagesDropped = 0;
   kicks: Record<string, number> = {};
   readonly tickSeconds = new Histogram([0.0005, 0.001, 0.002, 0.004, 0.008, 0.016, 0.033, 0.1]);
 
@@ -52,6 +54,9 @@ export class ServerMetrics {
     metric('nvmc_snapshots_sent_total', 'counter', 'Snapshots sent.', [['', this.snapshotsSent]]);
     metric('nvmc_snapshots_skipped_total', 'counter', 'Snapshots skipped for backpressure.', [
       ['', this.snapshotsSkipped],
+    ]);
+    metric('nvmc_messages_dropped_total', 'counter', 'Messages dropped for a backed-up socket.', [
+      ['', this.messagesDropped],
     ]);
     metric(
       'nvmc_kicks_total',

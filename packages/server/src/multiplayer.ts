@@ -2,14 +2,18 @@ import type { IncomingMessage, Server } from 'node:http';
 import type { Duplex } from 'node:stream';
 import { World } from '@nvmc/core';
 import { WebSocketServer } from 'ws';
+import { AddressLimits } from './address-limits';
 import type { Connection } from './endpoints/connection';
 import { V1Session } from './endpoints/v1-endpoint';
 import { V2Session } from './endpoints/v2-endpoint';
 import type { RequestHandler } from './game-server';
+import { originAllowed } from './http/origin-policy';
+import { requestPath } from './http/request-path';
 import { checkSnapshotHz, defaultLimits, defaultRates, type ServerLimits, type ServerRates } from './limits';
 import { createLogger, type Logger } from './log';
 import { ServerMetrics } from './metrics';
 import { PlayerRegistry } from './players';
+import { DroppedTicksLog } from './rooms/dropped-ticks-log';
 import { type LoadedRace, Lobby } from './rooms/lobby';
 import type { Room, WorldFactory } from './rooms/room';
 import { RoomLoop } from './rooms/room-loop';
@@ -17,8 +21,9 @@ import type { ServerContext } from './server-context';
 
 /**
  * The multiplayer half of the game server: the WebSocket endpoints `/ws` (protocol v2, binary) and
- * `/nvmc` (the book's v1 JSON) on the HTTP server's port, the lobby and its rooms on one drift-free
- * loop, the heartbeat, `/metrics`, and a clean shutdown with a close code.
+ * `/nvmc` and `/` (the book's v1 JSON: its clients connect to the root) on the HTTP server's port,
+ * the lobby and its rooms on one drift-free loop, the heartbeat, `/metrics`, and a clean shutdown
+ * with a close code.
  */
 
 export interface MultiplayerOptions {
@@ -43,6 +48,11 @@ export interface MultiplayerOptions {
   idleRoomMs?: number;
   /** Builds a room's World (the core World by default). */
   createWorld?: WorldFactory;
+  /**
+   * Origins (besides the server's own and localhost) whose pages may open the WebSocket endpoints;
+   * `*` allows any.
+   */
+  allowedOrigins?: readonly string[];
   /** Called after every room tick with its duration in ms (benchmarks). */
   onRoomTick?: (roomId: number, milliseconds: number) => void;
 }
@@ -74,6 +84,7 @@ export function attachMultiplayer(http: Server, options: MultiplayerOptions): Mu
   const log = options.log ?? createLogger();
   const metrics = new ServerMetrics();
   const startedAt = performance.now();
+  const droppedTicks = new DroppedTicksLog(log);
   const loop = new RoomLoop({
     tickHz: rates.tickHz,
     // Up to 10 ticks (167 ms) are caught up after a stall, so a room's tick stays on the wall clock
@@ -83,7 +94,17 @@ export function attachMultiplayer(http: Server, options: MultiplayerOptions): Mu
       metrics.observeTick(milliseconds);
       options.onRoomTick?.(room.id, milliseconds);
     },
-    onDroppedTicks: (room, ticks) => log.warn('room.dropped_ticks', { room: room.id, ticks }),
+    onDroppedTicks: (room, ticks) => droppedTicks.record(room.id, ticks),
+    // A room whose tick throws is closed (its members are told); the other rooms and the process go on.
+    onRoomError: (room, error) => {
+      log.error('room.failed', {
+        room: room.id,
+        error: error instanceof Error ? error.stack : String(error),
+      });
+      loop.remove(room);
+      const failed = lobby.find(room.id);
+      if (failed) lobby.close(failed, 'error');
+    },
   });
   const lobby = new Lobby({
     racesDir: options.racesDir,
@@ -110,6 +131,7 @@ export function attachMultiplayer(http: Server, options: MultiplayerOptions): Mu
     rates,
     log,
     metrics,
+    addresses: new AddressLimits(limits),
     serverTime: () => performance.now() - startedAt,
     v1Room: () => {
       if (!v1Room || v1Room.isDisposed) {
@@ -131,41 +153,84 @@ export function attachMultiplayer(http: Server, options: MultiplayerOptions): Mu
   const sessions = new Set<Session>();
   let nextConnectionId = 1;
   let closing = false;
-  const servers = {
-    '/ws': new WebSocketServer({ noServer: true, maxPayload: limits.maxPayloadBytes }),
-    '/nvmc': new WebSocketServer({ noServer: true, maxPayload: limits.maxPayloadBytes }),
-  } as const;
+  const v2Server = new WebSocketServer({ noServer: true, maxPayload: limits.maxPayloadBytes });
+  const v1Server = new WebSocketServer({ noServer: true, maxPayload: limits.maxPayloadBytes });
+  /** The endpoints by path: v2 on /ws, the book's v1 on /nvmc and on / (where its clients connect). */
+  const endpoints: Record<string, 'v1' | 'v2'> = { '/ws': 'v2', '/nvmc': 'v1', '/': 'v1' };
 
-  const onUpgrade = (request: IncomingMessage, socket: Duplex, head: Buffer) => {
-    const path = new URL(request.url ?? '/', 'http://localhost').pathname as keyof typeof servers;
-    const server = servers[path];
-    if (!server || closing || sessions.size >= limits.maxConnections) {
-      const status = server ? '503 Service Unavailable' : '404 Not Found';
-      socket.end(`HTTP/1.1 ${status}\r\nconnection: close\r\ncontent-length: 0\r\n\r\n`);
+  /** Answers an upgrade we do not take with an HTTP status and closes the socket. */
+  const refuse = (socket: Duplex, status: string, reason: string, address: string | undefined) => {
+    log.info('connection.refused', { status, reason, address });
+    if (!socket.writable) {
+      socket.destroy();
       return;
     }
+    socket.end(
+      `HTTP/1.1 ${status}\r\nconnection: close\r\ncontent-type: text/plain\r\ncontent-length: ${Buffer.byteLength(reason) + 1}\r\n\r\n${reason}\n`,
+    );
+  };
+
+  const upgrade = (request: IncomingMessage, socket: Duplex, head: Buffer) => {
+    const address = request.socket.remoteAddress ?? '';
+    const path = requestPath(request.url);
+    if (path === undefined)
+      return refuse(socket, '400 Bad Request', 'the request target is not a URL', address);
+    const protocol = Object.hasOwn(endpoints, path) ? endpoints[path] : undefined;
+    if (!protocol) return refuse(socket, '404 Not Found', `no WebSocket endpoint at ${path}`, address);
+    if (closing || sessions.size >= limits.maxConnections) {
+      return refuse(socket, '503 Service Unavailable', 'the server is full', address);
+    }
+    if (!originAllowed(request, options.allowedOrigins)) {
+      return refuse(socket, '403 Forbidden', 'pages of this origin may not connect', address);
+    }
+    if (!context.addresses.openSocket(address)) {
+      return refuse(
+        socket,
+        '429 Too Many Requests',
+        `at most ${limits.maxSocketsPerAddress} connections from one address`,
+        address,
+      );
+    }
+    let opened = false;
+    // The socket may go away during the handshake: give the address's place back.
+    socket.once('close', () => {
+      if (!opened) context.addresses.closeSocket(address);
+    });
+    const server = protocol === 'v2' ? v2Server : v1Server;
     server.handleUpgrade(request, socket, head, (ws) => {
+      opened = true;
       const id = nextConnectionId++;
       const session: Session =
-        path === '/ws' ? new V2Session(ws, id, context) : new V1Session(ws, id, context);
+        protocol === 'v2'
+          ? new V2Session(ws, id, context, address)
+          : new V1Session(ws, id, context, undefined, address);
       sessions.add(session);
-      log.info('connection.opened', {
-        connection: id,
-        endpoint: path,
-        address: request.socket.remoteAddress,
-      });
+      log.info('connection.opened', { connection: id, endpoint: path, address });
       const helloTimer = setTimeout(() => {
-        if (!session.socketConnection.closed && !session.greeted) {
-          ws.close(4000, 'no hello');
-        }
+        session.socketConnection.guard('hello_timeout', () => {
+          if (!session.socketConnection.closed && !session.greeted) ws.close(4000, 'no hello');
+        });
       }, limits.helloTimeoutMs);
       helloTimer.unref();
       ws.on('close', (code) => {
         clearTimeout(helloTimer);
-        sessions.delete(session);
+        if (sessions.delete(session)) context.addresses.closeSocket(address);
         log.info('connection.closed', { connection: id, code });
       });
     });
+  };
+
+  // Everything about an upgrade runs inside a try, and its socket gets an 'error' listener first
+  // (Node removes its own before 'upgrade'): a target that does not parse, or a reset after a
+  // refusal, is that one request's end, never the process's.
+  const onUpgrade = (request: IncomingMessage, socket: Duplex, head: Buffer) => {
+    socket.on('error', () => {});
+    try {
+      upgrade(request, socket, head);
+    } catch (error) {
+      log.error('connection.upgrade_failed', { error: error instanceof Error ? error.stack : String(error) });
+      socket.destroy();
+    }
   };
   http.on('upgrade', onUpgrade);
 
@@ -173,16 +238,19 @@ export function attachMultiplayer(http: Server, options: MultiplayerOptions): Mu
   const heartbeat = setInterval(() => {
     for (const session of sessions) {
       const connection = session.socketConnection;
-      if (connection.missedPongs >= 2) {
-        metrics.kicked('heartbeat');
-        log.warn('connection.heartbeat_lost', { connection: connection.id, protocol: connection.protocol });
-        connection.closed = true;
-        connection.socket.terminate();
-        continue;
-      }
-      connection.missedPongs++;
-      connection.socket.ping();
+      connection.guard('heartbeat', () => {
+        if (connection.missedPongs >= 2) {
+          metrics.kicked('heartbeat');
+          log.warn('connection.heartbeat_lost', { connection: connection.id, protocol: connection.protocol });
+          connection.closed = true;
+          connection.socket.terminate();
+          return;
+        }
+        connection.ping();
+      });
     }
+    droppedTicks.flush();
+    context.addresses.sweep();
   }, limits.heartbeatMs);
   heartbeat.unref();
 
@@ -205,7 +273,7 @@ export function attachMultiplayer(http: Server, options: MultiplayerOptions): Mu
       return sessions.size;
     },
     metricsHandler: (request, response) => {
-      if (new URL(request.url ?? '/', 'http://localhost').pathname !== '/metrics') return false;
+      if (requestPath(request.url) !== '/metrics') return false;
       response.writeHead(200, { 'content-type': 'text/plain; version=0.0.4; charset=utf-8' });
       response.end(metrics.render());
       return true;
@@ -221,7 +289,8 @@ export function attachMultiplayer(http: Server, options: MultiplayerOptions): Mu
       // Players waiting out their reconnection grace have nothing to come back to.
       context.players.forgetAll();
       for (const session of sessions) session.socketConnection.socket.close(code, reason);
-      for (const server of Object.values(servers)) server.close();
+      v2Server.close();
+      v1Server.close();
       http.off('upgrade', onUpgrade);
     },
   };

@@ -45,6 +45,17 @@ export class PlayerRegistry {
     return player;
   }
 
+  /**
+   * A new token for a player resuming with its old one (sent in the `welcome` of the resume), so a
+   * token seen once — on a shared machine, in a log — stops working as soon as its owner comes back.
+   */
+  rotateToken(player: Player): void {
+    this.byToken.delete(player.tokenHex);
+    player.token = new Uint8Array(randomBytes(16));
+    player.tokenHex = Buffer.from(player.token).toString('hex');
+    this.byToken.set(player.tokenHex, player);
+  }
+
   byTokenBytes(token: Uint8Array): Player | undefined {
     return this.byToken.get(Buffer.from(token).toString('hex'));
   }

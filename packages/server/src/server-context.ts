@@ -1,3 +1,4 @@
+import type { AddressLimits } from './address-limits';
 import type { ServerLimits, ServerRates } from './limits';
 import type { Logger } from './log';
 import type { ServerMetrics } from './metrics';
@@ -13,6 +14,8 @@ export interface ServerContext {
   rates: ServerRates;
   log: Logger;
   metrics: ServerMetrics;
+  /** Per-address caps (sockets, v1 logins, room creations). */
+  addresses: AddressLimits;
   /** The server's clock for protocol v2 (ms, monotonic since the server started). */
   serverTime(): number;
   /** The room book clients join (classic model, the operator's race). */

@@ -1,18 +1,38 @@
 import type { WebSocket } from 'ws';
-import type { ServerLimits } from '../limits';
+import { cutToUtf8Bytes, type ServerLimits } from '../limits';
 import type { Logger } from '../log';
 import type { ServerMetrics } from '../metrics';
 import { TokenBucket } from '../token-bucket';
 
+/** WebSocket close codes the server uses for its own failures and for a client it cannot serve. */
+export const closeCodes = {
+  /** RFC 6455 "policy violation": the client let more than `sendCloseBytes` queue up. */
+  policy: 1008,
+  /** RFC 6455 "internal error": a handler of this connection threw; the process and other clients go on. */
+  internalError: 1011,
+  /** One address holds as many of something (book logins) as it may. */
+  addressLimit: 4012,
+} as const;
+
+/** How much a message matters when the socket is backed up (`sendDropBytes`). */
+export type Priority = 'essential' | 'droppable';
+
 /**
- * What both endpoints share about one socket: the rate limit, byte counting, the backpressure test,
- * and closing with a code and a logged reason ("kick").
+ * What both endpoints share about one socket: the rate limit, byte counting, the send-side caps,
+ * the heartbeat's ping/pong, the error boundary around its handlers, and closing with a code and a
+ * logged reason ("kick").
  */
 export class Connection {
   private readonly bucket: TokenBucket;
   closed = false;
-  /** Heartbeat: pongs missed in a row. */
+  /** Heartbeat: pings sent in a row that no pong answered. */
   missedPongs = 0;
+  /** Heartbeat: a ping is out and no pong has answered it (an unsolicited pong counts for nothing). */
+  private awaitingPong = false;
+  /** Resources served so far (bounded by `maxResourceRequests`). */
+  resourcesServed = 0;
+  /** Messages dropped because the socket was backed up. */
+  dropped = 0;
 
   constructor(
     readonly socket: WebSocket,
@@ -21,11 +41,53 @@ export class Connection {
     readonly limits: ServerLimits,
     readonly metrics: ServerMetrics,
     readonly log: Logger,
+    /** The peer's IP address (for the logs and the per-address limits). */
+    readonly address = '',
   ) {
     this.bucket = new TokenBucket(limits.messagesPerSecond, limits.messageBurst, performance.now());
     socket.on('pong', () => {
+      if (!this.awaitingPong) return;
+      this.awaitingPong = false;
       this.missedPongs = 0;
     });
+  }
+
+  /** The heartbeat's ping: counts the previous one as missed when no pong answered it. */
+  ping(): void {
+    if (this.awaitingPong) this.missedPongs++;
+    this.awaitingPong = true;
+    this.socket.ping();
+  }
+
+  /**
+   * Runs one handler of this connection (a frame, a close, a timer, a room callback) so that a
+   * throw is logged with the connection and closes THIS connection with 1011, never the process.
+   */
+  guard(what: string, handler: () => void): void {
+    try {
+      handler();
+    } catch (error) {
+      this.fail(what, error);
+    }
+  }
+
+  /** A handler of this connection threw: log it with the connection and close with 1011. */
+  fail(what: string, error: unknown): void {
+    this.metrics.kicked('internal_error');
+    this.log.error('connection.handler_failed', {
+      connection: this.id,
+      protocol: this.protocol,
+      address: this.address,
+      handler: what,
+      error: error instanceof Error ? (error.stack ?? error.message) : String(error),
+    });
+    if (this.closed) return;
+    this.closed = true;
+    try {
+      this.socket.close(closeCodes.internalError, 'internal error');
+    } catch {
+      this.socket.terminate();
+    }
   }
 
   /** Counts an incoming message; false (and the connection is closed) when it is over the rate limit. */
@@ -42,17 +104,40 @@ export class Connection {
     return this.socket.bufferedAmount > this.limits.backpressureBytes;
   }
 
-  send(data: Uint8Array | string): void {
-    if (this.closed || this.socket.readyState !== this.socket.OPEN) return;
+  /**
+   * Queues a message, within the send-side caps: above `sendDropBytes` queued only essential
+   * messages go out (the rest are dropped and counted), above `sendCloseBytes` the connection is
+   * closed with 1008 — so nothing queues without bound, whatever the client asks for or fails to read.
+   * Returns whether the message was queued.
+   */
+  send(data: Uint8Array | string, priority: Priority = 'essential'): boolean {
+    if (this.closed || this.socket.readyState !== this.socket.OPEN) return false;
+    const queued = this.socket.bufferedAmount;
+    if (queued > this.limits.sendCloseBytes) {
+      this.kick(closeCodes.policy, `${queued} bytes queued unread`, 'send_queue');
+      return false;
+    }
+    if (priority === 'droppable' && queued > this.limits.sendDropBytes) {
+      this.dropped++;
+      this.metrics.messagesDropped++;
+      return false;
+    }
     this.metrics.bytesOut += typeof data === 'string' ? Buffer.byteLength(data) : data.length;
     this.socket.send(data);
+    return true;
   }
 
   /** Closes for misbehaving: logged, counted by reason. */
   kick(code: number, reason: string, metric: string): void {
     if (this.closed) return;
     this.metrics.kicked(metric);
-    this.log.warn('connection.kicked', { connection: this.id, protocol: this.protocol, code, reason });
+    this.log.warn('connection.kicked', {
+      connection: this.id,
+      protocol: this.protocol,
+      address: this.address,
+      code,
+      reason,
+    });
     this.close(code, reason);
   }
 
@@ -60,6 +145,6 @@ export class Connection {
     if (this.closed) return;
     this.closed = true;
     // Close reasons are limited to 123 bytes by the WebSocket protocol.
-    this.socket.close(code, reason.slice(0, 120));
+    this.socket.close(code, cutToUtf8Bytes(reason, 120));
   }
 }

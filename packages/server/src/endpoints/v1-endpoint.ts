@@ -1,8 +1,9 @@
 import { bookBitsFromInput, type CarState, errorCodes, inputFromBookBits } from '@nvmc/core';
 import type { RawData, WebSocket } from 'ws';
+import { LobbyError } from '../rooms/lobby';
 import type { Room, RoomMember } from '../rooms/room';
 import type { ServerContext } from '../server-context';
-import { Connection } from './connection';
+import { Connection, closeCodes, type Priority } from './connection';
 import {
   parseV1ClientMessage,
   type V1ClientMessage,
@@ -26,16 +27,22 @@ export class V1Session implements RoomMember {
   private carId: number | null = null;
   /** Cars this client has been told about (JOIN sent, no LEAVE yet). */
   private readonly known = new Set<number>();
+  /** This connection holds one of its address's `maxV1LoginsPerAddress`. */
+  private holdsLogin = false;
 
   constructor(
     socket: WebSocket,
     id: number,
     private readonly context: ServerContext,
     private readonly clock: () => number = () => Date.now(),
+    address = '',
   ) {
-    this.connection = new Connection(socket, id, 'v1', context.limits, context.metrics, context.log);
-    socket.on('message', (data, isBinary) => this.onFrame(data, isBinary));
-    socket.on('close', () => this.onClose());
+    this.connection = new Connection(socket, id, 'v1', context.limits, context.metrics, context.log, address);
+    // Every handler runs inside the connection's error boundary: a throw closes this socket (1011).
+    socket.on('message', (data, isBinary) =>
+      this.connection.guard('frame', () => this.onFrame(data, isBinary)),
+    );
+    socket.on('close', () => this.connection.guard('close', () => this.onClose()));
     socket.on('error', () => {});
   }
 
@@ -48,11 +55,13 @@ export class V1Session implements RoomMember {
     return this.carId !== null;
   }
 
-  private send(code: number, payload: unknown): void {
-    this.connection.send(v1Frame(code, this.clock(), payload));
+  private send(code: number, payload: unknown, priority: Priority = 'essential'): void {
+    this.connection.send(v1Frame(code, this.clock(), payload), priority);
   }
 
   private onFrame(data: RawData, isBinary: boolean): void {
+    // A kicked or failed connection's frames still in flight are not handled.
+    if (this.connection.closed) return;
     const text = Buffer.isBuffer(data) ? data : Array.isArray(data) ? Buffer.concat(data) : Buffer.from(data);
     if (!this.connection.admit(text.length)) return;
     if (isBinary) {
@@ -81,7 +90,7 @@ export class V1Session implements RoomMember {
         this.logout();
         return;
       case 'ping':
-        this.send(V1Code.pong, { r: message.t });
+        this.send(V1Code.pong, { r: message.t }, 'droppable');
         return;
       case 'pong':
         // Answer to a PING of ours; the WebSocket heartbeat already tracks liveness.
@@ -108,10 +117,26 @@ export class V1Session implements RoomMember {
       this.connection.kick(errorCodes.badMessage, 'second LOGIN', 'garbage');
       return;
     }
-    const room = this.context.v1Room();
+    // The book client has no message for a refusal: close with the code and a reason.
+    if (!this.context.addresses.loginV1(this.connection.address)) {
+      this.connection.kick(
+        closeCodes.addressLimit,
+        `at most ${this.context.limits.maxV1LoginsPerAddress} book logins from one address`,
+        'address_limit',
+      );
+      return;
+    }
+    this.holdsLogin = true;
+    let room: Room;
+    try {
+      room = this.context.v1Room();
+    } catch (error) {
+      if (!(error instanceof LobbyError)) throw error;
+      this.connection.close(error.code, error.message);
+      return;
+    }
     const carId = room.join(this, { name: `Book ${this.connection.id}` });
     if (carId === null) {
-      // The book client has no message for a refusal: close with the code and a reason.
       this.connection.close(errorCodes.roomFull, 'the race is full');
       return;
     }
@@ -141,6 +166,8 @@ export class V1Session implements RoomMember {
 
   private onClose(): void {
     this.connection.closed = true;
+    if (this.holdsLogin) this.context.addresses.logoutV1(this.connection.address);
+    this.holdsLogin = false;
     this.leave();
   }
 
@@ -151,7 +178,7 @@ export class V1Session implements RoomMember {
       this.context.metrics.snapshotsSkipped++;
       return;
     }
-    this.connection.send(v1StateFrame(room.cars(), this.clock()));
+    this.connection.send(v1StateFrame(room.cars(), this.clock()), 'droppable');
     this.context.metrics.snapshotsSent++;
   }
 
@@ -183,6 +210,10 @@ export class V1Session implements RoomMember {
     if (this.room !== room) return;
     this.room = null;
     if (reason !== 'shutdown') this.connection.close(1000, `room closed: ${reason}`);
+  }
+
+  onFailure(what: string, error: unknown): void {
+    this.connection.fail(`room.${what}`, error);
   }
 }
 

@@ -40,10 +40,14 @@ export class V2Session implements RoomMember {
     socket: WebSocket,
     id: number,
     private readonly context: ServerContext,
+    address = '',
   ) {
-    this.connection = new Connection(socket, id, 'v2', context.limits, context.metrics, context.log);
-    socket.on('message', (data, isBinary) => this.onFrame(data, isBinary));
-    socket.on('close', () => this.onClose());
+    this.connection = new Connection(socket, id, 'v2', context.limits, context.metrics, context.log, address);
+    // Every handler runs inside the connection's error boundary: a throw closes this socket (1011).
+    socket.on('message', (data, isBinary) =>
+      this.connection.guard('frame', () => this.onFrame(data, isBinary)),
+    );
+    socket.on('close', () => this.connection.guard('close', () => this.onClose()));
     socket.on('error', () => {});
   }
 
@@ -56,8 +60,15 @@ export class V2Session implements RoomMember {
     return this.player !== null;
   }
 
+  /**
+   * Sends one message. The lobby's answers (pong, room list, resource, error) are dropped while the
+   * socket has more than `sendDropBytes` queued; welcome, joined, roster and left always go out.
+   */
   private send(message: ServerMessage, baseline?: NetSnapshotState): void {
-    this.connection.send(encodeServerMessage(message, baseline));
+    this.connection.send(
+      encodeServerMessage(message, baseline),
+      essential.has(message.type) ? 'essential' : 'droppable',
+    );
   }
 
   private error(code: number, message: string): void {
@@ -65,6 +76,8 @@ export class V2Session implements RoomMember {
   }
 
   private onFrame(data: RawData, isBinary: boolean): void {
+    // A kicked or failed connection's frames still in flight are not handled.
+    if (this.connection.closed) return;
     const bytes = toBytes(data);
     if (!this.connection.admit(bytes.length)) return;
     if (!isBinary) {
@@ -86,12 +99,8 @@ export class V2Session implements RoomMember {
     try {
       this.handle(message);
     } catch (error) {
-      if (error instanceof LobbyError) {
-        this.error(error.code, error.message);
-        return;
-      }
-      this.context.log.error('v2.handler_failed', { message: message.type, error: (error as Error).message });
-      this.error(errorCodes.badMessage, `server error handling ${message.type}`);
+      if (!(error instanceof LobbyError)) throw error; // the boundary: logged, this connection 1011
+      this.error(error.code, error.message);
     }
   }
 
@@ -109,6 +118,13 @@ export class V2Session implements RoomMember {
         return;
       }
       case 'createRoom': {
+        if (!this.context.addresses.allowRoomCreation(this.connection.address)) {
+          this.error(
+            errorCodes.rateLimited,
+            `at most ${this.context.limits.roomCreationsPerMinute} rooms a minute from one address`,
+          );
+          return;
+        }
         const room = this.context.lobby.create({
           name: cleanPlayerName(message.name, this.context.limits.maxNameLength) ?? '',
           raceId: message.raceId,
@@ -117,6 +133,7 @@ export class V2Session implements RoomMember {
           maxPlayers: message.maxPlayers,
           bots: message.bots,
           creatorId: this.player?.id,
+          creatorAddress: this.connection.address,
         });
         this.joinRoom(room, false);
         return;
@@ -152,6 +169,16 @@ export class V2Session implements RoomMember {
         this.acknowledge(message.tick);
         return;
       case 'resourceRequest': {
+        // Each resource is fetched once per room joined; a client asking again and again (for ~20
+        // bytes in, a race file out) is closed rather than served without end.
+        if (++this.connection.resourcesServed > this.context.limits.maxResourceRequests) {
+          this.connection.kick(
+            1008,
+            `more than ${this.context.limits.maxResourceRequests} resource requests`,
+            'resource_flood',
+          );
+          return;
+        }
         const resource = this.context.lobby.resource(message.hash);
         if (!resource) {
           this.error(errorCodes.unknownResource, `no resource ${message.hash}`);
@@ -192,6 +219,8 @@ export class V2Session implements RoomMember {
       if (previous && previous !== this) previous.replaced();
       returning.connection = this;
       this.player = returning;
+      // The token that resumed is spent; the welcome carries the next one.
+      players.rotateToken(returning);
       this.sendWelcome();
       const room = returning.roomId !== null ? this.context.lobby.find(returning.roomId) : undefined;
       if (room && returning.carId !== null && room.rejoin(this, returning.carId)) {
@@ -345,6 +374,10 @@ export class V2Session implements RoomMember {
     this.send({ type: 'roster', cars: room.roster() });
   }
 
+  onFailure(what: string, error: unknown): void {
+    this.connection.fail(`room.${what}`, error);
+  }
+
   onRoomClosed(room: Room, reason: string): void {
     if (this.room !== room) return;
     this.room = null;
@@ -386,13 +419,22 @@ export class V2Session implements RoomMember {
     player.dropTimer = setTimeout(() => {
       player.dropTimer = null;
       if (player.connection) return;
-      room.removeCar(carId);
-      this.context.players.forget(player);
-      this.context.log.info('player.expired', { player: player.id, room: room.id, car: carId });
+      try {
+        room.removeCar(carId);
+        this.context.log.info('player.expired', { player: player.id, room: room.id, car: carId });
+      } catch (error) {
+        // The connection is gone: nothing to close, but the timer must not take the process with it.
+        this.context.log.error('player.expiry_failed', { player: player.id, error: String(error) });
+      } finally {
+        this.context.players.forget(player);
+      }
     }, this.context.limits.reconnectGraceMs);
     player.dropTimer.unref?.();
   }
 }
+
+/** Messages sent even when the socket is backed up (the session's state depends on them). */
+const essential = new Set<ServerMessage['type']>(['welcome', 'joined', 'roster', 'left']);
 
 function toBytes(data: RawData): Uint8Array {
   if (Array.isArray(data)) return new Uint8Array(Buffer.concat(data));

@@ -2,6 +2,7 @@ import { createReadStream } from 'node:fs';
 import { stat } from 'node:fs/promises';
 import type { IncomingMessage, ServerResponse } from 'node:http';
 import { extname, join, normalize, resolve, sep } from 'node:path';
+import { requestPath } from './request-path';
 
 const contentTypes: Record<string, string> = {
   '.html': 'text/html; charset=utf-8',
@@ -23,22 +24,30 @@ const contentTypes: Record<string, string> = {
  * Resolves to false when the request is not for this root, so handlers can be chained.
  * Paths are normalised and must stay inside `root` (no `..` escapes).
  */
-export function staticFiles(options: { root: string; prefix?: string; index?: string; cache?: string }) {
+export function staticFiles(options: {
+  root: string;
+  prefix?: string;
+  index?: string;
+  cache?: string;
+  /** Serve `*.map` files (source maps hold the full sources: off unless asked for). */
+  sourceMaps?: boolean;
+}) {
   const root = resolve(options.root);
   const prefix = options.prefix ?? '/';
   const index = options.index ?? 'index.html';
   const cache = options.cache ?? 'no-cache';
   return async function serve(request: IncomingMessage, response: ServerResponse): Promise<boolean> {
     if (request.method !== 'GET' && request.method !== 'HEAD') return false;
-    const url = new URL(request.url ?? '/', 'http://localhost');
-    if (!url.pathname.startsWith(prefix)) return false;
+    const pathname = requestPath(request.url);
+    if (pathname === undefined || !pathname.startsWith(prefix)) return false;
     let relative: string;
     try {
-      relative = decodeURIComponent(url.pathname.slice(prefix.length));
+      relative = decodeURIComponent(pathname.slice(prefix.length));
     } catch {
       return false;
     }
     if (relative.includes('\0')) return false;
+    if (!options.sourceMaps && relative.toLowerCase().endsWith('.map')) return false;
     let path = normalize(join(root, relative));
     if (path !== root && !path.startsWith(root + sep)) return false;
     let info = await stat(path).catch(() => undefined);

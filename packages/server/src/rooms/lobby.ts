@@ -36,6 +36,8 @@ export interface CreateRoomRequest {
   persistent?: boolean;
   /** The player creating it (counted against `maxRoomsPerPlayer`); absent for the server's own rooms. */
   creatorId?: number;
+  /** The creator's IP address (counted against `maxRoomsPerAddress`). */
+  creatorAddress?: string;
   /** An already loaded race (the v1 room's, from `--v1-race`). */
   loadedRace?: LoadedRace;
 }
@@ -82,8 +84,8 @@ export class Lobby {
   private readonly races = new Map<string, LoadedRace>();
   private readonly resources = new Map<string, { kind: 'race' | 'carSpecs'; body: string }>();
   private readonly emptySince = new Map<number, number>();
-  /** Creator player id of each open room a player created. */
-  private readonly creators = new Map<number, number>();
+  /** Creator (player id and address) of each open room a player created. */
+  private readonly creators = new Map<number, { id: number; address?: string }>();
   private nextRoomId = 1;
 
   constructor(options: LobbyOptions) {
@@ -92,6 +94,16 @@ export class Lobby {
 
   get size(): number {
     return this.rooms.size;
+  }
+
+  /**
+   * Car places the open rooms hold (each its `maxPlayers`: players and bots together never exceed
+   * it), against `maxSimulatedCars`.
+   */
+  get reservedCars(): number {
+    let cars = 0;
+    for (const room of this.rooms.values()) cars += room.maxPlayers;
+    return cars;
   }
 
   list(): RoomSummary[] {
@@ -139,10 +151,24 @@ export class Lobby {
     }
     if (request.creatorId !== undefined) {
       let created = 0;
-      for (const creator of this.creators.values()) if (creator === request.creatorId) created++;
+      let fromAddress = 0;
+      for (const creator of this.creators.values()) {
+        if (creator.id === request.creatorId) created++;
+        if (request.creatorAddress !== undefined && creator.address === request.creatorAddress) fromAddress++;
+      }
       if (created >= limits.maxRoomsPerPlayer) {
         throw new LobbyError(4005, `a player may have at most ${limits.maxRoomsPerPlayer} rooms open`);
       }
+      if (fromAddress >= limits.maxRoomsPerAddress) {
+        throw new LobbyError(4005, `one address may have at most ${limits.maxRoomsPerAddress} rooms open`);
+      }
+    }
+    const maxPlayers = Math.min(request.maxPlayers, limits.maxPlayersPerRoom);
+    if (this.reservedCars + maxPlayers > limits.maxSimulatedCars) {
+      throw new LobbyError(
+        4005,
+        `the server simulates at most ${limits.maxSimulatedCars} cars and has ${limits.maxSimulatedCars - this.reservedCars} places left`,
+      );
     }
     const loaded = request.loadedRace ?? this.race(request.raceId || this.options.defaultRaceId);
     if (request.loadedRace) this.addRace(loaded);
@@ -159,7 +185,7 @@ export class Lobby {
       carSpecsHash,
       laps: request.laps,
       carModel: request.carModel,
-      maxPlayers: Math.min(request.maxPlayers, limits.maxPlayersPerRoom),
+      maxPlayers,
       bots: Math.min(request.bots, limits.maxPlayersPerRoom),
       seed: ((this.options.seed ?? 1) * 1_000_003 + id) >>> 0,
       snapshotEveryTicks: this.options.snapshotEveryTicks,
@@ -168,7 +194,9 @@ export class Lobby {
       persistent: request.persistent,
     });
     this.rooms.set(id, room);
-    if (request.creatorId !== undefined) this.creators.set(id, request.creatorId);
+    if (request.creatorId !== undefined) {
+      this.creators.set(id, { id: request.creatorId, address: request.creatorAddress });
+    }
     this.options.onRoomCreated(room);
     return room;
   }

@@ -34,6 +34,11 @@ export interface RoomLoopOptions {
   onTick?: (room: LoopRoom, milliseconds: number) => void;
   /** Called when a room drops ticks it could not catch up. */
   onDroppedTicks?: (room: LoopRoom, ticks: number) => void;
+  /**
+   * Called when a room's tick or flush threw (the server closes that room); without it the error
+   * goes on out of the loop. Either way the other rooms of the pass still tick.
+   */
+  onRoomError?: (room: LoopRoom, error: unknown) => void;
 }
 
 interface Scheduled {
@@ -50,6 +55,7 @@ export class RoomLoop {
   private readonly clock: () => number;
   private readonly onTick?: (room: LoopRoom, milliseconds: number) => void;
   private readonly onDroppedTicks?: (room: LoopRoom, ticks: number) => void;
+  private readonly onRoomError?: (room: LoopRoom, error: unknown) => void;
   private readonly rooms = new Map<number, Scheduled>();
   private timer: ReturnType<typeof setTimeout> | undefined;
   private running = false;
@@ -63,6 +69,7 @@ export class RoomLoop {
     clock = () => performance.now(),
     onTick,
     onDroppedTicks,
+    onRoomError,
   }: RoomLoopOptions = {}) {
     this.tickHz = tickHz;
     this.periodMs = 1000 / tickHz;
@@ -70,6 +77,7 @@ export class RoomLoop {
     this.clock = clock;
     this.onTick = onTick;
     this.onDroppedTicks = onDroppedTicks;
+    this.onRoomError = onRoomError;
     this.epoch = this.clock();
   }
 
@@ -147,6 +155,9 @@ export class RoomLoop {
       const started = this.clock();
       try {
         entry.room.tick();
+      } catch (error) {
+        if (!this.onRoomError) throw error;
+        this.onRoomError(entry.room, error);
       } finally {
         entry.ticksDone++;
         ran++;
@@ -159,7 +170,10 @@ export class RoomLoop {
     for (const [entry, tickMilliseconds] of ticked) {
       const started = this.clock();
       try {
-        entry.room.flush?.();
+        if (this.rooms.has(entry.room.id)) entry.room.flush?.();
+      } catch (error) {
+        if (!this.onRoomError) throw error;
+        this.onRoomError(entry.room, error);
       } finally {
         this.onTick?.(entry.room, tickMilliseconds + this.clock() - started);
       }

@@ -64,6 +64,11 @@ export interface RoomMember {
   onRoster(room: Room): void;
   /** The room is closing (server shutdown or empty). */
   onRoomClosed(room: Room, reason: string): void;
+  /**
+   * One of the calls above threw: the room goes on with its other members, and this one (its
+   * connection's error boundary) logs the error and closes its connection with 1011.
+   */
+  onFailure?(what: string, error: unknown): void;
 }
 
 export interface RoomOptions {
@@ -162,9 +167,12 @@ export class Room {
     this.balanceBots();
   }
 
-  /** A player took a car (or a spectator came). */
-  protected onJoin(_member: RoomMember, _carId: number | null): void {
-    this.broadcastRoster();
+  /**
+   * A player took a car (or a spectator came): the others get the new roster; the joiner gets its
+   * own after `joined` (docs/protocol.md), from its endpoint.
+   */
+  protected onJoin(member: RoomMember, _carId: number | null): void {
+    this.broadcastRoster(member);
   }
 
   /** A player's car left the race. */
@@ -186,7 +194,8 @@ export class Room {
 
   /** The room closes. */
   protected onDispose(reason: string): void {
-    for (const member of this.members) member.onRoomClosed(this, reason);
+    for (const member of this.members)
+      this.tell(member, 'onRoomClosed', () => member.onRoomClosed(this, reason));
     this.members.clear();
   }
 
@@ -241,17 +250,34 @@ export class Room {
   }
 
   /** Adds a member that receives snapshots; with a name, also gives it a car (returns its id). */
+  /**
+   * Adds a member that receives snapshots; with a name, also gives it a car (returns its id). Atomic:
+   * when adding the car or rebalancing the bots throws, the room is as before and the error goes on.
+   */
   join(member: RoomMember, driver?: { name: string }): number | null {
     if (this.disposed) throw new Error(`room ${this.id} is closed`);
+    if (this.members.has(member)) throw new Error(`room ${this.id}: this member is in the room already`);
+    if (driver && !this.hasPlace()) return null;
     let carId: number | null = null;
-    if (driver) {
-      if (!this.hasPlace()) return null;
-      carId = this.addCarSlot(driver.name, false);
-      this.balanceBots();
-    } else {
-      this.spectators++;
+    try {
+      if (driver) {
+        carId = this.addCarSlot(driver.name, false);
+        this.balanceBots();
+      } else {
+        this.spectators++;
+      }
+      this.members.add(member);
+    } catch (error) {
+      this.members.delete(member);
+      if (carId !== null) {
+        this.slots.delete(carId);
+        if (this.world.car(carId)) this.world.removeCar(carId);
+        this.balanceBots();
+      } else if (!driver) {
+        this.spectators--;
+      }
+      throw error;
     }
-    this.members.add(member);
     this.onJoin(member, carId);
     return carId;
   }
@@ -421,7 +447,9 @@ export class Room {
     if (this.disposed) return;
     for (const { state, events } of queued) {
       const frames = new SnapshotFrames(state, events);
-      for (const member of this.members) member.onSnapshot(this, state, events, frames);
+      for (const member of this.members) {
+        this.tell(member, 'onSnapshot', () => member.onSnapshot(this, state, events, frames));
+      }
     }
   }
 
@@ -512,8 +540,20 @@ export class Room {
     this.broadcastRoster();
   }
 
-  private broadcastRoster(): void {
-    for (const member of this.members) member.onRoster(this);
+  /** Every member (but `except`) gets the roster; one member's failure does not stop the others'. */
+  private broadcastRoster(except?: RoomMember): void {
+    for (const member of this.members) {
+      if (member !== except) this.tell(member, 'onRoster', () => member.onRoster(this));
+    }
+  }
+
+  /** Calls one member; a throw is that member's failure (its connection closes), never the room's. */
+  private tell(member: RoomMember, what: string, call: () => void): void {
+    try {
+      call();
+    } catch (error) {
+      member.onFailure?.(what, error);
+    }
   }
 }
 
