@@ -127,7 +127,7 @@ describe('finding 3: names that grow under NFC normalisation', () => {
 describe('the error boundary', () => {
   /** The core World, except that a car named "Boom" cannot be added and step throws once `failAt` is set. */
   const fragile = { failStep: false };
-  const fragileWorld: Parameters<typeof startTestServer>[0]['createWorld'] = (options) => {
+  const fragileWorld: WorldFactory = (options) => {
     const world = new World({ ...options, countdownTicks: 30 });
     const addCar = world.addCar.bind(world);
     const step = world.step.bind(world);
