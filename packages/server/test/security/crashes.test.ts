@@ -1,6 +1,7 @@
 import { World } from '@nvmc/core';
 import { afterEach, describe, expect, it } from 'vitest';
 import type { WebSocket } from 'ws';
+import type { WorldFactory } from '../../src/rooms/room';
 import { closeCode, playerInRoom, rawSocket } from '../helpers/sockets';
 import { startTestServer } from '../helpers/test-server';
 import { V2TestClient } from '../helpers/v2-test-client';
