@@ -151,6 +151,7 @@ export async function createGameServer({
         multiplayer.close(code);
         // Let the close frames go out before the sockets are cut.
         await new Promise((done) => setTimeout(done, 50));
+        multiplayer.terminate();
       }
       await new Promise<void>((closed) => {
         http.close(() => closed());

@@ -66,6 +66,8 @@ export interface Multiplayer {
   readonly connectionCount: number;
   /** Closes every room and socket with `code` (1001 "going away" on shutdown). */
   close(code?: number, reason?: string): void;
+  /** Cuts the sockets still open after `close` (a peer that does not read never completes the close handshake). */
+  terminate(): void;
 }
 
 const defaultWorld: WorldFactory = ({ race, seed, laps, carModel }) =>
@@ -277,6 +279,9 @@ export function attachMultiplayer(http: Server, options: MultiplayerOptions): Mu
       response.writeHead(200, { 'content-type': 'text/plain; version=0.0.4; charset=utf-8' });
       response.end(metrics.render());
       return true;
+    },
+    terminate() {
+      for (const session of sessions) session.socketConnection.socket.terminate();
     },
     close(code = 1001, reason = 'server shutting down') {
       if (closing) return;

@@ -27,8 +27,13 @@ export class Connection {
   closed = false;
   /** Heartbeat: pings sent in a row that no pong answered. */
   missedPongs = 0;
-  /** Heartbeat: a ping is out and no pong has answered it (an unsolicited pong counts for nothing). */
-  private awaitingPong = false;
+  /**
+   * Heartbeat: the payload of the ping that is out and unanswered (null: none). Only a pong echoing
+   * it counts (RFC 6455 §5.5.3): unsolicited pongs, which a client that never reads can send at
+   * will, keep no one alive.
+   */
+  private pingPayload: Buffer | null = null;
+  private pingsSent = 0;
   /** Resources served so far (bounded by `maxResourceRequests`). */
   resourcesServed = 0;
   /** Messages dropped because the socket was backed up. */
@@ -45,18 +50,21 @@ export class Connection {
     readonly address = '',
   ) {
     this.bucket = new TokenBucket(limits.messagesPerSecond, limits.messageBurst, performance.now());
-    socket.on('pong', () => {
-      if (!this.awaitingPong) return;
-      this.awaitingPong = false;
+    socket.on('pong', (data: Buffer) => {
+      if (this.pingPayload === null || !this.pingPayload.equals(data)) return;
+      this.pingPayload = null;
       this.missedPongs = 0;
     });
   }
 
   /** The heartbeat's ping: counts the previous one as missed when no pong answered it. */
   ping(): void {
-    if (this.awaitingPong) this.missedPongs++;
-    this.awaitingPong = true;
-    this.socket.ping();
+    if (this.pingPayload !== null) this.missedPongs++;
+    const payload = Buffer.alloc(8);
+    payload.writeUInt32BE(this.id >>> 0, 0);
+    payload.writeUInt32BE(++this.pingsSent >>> 0, 4);
+    this.pingPayload = payload;
+    this.socket.ping(payload);
   }
 
   /**
@@ -146,5 +154,10 @@ export class Connection {
     this.closed = true;
     // Close reasons are limited to 123 bytes by the WebSocket protocol.
     this.socket.close(code, cutToUtf8Bytes(reason, 120));
+    if (code === closeCodes.policy) {
+      // The close frame waits behind what is queued; a client that does not read gets a second to
+      // take it, then the socket (and its megabytes) goes, not after ws's 30 s close timeout.
+      setTimeout(() => this.socket.terminate(), 1000).unref();
+    }
   }
 }

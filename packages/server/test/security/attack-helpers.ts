@@ -1,6 +1,8 @@
 import { randomBytes } from 'node:crypto';
 import { connect, type Socket } from 'node:net';
+import { type ClientMessage, decodeServerMessage, encodeClientMessage, type ServerMessage } from '@nvmc/core';
 import { expect } from 'vitest';
+import WebSocket from 'ws';
 import type { V2TestClient } from '../helpers/v2-test-client';
 
 /**
@@ -153,3 +155,78 @@ export async function keepsReceivingSnapshots(
   expect(ticks.length).toBeGreaterThanOrEqual(count);
   for (let i = 1; i < ticks.length; i++) expect(ticks[i] - ticks[i - 1]).toBe(everyTicks);
 }
+
+/**
+ * A protocol v2 client from any loopback address (`localAddress`), for the per-address tests: it
+ * never acknowledges snapshots (so every snapshot is full and decodes alone) and keeps every message.
+ */
+export class AddressClient {
+  readonly received: ServerMessage[] = [];
+  readonly closed: Promise<number>;
+  private constructor(readonly socket: WebSocket) {
+    socket.on('message', (data: Buffer) => this.received.push(decodeServerMessage(new Uint8Array(data))));
+    this.closed = new Promise((done) => socket.on('close', (code) => done(code)));
+  }
+
+  static async hello(url: string, localAddress: string, name = 'Attacker'): Promise<AddressClient> {
+    const socket = new WebSocket(url, { localAddress });
+    socket.on('error', () => {});
+    await new Promise<void>((open, fail) => {
+      socket.once('open', () => open());
+      socket.once('unexpected-response', (_request, response) =>
+        fail(new Error(`HTTP ${response.statusCode}`)),
+      );
+      socket.once('error', fail);
+    });
+    const client = new AddressClient(socket);
+    client.send({ type: 'hello', protocol: 2, name });
+    await client.next('welcome');
+    return client;
+  }
+
+  send(message: ClientMessage): void {
+    if (this.socket.readyState === WebSocket.OPEN) this.socket.send(encodeClientMessage(message));
+  }
+
+  /** The first message of `type` after `from` (an index into `received`), waiting for it if needed. */
+  async next<T extends ServerMessage['type']>(
+    type: T,
+    from = 0,
+    timeoutMs = 5000,
+  ): Promise<Extract<ServerMessage, { type: T }>> {
+    const started = Date.now();
+    for (;;) {
+      const found = this.received.slice(from).find((m) => m.type === type);
+      if (found) return found as Extract<ServerMessage, { type: T }>;
+      if (Date.now() - started > timeoutMs) throw new Error(`timed out waiting for ${type}`);
+      await new Promise((done) => setTimeout(done, 5));
+    }
+  }
+
+  /** Sends `message` and waits for the first answer of one of `types` to it. */
+  async ask(message: ClientMessage, ...types: ServerMessage['type'][]): Promise<ServerMessage> {
+    const from = this.received.length;
+    this.send(message);
+    const started = Date.now();
+    for (;;) {
+      const found = this.received.slice(from).find((m) => types.includes(m.type));
+      if (found) return found;
+      if (Date.now() - started > 5000) throw new Error(`no ${types.join('/')} answer`);
+      await new Promise((done) => setTimeout(done, 5));
+    }
+  }
+
+  close(): void {
+    this.socket.close();
+  }
+}
+
+export const createRoomMessage = (maxPlayers = 8, bots = 2): ClientMessage => ({
+  type: 'createRoom',
+  name: '',
+  raceId: 'city',
+  laps: 1,
+  carModel: 'arcade',
+  maxPlayers,
+  bots,
+});
