@@ -141,7 +141,14 @@ async function trial(clients: number, settleMs = SETTLE_MS): Promise<Trial> {
       racesDir,
       log: silentLogger,
       rates: { tickHz: TICK_HZ, snapshotHz: SNAP_HZ },
-      limits: { maxConnections: 5000, maxRooms: 1000 },
+      // Every bot client connects from loopback: the per-address caps (issue 20) would stop them at 32.
+      limits: {
+        maxConnections: 5000,
+        maxRooms: 1000,
+        maxSocketsPerAddress: 5000,
+        maxConnectionsPerAddress: 5000,
+        maxSimulatedCars: 8000,
+      },
       createWorld: ({ race, seed, laps, carModel }) =>
         new World({ race, seed, laps, carModel, countdownTicks: COUNTDOWN_TICKS }),
       onRoomTick: (_room, ms) => {

@@ -19,9 +19,17 @@ export const usage = `Usage: nvmc <command> [options]
 
 Commands:
   start [--port N] [--host H] [--rebuild] [--v1-race FILE] [--snapshot-hz N] [--bots N]
+        [--tls-cert FILE --tls-key FILE] [--metrics-port N [--metrics-host H]]
+        [--allowed-origins LIST] [--source-maps] [--max-per-address N]
                                        build the client if missing and serve the game and its rooms
-                                       (/ws protocol v2, /nvmc the book's v1; PORT also works;
-                                       --bots: bots filling each room's empty places, default 3)
+                                       (/ws protocol v2, / and /nvmc the book's v1; PORT also works;
+                                       --bots: bots filling each room's empty places, default 3;
+                                       --tls-cert/--tls-key: HTTPS and wss://; --metrics-port: /metrics
+                                       there (host default 127.0.0.1) instead of the game port;
+                                       --allowed-origins: comma-separated origins besides the server's
+                                       own and localhost whose pages may connect; --source-maps: serve
+                                       the client's *.map files; --max-per-address: WebSocket
+                                       connections one IP address may hold, default 32)
   validate FILE…                       check race files (book format or nvmc-race/2): one JSON line per
                                        valid file on stdout, "error: FILE: PATH: REASON" on stderr
   convert IN --to v2|book -o OUT [--style js|json]

@@ -64,6 +64,8 @@ export interface Multiplayer {
   metricsHandler: RequestHandler;
   /** Live connections of both protocols. */
   readonly connectionCount: number;
+  /** The live connections' socket state (for audits and tests: queued bytes, ids, addresses). */
+  connections(): Connection[];
   /** Closes every room and socket with `code` (1001 "going away" on shutdown). */
   close(code?: number, reason?: string): void;
   /** Cuts the sockets still open after `close` (a peer that does not read never completes the close handshake). */
@@ -274,6 +276,7 @@ export function attachMultiplayer(http: Server, options: MultiplayerOptions): Mu
     get connectionCount() {
       return sessions.size;
     },
+    connections: () => [...sessions].map((session) => session.socketConnection),
     metricsHandler: (request, response) => {
       if (requestPath(request.url) !== '/metrics') return false;
       response.writeHead(200, { 'content-type': 'text/plain; version=0.0.4; charset=utf-8' });

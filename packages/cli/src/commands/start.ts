@@ -12,9 +12,11 @@ import {
 import { UsageError } from '../usage-error';
 
 /**
- * `nvmc start [--port N] [--host H] [--rebuild] [--v1-race FILE] [--snapshot-hz N] [--bots N]`:
- * build the client if missing and serve the game and its rooms (/ws, /nvmc) on one port. SIGTERM
- * and SIGINT close every room and socket with close code 1001 ("going away") before exiting.
+ * `nvmc start [--port N] [--host H] [--rebuild] [--v1-race FILE] [--snapshot-hz N] [--bots N]
+ * [--tls-cert FILE --tls-key FILE] [--metrics-port N [--metrics-host H]] [--allowed-origins LIST]
+ * [--source-maps] [--max-per-address N]`: build the client if missing and serve the game and its rooms (/ws, /nvmc and /)
+ * on one port, over HTTPS/wss when given a certificate. SIGTERM and SIGINT close every room and
+ * socket with close code 1001 ("going away") before exiting.
  */
 export async function run(args: string[]): Promise<number> {
   let values: {
@@ -24,6 +26,13 @@ export async function run(args: string[]): Promise<number> {
     'v1-race'?: string;
     'snapshot-hz'?: string;
     bots?: string;
+    'tls-cert'?: string;
+    'tls-key'?: string;
+    'metrics-port'?: string;
+    'metrics-host'?: string;
+    'allowed-origins'?: string;
+    'source-maps'?: boolean;
+    'max-per-address'?: string;
   };
   try {
     ({ values } = parseArgs({
@@ -35,6 +44,13 @@ export async function run(args: string[]): Promise<number> {
         'v1-race': { type: 'string' },
         'snapshot-hz': { type: 'string' },
         bots: { type: 'string' },
+        'tls-cert': { type: 'string' },
+        'tls-key': { type: 'string' },
+        'metrics-port': { type: 'string' },
+        'metrics-host': { type: 'string' },
+        'allowed-origins': { type: 'string' },
+        'source-maps': { type: 'boolean' },
+        'max-per-address': { type: 'string' },
       },
       strict: true,
       allowPositionals: false,
@@ -48,6 +64,28 @@ export async function run(args: string[]): Promise<number> {
   // give their places up as players join.
   const bots = parseInteger(values.bots ?? '3', '--bots', 0, 16);
   const v1Race = values['v1-race'] ? loadV1Race(values['v1-race']) : undefined;
+  const tls = loadTls(values['tls-cert'], values['tls-key']);
+  if (values['metrics-host'] && !values['metrics-port']) {
+    throw new UsageError('--metrics-host needs --metrics-port');
+  }
+  const metricsAddress = values['metrics-port']
+    ? {
+        port: parsePort(values['metrics-port'], '--metrics-port'),
+        host: values['metrics-host'] ?? '127.0.0.1',
+      }
+    : undefined;
+  // WebSocket connections one IP address may hold (TCP connections: twice that): raise it behind a
+  // reverse proxy, where every client has the proxy's address, or for `nvmc bots` on the same machine.
+  const perAddress = values['max-per-address']
+    ? parseInteger(values['max-per-address'], '--max-per-address', 1, 100_000)
+    : undefined;
+  const limits = perAddress
+    ? { maxSocketsPerAddress: perAddress, maxConnectionsPerAddress: 2 * perAddress }
+    : undefined;
+  const allowedOrigins = values['allowed-origins']
+    ?.split(',')
+    .map((origin) => origin.trim())
+    .filter((origin) => origin.length > 0);
   const clientDir = await ensureClientBuilt({ force: values.rebuild, log: (line) => console.log(line) });
   let server: Awaited<ReturnType<typeof createGameServer>>;
   try {
@@ -56,13 +94,25 @@ export async function run(args: string[]): Promise<number> {
       host: values.host ?? '0.0.0.0',
       clientDir,
       racesDir,
-      multiplayer: { racesDir, v1Race, bots, rates: { snapshotHz }, openV1Room: true },
+      tls,
+      metricsAddress,
+      sourceMaps: values['source-maps'] ?? false,
+      multiplayer: {
+        racesDir,
+        v1Race,
+        bots,
+        rates: { snapshotHz },
+        openV1Room: true,
+        allowedOrigins,
+        limits,
+      },
     });
   } catch (error) {
     if (error instanceof RangeError) throw new UsageError(error.message);
     throw error;
   }
-  console.log(`EnvyMyCar is running at ${server.url} (protocol v2 on /ws, the book's v1 on /nvmc)`);
+  console.log(`EnvyMyCar is running at ${server.url} (protocol v2 on /ws, the book's v1 on / and /nvmc)`);
+  if (server.metricsUrl) console.log(`Metrics at ${server.metricsUrl}`);
   closeOnSignals(server);
   return -1;
 }
@@ -86,6 +136,20 @@ function loadV1Race(file: string): LoadedRace {
   } catch (error) {
     throw new UsageError(`--v1-race: ${file}: ${(error as Error).message}`);
   }
+}
+
+/** The certificate and key of `--tls-cert`/`--tls-key` (both or neither). */
+function loadTls(certFile: string | undefined, keyFile: string | undefined) {
+  if (!certFile && !keyFile) return undefined;
+  if (!certFile || !keyFile) throw new UsageError('--tls-cert and --tls-key go together');
+  const read = (file: string, flag: string) => {
+    try {
+      return readFileSync(file);
+    } catch (error) {
+      throw new UsageError(`${flag}: cannot read ${file}: ${(error as Error).message}`);
+    }
+  };
+  return { cert: read(certFile, '--tls-cert'), key: read(keyFile, '--tls-key') };
 }
 
 function parseInteger(text: string, source: string, min: number, max: number): number {

@@ -18,6 +18,8 @@ export interface RawPeer {
   /** Resolves when the received bytes pass `test` (or rejects after `timeoutMs`, to catch a hang). */
   until(test: (bytes: Buffer) => boolean, timeoutMs?: number): Promise<Buffer>;
   closed: Promise<void>;
+  /** True once the connection has closed. */
+  isClosed(): boolean;
 }
 
 /** A TCP connection to the server, optionally from another loopback address (127.0.0.2, …). */
@@ -31,7 +33,13 @@ export function rawPeer(port: number, localAddress?: string): Promise<RawPeer> {
       for (const wake of waiters) wake();
     });
     socket.on('error', () => {});
-    const closed = new Promise<void>((done) => socket.on('close', () => done()));
+    let hasClosed = false;
+    const closed = new Promise<void>((done) =>
+      socket.on('close', () => {
+        hasClosed = true;
+        done();
+      }),
+    );
     const received = () => Buffer.concat(chunks);
     const until = (test: (bytes: Buffer) => boolean, timeoutMs = 5000) =>
       new Promise<Buffer>((done, fail) => {
@@ -52,7 +60,7 @@ export function rawPeer(port: number, localAddress?: string): Promise<RawPeer> {
         if (!check()) waiters.push(wake);
         socket.once('close', () => setTimeout(wake, 0));
       });
-    socket.once('connect', () => resolve({ socket, received, until, closed }));
+    socket.once('connect', () => resolve({ socket, received, until, closed, isClosed: () => hasClosed }));
     socket.once('error', reject);
   });
 }

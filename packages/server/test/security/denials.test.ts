@@ -141,13 +141,21 @@ describe('finding 5: idle TCP connections', () => {
   });
 
   it('caps the HTTP server connections (maxConnections); /healthz answers once the idle ones are gone', async () => {
-    server = await startTestServer({ limits: { maxHttpConnections: 6, firstRequestTimeoutMs: 300 } });
+    server = await startTestServer({ limits: { maxHttpConnections: 6, firstRequestTimeoutMs: 60_000 } });
     const { client: bystander } = await playerInRoom(server, 'Bystander'); // one of the six
     const held = await Promise.all(Array.from({ length: 5 }, () => rawPeer(server!.port)));
     const refused = await rawPeer(server.port);
-    await refused.closed; // Node closes a connection over maxConnections at once
+    // Node closes a connection over maxConnections at once (the first-request timeout is a minute).
+    await refused.until(() => refused.isClosed(), 5000);
     expect(refused.received().length).toBe(0);
-    await Promise.all(held.map((peer) => peer.closed)); // …and the silent ones time out
+    expect(held.filter((peer) => peer.isClosed())).toEqual([]);
+    for (const peer of held) peer.socket.destroy();
+    await Promise.all(held.map((peer) => peer.closed));
+    // The server has seen them go (only the bystander's connection is left) before /healthz connects.
+    for (let count = 6; count > 1; ) {
+      count = await new Promise<number>((done) => server!.http.getConnections((_error, n) => done(n)));
+      await new Promise((done) => setTimeout(done, 10));
+    }
     expect((await healthz(server.port)).ok).toBe(true);
     await keepsReceivingSnapshots(bystander);
     bystander.close();
