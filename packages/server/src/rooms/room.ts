@@ -312,8 +312,9 @@ export class Room {
 
   /** A player's car leaves the race for good. */
   removeCar(carId: number): void {
-    if (this.disposed || !this.slots.delete(carId)) return;
+    if (this.disposed || !this.slots.has(carId)) return;
     this.world.removeCar(carId);
+    this.slots.delete(carId);
     this.balanceBots();
     this.onLeave(carId);
   }
@@ -513,8 +514,9 @@ export class Room {
     while (bots > wanted) {
       const last = [...this.slots.values()].reverse().find((slot) => slot.bot);
       if (!last) break;
-      this.slots.delete(last.carId);
+      // The World first: if it throws, the slot and the car are both still there (join rolls back).
       this.world.removeCar(last.carId);
+      this.slots.delete(last.carId);
       bots--;
     }
     while (bots < wanted) {

@@ -127,11 +127,12 @@ describe('finding 3: names that grow under NFC normalisation', () => {
 
 describe('the error boundary', () => {
   /** The core World, except that a car named "Boom" cannot be added and step throws once `failAt` is set. */
-  const fragile = { failStep: false };
+  const fragile = { failStep: false, failNextRemove: false };
   const fragileWorld: WorldFactory = (options) => {
     const world = new World({ ...options, countdownTicks: 30 });
     const addCar = world.addCar.bind(world);
     const step = world.step.bind(world);
+    const removeCar = world.removeCar.bind(world);
     return Object.assign(world, {
       addCar: (car: Parameters<World['addCar']>[0]) => {
         if (car.name === 'Boom') throw new Error('addCar refused in this test');
@@ -140,6 +141,13 @@ describe('the error boundary', () => {
       step: () => {
         if (fragile.failStep) throw new Error('step failed in this test');
         step();
+      },
+      removeCar: (id: number) => {
+        if (fragile.failNextRemove) {
+          fragile.failNextRemove = false;
+          throw new Error('removeCar failed once in this test');
+        }
+        removeCar(id);
       },
     });
   };
@@ -156,6 +164,39 @@ describe('the error boundary', () => {
       before,
     );
     expect((await healthz(server.port)).ok).toBe(true);
+    await keepsReceivingSnapshots(bystander);
+    bystander.close();
+  });
+
+  it('rolls a join back when making room for the new car throws (the bot it replaces cannot leave)', async () => {
+    server = await startTestServer({ createWorld: fragileWorld });
+    const { client: bystander } = await V2TestClient.hello(server.wsUrl, 'Bystander');
+    bystander.send({
+      type: 'createRoom',
+      name: '',
+      raceId: 'city',
+      laps: 1,
+      carModel: 'arcade',
+      maxPlayers: 2,
+      bots: 1,
+    });
+    const joined = await bystander.next('joined');
+    const room = server.multiplayer!.context.lobby.find(joined.roomId)!;
+    const before = {
+      cars: room.cars().map((car) => car.id),
+      roster: room.roster(),
+      members: room.memberCount,
+    };
+    expect(before.cars.length).toBe(2); // the bystander and one bot
+    const { client: joiner } = await V2TestClient.hello(server.wsUrl, 'Joiner');
+    fragile.failNextRemove = true; // the bot giving its place up throws, after the joiner's car was added
+    joiner.send({ type: 'joinRoom', roomId: joined.roomId, spectate: false });
+    expect((await joiner.closed).code).toBe(1011);
+    expect({
+      cars: room.cars().map((car) => car.id),
+      roster: room.roster(),
+      members: room.memberCount,
+    }).toEqual(before);
     await keepsReceivingSnapshots(bystander);
     bystander.close();
   });
