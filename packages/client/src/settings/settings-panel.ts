@@ -8,7 +8,9 @@ import { type SettingName, type Settings, settingsShownIn, specOf } from './sett
  * Changing the chapter loads that chapter's preset and rebuilds the panel with its switches.
  * This is the one settings file that touches the DOM.
  *
- * Ownership: the panel keeps its own copy of the settings and hands a fresh object to `onChange`.
+ * Ownership: the panel keeps one settings object of its own, which every lil-gui controller is bound
+ * to for the panel's whole life: `set()` and a chapter change copy new values into that object (never
+ * replace it), so a controller always reads and writes the settings in use. `onChange` gets a fresh copy.
  */
 
 export interface SettingsPanelOptions {
@@ -23,7 +25,8 @@ export interface SettingsPanelOptions {
 
 export class SettingsPanel {
   private gui: GUI;
-  private values: Settings;
+  /** The object every controller is bound to: only ever written into, never replaced. */
+  private readonly values: Settings;
   private readonly options: SettingsPanelOptions;
 
   constructor(settings: Settings, options: SettingsPanelOptions = {}) {
@@ -40,7 +43,7 @@ export class SettingsPanel {
   /** Shows new settings (from keys, the HUD menu or the URL), rebuilding if the chapter changed. */
   set(settings: Settings): void {
     const chapterChanged = settings.chapter !== this.values.chapter;
-    this.values = { ...settings };
+    Object.assign(this.values, settings);
     if (chapterChanged) this.rebuild();
     else for (const controller of this.gui.controllersRecursive()) controller.updateDisplay();
   }
@@ -50,16 +53,18 @@ export class SettingsPanel {
     this.gui.destroy();
   }
 
+  /** A new chapter's switches, in a panel left open or folded as the learner had it. */
   private rebuild(): void {
+    const closed = this.gui._closed;
     this.gui.destroy();
-    this.gui = this.build();
+    this.gui = this.build(closed);
   }
 
-  private build(): GUI {
+  private build(closed = this.options.closed ?? false): GUI {
     const { container, title = 'Settings' } = this.options;
     const gui = new GUI({ title, ...(container ? { container } : {}) });
     for (const name of settingsShownIn(this.values.chapter)) this.addControl(gui, name);
-    if (this.options.closed) gui.close();
+    if (closed) gui.close();
     return gui;
   }
 
@@ -77,7 +82,7 @@ export class SettingsPanel {
     controller.onChange(() => {
       if (name === 'chapter') {
         // A new chapter starts from its preset, and shows its own switches.
-        this.values = presetSettings(this.values.chapter);
+        Object.assign(this.values, presetSettings(this.values.chapter));
         this.rebuild();
       }
       this.options.onChange?.({ ...this.values });
