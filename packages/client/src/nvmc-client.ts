@@ -1,8 +1,8 @@
 /**
- * The book's client shape, kept for learners (issue 5, "Client lifecycle"). Every client of the book
- * ("Introduction to Computer Graphics: A Practical Learning Approach", Ganovelli, Corsini, Pattanaik,
- * Di Benedetto; chapter 2 onwards, e.g. Listing 4.2) is one object, `NVMCClient`, whose handlers the
- * framework calls:
+ * The book's client shape, kept for learners (docs/chapters.md, "Writing a client"). Every client of
+ * the book ("Introduction to Computer Graphics: A Practical Learning Approach", Ganovelli, Corsini,
+ * Pattanaik, Di Benedetto; chapter 2 onwards, e.g. Listing 4.2) is one object, `NVMCClient`, whose
+ * handlers the framework calls:
  *
  *   NVMCClient.onInitialize = function () { var gl = this.ui.gl; NVMC.log("…"); … };
  *   NVMCClient.onKeyDown = function (keyCode, event) { this.carMotionKey[keyCode] && …(true); };

@@ -1,6 +1,6 @@
 /**
  * Runs a book-style client (`?client=<name>`) in the page on a session, instead of the app's
- * renderer: `NvmcClientHost` calls the client's handlers (issue 5, "Client lifecycle"), this file adds
+ * renderer: `NvmcClientHost` calls the client's handlers (docs/chapters.md, "Writing a client"), this file adds
  * what the book's framework did around them: the session's clock advanced in fixed ticks each
  * animation frame, the canvas's drawing buffer kept at its size on the page, and the test hook's
  * ready / state / frames / setTime.

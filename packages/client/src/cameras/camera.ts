@@ -52,7 +52,7 @@ export const defaultFovY = Math.PI / 3;
 
 /**
  * What the perspective cameras share: a symmetric perspective projection with a vertical field of
- * view (book §4.x, perspective projection), held keys, and no reaction to input unless overridden.
+ * view (book 4.6.2.1 Perspective Projection), held keys, and no reaction to input unless overridden.
  */
 export abstract class PerspectiveCamera implements Camera {
   abstract readonly name: string;

@@ -22,10 +22,11 @@ export interface ChaseOptions extends PerspectiveOptions {
 }
 
 /**
- * The book's Chase camera (book §4.x, client 4.1): above and behind the car, looking at it. The
- * book's camera is rigidly attached to the car's frame; ours lags behind in heading only, with an
- * exponential follow that does not depend on the frame rate, so turns read as turns while the
- * distance to the car never changes (no lag on straights, however fast the car goes).
+ * The book's Chase camera (book 4.10.1 Upgrade Your Client: Add the View from above and behind,
+ * client 4.1): above and behind the car, looking at it. The book's camera is rigidly attached to
+ * the car's frame; ours lags behind in heading only, with an exponential follow that does not
+ * depend on the frame rate, so turns read as turns while the distance to the car never changes (no
+ * lag on straights, however fast the car goes).
  */
 export class ChaseCamera extends PerspectiveCamera {
   readonly name = 'chase';

@@ -24,10 +24,11 @@ export const observerModeKey = 'KeyT';
 const moveKeys = new Set(['KeyW', 'KeyA', 'KeyS', 'KeyD']);
 
 /**
- * The book's Observer camera (book §4.x, client 4.2): a free eye. In fly mode W/S move along the view
- * direction, A/D sideways, and dragging turns the head (yaw about the world's up, pitch about the
- * eye's right). In trackball mode dragging turns the view about a point `orbitDistance` ahead with
- * the virtual trackball (`trackball.ts`), as if the world were grabbed and rolled.
+ * The book's Observer camera (book chapter 4, the observer camera of client 4.2): a free eye. In
+ * fly mode W/S move along the view direction, A/D sideways, and dragging turns the head (yaw about
+ * the world's up, pitch about the eye's right). In trackball mode dragging turns the view about a
+ * point `orbitDistance` ahead with the virtual trackball (`trackball.ts`), as if the world were
+ * grabbed and rolled.
  *
  * Both modes act on one pose (eye position and orientation) and the trackball's pivot is always the
  * point `orbitDistance` straight ahead, so switching modes never moves the view: nothing is converted.

@@ -21,10 +21,10 @@ export interface PhotographerOptions extends PerspectiveOptions {
 }
 
 /**
- * The book's Photographer camera (book §4.x, client 4.2): a person standing at the race's
- * `photoPosition`. Q and E raise and lower the eye within limits, dragging the mouse looks around,
- * L locks the view onto the car (it follows the car wherever it goes) and U unlocks it, keeping the
- * direction it had so the view does not jump.
+ * The book's Photographer camera (book chapter 4, the photographer view of client 4.2): a person
+ * standing at the race's `photoPosition`. Q and E raise and lower the eye within limits, dragging
+ * the mouse looks around, L locks the view onto the car (it follows the car wherever it goes) and U
+ * unlocks it, keeping the direction it had so the view does not jump.
  */
 export class PhotographerCamera extends PerspectiveCamera {
   readonly name = 'photographer';

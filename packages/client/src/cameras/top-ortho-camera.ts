@@ -24,7 +24,8 @@ const eyeClearance = 10;
  * The book's client 4.0 shows the race from above with an orthographic camera whose volume is the
  * bbox: on a window that is not square the picture stretches. The exercise asks to keep the aspect
  * ratio: we grow the volume along the window's longer side, so one metre is as many pixels across as
- * down and the whole bbox (plus a margin) stays in view at any aspect (book chapter 4, projections).
+ * down and the whole bbox (plus a margin) stays in view at any aspect (book 4.6.2.3 Orthographic
+ * Projection).
  *
  * Screen axes: x to the right, −z up (north up), seen from +y.
  */

@@ -1,12 +1,12 @@
 import { quat, type ReadonlyVec3, vec3 } from 'gl-matrix';
 
 /**
- * The virtual trackball (book §4.x, "Manipulating the view"): a mouse position is lifted onto a
- * surface in front of the viewer, and a drag from one point to another becomes the rotation that
- * carries the first lifted point onto the second. The surface is Bell's trackball: a sphere of
- * radius r near the centre, continued by the hyperbolic sheet z = r² / (2 d) further out, which meets
- * the sphere smoothly at d² = r²/2 so a drag never jumps when it leaves the sphere. Coordinates are
- * the viewer's (eye space): x right, y up, z towards the viewer.
+ * The virtual trackball (book chapter 4, the virtual trackball of the observer camera): a mouse
+ * position is lifted onto a surface in front of the viewer, and a drag from one point to another
+ * becomes the rotation that carries the first lifted point onto the second. The surface is Bell's
+ * trackball: a sphere of radius r near the centre, continued by the hyperbolic sheet z = r² / (2 d)
+ * further out, which meets the sphere smoothly at d² = r²/2 so a drag never jumps when it leaves
+ * the sphere. Coordinates are the viewer's (eye space): x right, y up, z towards the viewer.
  */
 
 export interface TrackballOptions {

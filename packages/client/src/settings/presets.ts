@@ -11,7 +11,7 @@ import {
 
 /**
  * Chapter presets: named settings, so `?chapter=4` shows the book's chapter-4 client and a learner
- * can walk through the book in one client (ARCHITECTURE.md, "Chapter presets"). A preset is the
+ * can walk through the book in one client (docs/chapters.md). A preset is the
  * default of every setting its chapter has introduced, the `before` value of every later one, and
  * the few values below that make the chapter's client what the book shows.
  */
@@ -19,36 +19,121 @@ import {
 export interface Preset {
   /** What the chapter's client shows. */
   title: string;
-  /** The book's clients the preset reproduces. */
+  /** The book's clients the preset reproduces (or how near it comes to them). */
   bookClients: string;
+  /**
+   * The book's sections the preset's techniques come from: a number and title from the book's table of
+   * contents or headings where we know it, else the chapter and the topic (never a made-up number).
+   */
+  sections: readonly string[];
+  /** The files a learner reads for this chapter, from the repository's root. */
+  sources: readonly string[];
   /** Values that differ from the settings' defaults (after `before` values of later chapters). */
   values: Partial<Settings>;
 }
 
+const client = 'packages/client/src';
+
+const chapter2: Omit<Preset, 'title' | 'bookClients' | 'values'> = {
+  sections: [
+    'chapter 2: the first WebGL program (a context, a vertex buffer, a shader program, one draw call)',
+  ],
+  sources: [
+    `${client}/gl/context.ts`,
+    `${client}/gl/buffer.ts`,
+    `${client}/gl/vertex-array.ts`,
+    `${client}/gl/program.ts`,
+    `${client}/render/passes/triangle-pass.ts`,
+  ],
+};
+
+const chapter3: Omit<Preset, 'title' | 'bookClients' | 'values'> = {
+  sections: [
+    'chapter 3: the track from its curbs, the buildings extruded from their outlines',
+    '3.9.2 Cone and 3.9.3 Cylinder: the trees and the lamps',
+    'chapter 5, the depth buffer: polygon offset keeps the wireframe over the fill',
+  ],
+  sources: [
+    'packages/scene/src/primitives/',
+    'packages/scene/src/race/',
+    `${client}/render/race-draw-items.ts`,
+    `${client}/render/gpu-mesh.ts`,
+    `${client}/render/passes/flat-pass.ts`,
+    `${client}/render/passes/wireframe-pass.ts`,
+    `${client}/render/draw-batch.ts`,
+  ],
+};
+
+const chapter4: Omit<Preset, 'title' | 'bookClients' | 'values'> = {
+  sections: [
+    '4.4.2 Hierarchies of Frames: the car on the matrix stack',
+    '4.6.1 Placing the View Reference Frame: lookAt',
+    '4.6.2.1 Perspective Projection and 4.6.2.3 Orthographic Projection',
+    '4.10.1 Upgrade Your Client: Add the View from above and behind (the chase camera)',
+    'chapter 4: the photographer and the observer with its virtual trackball (client 4.2)',
+  ],
+  sources: [
+    `${client}/render/math/matrix-stack.ts`,
+    `${client}/render/car-hierarchy.ts`,
+    `${client}/cameras/top-ortho-camera.ts`,
+    `${client}/cameras/chase-camera.ts`,
+    `${client}/cameras/photographer-camera.ts`,
+    `${client}/cameras/observer-camera.ts`,
+    `${client}/cameras/trackball.ts`,
+    `${client}/cameras/camera-rig.ts`,
+  ],
+};
+
+const chapter5: Omit<Preset, 'title' | 'bookClients' | 'values'> = {
+  sections: [
+    'chapter 5: hidden-surface removal with the depth buffer',
+    '5.5 Culling: back faces, and objects outside the view volume',
+    "chapter 5: the stencil buffer, the driver's cockpit (client 5.0)",
+    '5.3.2 Blending: the tinted band of the windshield',
+  ],
+  sources: [
+    `${client}/cameras/driver-camera.ts`,
+    `${client}/render/cockpit-shape.ts`,
+    `${client}/render/passes/cockpit-mask-pass.ts`,
+    `${client}/render/passes/cockpit-pass.ts`,
+    `${client}/render/scene-culler.ts`,
+    `${client}/render/culling/`,
+    `${client}/gl/gl-state.ts`,
+  ],
+};
+
 export const presets: Readonly<Record<Chapter, Preset>> = {
   '2': {
     title: 'The first client: a triangle',
-    bookClients: '2.0: a WebGL context and one triangle in clip space',
+    bookClients:
+      "none exactly: chapter 2's first WebGL program, one triangle in clip space. The book's client 2.0 " +
+      'drives a triangle-shaped car with W/A/S/D: open ?client=chapter3-top-view for that',
+    ...chapter2,
     values: {},
   },
   '3': {
     title: 'Primitives: the race built from curbs, extrusions, cylinders and cones, seen from above',
-    bookClients: '3.x: track from the curbs, buildings, trees and lamps from primitives',
+    bookClients: "chapter 3's clients: the track from the curbs, buildings, trees and lamps from primitives",
+    ...chapter3,
     values: {},
   },
   '4': {
     title: 'Transformations and cameras: the car hierarchy and the book cameras',
     bookClients: '4.0 top orthographic view; 4.1 chase camera; 4.2 photographer and observer',
+    ...chapter4,
     values: {},
   },
   '5': {
     title: 'Turning vertices into pixels: depth, culling, the cockpit',
     bookClients: "5.0 the driver's view with the cockpit in the stencil buffer",
+    ...chapter5,
     values: { camera: 'driver' },
   },
   full: {
     title: 'Everything built so far',
     bookClients: 'all of the above',
+    sections: [...chapter2.sections, ...chapter3.sections, ...chapter4.sections, ...chapter5.sections],
+    sources: [`${client}/settings/presets.ts`, `${client}/render/frame-plan.ts`],
     values: {},
   },
 };

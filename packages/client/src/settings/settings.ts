@@ -11,8 +11,7 @@
 import { cameraNames } from '../cameras/book-cameras';
 
 /**
- * The one settings object that holds every technique's switch and parameters (ARCHITECTURE.md,
- * "The renderer"): the renderer runs a pass only when its switch is on, the cameras take their
+ * The one settings object that holds every technique's switch and parameters: the renderer runs a pass only when its switch is on, the cameras take their
  * parameters from here, the settings panel shows it and the URL carries it.
  *
  * Each setting is described once — its kind, range or choices, default, label, the book chapter that
@@ -27,7 +26,10 @@ export type Chapter = (typeof chapters)[number];
 interface SettingCommon {
   /** Name in the settings panel. */
   label: string;
-  /** One sentence on what it does, with the book section. */
+  /**
+   * One sentence on what it does, with the book section: a number and title from the book's table of
+   * contents or headings where we know it, else the chapter and the topic (never a made-up number).
+   */
   help: string;
   /** The chapter whose client first has this switch; earlier chapters use `before`. */
   introducedIn: Chapter;
@@ -91,14 +93,14 @@ export const settingsSpec = {
   }),
   scene: choice(['triangle', 'race'] as const, {
     label: 'Scene',
-    help: 'The first client draws one triangle (book §2.x); from chapter 3 on, the race.',
+    help: 'Chapter 2 draws one triangle, the first WebGL program (book chapter 2); from chapter 3 on, the race.',
     introducedIn: '3',
     default: 'race',
     before: 'triangle',
   }),
   wireframe: toggle({
     label: 'Wireframe',
-    help: 'Edges over the filled triangles, pushed apart with polygon offset (book §3.x–4.x).',
+    help: 'Edges over the filled triangles, which polygon offset pushes back so the edges win the depth test (book chapter 5, the depth buffer).',
     introducedIn: '3',
     default: true,
     before: false,
@@ -112,28 +114,28 @@ export const settingsSpec = {
   }),
   treesAndLamps: toggle({
     label: 'Trees and lamps',
-    help: 'Trees and lamps built from primitives, cylinders and cones (book §3.x).',
+    help: 'Trees and lamps built from primitives, cylinders and cones (book 3.9.2 Cone, 3.9.3 Cylinder).',
     introducedIn: '3',
     default: true,
     before: false,
   }),
   carHierarchy: toggle({
     label: 'Car hierarchy',
-    help: 'The car as a hierarchy on the matrix stack: body, wheels spinning, front wheels steering (book §4.x).',
+    help: 'The car as a hierarchy on the matrix stack: body, wheels spinning, front wheels steering (book 4.4.2 Hierarchies of Frames).',
     introducedIn: '4',
     default: true,
     before: false,
   }),
   camera: choice(cameraNames, {
     label: 'Camera',
-    help: 'Top (4.0), chase (4.1), photographer and observer (4.2), driver (5.0), front (exercise); keys 1–6.',
+    help: 'Book clients: top (4.0, 4.6.2.3 Orthographic Projection), chase (4.1, 4.10.1), photographer and observer (4.2), driver (5.0), front (a chapter 4 exercise); keys 1–6.',
     introducedIn: '4',
     default: 'chase',
     before: 'top',
   }),
   fovDegrees: range({
     label: 'Field of view (°)',
-    help: 'Vertical field of view of the perspective cameras (book §4.x, projections).',
+    help: 'Vertical field of view of the perspective cameras (book 4.6.2.1 Perspective Projection).',
     introducedIn: '4',
     default: 60,
     min: 20,
@@ -158,48 +160,48 @@ export const settingsSpec = {
   }),
   depthTest: toggle({
     label: 'Depth test',
-    help: 'Hidden surfaces removed with the depth buffer (book §5.x); off, later triangles win.',
+    help: 'Hidden surfaces removed with the depth buffer (book chapter 5, hidden-surface removal); off, later triangles win.',
     introducedIn: '5',
     default: true,
     before: true,
   }),
   backFaceCulling: toggle({
     label: 'Back-face culling',
-    help: 'Triangles facing away from the eye are not rasterised (book §5.x).',
+    help: 'Triangles facing away from the eye are not rasterised (book 5.5 Culling).',
     introducedIn: '5',
     default: true,
     before: false,
   }),
   frustumCulling: toggle({
     label: 'Frustum culling',
-    help: 'Objects outside the view volume skipped with a hierarchy of bounding volumes (book §5.x).',
+    help: 'Objects outside the view volume skipped with a hierarchy of bounding volumes (book 5.5 Culling).',
     introducedIn: '5',
     default: true,
     before: false,
   }),
   cockpit: toggle({
     label: 'Cockpit',
-    help: "The driver's cockpit masked with the stencil buffer (book §5.x, client 5.0).",
+    help: "The driver's cockpit masked with the stencil buffer, its windshield band blended (book chapter 5, client 5.0; 5.3.2 Blending).",
     introducedIn: '5',
     default: true,
     before: false,
   }),
   inspector: choice(['none', 'depth', 'stencil', 'color'] as const, {
     label: 'Inspector',
-    help: 'Show an intermediate buffer picture-in-picture.',
+    help: 'Show an intermediate buffer picture-in-picture (depth, stencil or colour; not in the book).',
     introducedIn: '5',
     default: 'none',
   }),
   instancing: toggle({
     label: 'Instancing',
-    help: 'Each repeated mesh (trees, lamps, wheels, car bodies) drawn with one instanced call instead of one call per copy.',
+    help: 'Each repeated mesh (trees, lamps, wheels, car bodies) drawn with one instanced call instead of one call per copy (not in the book).',
     introducedIn: '3',
     default: true,
     before: true,
   }),
   frameGraph: toggle({
     label: 'Frame graph',
-    help: "List the frame's passes with what each reads and writes.",
+    help: "List the frame's passes with what each reads and writes (not in the book).",
     introducedIn: 'full',
     default: false,
   }),

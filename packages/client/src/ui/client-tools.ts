@@ -62,8 +62,8 @@ export interface RenderStatsReport extends FrameSummary {
 }
 
 /**
- * Everything around the picture that helps a player and a learner (issue 5, "Beyond the book's
- * clients"): the HUD with its frame graph and camera menu (H), the inspector's picture-in-picture (I),
+ * Everything around the picture that helps a player and a learner, beyond the book's
+ * clients: the HUD with its frame graph and camera menu (H), the inspector's picture-in-picture (I),
  * the screenshot key (P) and pause (Esc). The app calls `frameStart` and `frameEnd` around each
  * animation frame's simulation and drawing; the tools time them (CPU with performance.now, GPU with the
  * timer query where it exists) and update the HUD with the figures the host fills in.

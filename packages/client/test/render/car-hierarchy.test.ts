@@ -45,7 +45,7 @@ function expectClose(actual: ArrayLike<number>, expected: number[], digits = 6):
   });
 }
 
-describe('the car as a hierarchy on the matrix stack (book §4.x)', () => {
+describe('the car as a hierarchy on the matrix stack (book 4.4.2 Hierarchies of Frames)', () => {
   it('carries the model with the car frame: model forward (+z) is the car heading, the stack is left as found', () => {
     const yaw = 0.7;
     const { stack, body } = place({ position: [10, 0, -5], yaw, steer: 0, spin: 0 });
