@@ -19,7 +19,8 @@ export const usage = `Usage: nvmc <command> [options]
 
 Commands:
   start [--port N] [--host H] [--rebuild] [--v1-race FILE] [--snapshot-hz N] [--bots N]
-                                       build the client if missing and serve the game and its rooms
+                                       build the client if missing or older than its sources
+                                       (--rebuild: always) and serve the game and its rooms
                                        (/ws protocol v2, /nvmc the book's v1; PORT also works;
                                        --bots: bots filling each room's empty places, default 3)
   validate FILE…                       check race files (book format or nvmc-race/2): one JSON line per

@@ -22,11 +22,24 @@ import type { Settings } from './settings/settings';
 import { SettingsPanel } from './settings/settings-panel';
 import { readSettings, writeSettingsTo } from './settings/url-settings';
 import { installTestHook, type TestHookSource } from './test-hook';
+import { ChapterCard } from './ui/chapter-card';
 import { ClientTools } from './ui/client-tools';
 import { type ClientErrorKind, showErrorOverlay } from './ui/error-overlay';
 import { fillHudFigures } from './ui/hud-figures';
 import { LogPanel } from './ui/log-panel';
 import { parseClientParams } from './url-params';
+
+/** A repository viewer's address for the chapter card's source files (vite.config.ts, NVMC_SOURCE_URL). */
+declare const __NVMC_SOURCE_URL__: string;
+
+/** The page's localStorage, or null where the browser refuses it. */
+function pageStorage(): Storage | null {
+  try {
+    return window.localStorage;
+  } catch {
+    return null;
+  }
+}
 
 /** A start-up failure with the kind the error overlay shows. */
 class ClientFailure extends Error {
@@ -179,6 +192,12 @@ async function start(log: LogPanel): Promise<TestHookSource> {
   // Set once the app exists: the rig reports its first selection while the app is being made.
   let started: ClientApp | undefined;
   const panel = new SettingsPanel(settings, { closed: true, onChange: (next) => applySettings(next) });
+  // The chapter card (C): what this preset is, its book sections, keys, switches and source files.
+  const card = new ChapterCard(document, {
+    sourceBaseUrl: typeof __NVMC_SOURCE_URL__ === 'string' ? __NVMC_SOURCE_URL__ : '',
+    storage: pageStorage(),
+  });
+  card.showChapter(settings.chapter);
   const cameraRig = (shown: Race) =>
     new CameraRig(createBookCameras(shown, { fovY: (settings.fovDegrees * Math.PI) / 180 }), {
       transitionSeconds: settings.cameraTransitionSeconds,
@@ -269,6 +288,7 @@ async function start(log: LogPanel): Promise<TestHookSource> {
     app.setSettings(next);
     tools.hud.visible = next.hud;
     panel.set(next);
+    card.showChapter(next.chapter);
     const query = writeSettingsTo(new URLSearchParams(window.location.search), next);
     history.replaceState(null, '', query ? `?${query}` : window.location.pathname);
   }

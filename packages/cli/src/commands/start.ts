@@ -13,8 +13,8 @@ import { UsageError } from '../usage-error';
 
 /**
  * `nvmc start [--port N] [--host H] [--rebuild] [--v1-race FILE] [--snapshot-hz N] [--bots N]`:
- * build the client if missing and serve the game and its rooms (/ws, /nvmc) on one port. SIGTERM
- * and SIGINT close every room and socket with close code 1001 ("going away") before exiting.
+ * build the client if it is missing or older than its sources (`--rebuild`: always), and serve the
+ * game and its rooms (/ws, /nvmc) on one port. SIGTERM and SIGINT close every room and socket with close code 1001 ("going away") before exiting.
  */
 export async function run(args: string[]): Promise<number> {
   let values: {

@@ -1,6 +1,7 @@
 /**
  * The client's own keys (not the car's, not the cameras'): H, I, P, and Esc or the Pause key. Space
- * is the car's handbrake (input/keyboard.ts), so it does not pause.
+ * is the car's handbrake (input/keyboard.ts), so it does not pause. C, the chapter card, is the
+ * card's own (chapter-card.ts).
  */
 export type HotkeyAction = 'toggleHud' | 'cycleInspector' | 'screenshot' | 'togglePause';
 
@@ -31,6 +32,11 @@ function typingIn(target: EventTarget | null): boolean {
     element.tagName === 'SELECT' ||
     element.isContentEditable === true
   );
+}
+
+/** True when a key press is for the client's own keys: not typed into a field, not a browser shortcut. */
+export function isClientKey(event: KeyboardEvent): boolean {
+  return !typingIn(event.target) && !event.repeat && !event.ctrlKey && !event.metaKey && !event.altKey;
 }
 
 /** Listens for the hotkeys on a target (the window) and calls `onAction`; returns the detach function. */
