@@ -1,5 +1,6 @@
 import type { Page } from 'playwright-core';
 import { describe, expect, it } from 'vitest';
+import { bookClientNames } from '../../packages/client/src/book-clients';
 import { clientState, waitFrames } from './helpers/browser';
 import { useBrowser } from './helpers/browser-session';
 import { decodePng } from './helpers/golden';
@@ -33,6 +34,21 @@ function countColour(image: ReturnType<typeof decodePng>, rgb: number[]): number
 const bytes = (rgb: readonly number[]) => rgb.map((c) => Math.round(c * 255));
 
 describe("clients in the book's NVMCClient shape", () => {
+  // Every client listed in book-clients/index.ts, a learner's new one included.
+  for (const name of bookClientNames)
+    it(`${name} starts without an error and draws more than its clear colour, frame after frame`, async () => {
+      const { page, errors } = await browser.open({ ...size, query: { client: name } });
+      const state = await clientState(page);
+      expect(state.render.camera).toBe(`book:${name}`);
+      await waitFrames(page, 3);
+      const image = await canvasPixels(page);
+      const total = image.width * image.height;
+      const background = countColour(image, bytes((await clientState(page)).clearColor));
+      expect(total - background, 'pixels drawn over the clear colour').toBeGreaterThan(total * 0.002);
+      expect(errors).toEqual([]);
+      expect(await page.locator('#nvmc-error').count()).toBe(0);
+    });
+
   it('chapter2-triangle draws its triangle over its clear colour', async () => {
     const { page } = await browser.open({ ...size, query: { client: 'chapter2-triangle' } });
     const state = await clientState(page);
@@ -85,6 +101,32 @@ describe("clients in the book's NVMCClient shape", () => {
     expect(along, 'moved along its heading').toBeGreaterThan(0.9);
   });
 
+  it('chapter4-starter draws the cars on their wheels from behind the player, and W drives it', async () => {
+    const { page } = await browser.open({
+      ...size,
+      query: { client: 'chapter4-starter', countdown: 0, bots: 1 },
+    });
+    const start = await clientState(page);
+    const image = await canvasPixels(page);
+    // The player's car fills the middle of the view from 8 m behind it.
+    expect(countColour(image, bytes([1, 0.1, 0.1])), "the player's body").toBeGreaterThan(300);
+    expect(countColour(image, bytes([0.15, 0.15, 0.15])), 'its wheels').toBeGreaterThan(20);
+    expect(countColour(image, bytes([0.95, 0.95, 0.95])), 'the curbs').toBeGreaterThan(20);
+    await page.keyboard.down('w');
+    await page.waitForFunction(
+      ([x, z]) => {
+        const p = window.nvmc!.state().car.position;
+        return Math.hypot(p[0] - x, p[2] - z) > 3;
+      },
+      [start.car.position[0], start.car.position[2]],
+      waits,
+    );
+    await page.keyboard.up('w');
+    // The camera follows: the car is still in the middle of the picture.
+    const after = await canvasPixels(page);
+    expect(countColour(after, bytes([1, 0.1, 0.1])), "the player's body, followed").toBeGreaterThan(300);
+  });
+
   it('names the book clients when ?client= is not one of them', async () => {
     const { page } = await browser.open({ ...size, query: { client: 'teapot' }, waitReady: false });
     const failure = await page.evaluate(() =>
@@ -96,6 +138,6 @@ describe("clients in the book's NVMCClient shape", () => {
     expect(failure).toContain('?client="teapot"');
     const overlay = page.locator('#nvmc-error');
     await expect.poll(() => overlay.getAttribute('data-kind')).toBe('url');
-    expect(await overlay.textContent()).toContain('chapter2-triangle, chapter3-top-view');
+    expect(await overlay.textContent()).toContain(bookClientNames.join(', '));
   });
 });

@@ -1,7 +1,11 @@
+import { readdirSync } from 'node:fs';
+import { join } from 'node:path';
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { bookClientNames } from '../src/book-clients';
+import { bookClientNames, bookClientSupportFiles } from '../src/book-clients';
 import { defaultParams, parseClientParams } from '../src/url-params';
+
+const bookClientsDir = join(import.meta.dirname, '..', 'src', 'book-clients');
 
 describe('client URL parameters', () => {
   it('defaults to the city race, seed 1, t = 0, running', () => {
@@ -22,18 +26,30 @@ describe('client URL parameters', () => {
     });
   });
 
+  it('lists every client file of book-clients/ in book-clients/index.ts, by its file name', () => {
+    // Found on disk, so a learner's new client file is checked without editing this test.
+    const files = readdirSync(bookClientsDir)
+      .filter((file) => file.endsWith('.ts') && !(bookClientSupportFiles as readonly string[]).includes(file))
+      .map((file) => file.slice(0, -'.ts'.length))
+      .sort();
+    expect(files.length).toBeGreaterThan(0);
+    expect(
+      [...bookClientNames].sort(),
+      'add each client file to bookClients in book-clients/index.ts',
+    ).toEqual(files);
+  });
+
   it('takes ?client= by the names of book-clients/index.ts, and lists them when the name is wrong', () => {
     for (const name of bookClientNames)
       expect(parseClientParams(`?client=${name}`)).toEqual({
         ok: true,
         params: { ...defaultParams, client: name },
       });
-    expect(bookClientNames).toEqual(['chapter2-triangle', 'chapter3-top-view']);
     const wrong = parseClientParams('?client=chapter9-teapot');
     expect(wrong.ok).toBe(false);
     if (wrong.ok) return;
     expect(wrong.errors).toEqual([
-      'url: ?client="chapter9-teapot" is not a book client; the names are: chapter2-triangle, chapter3-top-view',
+      `url: ?client="chapter9-teapot" is not a book client; the names are: ${bookClientNames.join(', ')}`,
     ]);
     // Object's own keys are not client names.
     expect(parseClientParams('?client=constructor').ok).toBe(false);

@@ -1,15 +1,19 @@
 /**
- * The example clients written in the book's `NVMCClient` shape (issue 5, "Client lifecycle"), by the
- * name `?client=<name>` takes. Each entry makes a fresh client object; `NvmcClientHost` runs it on the
- * session. To add one: write `<name>.ts` exporting a factory, and list it here (docs/chapters.md).
+ * The clients written in the book's `NVMCClient` shape, by the name `?client=<name>` takes (the
+ * file's name without `.ts`). Each entry makes a fresh client object; `NvmcClientHost` runs it on the
+ * session. To add one (docs/chapters.md, "Writing a client"): write `<name>.ts` in this folder
+ * exporting a function that returns the client, and list it here. The tests run every client listed,
+ * and fail when a client file of this folder is not listed.
  */
 import type { NvmcClient } from '../nvmc-client';
 import { createTriangleClient } from './chapter2-triangle';
 import { createTopViewClient } from './chapter3-top-view';
+import { createChapter4Starter } from './chapter4-starter';
 
 export const bookClients = {
   'chapter2-triangle': createTriangleClient,
   'chapter3-top-view': createTopViewClient,
+  'chapter4-starter': createChapter4Starter,
 } as const satisfies Record<string, () => NvmcClient>;
 
 export type BookClientName = keyof typeof bookClients;
@@ -19,3 +23,6 @@ export const bookClientNames = Object.keys(bookClients) as BookClientName[];
 export function isBookClientName(name: string): name is BookClientName {
   return Object.hasOwn(bookClients, name);
 }
+
+/** The files of this folder that are not clients: the list, and the code that runs a client in the page. */
+export const bookClientSupportFiles = ['index.ts', 'run-book-client.ts'] as const;
