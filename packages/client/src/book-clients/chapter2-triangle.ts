@@ -1,8 +1,9 @@
 /**
- * The book's client 2.0 (chapter 2, "the first WebGL program") in the book's own shape: one object
- * whose handlers the framework calls. `onInitialize` makes the buffers and the shader, `onAnimate`
- * asks for a draw, `onDraw` clears and draws one triangle with a colour per vertex. Plain WebGL2 calls,
- * as a learner would write them (the book used SpiderGL; the calls are the ones it wraps).
+ * Chapter 2's first WebGL program (one triangle; not the book's client 2.0, which drives a
+ * triangle-shaped car: docs/chapters.md) in the book's own shape: one object whose handlers the
+ * framework calls. `onInitialize` makes the buffers and the shader, `onAnimate` asks for a draw,
+ * `onDraw` clears and draws one triangle with a colour per vertex. Plain WebGL2 calls, as a learner
+ * would write them (the book used SpiderGL; the calls are the ones it wraps).
  */
 import type { NvmcClient } from '../nvmc-client';
 
@@ -26,11 +27,11 @@ void main() {
 /** Compiles one shader; a compile error names the stage and carries the driver's log. */
 function compile(gl: WebGL2RenderingContext, type: number, source: string, stage: string): WebGLShader {
   const shader = gl.createShader(type);
-  if (!shader) throw new Error(`book client 2.0: gl.createShader(${stage}) failed`);
+  if (!shader) throw new Error(`book client chapter2-triangle: gl.createShader(${stage}) failed`);
   gl.shaderSource(shader, source);
   gl.compileShader(shader);
   if (!gl.getShaderParameter(shader, gl.COMPILE_STATUS))
-    throw new Error(`book client 2.0: the ${stage} shader does not compile:\n${gl.getShaderInfoLog(shader)}`);
+    throw new Error(`book client chapter2-triangle: the ${stage} shader does not compile:\n${gl.getShaderInfoLog(shader)}`);
   return shader;
 }
 
@@ -48,7 +49,7 @@ export function createTriangleClient(): NvmcClient {
       gl.attachShader(program, compile(gl, gl.FRAGMENT_SHADER, fragmentShaderSource, 'fragment'));
       gl.linkProgram(program);
       if (!gl.getProgramParameter(program, gl.LINK_STATUS))
-        throw new Error(`book client 2.0: the program does not link:\n${gl.getProgramInfoLog(program)}`);
+        throw new Error(`book client chapter2-triangle: the program does not link:\n${gl.getProgramInfoLog(program)}`);
       this.program = program;
 
       // x, y in clip space, then r, g, b: the book's triangle, one corner red, one green, one blue.
@@ -67,7 +68,7 @@ export function createTriangleClient(): NvmcClient {
       gl.vertexAttribPointer(color, 3, gl.FLOAT, false, stride, 2 * Float32Array.BYTES_PER_ELEMENT);
       gl.bindVertexArray(null);
       this.vertexArray = vertexArray;
-      this.log!('client 2.0: one triangle, a colour per vertex');
+      this.log!('chapter 2: one triangle, a colour per vertex');
     },
 
     onAnimate() {
