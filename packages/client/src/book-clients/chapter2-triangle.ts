@@ -31,7 +31,9 @@ function compile(gl: WebGL2RenderingContext, type: number, source: string, stage
   gl.shaderSource(shader, source);
   gl.compileShader(shader);
   if (!gl.getShaderParameter(shader, gl.COMPILE_STATUS))
-    throw new Error(`book client chapter2-triangle: the ${stage} shader does not compile:\n${gl.getShaderInfoLog(shader)}`);
+    throw new Error(
+      `book client chapter2-triangle: the ${stage} shader does not compile:\n${gl.getShaderInfoLog(shader)}`,
+    );
   return shader;
 }
 
@@ -49,7 +51,9 @@ export function createTriangleClient(): NvmcClient {
       gl.attachShader(program, compile(gl, gl.FRAGMENT_SHADER, fragmentShaderSource, 'fragment'));
       gl.linkProgram(program);
       if (!gl.getProgramParameter(program, gl.LINK_STATUS))
-        throw new Error(`book client chapter2-triangle: the program does not link:\n${gl.getProgramInfoLog(program)}`);
+        throw new Error(
+          `book client chapter2-triangle: the program does not link:\n${gl.getProgramInfoLog(program)}`,
+        );
       this.program = program;
 
       // x, y in clip space, then r, g, b: the book's triangle, one corner red, one green, one blue.
