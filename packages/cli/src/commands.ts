@@ -21,7 +21,8 @@ Commands:
   start [--port N] [--host H] [--rebuild] [--v1-race FILE] [--snapshot-hz N] [--bots N]
         [--tls-cert FILE --tls-key FILE] [--metrics-port N [--metrics-host H]]
         [--allowed-origins LIST] [--source-maps] [--max-per-address N]
-                                       build the client if missing and serve the game and its rooms
+                                       build the client if missing or older than its sources
+                                       (--rebuild: always) and serve the game and its rooms
                                        (/ws protocol v2, / and /nvmc the book's v1; PORT also works;
                                        --bots: bots filling each room's empty places, default 3;
                                        --tls-cert/--tls-key: HTTPS and wss://; --metrics-port: /metrics

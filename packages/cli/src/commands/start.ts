@@ -15,9 +15,10 @@ import { issueLines } from './validate';
 /**
  * `nvmc start [--port N] [--host H] [--rebuild] [--v1-race FILE] [--snapshot-hz N] [--bots N]
  * [--tls-cert FILE --tls-key FILE] [--metrics-port N [--metrics-host H]] [--allowed-origins LIST]
- * [--source-maps] [--max-per-address N]`: build the client if missing and serve the game and its rooms (/ws, /nvmc and /)
- * on one port, over HTTPS/wss when given a certificate. SIGTERM and SIGINT close every room and
- * socket with close code 1001 ("going away") before exiting.
+ * [--source-maps] [--max-per-address N]`: build the client if it is missing or older than its
+ * sources (`--rebuild`: always), and serve the game and its rooms (/ws, /nvmc and /) on one port,
+ * over HTTPS/wss when given a certificate. SIGTERM and SIGINT close every room and socket with close
+ * code 1001 ("going away") before exiting.
  */
 export async function run(args: string[]): Promise<number> {
   let values: {
