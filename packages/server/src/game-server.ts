@@ -101,12 +101,14 @@ export async function createGameServer({
       response.end(`server error: ${(error as Error).message}\n`);
     }
   };
-  const http: Server = tls ? createHttpsServer({ cert: tls.cert, key: tls.key }, serve) : createServer(serve);
-  guardConnections(
-    http,
-    { ...defaultLimits, ...multiplayerOptions?.limits },
-    multiplayerOptions?.log ?? createLogger(),
-  );
+  const limits = { ...defaultLimits, ...multiplayerOptions?.limits };
+  const http: Server = tls
+    ? createHttpsServer(
+        { cert: tls.cert, key: tls.key, handshakeTimeout: limits.firstRequestTimeoutMs },
+        serve,
+      )
+    : createServer(serve);
+  guardConnections(http, limits, multiplayerOptions?.log ?? createLogger());
 
   // Rooms first (bad options throw before the port is taken), then the port (a failure closes the rooms).
   if (multiplayerOptions) multiplayer = attachMultiplayer(http, multiplayerOptions);

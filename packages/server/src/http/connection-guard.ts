@@ -1,4 +1,5 @@
 import type { Server } from 'node:http';
+import { Server as HttpsServer } from 'node:https';
 import type { Socket } from 'node:net';
 import type { ServerLimits } from '../limits';
 import type { Logger } from '../log';
@@ -25,6 +26,20 @@ export function guardConnections(http: Server, limits: ServerLimits, log: Logger
     waitingForRequest.delete(socket);
   };
 
+  // Over TLS the requests come on the TLS socket, not the TCP one 'connection' gives: the
+  // first-request timer goes on that (the handshake has its own timeout, `handshakeTimeout`).
+  const tls = http instanceof HttpsServer;
+  const startTimer = (socket: Socket) => {
+    const timer = setTimeout(() => {
+      waitingForRequest.delete(socket);
+      socket.destroy();
+    }, limits.firstRequestTimeoutMs);
+    timer.unref();
+    waitingForRequest.set(socket, timer);
+    socket.once('close', () => requestArrived(socket));
+  };
+  if (tls) http.on('secureConnection', startTimer);
+
   http.on('connection', (socket: Socket) => {
     socket.on('error', () => {}); // a reset is the peer's business; Node's own handling still runs
     const address = socket.remoteAddress ?? '';
@@ -37,17 +52,11 @@ export function guardConnections(http: Server, limits: ServerLimits, log: Logger
     }
     perAddress.set(address, count + 1);
     socket.once('close', () => {
-      requestArrived(socket);
       const left = (perAddress.get(address) ?? 1) - 1;
       if (left > 0) perAddress.set(address, left);
       else perAddress.delete(address);
     });
-    const timer = setTimeout(() => {
-      waitingForRequest.delete(socket);
-      socket.destroy();
-    }, limits.firstRequestTimeoutMs);
-    timer.unref();
-    waitingForRequest.set(socket, timer);
+    if (!tls) startTimer(socket);
   });
   http.on('request', (request) => requestArrived(request.socket));
   http.on('upgrade', (request) => requestArrived(request.socket));

@@ -44,6 +44,31 @@ async function rawV2(port: number): Promise<RawPeer> {
 
 const kicks = (server: Server, reason: string) => server.multiplayer!.context.metrics.kicks[reason] ?? 0;
 
+/** A logger that keeps the close codes of `connection.kicked` lines (the server's side of a close). */
+function kickLog() {
+  const codes: number[] = [];
+  const log = createLogger({
+    sink: (line) => {
+      const entry = JSON.parse(line);
+      if (entry.event === 'connection.kicked') codes.push(entry.code);
+    },
+  });
+  return { codes, log };
+}
+
+/**
+ * The hog, reading again, gets the close frame — or, when this machine is too slow to drain its
+ * megabytes within the second the server gives it, the cut; the code is in the server's log either way.
+ */
+async function closedWith(hog: RawPeer, codes: number[], code: number): Promise<void> {
+  hog.socket.resume();
+  await Promise.race([hog.until((bytes) => closeCodeIn(bytes) !== undefined, 30_000), hog.closed]);
+  const sent = closeCodeIn(hog.received());
+  if (sent !== undefined) expect(sent).toBe(code);
+  hog.socket.destroy();
+  expect(codes).toEqual([code]);
+}
+
 async function eventually(test: () => boolean, what: string, timeoutMs = 10_000): Promise<void> {
   const started = Date.now();
   while (!test()) {
@@ -54,19 +79,19 @@ async function eventually(test: () => boolean, what: string, timeoutMs = 10_000)
 
 describe('finding 4: an unbounded send queue', () => {
   it('serves resources a bounded number of times, then closes with 1008', async () => {
-    server = await startTestServer({ limits: { ...unlimitedRate, maxResourceRequests: 32 } });
+    const { codes, log } = kickLog();
+    server = await startTestServer({ log, limits: { ...unlimitedRate, maxResourceRequests: 32 } });
     const { client: bystander, joined } = await playerInRoom(server, 'Bystander');
     const hog = await rawV2(server.port);
     hog.socket.pause(); // never reads
     const request = clientFrame(2, encodeClientMessage({ type: 'resourceRequest', hash: joined.raceHash }));
     for (let i = 0; i < 100; i++) hog.socket.write(request);
     await eventually(() => kicks(server!, 'resource_flood') === 1, 'the hog is kicked');
-    hog.socket.resume();
-    await hog.until((bytes) => closeCodeIn(bytes) !== undefined);
-    hog.socket.destroy();
-    expect(closeCodeIn(hog.received())).toBe(1008);
+    await closedWith(hog, codes, 1008);
     const resources = hog.received().toString('latin1').split(joined.raceHash).length - 1;
-    expect(resources).toBe(32);
+    // All 32 when the close frame was read (everything before it was), at most 32 when the socket was cut.
+    if (closeCodeIn(hog.received()) !== undefined) expect(resources).toBe(32);
+    else expect(resources).toBeLessThanOrEqual(32);
     expect((await healthz(server.port)).ok).toBe(true);
     await keepsReceivingSnapshots(bystander);
     bystander.close();
@@ -75,7 +100,9 @@ describe('finding 4: an unbounded send queue', () => {
   it('drops droppable messages above sendDropBytes and closes with 1008 above sendCloseBytes', async () => {
     const sendDropBytes = 64 * 1024;
     const sendCloseBytes = 256 * 1024;
+    const { codes, log } = kickLog();
     server = await startTestServer({
+      log,
       limits: { ...unlimitedRate, maxResourceRequests: 1e6, sendDropBytes, sendCloseBytes },
     });
     const { client: bystander, joined } = await playerInRoom(server, 'Bystander');
@@ -98,10 +125,7 @@ describe('finding 4: an unbounded send queue', () => {
       if (i % 100 === 0) await new Promise((done) => setTimeout(done, 1));
     }
     await eventually(() => kicks(server!, 'send_queue') === 1, 'the hog is closed');
-    hog.socket.resume();
-    await hog.until((bytes) => closeCodeIn(bytes) !== undefined);
-    hog.socket.destroy();
-    expect(closeCodeIn(hog.received())).toBe(1008);
+    await closedWith(hog, codes, 1008);
     expect((await healthz(server.port)).ok).toBe(true);
     await keepsReceivingSnapshots(bystander);
     bystander.close();

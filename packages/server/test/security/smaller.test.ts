@@ -3,6 +3,7 @@ import { mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
 import { request } from 'node:https';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
+import { connect as connectTls } from 'node:tls';
 import { decodeServerMessage, encodeClientMessage } from '@nvmc/core';
 import { afterEach, describe, expect, it } from 'vitest';
 import WebSocket from 'ws';
@@ -196,7 +197,12 @@ describe('TLS', () => {
       port: 0,
       clientDir: mkdtempSync(join(tmpdir(), 'nvmc-client-')),
       tls: { cert: readFileSync(cert), key: readFileSync(key) },
-      multiplayer: { racesDir, log: silentLogger, createWorld: quickStartWorld },
+      multiplayer: {
+        racesDir,
+        log: silentLogger,
+        createWorld: quickStartWorld,
+        limits: { firstRequestTimeoutMs: 300 },
+      },
     });
     expect(server.url).toMatch(/^https:/);
     const port = server.port;
@@ -218,7 +224,17 @@ describe('TLS', () => {
     const welcome = new Promise<Buffer>((done) => socket.once('message', (data: Buffer) => done(data)));
     socket.send(encodeClientMessage({ type: 'hello', protocol: 2, name: 'Secure' }));
     expect(decodeServerMessage(new Uint8Array(await welcome)).type).toBe('welcome');
+    // Past the first-request timeout the upgraded TLS connection is still served (the timer is on
+    // the TLS socket its requests came on), …
+    await new Promise((done) => setTimeout(done, 600));
+    const pong = new Promise<Buffer>((done) => socket.once('message', (data: Buffer) => done(data)));
+    socket.send(encodeClientMessage({ type: 'ping', clientTime: 1 }));
+    expect(decodeServerMessage(new Uint8Array(await pong)).type).toBe('pong');
     socket.close();
+    // … while a TLS connection that never sends a request is cut.
+    const silent = connectTls({ host: '127.0.0.1', port, rejectUnauthorized: false });
+    silent.on('error', () => {});
+    await new Promise<void>((done) => silent.once('close', () => done()));
     // Plain ws:// to the TLS port gets nowhere.
     const plain = new WebSocket(`ws://127.0.0.1:${port}/ws`);
     await new Promise<void>((done) => {
