@@ -1,0 +1,8 @@
+// @nvmc/trace: the CPU ray tracer of book chapter 11 (Global Illumination). Pure TypeScript: no DOM,
+// no Node APIs, so it runs in Node and in Web Workers.
+
+export * from './geometry/aabb';
+export * from './geometry/plane';
+export * from './geometry/ray';
+export * from './geometry/sphere';
+export * from './geometry/triangle';
