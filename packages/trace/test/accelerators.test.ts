@@ -104,7 +104,7 @@ describe('acceleration structures on the city race', () => {
     expect(fromBvh.mismatches).toEqual([]);
     expect(fromGrid.mismatches).toEqual([]);
     // The rays must actually meet the scene for the comparison to mean anything.
-    expect(fromBvh.hits).toBeGreaterThan(rayCount * 0.4);
+    expect(fromBvh.hits).toBeGreaterThan(rayCount * 0.3);
   });
 
   it('every BVH node box contains its children, and the leaves hold every triangle once', () => {

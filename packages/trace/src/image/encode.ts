@@ -1,9 +1,9 @@
 import type { Picture } from '../integrators/render';
 
 /**
- * Linear radiance → 8-bit sRGB: scaled by 2^exposure, tone-mapped by x/(1 + x) on luminance-free
- * channels only above 1 would shift hues, so a plain clamp is used after an optional Reinhard curve,
- * then the sRGB transfer curve. RGBA bytes, rows from the top (what a PNG encoder takes).
+ * Linear radiance → 8-bit sRGB bytes (RGBA, rows from the top, what a PNG encoder takes): scaled by
+ * 2^exposure, optionally compressed by a gentle Reinhard-style curve 1.25·x/(1 + x/4) (which keeps
+ * values ≤ 0.2 nearly unchanged and maps 1 to 1), clamped to 1, then the sRGB transfer curve.
  */
 export function toneMapToSrgb(picture: Picture, { exposure = 0, reinhard = true } = {}): Uint8Array {
   const { width, height, pixels } = picture;
@@ -13,7 +13,7 @@ export function toneMapToSrgb(picture: Picture, { exposure = 0, reinhard = true 
     for (let c = 0; c < 3; c++) {
       let v = pixels[i * 3 + c] * scale;
       if (!(v > 0)) v = 0;
-      if (reinhard) v = (v / (1 + v * 0.25)) * 1.25;
+      if (reinhard) v = (1.25 * v) / (1 + 0.25 * v);
       v = Math.min(1, v);
       const s = v <= 0.0031308 ? 12.92 * v : 1.055 * v ** (1 / 2.4) - 0.055;
       out[i * 4 + c] = Math.round(s * 255);
