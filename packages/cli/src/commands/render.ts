@@ -1,0 +1,167 @@
+import { writeFile } from 'node:fs/promises';
+import { parseArgs } from 'node:util';
+import { RaceError } from '@nvmc/core';
+import {
+  type AcceleratorKind,
+  acceleratorKinds,
+  buildTraceScene,
+  cornellBox,
+  describeAccelerator,
+  encodePfm,
+  type HemisphereSampler,
+  hemisphereSamplers,
+  type RenderMethod,
+  raceScene,
+  renderMethods,
+  renderPicture,
+  type SceneDescription,
+  toneMapToSrgb,
+} from '@nvmc/trace';
+import { PNG } from 'pngjs';
+import { UsageError } from '../usage-error';
+import { integerOption } from './sim';
+import { issueLines, loadRaceFile } from './validate';
+
+/**
+ * `nvmc render [--race FILE | --scene cornell] [--camera NAME] [--method path|whitted] [--spp N]
+ * [--width W --height H] [--seed S] [--sampler S] [--accelerator A] [--exposure EV] -o OUT`: ray-traces
+ * the race scene (or the built-in Cornell box) on the CPU with `@nvmc/trace` (book chapter 11). OUT
+ * ending in .png is tone-mapped sRGB, .pfm linear float RGB. Progress goes to stderr.
+ */
+
+export const builtInScenes = ['cornell'] as const;
+
+/** One of `choices`, or the UsageError naming the option and what it accepts. */
+function choiceOption<T extends string>(
+  name: string,
+  text: string | undefined,
+  choices: readonly T[],
+  fallback: T,
+): T {
+  if (text === undefined) return fallback;
+  if (!(choices as readonly string[]).includes(text))
+    throw new UsageError(`--${name} must be one of ${choices.join(', ')}, got "${text}"`);
+  return text as T;
+}
+
+export async function run(args: string[]): Promise<number> {
+  let values: Record<string, string | undefined>;
+  try {
+    ({ values } = parseArgs({
+      args,
+      options: {
+        race: { type: 'string' },
+        scene: { type: 'string' },
+        camera: { type: 'string' },
+        method: { type: 'string' },
+        spp: { type: 'string' },
+        width: { type: 'string' },
+        height: { type: 'string' },
+        seed: { type: 'string' },
+        sampler: { type: 'string' },
+        accelerator: { type: 'string' },
+        exposure: { type: 'string' },
+        output: { type: 'string', short: 'o' },
+      },
+      strict: true,
+      allowPositionals: false,
+    }));
+  } catch (error) {
+    throw new UsageError((error as Error).message);
+  }
+  if ((values.race === undefined) === (values.scene === undefined))
+    throw new UsageError('give exactly one of --race FILE and --scene cornell');
+  const scene =
+    values.scene === undefined ? undefined : choiceOption('scene', values.scene, builtInScenes, 'cornell');
+  const method = choiceOption<RenderMethod>('method', values.method, renderMethods, 'path');
+  const sampler = choiceOption<HemisphereSampler>('sampler', values.sampler, hemisphereSamplers, 'brdf');
+  const accelerator = choiceOption<AcceleratorKind>(
+    'accelerator',
+    values.accelerator,
+    acceleratorKinds,
+    'bvh',
+  );
+  const spp = integerOption('spp', values.spp, 1, 65536, 16);
+  const width = integerOption('width', values.width, 1, 8192, 320);
+  const height = integerOption(
+    'height',
+    values.height,
+    1,
+    8192,
+    scene === 'cornell' ? width : Math.round((width * 9) / 16),
+  );
+  const seed = integerOption('seed', values.seed, 0, 0xffffffff, 1);
+  const exposure = values.exposure === undefined ? 0 : Number(values.exposure);
+  if (!Number.isFinite(exposure) || !/^-?\d+(\.\d+)?$/.test(values.exposure ?? '0'))
+    throw new UsageError(`--exposure must be a number of stops, got "${values.exposure}"`);
+  const output = values.output;
+  if (output === undefined || output === '')
+    throw new UsageError('-o OUT is required (OUT ending in .png or .pfm)');
+  const format = output.toLowerCase().endsWith('.png')
+    ? 'png'
+    : output.toLowerCase().endsWith('.pfm')
+      ? 'pfm'
+      : null;
+  if (format === null) throw new UsageError(`-o ${output}: OUT must end in .png or .pfm`);
+
+  let description: SceneDescription;
+  if (values.race !== undefined) {
+    try {
+      const { race, warnings } = await loadRaceFile(values.race);
+      process.stderr.write(issueLines(values.race, warnings, 'warning'));
+      description = raceScene(race);
+    } catch (error) {
+      if (!(error instanceof RaceError)) throw error;
+      process.stderr.write(issueLines(values.race, error.issues));
+      return 1;
+    }
+  } else {
+    description = cornellBox();
+  }
+  const cameras = description.cameras ?? [];
+  const cameraName = values.camera ?? (scene === 'cornell' ? 'cornell' : 'photographer');
+  const pose = cameras.find((c) => c.name === cameraName);
+  if (!pose)
+    throw new UsageError(
+      `--camera "${cameraName}" is not a camera of this scene (it has ${cameras.map((c) => c.name).join(', ')})`,
+    );
+
+  const traceScene = buildTraceScene(description, accelerator);
+  process.stderr.write(`render: ${describeAccelerator(traceScene.accelerator)}\n`);
+  process.stderr.write(
+    `render: ${method}, ${width}×${height}, ${spp} spp, sampler ${sampler}, seed ${seed}, camera ${pose.name}\n`,
+  );
+  const started = performance.now();
+  let reported = -1;
+  const picture = renderPicture(traceScene, pose, {
+    width,
+    height,
+    samplesPerPixel: spp,
+    seed,
+    method,
+    sampler,
+    onProgress: (done, total) => {
+      const percent = Math.floor((100 * done) / total);
+      if (percent < reported + 10 && done < total) return;
+      reported = percent;
+      const seconds = (performance.now() - started) / 1000;
+      const left = (seconds / done) * (total - done);
+      process.stderr.write(
+        `render: ${percent}% (${done}/${total} rows), ${seconds.toFixed(1)} s, ~${left.toFixed(0)} s left\n`,
+      );
+    },
+  });
+  let bytes: Uint8Array;
+  if (format === 'pfm') bytes = encodePfm(picture);
+  else {
+    const png = new PNG({ width, height });
+    png.data = Buffer.from(toneMapToSrgb(picture, { exposure }));
+    bytes = PNG.sync.write(png);
+  }
+  await writeFile(output, bytes);
+  const seconds = (performance.now() - started) / 1000;
+  process.stdout.write(
+    `${JSON.stringify({ output, method, width, height, spp, seed, camera: pose.name, triangles: traceScene.triangles.count, seconds: Number(seconds.toFixed(2)) })}\n`,
+  );
+  return 0;
+}
