@@ -169,7 +169,7 @@ export class UniformGrid implements Accelerator {
           if (anyHit) return true;
         }
       }
-      const exit = nextX < nextY ? (nextX < nextZ ? nextX : nextZ) : nextY < nextZ ? nextY : nextZ;
+      const exit = Math.min(nextX, nextY, nextZ);
       if (found && hit.t <= exit) return true;
       if (exit > tLeave) return found;
       if (nextX < nextY && nextX < nextZ) {
