@@ -11,6 +11,10 @@
  * one cosine-distributed diffuse bounce from each primary hit, from a fixed seed. Each ray set is cast
  * `--repeat` times after one untimed pass (the JIT), the best pass reported (others on the VM add noise).
  *
+ * The same run measures three-mesh-bvh (a pinned dev dependency, used only here) on the same triangles
+ * and rays: its build (SAH strategy, as ours) as `threeMeshBvhMs`, its `raycastFirst` (double-sided,
+ * as our triangle test) as `threeMeshBvhRaysPerSec`, and `ratio` = ours ÷ theirs.
+ *
  * Options: --race=city, --tiles=4, --repeat=3, --grid (also time the uniform grid).
  */
 import { readFileSync } from 'node:fs';
@@ -33,6 +37,8 @@ import {
   triangleSet,
   UniformGrid,
 } from '@nvmc/trace';
+import { BufferAttribute, BufferGeometry, DoubleSide, Ray as ThreeRay, Vector3 } from 'three';
+import { MeshBVH, SAH } from 'three-mesh-bvh';
 
 function option(name: string, fallback: string): string {
   const prefix = `--${name}=`;
@@ -71,6 +77,7 @@ for (const [label, set] of [
 ] as const) {
   const bvh = new Bvh(set);
   const ms = Number(bvh.stats.buildMs);
+  const theirs = buildThreeMeshBvh(set.positions);
   print({
     bench: 'trace.build',
     structure: 'bvh',
@@ -81,6 +88,8 @@ for (const [label, set] of [
     nodes: bvh.stats.nodes,
     leaves: bvh.stats.leaves,
     maxDepth: bvh.stats.maxDepth,
+    threeMeshBvhMs: round(theirs.ms),
+    ratio: round(theirs.ms / ms),
   });
   if (withGrid) {
     const grid = new UniformGrid(set);
@@ -127,6 +136,35 @@ for (const ray of coherent) {
   incoherent.push(new Ray(offsetOrigin(p, [frame.nx, frame.ny, frame.nz], world), world));
 }
 
+/** three-mesh-bvh over the same triangles (float32 positions, as three.js stores them), and its build time. */
+function buildThreeMeshBvh(positions: Float64Array): { bvh: MeshBVH; ms: number } {
+  const geometry = new BufferGeometry();
+  geometry.setAttribute('position', new BufferAttribute(Float32Array.from(positions), 3));
+  const started = performance.now();
+  const bvh = new MeshBVH(geometry, { strategy: SAH });
+  return { bvh, ms: performance.now() - started };
+}
+
+function timeThreeMeshBvh(bvh: MeshBVH, rays: Ray[]): { raysPerSec: number; hitFraction: number } {
+  const threeRays = rays.map(
+    (r) =>
+      new ThreeRay(
+        new Vector3(r.origin[0], r.origin[1], r.origin[2]),
+        new Vector3(r.direction[0], r.direction[1], r.direction[2]).normalize(),
+      ),
+  );
+  let best = Infinity;
+  let hits = 0;
+  for (let pass = 0; pass <= repeat; pass++) {
+    hits = 0;
+    const started = performance.now();
+    for (const ray of threeRays) if (bvh.raycastFirst(ray, DoubleSide)) hits++;
+    const ms = performance.now() - started;
+    if (pass > 0) best = Math.min(best, ms);
+  }
+  return { raysPerSec: Math.round((rays.length * 1000) / best), hitFraction: round(hits / rays.length) };
+}
+
 function time(structure: Accelerator, rays: Ray[]): { raysPerSec: number; hitFraction: number } {
   let best = Infinity;
   let hits = 0;
@@ -142,7 +180,27 @@ function time(structure: Accelerator, rays: Ray[]): { raysPerSec: number; hitFra
 
 const structures: [string, Accelerator][] = [['bvh', bvh]];
 if (withGrid) structures.push(['uniform-grid', new UniformGrid(raceSet)]);
-for (const [name, structure] of structures) {
+const threeMeshBvh = buildThreeMeshBvh(raceSet.positions).bvh;
+for (const [kind, rays] of [
+  ['coherent', coherent],
+  ['incoherent', incoherent],
+] as const) {
+  const ours = time(bvh, rays);
+  const theirs = timeThreeMeshBvh(threeMeshBvh, rays);
+  print({
+    bench: 'trace.rays',
+    structure: 'bvh',
+    rays: kind,
+    threads: 1,
+    triangles: raceSet.count,
+    count: rays.length,
+    ...ours,
+    threeMeshBvhRaysPerSec: theirs.raysPerSec,
+    threeMeshBvhHitFraction: theirs.hitFraction,
+    ratio: round(ours.raysPerSec / theirs.raysPerSec),
+  });
+}
+for (const [name, structure] of structures.slice(1)) {
   for (const [kind, rays] of [
     ['coherent', coherent],
     ['incoherent', incoherent],
