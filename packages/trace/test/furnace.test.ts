@@ -101,3 +101,38 @@ describe('furnace: inside a closed sphere that emits E and reflects ρ, the wall
     });
   }
 });
+
+describe('a rough GGX conductor under a uniform sky: every sampler estimates the same reflectance', () => {
+  // The integrand is the same whichever way directions are drawn; only the variance differs. If the
+  // GGX sampler's pdf did not match the directions it draws, its mean would drift from uniform's.
+  const estimate = (sampler: 'uniform' | 'cosine' | 'brdf') => {
+    const scene = buildTraceScene({
+      objects: [{ mesh: flatSphere(), material: 0 }],
+      materials: [{ kind: 'conductor', f0: [0.9, 0.6, 0.3], roughness: 0.5 }],
+      sky: { kind: 'uniform', radiance: [1, 1, 1] },
+    });
+    const tracer = new PathTracer(scene, { sampler, nextEvent: false });
+    const camera = new PinholeCamera(outside, 4, 4);
+    const random = new RandomStream();
+    const ray = new Ray();
+    const values: Rgb[] = [];
+    for (let pixel = 0; pixel < 16; pixel++) {
+      for (let s = 0; s < 600; s++) {
+        random.reset(11, pixel, s);
+        camera.primaryRay(pixel % 4, Math.floor(pixel / 4), random.float(), random.float(), ray);
+        values.push(tracer.radiance(ray, random, [0, 0, 0]));
+      }
+    }
+    return meanAndSpread(values, 0);
+  };
+  it('brdf (GGX half-vector) and cosine sampling agree with uniform sampling within their errors', () => {
+    const uniform = estimate('uniform');
+    const brdf = estimate('brdf');
+    const cosine = estimate('cosine');
+    expect(uniform.mean).toBeGreaterThan(0.5);
+    expect(uniform.mean).toBeLessThan(0.9);
+    expect(Math.abs(brdf.mean - uniform.mean)).toBeLessThan(4 * Math.hypot(brdf.error, uniform.error));
+    expect(Math.abs(cosine.mean - uniform.mean)).toBeLessThan(4 * Math.hypot(cosine.error, uniform.error));
+    expect(brdf.variance).toBeLessThan(uniform.variance);
+  });
+});
