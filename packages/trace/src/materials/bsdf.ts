@@ -67,6 +67,7 @@ export function bsdfPdf(
   hy /= length;
   hz /= length;
   const cosOH = wo[0] * hx + wo[1] * hy + wo[2] * hz;
+  if (cosOH <= 0) return 0;
   return (ggxD(hz, alpha) * hz) / (4 * cosOH);
 }
 
