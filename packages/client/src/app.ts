@@ -6,9 +6,9 @@ import type { CarDrawItems } from './render/car-hierarchy';
 import { nearFarFromBoxes } from './render/culling/near-far';
 import type { CameraMatrices, DrawItem, Pass } from './render/frame';
 import { describeFrame } from './render/frame-description';
-import { frameOptions, framePasses, type PassSet } from './render/frame-plan';
+import { framePasses, frameViews, type PassRegistry } from './render/frame-plan';
 import type { Renderer } from './render/renderer';
-import { type CullingCounts, SceneCuller } from './render/scene-culler';
+import { SceneCuller } from './render/scene-culler';
 import type { Session } from './session/session';
 import type { Settings } from './settings/settings';
 import {
@@ -23,8 +23,8 @@ import type { ClientTools } from './ui/client-tools';
 export interface ClientAppOptions {
   context: GLContext;
   renderer: Renderer;
-  /** Every pass of the client; the settings choose which run each frame. */
-  passes: PassSet;
+  /** The client's passes, made on first use; the settings choose which run each frame. */
+  passes: PassRegistry;
   session: Session;
   /** The player's controls (keyboard, touch, gamepad), read once a frame. */
   input: PlayerInput;
@@ -66,6 +66,10 @@ export class ClientApp implements TestHookSource {
     objectsCulled: 0,
     passes: [],
     camera: '',
+    targets: [],
+    views: [],
+    programs: [],
+    inspectorDrawCalls: 0,
   };
   /** The pass names last described by `onFrameGraph`; null while the frame graph is off. */
   private describedPasses: string | null = null;
@@ -150,9 +154,15 @@ export class ClientApp implements TestHookSource {
 
   /** Starts the animation loop; resolves once the first frame is on the canvas. */
   start(): Promise<void> {
-    return new Promise((firstFrame) => {
+    return new Promise((firstFrame, failed) => {
       const tick = (timestamp: number) => {
-        this.animate(timestamp);
+        try {
+          this.animate(timestamp);
+        } catch (error) {
+          // Programs compile on first use: a shader error shows up in the first frame that draws it.
+          failed(error);
+          throw error;
+        }
         if (this.frameCount > 0) firstFrame();
         requestAnimationFrame(tick);
       };
@@ -175,7 +185,13 @@ export class ClientApp implements TestHookSource {
 
   /** What the renderer did in the last frame: draw calls, triangles, objects drawn and culled, passes. */
   renderFigures(): RenderFigures {
-    return { ...this.figures, passes: [...this.figures.passes] };
+    return {
+      ...this.figures,
+      passes: [...this.figures.passes],
+      targets: this.figures.targets.map((t) => ({ ...t, formats: [...t.formats] })),
+      views: this.figures.views.map((v) => ({ ...v })),
+      programs: [...this.figures.programs],
+    };
   }
 
   state(): ClientState {
@@ -257,36 +273,33 @@ export class ClientApp implements TestHookSource {
       this.session.cars().map((car) => ({ ...car, player: car.id === playerId })),
       { animateWheels: settings.carHierarchy },
     );
-    const scene = settings.scene === 'race';
-    const batches = scene
-      ? this.culler.cull(camera.viewProjection, {
-          frustumCulling: settings.frustumCulling,
-          upload: settings.instancing,
-          include: (item) => settings.treesAndLamps || !isTreeOrLamp(item),
-        })
-      : [];
-    const counts: CullingCounts = scene ? this.culler.counts : { drawn: 0, culled: 0 };
-    const passes = framePasses(this.options.passes, settings, cameraName);
+    const passes: Pass[] = framePasses(this.options.passes.get, settings, cameraName);
     if (this.options.tools) passes.push(this.options.tools.inspector);
-    this.describeFrameOnChange(passes);
     renderer.render(
       {
         width,
         height,
-        camera,
-        batches,
-        options: frameOptions(settings, cameraName),
+        settings,
         clearColor: this.options.clearColor,
+        views: frameViews(settings, cameraName, camera),
+        culler: settings.scene === 'race' ? this.culler : null,
       },
       passes,
     );
+    this.describeFrameOnChange();
+    const figures = renderer.lastFrame;
+    const cameraView = figures.views.find((view) => view.name === 'camera');
     Object.assign(this.figures, {
-      drawCalls: renderer.lastFrame.drawCalls,
-      triangles: renderer.lastFrame.triangles,
-      objectsDrawn: counts.drawn,
-      objectsCulled: counts.culled,
+      drawCalls: figures.drawCalls,
+      triangles: figures.triangles,
+      objectsDrawn: cameraView?.objectsDrawn ?? 0,
+      objectsCulled: cameraView?.objectsCulled ?? 0,
       passes: passes.map((pass) => pass.name),
       camera: cameraName,
+      targets: figures.targets,
+      views: figures.views,
+      programs: figures.programs,
+      inspectorDrawCalls: figures.toolDrawCalls,
     });
     this.lastCamera = camera;
     this.frameCount++;
@@ -294,19 +307,17 @@ export class ClientApp implements TestHookSource {
   }
 
   /** Prints the frame graph when the `frameGraph` setting is on and the passes differ from the last print. */
-  private describeFrameOnChange(passes: readonly Pass[]): void {
+  private describeFrameOnChange(): void {
     if (!this.currentSettings.frameGraph) {
       this.describedPasses = null;
       return;
     }
-    const names = passes.map((pass) => pass.name).join(',');
+    const declarations = this.options.renderer.lastDeclarations;
+    if (!declarations) return;
+    const lines = describeFrame(declarations);
+    const names = lines.join('\n');
     if (names === this.describedPasses) return;
     this.describedPasses = names;
-    this.options.onFrameGraph?.(describeFrame(passes));
+    this.options.onFrameGraph?.(lines);
   }
-}
-
-/** Trees and lamps, which the book builds from primitives in chapter 3 (switchable). */
-function isTreeOrLamp(item: DrawItem): boolean {
-  return item.mesh.name.startsWith('tree.') || item.mesh.name.startsWith('lamp.');
 }

@@ -10,7 +10,7 @@ import { drivingKeysFrom, drivingKeysOfControls, Keyboard } from './input/keyboa
 import { PlayerInput } from './input/player-input';
 import { hasTouchScreen, TouchControls } from './input/touch-controls';
 import { CarDrawItems } from './render/car-hierarchy';
-import { createPasses, type PassSet } from './render/frame-plan';
+import { PassRegistry } from './render/frame-plan';
 import { InspectorPass } from './render/passes/inspector-pass';
 import { edgeShade, palette, raceDrawItems } from './render/race-draw-items';
 import { Renderer } from './render/renderer';
@@ -86,13 +86,8 @@ async function start(log: LogPanel): Promise<TestHookSource> {
   log.log(`WebGL2: ${context.gl.getParameter(context.gl.VERSION)}`);
 
   const renderer = new Renderer(context);
-  let passes: PassSet;
-  try {
-    passes = createPasses(context);
-  } catch (error) {
-    if (error instanceof ShaderError) throw new ClientFailure('shader', error.message);
-    throw error;
-  }
+  // Passes are made, and their programs compiled, the first frame that uses them.
+  const passes = new PassRegistry(context);
 
   log.log(`loading race "${params.race}"…`);
   const race = await loadRace(params.race);
@@ -211,7 +206,7 @@ async function start(log: LogPanel): Promise<TestHookSource> {
       log: (message) => log.log(message),
     },
     context,
-    new InspectorPass(context, { selected: settings.inspector === 'none' ? null : settings.inspector }),
+    new InspectorPass({ selected: settings.inspector === 'none' ? null : settings.inspector }),
     { hudVisible: settings.hud },
   );
   const app: ClientApp = new ClientApp({
@@ -323,7 +318,9 @@ const starting = start(log).catch((error: unknown) => {
   const failure =
     error instanceof ClientFailure
       ? error
-      : new ClientFailure('internal', (error as Error).stack ?? String(error));
+      : error instanceof ShaderError
+        ? new ClientFailure('shader', error.message)
+        : new ClientFailure('internal', (error as Error).stack ?? String(error));
   log.log(failure.message, 'error');
   showErrorOverlay(document, failure.kind, failure.message);
   throw failure;

@@ -1,5 +1,7 @@
 import type { BBox, CarInput, NetStatsFigures, RaceStatus, Vec3 } from '@nvmc/core';
 import { type GLSelfTestReport, runGLSelfTest } from './gl/self-test';
+import type { TargetFigures } from './render/frame-resources';
+import type { ViewFigures } from './render/views';
 import type { Session, SessionKind } from './session/session';
 import type { Settings } from './settings/settings';
 import type { CameraPathSpec } from './ui/camera-path';
@@ -101,6 +103,14 @@ export interface RenderFigures {
   passes: string[];
   /** Name of the current camera. */
   camera: string;
+  /** Every target of the last frame (ARCHITECTURE.md, "The renderer": the frame graph's resources). */
+  targets: TargetFigures[];
+  /** Every view culled in the last frame, with its own counts. */
+  views: ViewFigures[];
+  /** The program variants compiled so far (compiled on first use). */
+  programs: string[];
+  /** Draw calls of the inspector, counted apart from `drawCalls`. */
+  inspectorDrawCalls: number;
 }
 
 /**

@@ -114,6 +114,11 @@ function bookClientState(page: BookClientPage, frames: number): ClientState {
       objectsCulled: 0,
       passes: [],
       camera: `book:${name}`,
+      // A book client draws on the canvas itself: no frame graph, no targets, no views.
+      targets: [],
+      views: [],
+      programs: [],
+      inspectorDrawCalls: 0,
     },
   };
 }

@@ -11,13 +11,95 @@ export type DepthFunction = 'less' | 'lequal' | 'equal' | 'always';
 export type CullFace = 'none' | 'back' | 'front';
 
 /**
- * A stencil test (book chapter 5, the stencil buffer): `write` replaces the stencil value with `ref`
- * wherever a fragment is drawn; `equal` / `notEqual` draw only where the stencil holds / does not hold `ref`.
+ * The common stencil tests in short (book chapter 5, the stencil buffer): `write` replaces the stencil
+ * value with `ref` wherever a fragment is drawn; `equal` / `notEqual` draw only where the stencil holds /
+ * does not hold `ref`.
  */
-export interface StencilState {
+export interface StencilShorthand {
   mode: 'write' | 'equal' | 'notEqual';
   ref: number;
 }
+
+export type StencilFunction =
+  | 'never'
+  | 'less'
+  | 'lequal'
+  | 'greater'
+  | 'gequal'
+  | 'equal'
+  | 'notEqual'
+  | 'always';
+export type StencilOperation =
+  | 'keep'
+  | 'zero'
+  | 'replace'
+  | 'incr'
+  | 'incrWrap'
+  | 'decr'
+  | 'decrWrap'
+  | 'invert';
+
+/** The whole stencil state of one face orientation (GL's stencilFuncSeparate and stencilOpSeparate). */
+export interface StencilFace {
+  func: StencilFunction;
+  ref: number;
+  /** Bits compared (0xff by default). */
+  readMask?: number;
+  /** Bits written (0xff by default). */
+  writeMask?: number;
+  /** When the stencil test fails, when it passes but the depth test fails, when both pass. */
+  fail?: StencilOperation;
+  depthFail?: StencilOperation;
+  pass?: StencilOperation;
+}
+
+/**
+ * The full stencil state, front and back faces apart: shadow volumes (chapter 8, "Shadow volumes")
+ * increment the count on front faces and decrement it on back faces (`incrWrap` / `decrWrap`, so the
+ * count wraps instead of saturating). `back` defaults to `front`.
+ */
+export interface StencilFaces {
+  front: StencilFace;
+  back?: StencilFace;
+}
+
+export type StencilState = StencilShorthand | StencilFaces;
+
+export type BlendFactor =
+  | 'zero'
+  | 'one'
+  | 'srcColor'
+  | 'oneMinusSrcColor'
+  | 'dstColor'
+  | 'oneMinusDstColor'
+  | 'srcAlpha'
+  | 'oneMinusSrcAlpha'
+  | 'dstAlpha'
+  | 'oneMinusDstAlpha';
+export type BlendEquation = 'add' | 'subtract' | 'reverseSubtract' | 'min' | 'max';
+
+/** How a fragment is combined with what the target holds: result = src · srcFactor (op) dst · dstFactor. */
+export interface BlendMode {
+  src: BlendFactor;
+  dst: BlendFactor;
+  op?: BlendEquation;
+  /** The alpha channel's own factors (the colour's by default). */
+  srcAlpha?: BlendFactor;
+  dstAlpha?: BlendFactor;
+  opAlpha?: BlendEquation;
+}
+
+/**
+ * Blend modes by name (chapter 9, "Blending"): `over` for transparent surfaces drawn back to front,
+ * `additive` for light that adds up (particles, lens flare), `premultiplied` for colours already
+ * multiplied by their alpha, `multiply` for darkening (decals).
+ */
+export const blendModes = {
+  over: { src: 'srcAlpha', dst: 'oneMinusSrcAlpha' },
+  additive: { src: 'one', dst: 'one' },
+  premultiplied: { src: 'one', dst: 'oneMinusSrcAlpha' },
+  multiply: { src: 'dstColor', dst: 'zero' },
+} as const satisfies Record<string, BlendMode>;
 
 /** What the draws of a frame cost: counted by `GLState` on every draw call it issues. */
 export interface DrawCounters {
@@ -36,8 +118,8 @@ export interface PipelineState {
    * afterwards win the depth test (book chapter 5, depth buffer and polygon offset); null disables it.
    */
   polygonOffset?: [number, number] | null;
-  /** Standard "over" alpha blending. */
-  blend?: boolean;
+  /** A blend mode (`blendModes.over`…), null for none. */
+  blend?: BlendMode | null;
   colorWrite?: boolean;
   /** null: no stencil test. */
   stencil?: StencilState | null;
@@ -49,7 +131,7 @@ const defaultPipeline: Required<PipelineState> = {
   depthFunc: 'less',
   cullFace: 'none',
   polygonOffset: null,
-  blend: false,
+  blend: null,
   colorWrite: true,
   stencil: null,
 };
@@ -78,6 +160,8 @@ export class GLState {
   private activeUnit: number | undefined;
   private textures = new Map<number, WebGLTexture | null>();
   private stencil: string | undefined;
+  private blend: string | undefined;
+  private samplers = new Map<number, WebGLSampler | null>();
   /** Draw calls and triangles since the last `resetCounters` (the renderer resets them every frame). */
   readonly counters: DrawCounters = { drawCalls: 0, triangles: 0 };
 
@@ -101,6 +185,15 @@ export class GLState {
     this.activeUnit = undefined;
     this.textures.clear();
     this.stencil = undefined;
+    this.blend = undefined;
+    this.samplers.clear();
+  }
+
+  /** Binds a sampler object to a texture unit (null: the texture's own parameters), skipped when bound. */
+  bindSampler(unit: number, sampler: WebGLSampler | null): void {
+    if (this.samplers.get(unit) === sampler) return;
+    this.gl.bindSampler(unit, sampler);
+    this.samplers.set(unit, sampler);
   }
 
   resetCounters(): void {
@@ -157,6 +250,26 @@ export class GLState {
     this.textures.set(unit, texture);
   }
 
+  /**
+   * Makes every buffer writable for a clear (colour, depth and all stencil bits): a clear obeys the
+   * write masks the last draw left.
+   */
+  prepareClear(): void {
+    this.applyPipeline({ depthTest: false, depthWrite: true, colorWrite: true });
+    this.gl.stencilMask(0xff);
+    this.stencil = undefined;
+  }
+
+  /** Copies the colour of `from` (a framebuffer of this size) onto the canvas, texel for texel. */
+  blitToCanvas(from: WebGLFramebuffer, width: number, height: number): void {
+    const gl = this.gl;
+    gl.bindFramebuffer(gl.READ_FRAMEBUFFER, from);
+    gl.bindFramebuffer(gl.DRAW_FRAMEBUFFER, null);
+    gl.blitFramebuffer(0, 0, width, height, 0, 0, width, height, gl.COLOR_BUFFER_BIT, gl.NEAREST);
+    // The read and draw bindings now differ: the next bindFramebuffer must really bind.
+    this.framebuffer = undefined;
+  }
+
   setViewport(viewport: Viewport): void {
     const v = this.viewport;
     if (
@@ -210,27 +323,68 @@ export class GLState {
         this.polygonOffset = key;
       }
     }
-    this.setCapability(gl.BLEND, s.blend);
-    if (s.blend) gl.blendFunc(gl.SRC_ALPHA, gl.ONE_MINUS_SRC_ALPHA);
+    this.setCapability(gl.BLEND, s.blend !== null);
+    if (s.blend !== null) this.setBlend(s.blend);
     if (this.colorMask !== s.colorWrite) {
       gl.colorMask(s.colorWrite, s.colorWrite, s.colorWrite, s.colorWrite);
       this.colorMask = s.colorWrite;
     }
     this.setCapability(gl.STENCIL_TEST, s.stencil !== null);
-    if (s.stencil !== null) {
-      const key = `${s.stencil.mode},${s.stencil.ref}`;
-      if (this.stencil !== key) {
-        const { mode, ref } = s.stencil;
-        if (mode === 'write') {
-          gl.stencilFunc(gl.ALWAYS, ref, 0xff);
-          gl.stencilOp(gl.KEEP, gl.KEEP, gl.REPLACE);
-        } else {
-          gl.stencilFunc(mode === 'equal' ? gl.EQUAL : gl.NOTEQUAL, ref, 0xff);
-          gl.stencilOp(gl.KEEP, gl.KEEP, gl.KEEP);
-        }
-        this.stencil = key;
-      }
+    if (s.stencil !== null) this.setStencil(s.stencil);
+  }
+
+  private setBlend(mode: BlendMode): void {
+    const key = `${mode.src},${mode.dst},${mode.op},${mode.srcAlpha},${mode.dstAlpha},${mode.opAlpha}`;
+    if (this.blend === key) return;
+    const gl = this.gl;
+    const factor = (f: BlendFactor) => gl[blendFactors[f]] as number;
+    const equation = (e: BlendEquation | undefined) => gl[blendEquations[e ?? 'add']] as number;
+    if (mode.srcAlpha === undefined && mode.dstAlpha === undefined && mode.opAlpha === undefined) {
+      gl.blendFunc(factor(mode.src), factor(mode.dst));
+      gl.blendEquation(equation(mode.op));
+    } else {
+      gl.blendFuncSeparate(
+        factor(mode.src),
+        factor(mode.dst),
+        factor(mode.srcAlpha ?? mode.src),
+        factor(mode.dstAlpha ?? mode.dst),
+      );
+      gl.blendEquationSeparate(equation(mode.op), equation(mode.opAlpha ?? mode.op));
     }
+    this.blend = key;
+  }
+
+  private setStencil(stencil: StencilState): void {
+    const gl = this.gl;
+    if ('mode' in stencil) {
+      const key = `${stencil.mode},${stencil.ref}`;
+      if (this.stencil === key) return;
+      const { mode, ref } = stencil;
+      if (mode === 'write') {
+        gl.stencilFunc(gl.ALWAYS, ref, 0xff);
+        gl.stencilOp(gl.KEEP, gl.KEEP, gl.REPLACE);
+      } else {
+        gl.stencilFunc(mode === 'equal' ? gl.EQUAL : gl.NOTEQUAL, ref, 0xff);
+        gl.stencilOp(gl.KEEP, gl.KEEP, gl.KEEP);
+      }
+      gl.stencilMask(0xff);
+      this.stencil = key;
+      return;
+    }
+    const back = stencil.back ?? stencil.front;
+    const key = JSON.stringify([stencil.front, back]);
+    if (this.stencil === key) return;
+    const func = (f: StencilFunction) => gl[stencilFunctions[f]] as number;
+    const op = (o: StencilOperation | undefined) => gl[stencilOperations[o ?? 'keep']] as number;
+    for (const [face, s] of [
+      [gl.FRONT, stencil.front],
+      [gl.BACK, back],
+    ] as const) {
+      gl.stencilFuncSeparate(face, func(s.func), s.ref, s.readMask ?? 0xff);
+      gl.stencilOpSeparate(face, op(s.fail), op(s.depthFail), op(s.pass));
+      gl.stencilMaskSeparate(face, s.writeMask ?? 0xff);
+    }
+    this.stencil = key;
   }
 
   private setCapability(capability: number, enabled: boolean): void {
@@ -240,3 +394,46 @@ export class GLState {
     this.capabilities.set(capability, enabled);
   }
 }
+
+const blendFactors = {
+  zero: 'ZERO',
+  one: 'ONE',
+  srcColor: 'SRC_COLOR',
+  oneMinusSrcColor: 'ONE_MINUS_SRC_COLOR',
+  dstColor: 'DST_COLOR',
+  oneMinusDstColor: 'ONE_MINUS_DST_COLOR',
+  srcAlpha: 'SRC_ALPHA',
+  oneMinusSrcAlpha: 'ONE_MINUS_SRC_ALPHA',
+  dstAlpha: 'DST_ALPHA',
+  oneMinusDstAlpha: 'ONE_MINUS_DST_ALPHA',
+} as const satisfies Record<BlendFactor, keyof WebGL2RenderingContext>;
+
+const blendEquations = {
+  add: 'FUNC_ADD',
+  subtract: 'FUNC_SUBTRACT',
+  reverseSubtract: 'FUNC_REVERSE_SUBTRACT',
+  min: 'MIN',
+  max: 'MAX',
+} as const satisfies Record<BlendEquation, keyof WebGL2RenderingContext>;
+
+const stencilFunctions = {
+  never: 'NEVER',
+  less: 'LESS',
+  lequal: 'LEQUAL',
+  greater: 'GREATER',
+  gequal: 'GEQUAL',
+  equal: 'EQUAL',
+  notEqual: 'NOTEQUAL',
+  always: 'ALWAYS',
+} as const satisfies Record<StencilFunction, keyof WebGL2RenderingContext>;
+
+const stencilOperations = {
+  keep: 'KEEP',
+  zero: 'ZERO',
+  replace: 'REPLACE',
+  incr: 'INCR',
+  incrWrap: 'INCR_WRAP',
+  decr: 'DECR',
+  decrWrap: 'DECR_WRAP',
+  invert: 'INVERT',
+} as const satisfies Record<StencilOperation, keyof WebGL2RenderingContext>;

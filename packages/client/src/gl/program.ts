@@ -1,10 +1,16 @@
 import type { GLContext, Restorable } from './context';
+import { developmentBuild } from './development';
 
 export interface ProgramOptions {
   /** Name used in error messages: `gl: program "flat" …`. */
   name: string;
   vertex: string;
   fragment: string;
+  /**
+   * Throw on a uniform or attribute the sources do not declare (a misspelt name would otherwise be
+   * silently ignored by GL). On by default in development builds.
+   */
+  strict?: boolean;
 }
 
 /** Thrown when a shader fails to compile or a program to link; the message quotes the failing GLSL lines. */
@@ -32,26 +38,96 @@ export function quoteFailingLines(source: string, infoLog: string, context = 1):
     .join('\n');
 }
 
+/**
+ * The names a GLSL source declares: uniforms (arrays by their base name), uniform blocks and vertex
+ * inputs with their `layout(location = N)`. Read from the text, so a uniform the compiler optimised
+ * away (declared but unused in this variant) is still known, and only a name no stage declares is an
+ * error. Lines in `#if` branches the defines switch off are skipped.
+ */
+export function declaredNames(source: string): {
+  uniforms: Set<string>;
+  blocks: Set<string>;
+  attributes: Map<string, number | null>;
+} {
+  const uniforms = new Set<string>();
+  const blocks = new Set<string>();
+  const attributes = new Map<string, number | null>();
+  const active = activeLines(source);
+  const text = active.join('\n').replace(/\/\/.*$/gm, '');
+  for (const m of text.matchAll(/\buniform\s+(\w+)\s*\{/g)) blocks.add(m[1]);
+  for (const m of text.matchAll(
+    /\buniform\s+(?:(?:lowp|mediump|highp)\s+)?\w+\s+(\w+)\s*(?:\[[^\]]*\])?\s*;/g,
+  ))
+    uniforms.add(m[1]);
+  for (const m of text.matchAll(
+    /(?:layout\s*\(\s*location\s*=\s*(\d+)\s*\)\s*)?\bin\s+(?:(?:lowp|mediump|highp)\s+)?\w+\s+(\w+)\s*;/g,
+  ))
+    attributes.set(m[2], m[1] === undefined ? null : Number(m[1]));
+  return { uniforms, blocks, attributes };
+}
+
+/** The lines of a source that its `#define`s and `#ifdef`/`#ifndef`/`#if`/`#else`/`#endif` keep. */
+function activeLines(source: string): string[] {
+  const defines = new Map<string, string>();
+  const stack: boolean[] = [];
+  const kept: string[] = [];
+  const on = () => stack.every(Boolean);
+  for (const line of source.split('\n')) {
+    const directive = line.trim().match(/^#\s*(\w+)\s*(.*)$/);
+    if (!directive) {
+      if (on()) kept.push(line);
+      continue;
+    }
+    const [, name, rest] = directive;
+    const word = rest.trim().split(/\s+/)[0] ?? '';
+    if (name === 'define' && on()) defines.set(word, rest.trim().slice(word.length).trim() || '1');
+    else if (name === 'ifdef') stack.push(defines.has(word));
+    else if (name === 'ifndef') stack.push(!defines.has(word));
+    else if (name === 'if') {
+      const defined = rest.match(/^\s*defined\s*\(?\s*(\w+)/);
+      stack.push(defined ? defines.has(defined[1]) : (defines.get(word) ?? word) !== '0');
+    } else if (name === 'else') stack.push(!stack.pop());
+    else if (name === 'endif') stack.pop();
+  }
+  return kept;
+}
+
 /** A linked vertex + fragment program with its uniform locations looked up once. */
 export class Program implements Restorable {
   readonly name: string;
   readonly context: GLContext;
+  readonly strict: boolean;
   private readonly vertexSource: string;
   private readonly fragmentSource: string;
+  private readonly declared: ReturnType<typeof declaredNames>;
   private handle!: WebGLProgram;
   private uniforms = new Map<string, WebGLUniformLocation | null>();
+  private readonly blockBindings = new Map<string, number>();
 
-  constructor(context: GLContext, { name, vertex, fragment }: ProgramOptions) {
+  constructor(context: GLContext, { name, vertex, fragment, strict = developmentBuild }: ProgramOptions) {
     this.context = context;
     this.name = name;
+    this.strict = strict;
     this.vertexSource = vertex;
     this.fragmentSource = fragment;
+    const v = declaredNames(vertex);
+    const f = declaredNames(fragment);
+    this.declared = {
+      uniforms: new Set([...v.uniforms, ...f.uniforms]),
+      blocks: new Set([...v.blocks, ...f.blocks]),
+      attributes: v.attributes,
+    };
     this.restore();
     context.track(this);
   }
 
   get program(): WebGLProgram {
     return this.handle;
+  }
+
+  /** Vertex inputs by name, with their `layout(location)` (null when the source gives none). */
+  get attributes(): ReadonlyMap<string, number | null> {
+    return this.declared.attributes;
   }
 
   restore(): void {
@@ -72,6 +148,8 @@ export class Program implements Restorable {
     }
     this.handle = program;
     this.uniforms.clear();
+    // Uniform blocks keep their binding points across a restore.
+    for (const [block, binding] of this.blockBindings) this.bindBlock(block, binding);
   }
 
   /** Makes this the current program (through the state cache). */
@@ -79,16 +157,16 @@ export class Program implements Restorable {
     this.context.state.useProgram(this.handle);
   }
 
-  setMat4(name: string, value: Float32Array | number[]): void {
-    this.context.gl.uniformMatrix4fv(this.location(name), false, value);
-  }
-
-  setVec3(name: string, value: Float32Array | readonly number[]): void {
-    this.context.gl.uniform3f(this.location(name), value[0], value[1], value[2]);
-  }
-
-  setVec4(name: string, value: Float32Array | readonly number[]): void {
-    this.context.gl.uniform4f(this.location(name), value[0], value[1], value[2], value[3]);
+  /** The location of a vertex input: an unknown name throws when strict (null otherwise). */
+  attributeLocation(name: string): number | null {
+    if (!this.declared.attributes.has(name)) {
+      if (this.strict)
+        throw new ShaderError(
+          `gl: program "${this.name}" has no attribute "${name}"${this.known('attributes')}`,
+        );
+      return null;
+    }
+    return this.declared.attributes.get(name) ?? this.context.gl.getAttribLocation(this.handle, name);
   }
 
   setFloat(name: string, value: number): void {
@@ -99,15 +177,88 @@ export class Program implements Restorable {
     this.context.gl.uniform1i(this.location(name), value);
   }
 
+  setVec2(name: string, value: Float32Array | readonly number[]): void {
+    this.context.gl.uniform2f(this.location(name), value[0], value[1]);
+  }
+
+  setVec3(name: string, value: Float32Array | readonly number[]): void {
+    this.context.gl.uniform3f(this.location(name), value[0], value[1], value[2]);
+  }
+
+  setVec4(name: string, value: Float32Array | readonly number[]): void {
+    this.context.gl.uniform4f(this.location(name), value[0], value[1], value[2], value[3]);
+  }
+
+  setMat3(name: string, value: Float32Array | number[]): void {
+    this.context.gl.uniformMatrix3fv(this.location(name), false, value);
+  }
+
+  setMat4(name: string, value: Float32Array | number[]): void {
+    this.context.gl.uniformMatrix4fv(this.location(name), false, value);
+  }
+
+  /** A float[] uniform, or vec2/vec3/vec4[] with `components` 2–4, from back-to-back values. */
+  setFloatArray(name: string, values: Float32Array | number[], components: 1 | 2 | 3 | 4 = 1): void {
+    const gl = this.context.gl;
+    const location = this.location(name);
+    if (values.length % components !== 0)
+      throw new Error(
+        `gl: program "${this.name}": ${name}: ${values.length} floats are not whole vec${components}s`,
+      );
+    if (components === 1) gl.uniform1fv(location, values);
+    else if (components === 2) gl.uniform2fv(location, values);
+    else if (components === 3) gl.uniform3fv(location, values);
+    else gl.uniform4fv(location, values);
+  }
+
+  /** An int[] (or sampler[]) uniform. */
+  setIntArray(name: string, values: Int32Array | number[]): void {
+    this.context.gl.uniform1iv(this.location(name), values);
+  }
+
+  /** A mat4[] uniform from back-to-back matrices (16 floats each). */
+  setMat4Array(name: string, values: Float32Array | number[]): void {
+    if (values.length % 16 !== 0)
+      throw new Error(`gl: program "${this.name}": ${name}: ${values.length} floats are not whole mat4s`);
+    this.context.gl.uniformMatrix4fv(this.location(name), false, values);
+  }
+
+  /**
+   * Reads the uniform block `block` (the lights of chapter 6, "Light sources") from binding point
+   * `binding`, where a UniformBuffer is bound. An unknown block throws when strict.
+   */
+  bindBlock(block: string, binding: number): void {
+    if (!this.declared.blocks.has(block)) {
+      if (this.strict) throw new ShaderError(`gl: program "${this.name}" has no uniform block "${block}"`);
+      return;
+    }
+    const gl = this.context.gl;
+    const index = gl.getUniformBlockIndex(this.handle, block);
+    if (index !== gl.INVALID_INDEX) gl.uniformBlockBinding(this.handle, index, binding);
+    this.blockBindings.set(block, binding);
+  }
+
   dispose(): void {
     this.context.gl.deleteProgram(this.handle);
     this.context.untrack(this);
   }
 
   private location(name: string): WebGLUniformLocation | null {
-    if (!this.uniforms.has(name))
-      this.uniforms.set(name, this.context.gl.getUniformLocation(this.handle, name));
-    return this.uniforms.get(name) ?? null;
+    let location = this.uniforms.get(name);
+    if (location === undefined) {
+      // `lights[2]` and `lights[0].color` are declared by `lights`.
+      const base = name.match(/^\w+/)?.[0] ?? name;
+      if (this.strict && !this.declared.uniforms.has(base))
+        throw new ShaderError(`gl: program "${this.name}" has no uniform "${name}"${this.known('uniforms')}`);
+      location = this.context.gl.getUniformLocation(this.handle, name);
+      this.uniforms.set(name, location);
+    }
+    return location;
+  }
+
+  private known(kind: 'uniforms' | 'attributes'): string {
+    const names = [...(kind === 'uniforms' ? this.declared.uniforms : this.declared.attributes.keys())];
+    return names.length > 0 ? ` (it declares ${names.join(', ')})` : '';
   }
 
   private compile(type: number, source: string, stage: 'vertex' | 'fragment'): WebGLShader {

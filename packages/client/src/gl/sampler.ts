@@ -95,12 +95,12 @@ export class Sampler implements Restorable {
 
   /** Makes texture unit `unit` sample with it (until `unbind`), whatever the bound texture's own parameters. */
   bind(unit: number): void {
-    this.context.gl.bindSampler(unit, this.handle);
+    this.context.state.bindSampler(unit, this.handle);
   }
 
   /** Gives texture unit `unit` back to its texture's own parameters. */
   unbind(unit: number): void {
-    this.context.gl.bindSampler(unit, null);
+    this.context.state.bindSampler(unit, null);
   }
 
   dispose(): void {

@@ -1,8 +1,8 @@
-import { aabb, edges, type Mesh, carParts as sceneCarParts } from '@nvmc/scene';
+import { aabb, type Mesh, carParts as sceneCarParts } from '@nvmc/scene';
 import { mat4, type ReadonlyMat4 } from 'gl-matrix';
 import type { GLContext } from '../gl/context';
 import type { Box6, DrawItem } from './frame';
-import { GpuMesh } from './gpu-mesh';
+import { uploadMesh } from './gpu-mesh';
 import { MatrixStack } from './math/matrix-stack';
 
 type Rgb = readonly [number, number, number];
@@ -94,35 +94,31 @@ export class CarDrawItems {
   ) {
     const parts = sceneCarParts();
     this.hubs = parts.wheelOffsets;
-    const upload = (mesh: Mesh) =>
-      new GpuMesh(context, mesh.name ?? 'car', {
-        positions: mesh.positions,
-        indices: mesh.indices,
-        edges: edges(mesh),
-      });
+    const uploadPart = (mesh: Mesh) => uploadMesh(context, mesh.name ?? 'car', mesh);
     this.body = {
-      mesh: upload(parts.body),
+      mesh: uploadPart(parts.body),
       instances: [],
       color: colors.body,
       edgeColor: colors.bodyEdges,
       localBounds: meshBox(parts.body),
       dynamic: true,
+      group: 'cars',
     };
-    // The same mesh as the player's body, but its own instance buffer: a second GpuMesh on the same geometry.
+    // The same mesh as the player's body: each view keeps instance data per item, so they never mix.
     this.rivalBody = {
       ...this.body,
-      mesh: upload(parts.body),
       instances: [],
       color: colors.rivalBody,
       edgeColor: colors.rivalBodyEdges,
     };
     this.wheel = {
-      mesh: upload(parts.wheel),
+      mesh: uploadPart(parts.wheel),
       instances: [],
       color: colors.wheel,
       edgeColor: colors.wheelEdges,
       localBounds: meshBox(parts.wheel),
       dynamic: true,
+      group: 'cars',
     };
   }
 

@@ -1,52 +1,54 @@
 import type { Program } from '../gl/program';
-import type { DrawBatch, FrameOptions } from './frame';
-import type { GpuMesh } from './gpu-mesh';
+import type { DrawBatch } from './frame';
+import type { ProgramSpec } from './program-cache';
+import sceneVertexShader from './shaders/scene.vert.glsl?raw';
 
-/**
- * The vertex shader every scene pass shares: the model matrix comes per instance from the mesh's
- * instance buffer (instanced drawing) or, one draw call per copy, from `uModelMatrix`.
- */
-export const sceneVertexShader = /* glsl */ `#version 300 es
-layout(location = 0) in vec3 aPosition;
-layout(location = 2) in mat4 aInstanceMatrix;
-uniform bool uUseInstanceMatrix;
-uniform mat4 uModelMatrix;
-uniform mat4 uViewProjectionMatrix;
-out vec3 vWorldPosition;
-void main() {
-  mat4 model = uUseInstanceMatrix ? aInstanceMatrix : uModelMatrix;
-  vec4 world = model * vec4(aPosition, 1.0);
-  vWorldPosition = world.xyz;
-  gl_Position = uViewProjectionMatrix * world;
+/** The vertex shader every scene pass shares (`shaders/scene.vert.glsl`; INSTANCED picks the variant). */
+export { sceneVertexShader };
+
+/** A scene pass's program spec: the shared vertex shader, its fragment shader, the instancing variant. */
+export function sceneProgram(
+  name: string,
+  fragment: string,
+  instancing: boolean,
+  defines: Record<string, boolean | number> = {},
+): ProgramSpec {
+  return { name, vertex: sceneVertexShader, fragment, defines: { ...defines, INSTANCED: instancing } };
 }
-`;
 
 const matrix = new Float32Array(16);
 
 /**
- * Draws a batch's culled instances of one of its mesh's vertex arrays: one instanced call, or one
- * call per copy when instancing is off (to compare the two, and as the book's clients draw).
+ * Draws a batch's culled instances of one of its mesh's vertex arrays (chapter 5, "Instancing"): one
+ * instanced call reading the view's instance buffer, or one call per copy with the model matrix as a
+ * uniform when instancing is off (to compare the two, and as the book's clients draw).
  */
 export function drawBatch(
   program: Program,
   batch: DrawBatch,
   part: 'triangles' | 'edges',
-  options: Pick<FrameOptions, 'instancing'>,
+  instancing: boolean,
 ): void {
-  const mesh: GpuMesh = batch.item.mesh;
-  const vertexArray = part === 'triangles' ? mesh.triangles : mesh.edges;
-  if (!vertexArray || batch.count === 0) return;
+  const mesh = batch.item.mesh;
+  if (batch.count === 0) return;
   const state = program.context.state;
   const gl = state.gl;
   const mode = part === 'triangles' ? gl.TRIANGLES : gl.LINES;
   const count = part === 'triangles' ? mesh.triangleIndexCount : mesh.edgeIndexCount;
-  vertexArray.bind();
-  if (options.instancing) {
-    program.setInt('uUseInstanceMatrix', 1);
+  if (instancing) {
+    if (!batch.arrays)
+      throw new Error(
+        `render: batch "${mesh.name}" has no instance data: its view was culled without instancing`,
+      );
+    const vertexArray = batch.arrays[part];
+    if (!vertexArray) return;
+    vertexArray.bind();
     state.drawElements(mode, count, mesh.indexType, batch.count);
     return;
   }
-  program.setInt('uUseInstanceMatrix', 0);
+  const vertexArray = mesh.plain[part];
+  if (!vertexArray) return;
+  vertexArray.bind();
   for (let i = 0; i < batch.count; i++) {
     matrix.set(batch.matrices.subarray(i * 16, i * 16 + 16));
     program.setMat4('uModelMatrix', matrix);

@@ -1,29 +1,52 @@
 import type { GLContext } from '../gl/context';
 import type { Settings } from '../settings/settings';
-import type { FrameOptions, Pass } from './frame';
+import type { CameraMatrices, DrawItem, Pass } from './frame';
 import { CockpitMaskPass } from './passes/cockpit-mask-pass';
 import { CockpitPass } from './passes/cockpit-pass';
 import { FlatPass } from './passes/flat-pass';
 import { TrianglePass } from './passes/triangle-pass';
 import { WireframePass } from './passes/wireframe-pass';
+import type { ViewDefinition } from './views';
 
-/** Every pass the client has, made once (their programs compile at start-up, not on first use). */
-export interface PassSet {
-  triangle: TrianglePass;
-  cockpitMask: CockpitMaskPass;
-  flat: FlatPass;
-  wireframe: WireframePass;
-  cockpit: CockpitPass;
-}
+/** How each pass of the client is made; the registry makes one the first frame that uses it. */
+const passFactories = {
+  triangle: (context: GLContext) => new TrianglePass(context),
+  cockpitMask: (context: GLContext) => new CockpitMaskPass(context),
+  flat: () => new FlatPass(),
+  wireframe: () => new WireframePass(),
+  cockpit: (context: GLContext) => new CockpitPass(context),
+};
 
-export function createPasses(context: GLContext): PassSet {
-  return {
-    triangle: new TrianglePass(context),
-    cockpitMask: new CockpitMaskPass(context),
-    flat: new FlatPass(context),
-    wireframe: new WireframePass(context),
-    cockpit: new CockpitPass(context),
+export type PassName = keyof typeof passFactories;
+
+/** A pass by its registry name, made on first use (the plan never makes a pass the settings do not use). */
+export type PassLookup = (name: PassName) => Pass;
+
+/**
+ * The client's passes, each created the first time a frame needs it (from the settings), so a chapter
+ * that never draws a wireframe never builds its pass, and programs compile on first draw.
+ */
+export class PassRegistry {
+  private readonly context: GLContext;
+  private readonly made = new Map<PassName, Pass>();
+
+  constructor(context: GLContext) {
+    this.context = context;
+  }
+
+  readonly get: PassLookup = (name) => {
+    let pass = this.made.get(name);
+    if (!pass) {
+      pass = passFactories[name](this.context) as Pass;
+      this.made.set(name, pass);
+    }
+    return pass;
   };
+
+  /** The passes made so far. */
+  names(): PassName[] {
+    return [...this.made.keys()];
+  }
 }
 
 /** True when this frame shows the cockpit (book client 5.0): its switch is on and the driver's view is on. */
@@ -32,28 +55,45 @@ export function showsCockpit(settings: Settings, cameraName: string): boolean {
 }
 
 /**
- * The frame as an ordered list of passes, chosen by the settings (ARCHITECTURE.md, "The renderer"):
- * the triangle alone in chapter 2; from chapter 3 the filled scene and its wireframe; in the driver's
- * view of chapter 5 the cockpit's stencil mask first and the cockpit itself last.
+ * The frame as the book's rendering loop (ARCHITECTURE.md, "The renderer"), chosen by the settings:
+ *
+ *   chapter 2          the triangle alone;
+ *   chapters 3–4       the filled scene, then its wireframe (chapter 5, "The depth buffer");
+ *   driver's view (5)  the cockpit's stencil mask first, the scene, the cockpit itself last;
+ *
+ * then the renderer presents the screen on the canvas. Later chapters add lines here: shadow maps
+ * before the scene (chapter 8), the sky, the mirror, reflections, billboards, particles, post-processing.
  */
-export function framePasses(passes: PassSet, settings: Settings, cameraName: string): Pass[] {
-  if (settings.scene === 'triangle') return [passes.triangle];
+export function framePasses(passes: PassLookup, settings: Settings, cameraName: string): Pass[] {
+  if (settings.scene === 'triangle') return [passes('triangle')];
   const cockpit = showsCockpit(settings, cameraName);
   const list: Pass[] = [];
-  if (cockpit) list.push(passes.cockpitMask);
-  list.push(passes.flat);
-  if (settings.wireframe) list.push(passes.wireframe);
-  if (cockpit) list.push(passes.cockpit);
+  if (cockpit) list.push(passes('cockpitMask'));
+  list.push(passes('flat'));
+  if (settings.wireframe) list.push(passes('wireframe'));
+  if (cockpit) list.push(passes('cockpit'));
   return list;
 }
 
-/** The techniques the scene passes use this frame. */
-export function frameOptions(settings: Settings, cameraName: string): FrameOptions {
-  return {
-    instancing: settings.instancing,
-    depthTest: settings.depthTest,
-    backFaceCulling: settings.backFaceCulling,
-    directionalLight: settings.directionalLight,
-    cockpitMask: showsCockpit(settings, cameraName),
-  };
+/** Trees and lamps, which the book builds from primitives in chapter 3 (switchable). */
+function isTreeOrLamp(item: DrawItem): boolean {
+  return item.group === 'treesAndLamps';
+}
+
+/**
+ * The views of the frame: the camera's, culled as the settings say, with the cockpit's stencil mask
+ * when it is the driver's. (Later: the sun for shadow maps, the rear mirror, cube-map faces.)
+ */
+export function frameViews(settings: Settings, cameraName: string, camera: CameraMatrices): ViewDefinition[] {
+  if (settings.scene !== 'race') return [];
+  return [
+    {
+      name: 'camera',
+      camera,
+      frustumCulling: settings.frustumCulling,
+      instancing: settings.instancing,
+      include: settings.treesAndLamps ? undefined : (item) => !isTreeOrLamp(item),
+      options: { cockpitMask: showsCockpit(settings, cameraName) },
+    },
+  ];
 }

@@ -1,9 +1,12 @@
 import type { mat4 } from 'gl-matrix';
 import type { GLContext } from '../gl/context';
-import type { GpuMesh } from './gpu-mesh';
-
-/** The targets a pass can read or write. The canvas for now; off-screen targets come with later passes. */
-export type TargetName = 'screen.color' | 'screen.depth' | 'screen.stencil';
+import type { Settings } from '../settings/settings';
+import type { TargetRef, ViewRef } from './frame-graph';
+import type { TargetDescription } from './frame-resources';
+import type { FullScreenTriangle } from './full-screen-triangle';
+import type { GpuMesh, MeshArrays } from './gpu-mesh';
+import type { ProgramCache } from './program-cache';
+import type { View } from './views';
 
 /** What a camera hands the renderer. */
 export interface CameraMatrices {
@@ -29,6 +32,8 @@ export interface DrawItem {
   localBounds: Box6;
   /** True when the instances move (cars): tested one by one each frame instead of through the BVH. */
   dynamic?: boolean;
+  /** Which group of the scene it belongs to, for the settings that switch groups off (chapter 3's trees and lamps). */
+  group?: 'scenery' | 'treesAndLamps' | 'cars';
   /**
    * How many times the usual polygon offset pushes this item back: the ground shares the road's
    * plane, so it is pushed back further and the road always wins the depth test.
@@ -36,67 +41,72 @@ export interface DrawItem {
   depthBias?: number;
 }
 
-/** An item with the instances that survived culling this frame, packed back to back (16 floats each). */
+/**
+ * An item with the instances one view kept this frame, packed back to back (16 floats each), and the
+ * vertex arrays reading that view's instance buffer (null until uploaded, or without instancing).
+ */
 export interface DrawBatch {
   item: DrawItem;
   matrices: Float32Array;
   count: number;
+  arrays: MeshArrays | null;
 }
 
-/** Which techniques the frame's passes use (from the settings). */
-export interface FrameOptions {
-  /** One instanced draw call per batch (else one call per instance with a uniform model matrix). */
-  instancing: boolean;
-  depthTest: boolean;
-  backFaceCulling: boolean;
-  /** A fixed directional light shading each face (else one flat colour per object). */
-  directionalLight: boolean;
-  /** The cockpit is in the stencil buffer: the scene draws only where the stencil is not set. */
-  cockpitMask: boolean;
-}
-
-/** Everything one frame is drawn from: passes read it, never change it. */
-export interface Frame {
-  context: GLContext;
-  /** Drawing-buffer size in pixels. */
+/** What every pass's setup sees of the frame: sizes, the settings, which views exist. */
+export interface FrameSetup {
+  /** Canvas size in pixels. */
   width: number;
   height: number;
-  camera: CameraMatrices;
-  batches: readonly DrawBatch[];
-  options: FrameOptions;
-  /** Background, linear RGB. */
+  settings: Settings;
+  /** Background, linear RGB: what the first pass writing the scene's colour clears it to. */
   clearColor: readonly [number, number, number];
+  /** Names of the views this frame defines (the camera, later the sun, the mirror…). */
+  viewNames: readonly string[];
+}
+
+/** What every pass's execute is given: the setup's figures plus the GL context, programs and helpers. */
+export interface Frame extends FrameSetup {
+  context: GLContext;
+  programs: ProgramCache;
+  fullScreen: FullScreenTriangle;
+}
+
+/** Declares, in a pass's setup, what the pass uses this frame (render/frame-graph.ts does the rest). */
+export interface PassBuilder {
+  /** A new target of the frame; this pass writes all of it, clearing what `clear` names first. */
+  create(name: string, description: TargetDescription, clear?: ClearValues): TargetRef;
+  /** An attachment (`screen.color`) or a whole target (`shadow.sun`) this pass draws into. */
+  write(name: string, options?: { clear?: ClearValue }): TargetRef;
+  /** An attachment or a whole target this pass samples or tests against: an earlier pass must have written it. */
+  read(name: string): TargetRef;
+  /** A view to draw: culled once this frame, its own batches. */
+  view(name: string): ViewRef;
+  /** True when an earlier pass of this frame writes this attachment (the inspector says when a buffer is empty by design). */
+  written(name: string): boolean;
+  /** Every target of the frame known so far, by name, with its description. */
+  targets(): ReadonlyMap<string, TargetDescription>;
+}
+
+/** A colour (rgb or rgba), a depth or a stencil value to clear an attachment to. */
+export type ClearValue = number | readonly number[];
+export interface ClearValues {
+  color?: readonly number[];
+  depth?: number;
+  stencil?: number;
 }
 
 /**
- * A rendering technique (STYLE.md principle 2): it declares the targets it reads and writes so the
- * renderer can check the order of the frame (and, later, show any of them in the inspector).
+ * A rendering technique (STYLE.md principle 2 and "The frame graph, by example"): `setup` declares
+ * the targets it creates, reads and writes and the views it draws, and returns the handles `execute`
+ * draws with. The renderer runs every setup first, checks the order, allocates the targets, culls the
+ * views, then runs every execute with the pass's written target bound.
  */
-export interface Pass {
+export interface Pass<R = unknown> {
   readonly name: string;
-  readonly reads: readonly TargetName[];
-  readonly writes: readonly TargetName[];
-  render(frame: Frame): void;
+  /** A learner's tool (the inspector): its draws are counted apart from the frame's. */
+  readonly tool?: boolean;
+  setup(builder: PassBuilder, frame: FrameSetup): R;
+  execute(frame: Frame, resources: R): void;
 }
 
-/**
- * Checks a frame's pass order: every target a pass reads must be written by an earlier pass or be
- * one the frame starts with (the cleared canvas). Returns the problems, empty when the order is sound.
- */
-export function checkPassOrder(
-  passes: readonly Pick<Pass, 'name' | 'reads' | 'writes'>[],
-  initiallyWritten: readonly TargetName[] = ['screen.color', 'screen.depth', 'screen.stencil'],
-): string[] {
-  const written = new Set<TargetName>(initiallyWritten);
-  const problems: string[] = [];
-  const names = new Set<string>();
-  for (const pass of passes) {
-    if (names.has(pass.name)) problems.push(`render: pass "${pass.name}" appears twice in the frame`);
-    names.add(pass.name);
-    for (const target of pass.reads)
-      if (!written.has(target))
-        problems.push(`render: pass "${pass.name}" reads ${target} before any pass writes it`);
-    for (const target of pass.writes) written.add(target);
-  }
-  return problems;
-}
+export type { View };

@@ -1,10 +1,10 @@
 import type { Race } from '@nvmc/core';
-import { edges, type Mesh, raceMeshes } from '@nvmc/scene';
+import { type Mesh, raceMeshes } from '@nvmc/scene';
 import { mat4 } from 'gl-matrix';
 import type { GLContext } from '../gl/context';
 import { meshBox } from './car-hierarchy';
 import type { DrawItem } from './frame';
-import { GpuMesh } from './gpu-mesh';
+import { uploadMesh } from './gpu-mesh';
 
 type Rgb = readonly [number, number, number];
 
@@ -45,25 +45,18 @@ function splitInstances(packed: Float32Array): Float32Array[] {
   return out;
 }
 
-function upload(context: GLContext, name: string, mesh: Mesh, withEdges = true): GpuMesh {
-  return new GpuMesh(context, name, {
-    positions: mesh.positions,
-    indices: mesh.indices,
-    edges: withEdges ? edges(mesh) : undefined,
-  });
-}
-
 /** The race's static scenery (from `@nvmc/scene`) uploaded as draw items with the top view's flat colours. */
 export function raceDrawItems(context: GLContext, race: Race): DrawItem[] {
   const meshes = raceMeshes(race);
   const item = (name: string, mesh: Mesh, color: Rgb, instances: Float32Array[] = [identity]): DrawItem => ({
     // The ground's two big triangles would only draw one diagonal across the whole race.
-    mesh: upload(context, name, mesh, name !== 'ground'),
+    mesh: uploadMesh(context, name, mesh, name !== 'ground'),
     instances,
     color,
     edgeColor: edgeShade(color),
     localBounds: mesh.positions.length > 0 ? meshBox(mesh) : [0, 0, 0, 0, 0, 0],
     depthBias: name === 'ground' ? 4 : 1,
+    group: name.startsWith('tree.') || name.startsWith('lamp.') ? 'treesAndLamps' : 'scenery',
   });
   const items = [
     item('ground', meshes.ground, race.materials[race.groundSurface].color),

@@ -1,7 +1,8 @@
 import type { mat4 } from 'gl-matrix';
 import { Bvh } from './culling/bvh';
 import { Frustum } from './culling/frustum';
-import type { Box6, DrawBatch, DrawItem } from './frame';
+import type { Box6, DrawItem } from './frame';
+import type { ViewBatches } from './views';
 
 /** One copy of an item in the BVH: which item, which instance, and its world box. */
 interface InstanceObject {
@@ -13,8 +14,6 @@ interface InstanceObject {
 export interface CullOptions {
   /** Test against the frustum (default); off, every copy is drawn. */
   frustumCulling?: boolean;
-  /** Upload each batch's matrices to its mesh, for instanced drawing (default). */
-  upload?: boolean;
   /** Items to draw this frame (default all): the others get no copies and are not counted. */
   include?: (item: DrawItem) => boolean;
 }
@@ -43,20 +42,19 @@ export function transformBox(local: Box6, model: ArrayLike<number>, out: Box6 = 
 }
 
 /**
- * Frustum culling of the scene's objects (book §5.x): every copy of every static item (each tree,
- * each lamp, the buildings, the track) goes into a BVH once; each frame the BVH hands back the copies
- * that may be in view, and moving items (the cars' bodies and wheels) are tested copy by copy. The
- * survivors are packed per item into batches, ready for one instanced draw call each.
+ * Frustum culling of the scene's objects (chapter 5, "Culling": the view frustum test): every copy of
+ * every static item (each tree, each lamp, the buildings, the track) goes into a BVH once; for each
+ * view the BVH hands back the copies that may be in its frustum, and moving items (the cars' bodies
+ * and wheels) are tested copy by copy. The survivors are packed per item into the view's batches,
+ * ready for one instanced draw call each.
  *
- * Ownership: the culler keeps the items; the batches it returns are reused by the next `cull`.
+ * Ownership: the culler keeps the items and the BVH; each view owns its batches (render/views.ts), so
+ * two views culled in one frame never share them.
  */
 export class SceneCuller {
   readonly items: readonly DrawItem[];
   private readonly bvh: Bvh<InstanceObject>;
-  private readonly batches: DrawBatch[];
   private readonly scratchBox: Box6 = [0, 0, 0, 0, 0, 0];
-  /** Objects drawn and culled by the last `cull`. */
-  readonly counts: CullingCounts = { drawn: 0, culled: 0 };
 
   /** The box around every static object: near and far planes are chosen to hold it. */
   get sceneBounds(): Box6 {
@@ -73,66 +71,63 @@ export class SceneCuller {
       });
     });
     this.bvh = new Bvh(objects);
-    this.batches = items.map((item) => ({
-      item,
-      matrices: new Float32Array(Math.max(1, item.instances.length) * 16),
-      count: 0,
-    }));
   }
 
   /**
-   * The batches to draw seen through `viewProjection`: every copy when `frustumCulling` is off, else
-   * only those whose box is not wholly outside the frustum. Uploads each batch's matrices to its mesh
-   * when `upload` (instanced drawing reads them from there).
+   * Fills `into` (one view's batches, made over this culler's items) with the copies seen through
+   * `viewProjection`: every copy when `frustumCulling` is off, else only those whose box is not wholly
+   * outside the frustum. Sets the view's counts of objects drawn and culled.
    */
-  cull(viewProjection: mat4, options: CullOptions = {}): readonly DrawBatch[] {
-    const { frustumCulling = true, upload = true, include = () => true } = options;
-    for (const batch of this.batches) {
+  cull(viewProjection: mat4, into: ViewBatches, options: CullOptions = {}): void {
+    const { frustumCulling = true, include = () => true } = options;
+    const batches = into.batches;
+    if (batches.length !== this.items.length || batches.some((b, i) => b.item !== this.items[i]))
+      throw new Error('render: cull: the view batches were made for other items');
+    for (const batch of batches) {
       batch.count = 0;
+      batch.arrays = null;
       // Cars join and leave a session: make room for every copy the item has now.
       if (batch.matrices.length < batch.item.instances.length * 16)
         batch.matrices = new Float32Array(batch.item.instances.length * 16);
     }
     const included = this.items.map((item) => include(item));
     const add = (item: number, instance: number) => {
-      const batch = this.batches[item];
+      const batch = batches[item];
       if (!included[item]) return;
       batch.matrices.set(batch.item.instances[instance], batch.count * 16);
       batch.count++;
     };
-    this.counts.drawn = 0;
-    this.counts.culled = 0;
+    const counts = into.counts;
+    counts.drawn = 0;
+    counts.culled = 0;
     if (!frustumCulling) {
       this.items.forEach((item, i) => {
         if (!included[i]) return;
         for (let k = 0; k < item.instances.length; k++) add(i, k);
-        this.counts.drawn += item.instances.length;
+        counts.drawn += item.instances.length;
       });
-    } else {
-      const frustum = Frustum.fromViewProjection(viewProjection);
-      this.bvh.cull(frustum, (object) => {
-        if (!included[object.item]) return;
-        add(object.item, object.instance);
-        this.counts.drawn++;
-      });
-      // Every included copy not handed back was culled (a switched-off item is neither).
-      this.batches.forEach((batch, i) => {
-        if (!batch.item.dynamic && included[i])
-          this.counts.culled += batch.item.instances.length - batch.count;
-      });
-      this.items.forEach((item, i) => {
-        if (!item.dynamic || !included[i]) return;
-        item.instances.forEach((model, k) => {
-          if (frustum.testBox(transformBox(item.localBounds, model, this.scratchBox)) === 'outside') {
-            this.counts.culled++;
-          } else {
-            add(i, k);
-            this.counts.drawn++;
-          }
-        });
-      });
+      return;
     }
-    if (upload) for (const batch of this.batches) batch.item.mesh.setInstances(batch.matrices, batch.count);
-    return this.batches;
+    const frustum = Frustum.fromViewProjection(viewProjection);
+    this.bvh.cull(frustum, (object) => {
+      if (!included[object.item]) return;
+      add(object.item, object.instance);
+      counts.drawn++;
+    });
+    // Every included copy not handed back was culled (a switched-off item is neither).
+    batches.forEach((batch, i) => {
+      if (!batch.item.dynamic && included[i]) counts.culled += batch.item.instances.length - batch.count;
+    });
+    this.items.forEach((item, i) => {
+      if (!item.dynamic || !included[i]) return;
+      item.instances.forEach((model, k) => {
+        if (frustum.testBox(transformBox(item.localBounds, model, this.scratchBox)) === 'outside') {
+          counts.culled++;
+        } else {
+          add(i, k);
+          counts.drawn++;
+        }
+      });
+    });
   }
 }

@@ -1,26 +1,25 @@
+import { mat4 } from 'gl-matrix';
 import { describe, expect, it } from 'vitest';
-import { checkPassOrder, type Pass } from '../../src/render/frame';
-import { frameOptions, framePasses, type PassSet } from '../../src/render/frame-plan';
+import type { Pass } from '../../src/render/frame';
+import { framePasses, frameViews, type PassLookup } from '../../src/render/frame-plan';
 import { presetSettings } from '../../src/settings/presets';
 
-/** The passes by name only: the plan chooses and orders them, it never draws. */
-const passes = Object.fromEntries(
-  (
-    [
-      ['triangle', [], ['screen.color']],
-      ['cockpitMask', [], ['screen.stencil']],
-      ['flat', ['screen.stencil'], ['screen.color', 'screen.depth']],
-      ['wireframe', ['screen.depth', 'screen.stencil'], ['screen.color']],
-      ['cockpit', ['screen.stencil'], ['screen.color']],
-    ] as const
-  ).map(([name, reads, writes]) => [name, { name, reads, writes, render: () => {} } as Pass]),
-) as unknown as PassSet;
+/** Passes by name only: the plan chooses and orders them, it never draws. */
+const made: string[] = [];
+const passes: PassLookup = (name) => {
+  made.push(name);
+  return { name, setup: () => null, execute: () => {} } as Pass;
+};
 
 const names = (list: Pass[]) => list.map((pass) => pass.name);
+const camera = { view: mat4.create(), projection: mat4.create(), viewProjection: mat4.create() };
 
 describe('the frame as passes chosen by the settings', () => {
-  it('chapter 2 draws the triangle alone', () => {
+  it('chapter 2 draws the triangle alone, and asks the registry for no other pass', () => {
+    made.length = 0;
     expect(names(framePasses(passes, presetSettings('2'), 'top'))).toEqual(['triangle']);
+    expect(made).toEqual(['triangle']);
+    expect(frameViews(presetSettings('2'), 'top', camera)).toEqual([]);
   });
 
   it('chapters 3 and 4 draw the filled scene and its wireframe', () => {
@@ -34,20 +33,23 @@ describe('the frame as passes chosen by the settings', () => {
   it("chapter 5 masks the cockpit first and draws it last, in the driver's view only", () => {
     const five = presetSettings('5');
     expect(five.camera).toBe('driver');
-    const driver = framePasses(passes, five, 'driver');
-    expect(names(driver)).toEqual(['cockpitMask', 'flat', 'wireframe', 'cockpit']);
-    expect(checkPassOrder(driver)).toEqual([]);
-    expect(frameOptions(five, 'driver').cockpitMask).toBe(true);
+    expect(names(framePasses(passes, five, 'driver'))).toEqual([
+      'cockpitMask',
+      'flat',
+      'wireframe',
+      'cockpit',
+    ]);
+    expect(frameViews(five, 'driver', camera)[0].options?.cockpitMask).toBe(true);
     expect(names(framePasses(passes, five, 'chase'))).toEqual(['flat', 'wireframe']);
-    expect(frameOptions(five, 'chase').cockpitMask).toBe(false);
+    expect(frameViews(five, 'chase', camera)[0].options?.cockpitMask).toBe(false);
   });
 
-  it('turns the techniques on chapter by chapter', () => {
-    const three = frameOptions(presetSettings('3'), 'top');
-    const four = frameOptions(presetSettings('4'), 'chase');
-    const five = frameOptions(presetSettings('5'), 'driver');
-    expect([three.directionalLight, four.directionalLight]).toEqual([false, true]);
-    expect([four.backFaceCulling, five.backFaceCulling]).toEqual([false, true]);
-    expect(three.instancing && four.instancing && five.instancing).toBe(true);
+  it('culls the camera view as the settings say', () => {
+    const [view] = frameViews(
+      { ...presetSettings('4'), frustumCulling: false, instancing: false },
+      'top',
+      camera,
+    );
+    expect(view).toMatchObject({ name: 'camera', frustumCulling: false, instancing: false });
   });
 });

@@ -3,6 +3,7 @@ import { describe, expect, it } from 'vitest';
 import type { Box6, DrawItem } from '../../src/render/frame';
 import type { GpuMesh } from '../../src/render/gpu-mesh';
 import { SceneCuller, transformBox } from '../../src/render/scene-culler';
+import { ViewBatches, ViewSet } from '../../src/render/views';
 
 /** A draw item whose mesh is never drawn here (the culler only reads its name and, with upload, its buffer). */
 function item(
@@ -59,10 +60,12 @@ describe('frustum culling of the scene with the BVH', () => {
       true,
     );
     const culler = new SceneCuller([trees, cars]);
-    const batches = culler.cull(viewProjection(), { upload: false });
+    const view = new ViewBatches(culler.items, null);
+    culler.cull(viewProjection(), view);
+    const batches = view.batches;
     expect(batches[0].count).toBe(5);
     expect(batches[1].count).toBe(1);
-    expect(culler.counts).toEqual({ drawn: 6, culled: 6 });
+    expect(view.counts).toEqual({ drawn: 6, culled: 6 });
     // The packed matrices are the surviving copies' own.
     const xs = Array.from({ length: batches[0].count }, (_, k) => batches[0].matrices[k * 16 + 12]).sort(
       (a, b) => a - b,
@@ -77,14 +80,12 @@ describe('frustum culling of the scene with the BVH', () => {
     ]);
     const road = item('track', unitBox, [[0, 0, 0]]);
     const culler = new SceneCuller([trees, road]);
-    culler.cull(viewProjection(), { frustumCulling: false, upload: false });
-    expect(culler.counts).toEqual({ drawn: 3, culled: 0 });
-    const batches = culler.cull(viewProjection(), {
-      upload: false,
-      include: (i) => !i.mesh.name.startsWith('tree.'),
-    });
-    expect(batches[0].count).toBe(0);
-    expect(culler.counts).toEqual({ drawn: 1, culled: 0 });
+    const view = new ViewBatches(culler.items, null);
+    culler.cull(viewProjection(), view, { frustumCulling: false });
+    expect(view.counts).toEqual({ drawn: 3, culled: 0 });
+    culler.cull(viewProjection(), view, { include: (i) => !i.mesh.name.startsWith('tree.') });
+    expect(view.batches[0].count).toBe(0);
+    expect(view.counts).toEqual({ drawn: 1, culled: 0 });
   });
 
   it('bounds the whole static scene for near and far planes', () => {
@@ -95,5 +96,49 @@ describe('frustum culling of the scene with the BVH', () => {
       ]),
     ]);
     expect(culler.sceneBounds).toEqual([-4.5, 0, -0.5, 6.5, 1, 2.5]);
+  });
+
+  it('culls two views in one frame into their own batches: the sun behind the camera sees other trees', () => {
+    // Trees in front of the camera (z < 10, it looks down −z) and behind it (z > 10).
+    const trees = item('tree.crown', unitBox, [
+      [0, 0, 0],
+      [2, 0, -5],
+      [0, 0, 20],
+      [-2, 0, 30],
+      [1, 0, 25],
+    ]);
+    const culler = new SceneCuller([trees]);
+    const views = new ViewSet(null);
+    // A "sun" at the camera's place looking the other way (+z).
+    const sunView = mat4.lookAt(mat4.create(), [0, 0.5, 10], [0, 0.5, 20], [0, 1, 0]);
+    const sun = mat4.multiply(
+      mat4.create(),
+      mat4.perspective(mat4.create(), Math.PI / 2, 1, 1, 100),
+      sunView,
+    );
+    const camera = { view: mat4.create(), projection: mat4.create(), viewProjection: viewProjection() };
+    views.begin(culler, [
+      { name: 'camera', camera, frustumCulling: true, instancing: false, options: { cockpitMask: true } },
+      { name: 'sun', camera: { ...camera, viewProjection: sun }, frustumCulling: true, instancing: false },
+    ]);
+    const seen = views.get('camera');
+    const fromSun = views.get('sun');
+    const zs = (v: typeof seen) =>
+      Array.from({ length: v.batches[0].count }, (_, k) => v.batches[0].matrices[k * 16 + 14]).sort(
+        (a, b) => a - b,
+      );
+    // Culling the sun's view after the camera's left the camera's batches and counts as they were.
+    expect(zs(seen)).toEqual([-5, 0]);
+    expect(zs(fromSun)).toEqual([20, 25, 30]);
+    expect(seen.batches).not.toBe(fromSun.batches);
+    expect(seen.batches[0].matrices).not.toBe(fromSun.batches[0].matrices);
+    expect(seen.counts).toEqual({ drawn: 2, culled: 3 });
+    expect(fromSun.counts).toEqual({ drawn: 3, culled: 2 });
+    // Per-view options: the cockpit mask is the camera's alone; each view is culled once per frame.
+    expect(seen.options.cockpitMask).toBe(true);
+    expect(fromSun.options.cockpitMask).toBeUndefined();
+    expect(views.get('camera')).toBe(seen);
+    expect(views.figures().map((f) => f.name)).toEqual(['camera', 'sun']);
+    expect(() => views.get('mirror')).toThrow('render: no view "mirror" this frame (views: camera, sun)');
   });
 });

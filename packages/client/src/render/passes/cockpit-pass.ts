@@ -1,37 +1,26 @@
 import { Buffer } from '../../gl/buffer';
 import type { GLContext } from '../../gl/context';
-import { Program } from '../../gl/program';
+import { blendModes } from '../../gl/gl-state';
 import { VertexArray } from '../../gl/vertex-array';
 import { cockpitColor, cockpitTriangles, windshieldBand, windshieldTint } from '../cockpit-shape';
-import type { Frame, Pass } from '../frame';
-import { cockpitFragmentShader, cockpitVertexShader } from './cockpit-mask-pass';
+import type { Frame, Pass, PassBuilder } from '../frame';
+import bandFragment from '../shaders/windshield-band.frag.glsl?raw';
+import bandVertex from '../shaders/windshield-band.vert.glsl?raw';
+import { cockpitProgram } from './cockpit-mask-pass';
 
 /**
- * Book client 5.0, last step: the cockpit filled where the stencil says it is, then the windshield's
- * upper band blended over the view ("over" blending, alpha fading downwards) where the stencil is not
- * set, so the tint lies on the glass and never on the pillars.
+ * Book client 5.0, last step (chapter 5, "The stencil buffer"; blending, chapter 9): the cockpit filled
+ * where the stencil says it is, then the windshield's upper band blended over the view ("over"
+ * blending, alpha fading downwards) where the stencil is not set, so the tint lies on the glass and
+ * never on the pillars.
  */
-export class CockpitPass implements Pass {
+export class CockpitPass implements Pass<null> {
   readonly name = 'cockpit';
-  readonly reads = ['screen.stencil'] as const;
-  readonly writes = ['screen.color'] as const;
-  private readonly fillProgram: Program;
-  private readonly bandProgram: Program;
   private readonly fill: VertexArray;
   private readonly fillVertexCount: number;
   private readonly band: VertexArray;
 
   constructor(context: GLContext) {
-    this.fillProgram = new Program(context, {
-      name: 'cockpit',
-      vertex: cockpitVertexShader,
-      fragment: cockpitFragmentShader,
-    });
-    this.bandProgram = new Program(context, {
-      name: 'windshield-band',
-      vertex: bandVertexShader,
-      fragment: bandFragmentShader,
-    });
     const triangles = cockpitTriangles();
     this.fillVertexCount = triangles.length / 2;
     this.fill = new VertexArray(context, {
@@ -46,13 +35,20 @@ export class CockpitPass implements Pass {
     });
   }
 
-  render(frame: Frame): void {
+  setup(b: PassBuilder): null {
+    b.read('screen.stencil');
+    b.write('screen.color');
+    return null;
+  }
+
+  execute(frame: Frame): void {
     const { state } = frame.context;
     const gl = state.gl;
     // THE COCKPIT, where the mask is
     state.applyPipeline({ depthTest: false, depthWrite: false, stencil: { mode: 'equal', ref: 1 } });
-    this.fillProgram.use();
-    this.fillProgram.setVec3('uColor', cockpitColor);
+    const fillProgram = frame.programs.get(cockpitProgram);
+    fillProgram.use();
+    fillProgram.setVec3('uColor', cockpitColor);
     this.fill.bind();
     state.drawArrays(gl.TRIANGLES, this.fillVertexCount);
 
@@ -60,32 +56,17 @@ export class CockpitPass implements Pass {
     state.applyPipeline({
       depthTest: false,
       depthWrite: false,
-      blend: true,
+      blend: blendModes.over,
       stencil: { mode: 'notEqual', ref: 1 },
     });
-    this.bandProgram.use();
-    this.bandProgram.setVec3('uColor', windshieldTint);
+    const bandProgram = frame.programs.get({
+      name: 'windshield-band',
+      vertex: bandVertex,
+      fragment: bandFragment,
+    });
+    bandProgram.use();
+    bandProgram.setVec3('uColor', windshieldTint);
     this.band.bind();
     state.drawArrays(gl.TRIANGLES, 6);
   }
 }
-
-const bandVertexShader = /* glsl */ `#version 300 es
-layout(location = 0) in vec2 aPosition;
-layout(location = 1) in float aAlpha;
-out float vAlpha;
-void main() {
-  vAlpha = aAlpha;
-  gl_Position = vec4(aPosition, 0.0, 1.0);
-}
-`;
-
-const bandFragmentShader = /* glsl */ `#version 300 es
-precision highp float;
-uniform vec3 uColor;
-in float vAlpha;
-out vec4 oColor;
-void main() {
-  oColor = vec4(uColor, vAlpha);
-}
-`;

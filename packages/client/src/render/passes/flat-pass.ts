@@ -1,12 +1,12 @@
-import type { GLContext } from '../../gl/context';
-import { Program } from '../../gl/program';
-import { drawBatch, sceneVertexShader } from '../draw-batch';
-import type { Frame, Pass } from '../frame';
+import { drawBatch, sceneProgram } from '../draw-batch';
+import type { Frame, FrameSetup, Pass, PassBuilder } from '../frame';
+import type { ViewRef } from '../frame-graph';
+import flatFragmentShader from '../shaders/flat.frag.glsl?raw';
 
 export interface FlatPassOptions {
   /**
    * Polygon offset [factor, units] applied to the filled triangles so the wireframe drawn afterwards on
-   * the same surfaces wins the depth test (book chapter 5, depth buffer and polygon offset).
+   * the same surfaces wins the depth test (chapter 5, "The depth buffer": polygon offset).
    */
   polygonOffset?: [number, number];
   /** Direction towards the fixed light (world space, need not be unit length). */
@@ -14,28 +14,18 @@ export interface FlatPassOptions {
 }
 
 /**
- * Filled geometry in one colour per item (book clients 3.x–5.0). With `directionalLight` each face
- * is shaded by a fixed light, so the sides of buildings and cars read in perspective views (Phong
- * lighting arrives with chapter 6). The face normal comes from the screen-space derivatives of the
- * world position, so the meshes need no normals and every face is flat, as in the book's figures.
+ * Filled geometry in one colour per item (book clients 3.0–5.0), into the screen's colour and depth,
+ * which it clears first (the background colour, the far plane). With the `directionalLight` setting
+ * each face is shaded by a fixed light, so the sides of buildings and cars read in perspective views
+ * (Phong lighting arrives with chapter 6). The face normal comes from the screen-space derivatives of
+ * the world position (`shaders/face-normal.glsl`), so every face is flat, as in the book's figures.
  */
-export class FlatPass implements Pass {
+export class FlatPass implements Pass<{ camera: ViewRef }> {
   readonly name = 'flat';
-  readonly reads = ['screen.stencil'] as const;
-  readonly writes = ['screen.color', 'screen.depth'] as const;
-  private readonly program: Program;
   private readonly polygonOffset: [number, number];
   private readonly lightDirection: [number, number, number];
 
-  constructor(
-    context: GLContext,
-    { polygonOffset = [1, 1], lightDirection = [0.35, 0.85, 0.4] }: FlatPassOptions = {},
-  ) {
-    this.program = new Program(context, {
-      name: 'flat',
-      vertex: sceneVertexShader,
-      fragment: flatFragmentShader,
-    });
+  constructor({ polygonOffset = [1, 1], lightDirection = [0.35, 0.85, 0.4] }: FlatPassOptions = {}) {
     this.polygonOffset = polygonOffset;
     const length = Math.hypot(...lightDirection);
     this.lightDirection = [
@@ -45,43 +35,40 @@ export class FlatPass implements Pass {
     ];
   }
 
-  render(frame: Frame): void {
+  setup(b: PassBuilder, frame: FrameSetup) {
+    b.write('screen.color', { clear: frame.clearColor });
+    b.write('screen.depth', { clear: 1 });
+    const camera = b.view('camera');
+    if (b.written('screen.stencil')) b.read('screen.stencil');
+    return { camera };
+  }
+
+  execute(frame: Frame, { camera }: { camera: ViewRef }): void {
     const { state } = frame.context;
-    const { options } = frame;
-    this.program.use();
-    this.program.setMat4('uViewProjectionMatrix', frame.camera.viewProjection as Float32Array);
-    this.program.setFloat('uLightAmount', options.directionalLight ? 1 : 0);
-    this.program.setVec3('uLightDirection', this.lightDirection);
-    for (const batch of frame.batches) {
+    const { settings } = frame;
+    const view = camera.view;
+    const program = frame.programs.get(
+      sceneProgram('flat', flatFragmentShader, settings.instancing, {
+        DIRECTIONAL_LIGHT: settings.directionalLight,
+      }),
+    );
+    program.use();
+    program.setMat4('uViewProjectionMatrix', view.camera.viewProjection as Float32Array);
+    if (settings.directionalLight) program.setVec3('uLightDirection', this.lightDirection);
+    for (const batch of view.batches) {
       if (batch.count === 0) continue;
       const bias = batch.item.depthBias ?? 1;
       state.applyPipeline({
-        depthTest: options.depthTest,
+        depthTest: settings.depthTest,
         depthWrite: true,
         depthFunc: 'less',
-        cullFace: options.backFaceCulling ? 'back' : 'none',
+        cullFace: settings.backFaceCulling ? 'back' : 'none',
         polygonOffset: [this.polygonOffset[0] * bias, this.polygonOffset[1] * bias],
         // Not behind the cockpit (book client 5.0): the stencil holds 1 where the cockpit is.
-        stencil: options.cockpitMask ? { mode: 'notEqual', ref: 1 } : null,
+        stencil: view.options.cockpitMask ? { mode: 'notEqual', ref: 1 } : null,
       });
-      this.program.setVec3('uColor', batch.item.color);
-      drawBatch(this.program, batch, 'triangles', options);
+      program.setVec3('uColor', batch.item.color);
+      drawBatch(program, batch, 'triangles', settings.instancing);
     }
   }
 }
-
-const flatFragmentShader = /* glsl */ `#version 300 es
-precision highp float;
-uniform vec3 uColor;
-uniform float uLightAmount;
-uniform vec3 uLightDirection;
-in vec3 vWorldPosition;
-out vec4 oColor;
-void main() {
-  // The face's normal from how the world position changes across the screen; either side lit alike.
-  vec3 normal = normalize(cross(dFdx(vWorldPosition), dFdy(vWorldPosition)));
-  float diffuse = abs(dot(normal, uLightDirection));
-  float shade = mix(1.0, 0.45 + 0.55 * diffuse, uLightAmount);
-  oColor = vec4(uColor * shade, 1.0);
-}
-`;

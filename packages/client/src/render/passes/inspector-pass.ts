@@ -1,263 +1,247 @@
 import { mat4 } from 'gl-matrix';
-import type { GLContext } from '../../gl/context';
 import { Framebuffer } from '../../gl/framebuffer';
-import { Program } from '../../gl/program';
-import { Texture } from '../../gl/texture';
-import type { Frame, Pass } from '../frame';
+import type { Texture } from '../../gl/texture';
+import type { Frame, FrameSetup, Pass, PassBuilder } from '../frame';
+import { canvasTarget, type TargetRef, type ViewRef } from '../frame-graph';
+import type { RenderTarget } from '../frame-resources';
+import { FullScreenTriangle } from '../full-screen-triangle';
+import fillFragment from '../shaders/fill.frag.glsl?raw';
+import inspectFragment from '../shaders/inspect.frag.glsl?raw';
 
-/**
- * How a target's texels are shown: colour as is; depth from the camera, near white to far black
- * (linearised through the inverse projection, so a perspective depth buffer does not look all white);
- * a mask (stencil) as white where set.
- */
-export type InspectKind = 'color' | 'depth' | 'mask';
+/** How an attachment's texels are shown (see `shaders/inspect.frag.glsl`). */
+export type InspectKind = 'color' | 'depth' | 'mask' | 'channel' | 'cube';
 
-/** A buffer the inspector can show (ARCHITECTURE.md: the inspector shows any pass output). */
-export interface InspectableTarget {
-  /** Stable name (`depth`, `stencil`, later `shadowMap`…), used by the settings, the I key and the URL. */
-  readonly name: string;
-  readonly label: string;
-  readonly kind: InspectKind;
-  /**
-   * The texture to show for this frame, or null when it has none (its pass is off). Called after every
-   * other pass has run; a target may produce its texture here (the inspector's own captures do).
-   */
-  texture(frame: Frame): Texture | null;
-  /** For depth targets: the projection the depth was written with (the frame's camera by default). */
-  projection?(frame: Frame): mat4;
-}
+/** The short names the settings, the I key and the URL use, and the attachment each shows. */
+export const inspectorShortcuts = {
+  depth: 'screen.depth',
+  stencil: 'screen.stencil',
+  color: 'screen.color',
+} as const;
 
-/**
- * The registry of inspectable targets: passes that draw into textures (shadow maps, post-processing)
- * register them here and the inspector lists them; the inspector itself registers the canvas's colour,
- * the scene's depth and the stencil mask.
- */
-export class InspectorTargets {
-  private readonly targets = new Map<string, InspectableTarget>();
-
-  register(target: InspectableTarget): void {
-    if (this.targets.has(target.name))
-      throw new Error(`render: inspector: a target named "${target.name}" is already registered`);
-    this.targets.set(target.name, target);
-  }
-
-  unregister(name: string): void {
-    this.targets.delete(name);
-  }
-
-  get(name: string): InspectableTarget | undefined {
-    return this.targets.get(name);
-  }
-
-  /** Names in registration order. */
-  names(): string[] {
-    return [...this.targets.keys()];
-  }
-}
+/** What each kind of picture means, for the caption. */
+const meanings: Record<InspectKind, string> = {
+  color: 'the colours as drawn',
+  depth: 'distance from the camera, linearised: near white, far black, nothing drawn black',
+  mask: 'white where the stencil is set, black where it is 0',
+  channel: 'one channel in grey, 0 black to 1 white',
+  cube: 'the six faces unfolded as a cross',
+};
 
 export interface InspectorPassOptions {
   /** Width of the picture-in-picture as a fraction of the canvas's. */
   size?: number;
   /** Gap to the canvas's bottom-right corner, pixels. */
   margin?: number;
-  /** The target shown at start, or null for none. */
+  /** The attachment shown at start (a short name or `<target>.<attachment>`), or null for none. */
   selected?: string | null;
 }
 
+interface InspectorResources {
+  /** The attachment shown, its target, and how. */
+  shown: { attachment: string; ref: TargetRef; kind: InspectKind } | null;
+  mask: TargetRef | null;
+  camera: ViewRef | null;
+}
+
 /**
- * The inspector (ARCHITECTURE.md, "The renderer"): draws one registered target as a picture-in-picture
- * in the bottom-right corner, after every other pass, so a learner sees the buffers the frame is made
- * of — the depth buffer of book chapter 5, the cockpit's stencil mask (client 5.0), later shadow maps.
- *
- * The canvas's own depth and stencil buffers cannot be sampled, so its built-in targets capture them:
- * `depth` draws the frame's items again into a depth texture the size of the picture; `stencil` turns the
- * canvas into the mask for a moment (black, then white where the stencil is set), copies it and puts the
- * frame back; `color` copies the canvas. The capture costs draws (counted in the HUD) only while a target is shown.
+ * The inspector (ARCHITECTURE.md, "The renderer"): shows one attachment of the frame's real targets as
+ * a picture-in-picture in the bottom-right corner of the canvas, after the screen is presented, so a
+ * learner sees the buffers the frame is made of — the depth buffer of chapter 5, the cockpit's stencil
+ * mask (client 5.0), later shadow maps, the G-buffer, ping-pong buffers. Nothing is drawn again: depth
+ * and colour are sampled from the targets the passes drew; the stencil, which GL cannot sample, is
+ * turned into a mask by a full-screen draw tested against the screen's own stencil. Its draws are
+ * counted apart from the frame's (it is a tool).
  */
-export class InspectorPass implements Pass {
+export class InspectorPass implements Pass<InspectorResources> {
   readonly name = 'inspector';
-  readonly reads = ['screen.color', 'screen.depth'] as const;
-  readonly writes = ['screen.color'] as const;
-  readonly targets = new InspectorTargets();
-  private readonly context: GLContext;
+  readonly tool = true;
   private readonly size: number;
   private readonly margin: number;
-  private readonly showProgram: Program;
-  private readonly depthProgram: Program;
-  private readonly fillProgram: Program;
   private selectedName: string | null;
-  private depthTarget: Framebuffer | null = null;
-  private colorCopy: Texture | null = null;
-  private maskCopy: Texture | null = null;
+  private maskFramebuffer: { fb: Framebuffer; color: Texture; depth: Texture } | null = null;
   private readonly inverseProjection = mat4.create();
+  private captionText: string | null = null;
 
-  constructor(context: GLContext, { size = 1 / 3, margin = 8, selected = null }: InspectorPassOptions = {}) {
+  constructor({ size = 1 / 3, margin = 8, selected = null }: InspectorPassOptions = {}) {
     if (!(size > 0 && size <= 1)) throw new Error(`render: inspector: size ${size} is not in (0, 1]`);
-    this.context = context;
     this.size = size;
     this.margin = margin;
-    this.showProgram = new Program(context, {
-      name: 'inspector-show',
-      vertex: fullScreenVertexShader,
-      fragment: showFragmentShader,
-    });
-    this.depthProgram = new Program(context, {
-      name: 'inspector-depth',
-      vertex: depthVertexShader,
-      fragment: depthFragmentShader,
-    });
-    this.fillProgram = new Program(context, {
-      name: 'inspector-fill',
-      vertex: fullScreenVertexShader,
-      fragment: fillFragmentShader,
-    });
-    this.targets.register({
-      name: 'depth',
-      label: 'Depth',
-      kind: 'depth',
-      texture: (frame) => this.captureDepth(frame),
-    });
-    this.targets.register({
-      name: 'stencil',
-      label: 'Stencil mask',
-      kind: 'mask',
-      texture: (frame) => this.captureStencil(frame),
-    });
-    this.targets.register({
-      name: 'color',
-      label: 'Colour',
-      kind: 'color',
-      texture: (frame) => this.captureColor(frame),
-    });
     this.selectedName = null;
     this.select(selected);
   }
 
-  /** The target shown, or null. */
+  /** The attachment shown (as selected: a short name or a full one), or null. */
   get selected(): string | null {
     return this.selectedName;
   }
 
-  /** Shows a target by name (null hides the picture); an unknown name is an error naming the known ones. */
+  /**
+   * What the picture shows, its format and what the colours mean — or why it is empty (a buffer no pass
+   * of this frame writes, such as the stencil in chapters 2–4). Null while nothing is selected.
+   */
+  get caption(): string | null {
+    return this.captionText;
+  }
+
+  /** The screen's depth-stencil buffer always has a stencil (the cockpit mask of client 5.0 uses it). */
+  get hasStencil(): boolean {
+    return true;
+  }
+
+  /** Shows an attachment (null hides the picture); a malformed name is an error. */
   select(name: string | null): void {
-    if (name !== null && !this.targets.get(name))
-      throw new Error(`render: inspector: no target "${name}" (targets: ${this.targets.names().join(', ')})`);
+    if (
+      name !== null &&
+      !(name in inspectorShortcuts) &&
+      !/^[\w-]+(\.[\w-]+)*\.(color\d*|depth|stencil)$/.test(name)
+    )
+      throw new Error(
+        `render: inspector: "${name}" is neither ${Object.keys(inspectorShortcuts).join(', ')} nor <target>.<color|depth|stencil>`,
+      );
     this.selectedName = name;
   }
 
-  /** The next target in registration order, then none, then the first again (the I key). */
+  /** The next short name, then none, then the first again (the I key). */
   cycle(): string | null {
-    const names = this.targets.names();
+    const names = Object.keys(inspectorShortcuts);
     const index = this.selectedName === null ? -1 : names.indexOf(this.selectedName);
     this.selectedName = index + 1 < names.length ? names[index + 1] : null;
     return this.selectedName;
   }
 
-  /** True when the context has a stencil buffer for the `stencil` target to show. */
-  get hasStencil(): boolean {
-    return (this.context.gl.getParameter(this.context.gl.STENCIL_BITS) as number) > 0;
+  setup(b: PassBuilder, frame: FrameSetup): InspectorResources {
+    const none = { shown: null, mask: null, camera: null };
+    if (this.selectedName === null) {
+      this.captionText = null;
+      return none;
+    }
+    const attachment =
+      inspectorShortcuts[this.selectedName as keyof typeof inspectorShortcuts] ?? this.selectedName;
+    const targetName = attachment.slice(0, attachment.lastIndexOf('.'));
+    const description = b.targets().get(targetName);
+    if (!description) {
+      this.captionText = `${attachment}: no target "${targetName}" in this frame`;
+      return none;
+    }
+    if (!b.written(attachment)) {
+      this.captionText = `${attachment}: empty by design — no pass of this frame writes it${
+        attachment === 'screen.stencil'
+          ? ' (the cockpit mask of chapter 5 does, in the driver’s view)'
+          : attachment === 'screen.depth'
+            ? ' (the first triangle of chapter 2 has no depth)'
+            : ''
+      }`;
+      return none;
+    }
+    const kindOfAttachment = attachment.slice(targetName.length + 1);
+    const kind: InspectKind =
+      kindOfAttachment === 'stencil'
+        ? 'mask'
+        : kindOfAttachment === 'depth'
+          ? 'depth'
+          : (description.kind ?? '2d') === 'cube'
+            ? 'cube'
+            : (description.colors?.[Number(kindOfAttachment.slice(5)) || 0] ?? 'rgba8').startsWith('r') &&
+                !(description.colors?.[0] ?? 'rgba8').startsWith('rgba')
+              ? 'channel'
+              : 'color';
+    const ref = b.read(attachment);
+    const mask = kind === 'mask' ? b.create('inspector.mask', { colors: ['rgba8'], filter: 'linear' }) : null;
+    b.write(canvasTarget);
+    const camera = kind === 'depth' && frame.viewNames.includes('camera') ? b.view('camera') : null;
+    this.captionText = `${attachment}: ${meanings[kind]}`;
+    return { shown: { attachment, ref, kind }, mask, camera };
   }
 
-  render(frame: Frame): void {
-    if (this.selectedName === null) return;
-    const target = this.targets.get(this.selectedName);
-    if (!target) return;
-    const texture = target.texture(frame);
-    if (!texture) return;
-    const { gl, state } = frame.context;
+  execute(frame: Frame, { shown, mask, camera }: InspectorResources): void {
+    if (!shown) return;
+    const { state } = frame.context;
+    const target = shown.ref.target;
+    const attachmentKind = shown.attachment.slice(target.name.length + 1);
+    const format =
+      attachmentKind === 'stencil' || attachmentKind === 'depth'
+        ? target.formats[target.formats.length - 1]
+        : target.formats[Number(attachmentKind.slice(5)) || 0];
+    this.captionText = `${shown.attachment} (${format}, ${target.width}×${target.height}): ${meanings[shown.kind]}`;
+    let texture: Texture | null =
+      attachmentKind === 'depth' || attachmentKind === 'stencil'
+        ? target.depth
+        : (target.colors[Number(attachmentKind.slice(5)) || 0] ?? null);
+    if (!texture) {
+      this.captionText = `${shown.attachment}: multisampled, cannot be shown before it is resolved`;
+      return;
+    }
+    if (shown.kind === 'mask' && mask) texture = this.drawMask(frame, target, mask.target);
 
-    // DRAW THE PICTURE-IN-PICTURE in the bottom-right corner, the canvas's aspect.
+    // THE PICTURE-IN-PICTURE in the bottom-right corner, the canvas's aspect.
     const width = Math.max(1, Math.round(frame.width * this.size));
     const height = Math.max(1, Math.round(frame.height * this.size));
     state.bindFramebuffer(null);
     state.setViewport({ x: frame.width - width - this.margin, y: this.margin, width, height });
     state.applyPipeline({ depthTest: false, depthWrite: false });
-    state.bindVertexArray(null);
-    this.showProgram.use();
+    const defines = {
+      DEPTH: shown.kind === 'depth',
+      MASK: shown.kind === 'mask',
+      CHANNEL: shown.kind === 'channel',
+      CUBE: shown.kind === 'cube',
+    };
+    const program = frame.programs.get({
+      name: 'inspect',
+      vertex: FullScreenTriangle.vertexShader,
+      fragment: inspectFragment,
+      defines,
+    });
+    program.use();
     texture.bind(0);
-    this.showProgram.setInt('uTexture', 0);
-    this.showProgram.setInt('uKind', target.kind === 'color' ? 0 : target.kind === 'depth' ? 1 : 2);
-    if (target.kind === 'depth') {
-      const projection = target.projection?.(frame) ?? frame.camera.projection;
-      const inverse = mat4.invert(this.inverseProjection, projection);
-      if (!inverse) throw new Error("render: inspector: the depth target's projection is not invertible");
-      this.showProgram.setMat4('uInverseProjection', this.inverseProjection as Float32Array);
-      this.showProgram.setFloat('uNear', eyeDistance(this.inverseProjection, -1));
-      this.showProgram.setFloat('uFar', eyeDistance(this.inverseProjection, 1));
+    program.setInt(shown.kind === 'cube' ? 'uCube' : 'uTexture', 0);
+    if (shown.kind === 'channel') program.setInt('uChannel', 0);
+    if (shown.kind === 'depth') {
+      const projection = camera?.view.camera.projection ?? mat4.create();
+      if (!mat4.invert(this.inverseProjection, projection))
+        throw new Error("render: inspector: the depth's projection is not invertible");
+      program.setMat4('uInverseProjection', this.inverseProjection as Float32Array);
+      program.setFloat('uNear', eyeDistance(this.inverseProjection, -1));
+      program.setFloat('uFar', eyeDistance(this.inverseProjection, 1));
     }
-    state.drawArrays(gl.TRIANGLES, 3);
+    frame.fullScreen.draw();
     state.setViewport({ x: 0, y: 0, width: frame.width, height: frame.height });
-  }
-
-  /** The frame's depth, drawn again from the same camera into a depth texture the picture's size. */
-  private captureDepth(frame: Frame): Texture {
-    const { gl, state } = frame.context;
-    const width = Math.max(1, Math.round(frame.width * this.size));
-    const height = Math.max(1, Math.round(frame.height * this.size));
-    if (!this.depthTarget)
-      this.depthTarget = new Framebuffer(this.context, { width, height, color: false, depth: true });
-    this.depthTarget.resize(width, height);
-    this.depthTarget.bind();
-    state.applyPipeline({ depthTest: true, depthWrite: true, depthFunc: 'less', colorWrite: false });
-    gl.clear(gl.DEPTH_BUFFER_BIT);
-    this.depthProgram.use();
-    this.depthProgram.setMat4('uViewProjectionMatrix', frame.camera.viewProjection as Float32Array);
-    // One draw per instance with its matrix as a uniform: only while the depth is inspected.
-    const model = gl.getUniformLocation(this.depthProgram.program, 'uModelMatrix');
-    for (const batch of frame.batches) {
-      const mesh = batch.item.mesh;
-      mesh.triangles.bind();
-      for (let i = 0; i < batch.count; i++) {
-        gl.uniformMatrix4fv(model, false, batch.matrices, i * 16, 16);
-        state.drawElements(gl.TRIANGLES, mesh.triangleIndexCount, mesh.indexType);
-      }
-    }
-    state.bindVertexArray(null);
-    state.bindFramebuffer(null);
-    state.setViewport({ x: 0, y: 0, width: frame.width, height: frame.height });
-    return this.depthTarget.depth!;
-  }
-
-  /** A copy of the canvas's colour as the frame left it. */
-  private captureColor(frame: Frame): Texture {
-    this.colorCopy = copyCanvas(this.context, this.colorCopy, frame);
-    return this.colorCopy;
   }
 
   /**
-   * The stencil mask: the canvas is saved, cleared to black, painted white where the stencil is not 0,
-   * copied, and restored from the saved copy. Null without a stencil buffer.
+   * The stencil as a picture: the mask target is cleared to black and painted white where the screen's
+   * stencil is not 0, drawing with the screen's own depth-stencil attached (GL cannot sample a stencil).
    */
-  private captureStencil(frame: Frame): Texture | null {
-    if (!this.hasStencil) return null;
-    const { gl, state } = frame.context;
-    this.colorCopy = copyCanvas(this.context, this.colorCopy, frame);
-    state.bindFramebuffer(null);
-    state.setViewport({ x: 0, y: 0, width: frame.width, height: frame.height });
+  private drawMask(frame: Frame, screen: RenderTarget, mask: RenderTarget): Texture {
+    const { state } = frame.context;
+    const color = mask.colors[0];
+    const depth = screen.depth!;
+    if (
+      !this.maskFramebuffer ||
+      this.maskFramebuffer.color !== color ||
+      this.maskFramebuffer.depth !== depth
+    ) {
+      this.maskFramebuffer?.fb.dispose();
+      const fb = new Framebuffer(frame.context, {
+        attachments: { colors: [{ texture: color }], depth: { texture: depth } },
+      });
+      this.maskFramebuffer = { fb, color, depth };
+    }
+    this.maskFramebuffer.fb.bind();
+    const program = frame.programs.get({
+      name: 'inspect-fill',
+      vertex: FullScreenTriangle.vertexShader,
+      fragment: fillFragment,
+    });
+    program.use();
     state.applyPipeline({ depthTest: false, depthWrite: false });
-    state.bindVertexArray(null);
-    this.fillProgram.use();
-    this.fillProgram.setVec4('uColor', black);
-    state.drawArrays(gl.TRIANGLES, 3);
+    program.setVec4('uColor', [0, 0, 0, 1]);
+    frame.fullScreen.draw();
     state.applyPipeline({ depthTest: false, depthWrite: false, stencil: { mode: 'notEqual', ref: 0 } });
-    this.fillProgram.setVec4('uColor', white);
-    state.drawArrays(gl.TRIANGLES, 3);
-    state.applyPipeline({ depthTest: false, depthWrite: false });
-    this.maskCopy = copyCanvas(this.context, this.maskCopy, frame);
-    // PUT THE FRAME BACK, alpha included (the page composites the canvas with it)
-    this.showProgram.use();
-    this.colorCopy.bind(0);
-    this.showProgram.setInt('uTexture', 0);
-    this.showProgram.setInt('uKind', exactCopy);
-    state.drawArrays(gl.TRIANGLES, 3);
-    return this.maskCopy;
+    program.setVec4('uColor', [1, 1, 1, 1]);
+    frame.fullScreen.draw();
+    return color;
   }
 }
-
-/** `uKind` of the show shader that writes the texels back unchanged. */
-const exactCopy = 3;
-const black = [0, 0, 0, 1] as const;
-const white = [1, 1, 1, 1] as const;
 
 /** Distance from the eye of the point at normalised depth z on the view axis, through the inverse projection. */
 function eyeDistance(inverseProjection: mat4, z: number): number {
@@ -265,75 +249,3 @@ function eyeDistance(inverseProjection: mat4, z: number): number {
   const w = m[11] * z + m[15];
   return -(m[10] * z + m[14]) / w;
 }
-
-/** Copies the canvas (the bound default framebuffer) into `texture`, resized to the canvas, made if null. */
-function copyCanvas(context: GLContext, texture: Texture | null, frame: Frame): Texture {
-  const { gl, state } = context;
-  const copy =
-    texture ?? new Texture(context, { width: frame.width, height: frame.height, filter: 'linear' });
-  if (copy.width !== frame.width || copy.height !== frame.height) copy.resize(frame.width, frame.height);
-  state.bindFramebuffer(null);
-  copy.bind(0);
-  gl.copyTexSubImage2D(gl.TEXTURE_2D, 0, 0, 0, 0, 0, frame.width, frame.height);
-  return copy;
-}
-
-// A triangle covering the viewport, from gl_VertexID alone (no vertex buffer).
-const fullScreenVertexShader = /* glsl */ `#version 300 es
-out vec2 vUv;
-void main() {
-  vec2 corner = vec2(float((gl_VertexID << 1) & 2), float(gl_VertexID & 2));
-  vUv = corner;
-  gl_Position = vec4(corner * 2.0 - 1.0, 0.0, 1.0);
-}
-`;
-
-const showFragmentShader = /* glsl */ `#version 300 es
-precision highp float;
-uniform sampler2D uTexture;
-uniform int uKind;
-uniform mat4 uInverseProjection;
-uniform float uNear;
-uniform float uFar;
-in vec2 vUv;
-out vec4 oColor;
-void main() {
-  vec4 texel = texture(uTexture, vUv);
-  if (uKind == 0) {
-    oColor = vec4(texel.rgb, 1.0);
-  } else if (uKind == 1) {
-    // Window depth back to eye space, then near (white) to far (black); the square root spreads the near range.
-    vec4 eye = uInverseProjection * vec4(vUv * 2.0 - 1.0, texel.r * 2.0 - 1.0, 1.0);
-    float distance = -eye.z / eye.w;
-    float t = clamp((distance - uNear) / (uFar - uNear), 0.0, 1.0);
-    oColor = vec4(vec3(texel.r >= 1.0 ? 0.0 : 1.0 - sqrt(t)), 1.0);
-  } else if (uKind == 2) {
-    oColor = vec4(vec3(texel.r > 0.5 ? 1.0 : 0.0), 1.0);
-  } else {
-    oColor = texel;
-  }
-}
-`;
-
-const fillFragmentShader = /* glsl */ `#version 300 es
-precision highp float;
-uniform vec4 uColor;
-out vec4 oColor;
-void main() {
-  oColor = uColor;
-}
-`;
-
-const depthVertexShader = /* glsl */ `#version 300 es
-layout(location = 0) in vec3 aPosition;
-uniform mat4 uModelMatrix;
-uniform mat4 uViewProjectionMatrix;
-void main() {
-  gl_Position = uViewProjectionMatrix * uModelMatrix * vec4(aPosition, 1.0);
-}
-`;
-
-const depthFragmentShader = /* glsl */ `#version 300 es
-precision highp float;
-void main() {}
-`;

@@ -1,0 +1,8 @@
+// One triangle covering the viewport, from gl_VertexID alone (no vertex buffer): what every
+// full-screen pass draws (post-processing, chapter 10; the inspector's picture). vUv runs 0–1 across.
+out vec2 vUv;
+void main() {
+  vec2 corner = vec2(float((gl_VertexID << 1) & 2), float(gl_VertexID & 2));
+  vUv = corner;
+  gl_Position = vec4(corner * 2.0 - 1.0, 0.0, 1.0);
+}

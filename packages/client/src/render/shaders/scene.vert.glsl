@@ -1,0 +1,21 @@
+// The vertex shader of every pass that draws the scene's meshes (chapter 4, "Viewing transformations":
+// model, then view and projection). With INSTANCED the model matrix comes per instance from the view's
+// instance buffer (one draw call for every copy of a tree); without, one call per copy sets uModelMatrix.
+layout(location = 0) in vec3 aPosition;
+#ifdef INSTANCED
+layout(location = 2) in mat4 aInstanceMatrix;
+#else
+uniform mat4 uModelMatrix;
+#endif
+uniform mat4 uViewProjectionMatrix;
+out vec3 vWorldPosition;
+void main() {
+#ifdef INSTANCED
+  mat4 model = aInstanceMatrix;
+#else
+  mat4 model = uModelMatrix;
+#endif
+  vec4 world = model * vec4(aPosition, 1.0);
+  vWorldPosition = world.xyz;
+  gl_Position = uViewProjectionMatrix * world;
+}
