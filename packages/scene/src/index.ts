@@ -21,3 +21,5 @@ export * from './race/track';
 export * from './race/trees';
 export * from './race/tunnels';
 export * from './tangents';
+export * from './lights';
+export * from './materials';

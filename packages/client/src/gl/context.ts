@@ -31,6 +31,7 @@ export class GLContext {
   readonly gl: WebGL2RenderingContext;
   readonly state: GLState;
   private resources = new Set<Restorable>();
+  private extensions = new Set<string>();
   private restoredListeners: (() => void)[] = [];
   private lost = false;
 
@@ -50,11 +51,23 @@ export class GLContext {
     });
     canvas.addEventListener('webglcontextrestored', () => {
       this.state.forget();
+      // Extensions belong to the context: enable them again before anything that needs them is rebuilt.
+      for (const name of this.extensions) gl.getExtension(name);
       // In creation order: buffers before the vertex arrays and textures before the framebuffers using them.
       for (const resource of this.resources) resource.restore();
       this.lost = false;
       for (const listener of this.restoredListeners) listener();
     });
+  }
+
+  /**
+   * Enables a WebGL extension (null when the browser has none), and enables it again on the restored
+   * context before the GPU objects are rebuilt (float render targets need EXT_color_buffer_float).
+   */
+  extension(name: string): unknown {
+    const found = this.gl.getExtension(name);
+    if (found) this.extensions.add(name);
+    return found;
   }
 
   /** True between a context loss and its restore: nothing may be drawn. */

@@ -160,8 +160,8 @@ export function glEnum(gl: WebGL2RenderingContext, name: keyof WebGL2RenderingCo
  * WebGL2 can sample them without it, but not draw into them). Asked once per context: enabling the
  * extension is what makes the formats renderable.
  */
-export function canRenderFloat(gl: WebGL2RenderingContext): boolean {
-  return gl.getExtension('EXT_color_buffer_float') !== null;
+export function canRenderFloat(context: { extension(name: string): unknown }): boolean {
+  return context.extension('EXT_color_buffer_float') !== null;
 }
 
 /**

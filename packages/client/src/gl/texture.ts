@@ -147,7 +147,9 @@ export class Texture implements Restorable {
     gl.texParameteri(target, gl.TEXTURE_MAG_FILTER, linear ? gl.LINEAR : gl.NEAREST);
     gl.texParameteri(target, gl.TEXTURE_WRAP_S, gl.CLAMP_TO_EDGE);
     gl.texParameteri(target, gl.TEXTURE_WRAP_T, gl.CLAMP_TO_EDGE);
-    gl.texParameteri(target, gl.TEXTURE_MAX_LEVEL, this.levels - 1);
+    // Only a texture with levels says where they stop: a one-level texture sampled with a mipmap filter
+    // stays incomplete (black), as GL defines it, rather than silently reading its base level.
+    if (this.levels > 1) gl.texParameteri(target, gl.TEXTURE_MAX_LEVEL, this.levels - 1);
     const internal = glEnum(gl, info.internal);
     const format = glEnum(gl, info.format);
     const type = glEnum(gl, info.type);

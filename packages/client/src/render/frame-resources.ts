@@ -287,7 +287,7 @@ export class TargetPool {
       return existing;
     }
     existing?.dispose();
-    this.floatRenderable ??= canRenderFloat(this.context.gl);
+    this.floatRenderable ??= canRenderFloat(this.context);
     const target = new RenderTarget(this.context, name, description, [width, height], this.floatRenderable);
     this.targets.set(name, target);
     this.allocations++;

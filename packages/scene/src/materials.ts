@@ -1,0 +1,88 @@
+import type { Race } from '@nvmc/core';
+
+type Rgb = readonly [number, number, number];
+
+/**
+ * A surface's look as plain data, shared by the renderer and the ray tracer (chapter 6, "Reflectance
+ * and BRDF": a base colour, how rough and how metallic the surface is, its specular level; chapter 7:
+ * textures by name). What the top view of chapters 3–5 draws is `baseColor`, flat.
+ */
+export interface Material {
+  name: string;
+  /** Linear RGB in [0, 1]. */
+  baseColor: Rgb;
+  /** 0 mirror-smooth … 1 fully rough. */
+  roughness: number;
+  /** 0 dielectric … 1 metal. */
+  metalness: number;
+  /** Specular reflectance at normal incidence for dielectrics (0.5 ≈ 4 %). */
+  specular: number;
+  /** Light the surface gives off itself, linear RGB (a lamp's head at night). */
+  emission: Rgb;
+  /** Texture names by role (`baseColor`, `normal`…), resolved by whoever draws. */
+  textures: Readonly<Record<string, string>>;
+  /** `opaque`; `mask` (cut out where alpha < 0.5, tree leaves); `blend` (glass, drawn back to front). */
+  alphaMode: 'opaque' | 'mask' | 'blend';
+}
+
+function material(name: string, baseColor: Rgb, look: Partial<Omit<Material, 'name' | 'baseColor'>> = {}): Material {
+  return {
+    name,
+    baseColor,
+    roughness: 0.8,
+    metalness: 0,
+    specular: 0.5,
+    emission: [0, 0, 0],
+    textures: {},
+    alphaMode: 'opaque',
+    ...look,
+  };
+}
+
+/** The race scenery's materials by the name of the scenery part they cover (`race-meshes.ts`'s parts). */
+export interface RaceMaterials {
+  ground: Material;
+  track: Material;
+  curbs: Material;
+  buildings: Material;
+  tunnels: Material;
+  treeTrunk: Material;
+  treeCrown: Material;
+  lampPole: Material;
+  lampHead: Material;
+}
+
+/**
+ * The race's materials: the ground, the track and the curbs take the colours of the race's surface
+ * materials; buildings, tunnels, trees and lamps have fixed looks (the race format gives them none).
+ */
+export function raceMaterials(race: Race): RaceMaterials {
+  const surface = (name: string, key: keyof Race['materials'], look: Partial<Material> = {}) =>
+    material(name, race.materials[key].color as unknown as Rgb, look);
+  return {
+    ground: surface('ground', race.groundSurface, { roughness: 1 }),
+    track: surface('track', race.track.surface, { roughness: 0.9 }),
+    curbs: surface('curbs', 'curb', { roughness: 0.7 }),
+    buildings: material('buildings', [0.78, 0.7, 0.58], { roughness: 0.9 }),
+    tunnels: material('tunnels', [0.52, 0.48, 0.44], { roughness: 0.95 }),
+    treeTrunk: material('tree.trunk', [0.4, 0.26, 0.14], { roughness: 1 }),
+    treeCrown: material('tree.crown', [0.12, 0.38, 0.16], { roughness: 0.9 }),
+    lampPole: material('lamp.pole', [0.55, 0.56, 0.6], { roughness: 0.4, metalness: 1 }),
+    lampHead: material('lamp.head', [0.95, 0.88, 0.45], { roughness: 0.3, emission: [1, 0.9, 0.6] }),
+  };
+}
+
+/** The cars' materials: the player's body, the rivals' bodies (another paint), the tyres. */
+export interface CarMaterials {
+  body: Material;
+  rivalBody: Material;
+  wheel: Material;
+}
+
+export function carMaterials(): CarMaterials {
+  return {
+    body: material('car.body', [0.95, 0.75, 0.1], { roughness: 0.35, specular: 0.6 }),
+    rivalBody: material('car.rivalBody', [0.25, 0.45, 0.85], { roughness: 0.35, specular: 0.6 }),
+    wheel: material('car.wheel', [0.1, 0.1, 0.1], { roughness: 0.95 }),
+  };
+}
