@@ -12,7 +12,7 @@ import { hasTouchScreen, TouchControls } from './input/touch-controls';
 import { CarDrawItems } from './render/car-hierarchy';
 import { PassRegistry } from './render/frame-plan';
 import { InspectorPass } from './render/passes/inspector-pass';
-import { edgeShade, palette, raceDrawItems } from './render/race-draw-items';
+import { raceDrawItems } from './render/race-draw-items';
 import { Renderer } from './render/renderer';
 import { LocalSession, type LocalSessionOptions } from './session/local-session';
 import { RemoteSession } from './session/remote-session';
@@ -216,14 +216,7 @@ async function start(log: LogPanel): Promise<TestHookSource> {
     session,
     input,
     raceItems: raceDrawItems(context, session.race),
-    cars: new CarDrawItems(context, {
-      body: palette.carBody,
-      bodyEdges: edgeShade(palette.carBody),
-      rivalBody: palette.rivalCarBody,
-      rivalBodyEdges: edgeShade(palette.rivalCarBody),
-      wheel: palette.carWheel,
-      wheelEdges: [0.4, 0.4, 0.4],
-    }),
+    cars: new CarDrawItems(context),
     cameras,
     settings,
     onFrameGraph: (lines) => {

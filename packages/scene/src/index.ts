@@ -1,6 +1,8 @@
 // @nvmc/scene: geometry shared by the client and the ray tracer. Pure TypeScript: no DOM, no GL.
 
 export * from './bounds';
+export * from './lights';
+export * from './materials';
 export * from './mesh';
 export * from './mesh-builder';
 export * from './normals';
@@ -21,5 +23,3 @@ export * from './race/track';
 export * from './race/trees';
 export * from './race/tunnels';
 export * from './tangents';
-export * from './lights';
-export * from './materials';

@@ -63,7 +63,11 @@ export function raceLights(race: Race): Light[] {
     (lamp, i): PointLight => ({
       kind: 'point',
       name: `lamp.${i}`,
-      position: [lamp.position[0], lamp.position[1] + lamp.height * lampProportions.headBottom, lamp.position[2]],
+      position: [
+        lamp.position[0],
+        lamp.position[1] + lamp.height * lampProportions.headBottom,
+        lamp.position[2],
+      ],
       color: [1, 0.9, 0.6],
       intensity: 1,
       range: lamp.height * 4,

@@ -25,7 +25,11 @@ export interface Material {
   alphaMode: 'opaque' | 'mask' | 'blend';
 }
 
-function material(name: string, baseColor: Rgb, look: Partial<Omit<Material, 'name' | 'baseColor'>> = {}): Material {
+function material(
+  name: string,
+  baseColor: Rgb,
+  look: Partial<Omit<Material, 'name' | 'baseColor'>> = {},
+): Material {
   return {
     name,
     baseColor,

@@ -1,11 +1,10 @@
-import { aabb, type Mesh, carParts as sceneCarParts } from '@nvmc/scene';
+import { aabb, type CarMaterials, carMaterials, type Mesh, carParts as sceneCarParts } from '@nvmc/scene';
 import { mat4, type ReadonlyMat4 } from 'gl-matrix';
 import type { GLContext } from '../gl/context';
 import type { Box6, DrawItem } from './frame';
 import { uploadMesh } from './gpu-mesh';
 import { MatrixStack } from './math/matrix-stack';
-
-type Rgb = readonly [number, number, number];
+import { edgeShade } from './race-draw-items';
 
 /** What the renderer needs of a car to draw it (a `CarState` of the core has all of it). */
 export interface CarPose {
@@ -88,18 +87,18 @@ export class CarDrawItems {
   readonly hubs: WheelHubs;
   private readonly stack = new MatrixStack();
 
-  constructor(
-    context: GLContext,
-    colors: { body: Rgb; bodyEdges: Rgb; rivalBody: Rgb; rivalBodyEdges: Rgb; wheel: Rgb; wheelEdges: Rgb },
-  ) {
+  /** Wheels' edges: lighter than the black tyre, so the spokes of the book's figures show. */
+  static readonly wheelEdges = [0.4, 0.4, 0.4] as const;
+
+  constructor(context: GLContext, materials: CarMaterials = carMaterials()) {
     const parts = sceneCarParts();
     this.hubs = parts.wheelOffsets;
     const uploadPart = (mesh: Mesh) => uploadMesh(context, mesh.name ?? 'car', mesh);
     this.body = {
       mesh: uploadPart(parts.body),
       instances: [],
-      color: colors.body,
-      edgeColor: colors.bodyEdges,
+      material: materials.body,
+      edgeColor: edgeShade(materials.body.baseColor),
       localBounds: meshBox(parts.body),
       dynamic: true,
       group: 'cars',
@@ -108,14 +107,14 @@ export class CarDrawItems {
     this.rivalBody = {
       ...this.body,
       instances: [],
-      color: colors.rivalBody,
-      edgeColor: colors.rivalBodyEdges,
+      material: materials.rivalBody,
+      edgeColor: edgeShade(materials.rivalBody.baseColor),
     };
     this.wheel = {
       mesh: uploadPart(parts.wheel),
       instances: [],
-      color: colors.wheel,
-      edgeColor: colors.wheelEdges,
+      material: materials.wheel,
+      edgeColor: CarDrawItems.wheelEdges,
       localBounds: meshBox(parts.wheel),
       dynamic: true,
       group: 'cars',

@@ -1,3 +1,4 @@
+import type { Material } from '@nvmc/scene';
 import type { mat4 } from 'gl-matrix';
 import type { GLContext } from '../gl/context';
 import type { Settings } from '../settings/settings';
@@ -19,14 +20,14 @@ export interface CameraMatrices {
 /** Axis-aligned box, [minx, miny, minz, maxx, maxy, maxz]. */
 export type Box6 = [number, number, number, number, number, number];
 
-/** One thing to draw: a mesh, where (one model matrix per instance) and in which colours. */
+/** One thing to draw: a mesh, where (one model matrix per instance), its material, its colours. */
 export interface DrawItem {
   mesh: GpuMesh;
   /** Model matrices, column-major; one per instance (trees, lamps, wheels) or one (track, body). */
   instances: readonly Float32Array[];
-  /** Flat fill colour, linear RGB in [0, 1]. */
-  color: readonly [number, number, number];
-  /** Wireframe colour. */
+  /** What its surface is (`@nvmc/scene`'s materials, built from the race and the car). */
+  material: Material;
+  /** Wireframe colour (the flat fill of chapters 3–5 is the material's base colour). */
   edgeColor: readonly [number, number, number];
   /** The mesh's own bounding box (before its model matrix), for frustum culling. */
   localBounds: Box6;

@@ -1,3 +1,4 @@
+import { carMaterials } from '@nvmc/scene';
 import { mat4 } from 'gl-matrix';
 import { describe, expect, it } from 'vitest';
 import type { Box6, DrawItem } from '../../src/render/frame';
@@ -15,7 +16,7 @@ function item(
   return {
     mesh: { name } as GpuMesh,
     instances: positions.map((p) => mat4.fromTranslation(mat4.create(), p) as Float32Array),
-    color: [1, 1, 1],
+    material: carMaterials().body,
     edgeColor: [0, 0, 0],
     localBounds,
     dynamic,

@@ -67,7 +67,7 @@ export class FlatPass implements Pass<{ camera: ViewRef }> {
         // Not behind the cockpit (book client 5.0): the stencil holds 1 where the cockpit is.
         stencil: view.options.cockpitMask ? { mode: 'notEqual', ref: 1 } : null,
       });
-      program.setVec3('uColor', batch.item.color);
+      program.setVec3('uColor', batch.item.material.baseColor);
       drawBatch(program, batch, 'triangles', settings.instancing);
     }
   }

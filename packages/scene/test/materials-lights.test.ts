@@ -1,0 +1,53 @@
+import { describe, expect, it } from 'vitest';
+import { aabb } from '../src/bounds';
+import { carHeadlights, raceLights } from '../src/lights';
+import { carMaterials, raceMaterials } from '../src/materials';
+import { carParts } from '../src/race/car';
+import { bookExampleRace } from './helpers/races';
+
+describe('materials and lights as plain data, built from the race and the car', () => {
+  it("gives the ground, track and curbs the race's surface colours, every part a full material", () => {
+    const race = bookExampleRace();
+    const materials = raceMaterials(race);
+    expect(materials.ground.baseColor).toEqual(race.materials[race.groundSurface].color);
+    expect(materials.track.baseColor).toEqual(race.materials[race.track.surface].color);
+    expect(materials.curbs.baseColor).toEqual(race.materials.curb.color);
+    for (const m of [...Object.values(materials), ...Object.values(carMaterials())]) {
+      expect(m.alphaMode).toBe('opaque');
+      for (const v of [m.roughness, m.metalness, m.specular, ...m.baseColor, ...m.emission]) {
+        expect(v).toBeGreaterThanOrEqual(0);
+        expect(v).toBeLessThanOrEqual(1);
+      }
+    }
+    // The lamp's head glows; the player's and the rivals' paints differ.
+    expect(Math.max(...materials.lampHead.emission)).toBeGreaterThan(0);
+    expect(carMaterials().body.baseColor).not.toEqual(carMaterials().rivalBody.baseColor);
+  });
+
+  it("lights the race with its sun, a point light under each lamp's head and its area lights", () => {
+    const race = bookExampleRace();
+    const lights = raceLights(race);
+    const sun = lights.find((l) => l.kind === 'directional');
+    expect(sun?.direction).toEqual(race.environment.weather.sunLightDirection);
+    const points = lights.filter((l) => l.kind === 'point');
+    expect(points).toHaveLength(race.lamps.length);
+    points.forEach((light, i) => {
+      const lamp = race.lamps[i];
+      expect(light.position[0]).toBe(lamp.position[0]);
+      expect(light.position[1]).toBeGreaterThan(lamp.position[1] + lamp.height * 0.9);
+      expect(light.position[1]).toBeLessThanOrEqual(lamp.position[1] + lamp.height);
+    });
+    expect(lights.filter((l) => l.kind === 'area')).toHaveLength(race.areaLights.length);
+  });
+
+  it("puts the headlights at the front of the car's body, left and right, shining forward", () => {
+    const box = aabb(carParts().body.positions);
+    const [left, right] = carHeadlights(box);
+    expect(left.position[2]).toBe(box.max[2]);
+    expect(left.position[0]).toBeGreaterThan(0);
+    expect(right.position[0]).toBeCloseTo(-left.position[0], 9);
+    expect(left.direction[2]).toBeGreaterThan(0.99);
+    expect(Math.hypot(...left.direction)).toBeCloseTo(1, 12);
+    expect(left.innerCutoff).toBeLessThan(left.cutoff);
+  });
+});
