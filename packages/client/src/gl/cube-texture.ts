@@ -8,7 +8,8 @@ export type CubeFace = (typeof cubeFaces)[number];
 export interface CubeTextureOptions {
   /** Width and height of every (square) face, texels. */
   size: number;
-  /** Initial texels per face (rgba8, size · size · 4 bytes each), in `cubeFaces` order; null leaves a face undefined. */
+  /** Initial texels per face (rgba8, size · size · 4 bytes each), in `cubeFaces` order; null leaves a face
+   * undefined. */
   faces?: readonly (Uint8Array | null)[] | null;
   filter?: TextureFilter;
   /** Builds the mipmap chain with generateMipmap (needs initial texels) and filters between levels. */
@@ -16,7 +17,7 @@ export interface CubeTextureOptions {
 }
 
 /**
- * An rgba8 cube map (environment maps, skyboxes: the book's chapter 7), rebuilt from its CPU copy
+ * An rgba8 cube map (environment maps and skyboxes, §7.7.2 "Cube Mapping"), rebuilt from its CPU copy
  * of the faces after context loss.
  */
 export class CubeTexture implements Restorable {

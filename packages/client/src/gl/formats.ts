@@ -1,8 +1,9 @@
 /**
  * The texel formats a render target or a texture can have, and what GL calls them. Colour formats
  * beyond rgba8 hold what later chapters render off-screen: half floats for the scene's colour before
- * tone mapping, one float for a depth-like value (shadow maps, chapter 8, "Shadow mapping"), two
- * half floats for a velocity buffer (chapter 10, "Motion blur").
+ * tone mapping, one float for a depth-like value (shadow maps, §8.2 "Shadow Mapping", without §8.3.1's
+ * RGBA packing), two
+ * half floats for a velocity buffer (motion blur, chapter 10 "Advanced Techniques").
  */
 export type ColorFormat = 'rgba8' | 'r8' | 'rg8' | 'rgba16f' | 'rg16f' | 'r16f' | 'rgba32f' | 'r32f';
 export type DepthFormat = 'depth24' | 'depth32f' | 'depth24-stencil8';

@@ -5,8 +5,8 @@ import { Texture, type TextureFilter } from './texture';
 
 /**
  * One image a framebuffer draws into: a level of a 2D texture, one face of a cube map (the six views
- * of a dynamic environment map, chapter 7, "Reflection mapping") or one layer of an array texture
- * (cascaded shadow maps, chapter 8), or a renderbuffer.
+ * of a dynamic environment map, §7.7.4.1, the cube map computed on the fly) or one layer of an array texture
+ * (cascaded shadow maps, beyond §8.4.2), or a renderbuffer.
  */
 export interface Attachment {
   texture?: Texture;

@@ -11,7 +11,8 @@ export type DepthFunction = 'less' | 'lequal' | 'equal' | 'always';
 export type CullFace = 'none' | 'back' | 'front';
 
 /**
- * The common stencil tests in short (book chapter 5, the stencil buffer): `write` replaces the stencil
+ * The common stencil tests in short (chapter 5 ("Turning Vertices into Pixels"), the stencil buffer):
+ * `write` replaces the stencil
  * value with `ref` wherever a fragment is drawn; `equal` / `notEqual` draw only where the stencil holds /
  * does not hold `ref`.
  */
@@ -54,7 +55,7 @@ export interface StencilFace {
 }
 
 /**
- * The full stencil state, front and back faces apart: shadow volumes (chapter 8, "Shadow volumes")
+ * The full stencil state, front and back faces apart: shadow volumes (§8.5 "Shadow Volumes")
  * increment the count on front faces and decrement it on back faces (`incrWrap` / `decrWrap`, so the
  * count wraps instead of saturating). `back` defaults to `front`.
  */
@@ -90,7 +91,7 @@ export interface BlendMode {
 }
 
 /**
- * Blend modes by name (chapter 9, "Blending"): `over` for transparent surfaces drawn back to front,
+ * Blend modes by name (§5.3.2 "Blending"): `over` for transparent surfaces drawn back to front,
  * `additive` for light that adds up (particles, lens flare), `premultiplied` for colours already
  * multiplied by their alpha, `multiply` for darkening (decals).
  */
@@ -115,7 +116,8 @@ export interface PipelineState {
   cullFace?: CullFace;
   /**
    * Polygon offset [factor, units] pushing filled triangles back in depth so that edges drawn on them
-   * afterwards win the depth test (book chapter 5, depth buffer and polygon offset); null disables it.
+   * afterwards win the depth test (chapter 5 ("Turning Vertices into Pixels"), the depth buffer and
+   * polygon offset); null disables it.
    */
   polygonOffset?: [number, number] | null;
   /** A blend mode (`blendModes.over`…), null for none. */

@@ -224,7 +224,7 @@ export class Program implements Restorable {
   }
 
   /**
-   * Reads the uniform block `block` (the lights of chapter 6, "Light sources") from binding point
+   * Reads the uniform block `block` (the lights of §6.7, light source types) from binding point
    * `binding`, where a UniformBuffer is bound. An unknown block throws when strict.
    */
   bindBlock(block: string, binding: number): void {

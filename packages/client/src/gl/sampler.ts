@@ -93,7 +93,8 @@ export class Sampler implements Restorable {
     }
   }
 
-  /** Makes texture unit `unit` sample with it (until `unbind`), whatever the bound texture's own parameters. */
+  /** Makes texture unit `unit` sample with it (until `unbind`), whatever the bound texture's own
+   * parameters. */
   bind(unit: number): void {
     this.context.state.bindSampler(unit, this.handle);
   }

@@ -3,7 +3,7 @@ import type { GLContext, Restorable } from './context';
 /**
  * A uniform buffer: a block of uniforms (`uniform Lights { … };`) shared by every program that binds
  * the same binding point, written once a frame instead of once per program (the scene's lights,
- * chapter 6, "Light sources"). Keeps its floats on the CPU, so it refills itself after context loss.
+ * §6.7, light source types). Keeps its floats on the CPU, so it refills itself after context loss.
  * The layout is std140: the caller packs vec3s into four floats.
  */
 export class UniformBuffer implements Restorable {

@@ -16,7 +16,8 @@ export interface CarPose {
   wheelSpin: number;
 }
 
-/** Where the wheels sit in the car model's space (forward +z, left +x): front-left, front-right, rear-left, rear-right. */
+/** Where the wheels sit in the car model's space (forward +z, left +x): front-left, front-right,
+ * rear-left, rear-right. */
 export type WheelHubs = readonly (readonly [number, number, number])[];
 
 /**
@@ -26,12 +27,12 @@ export type WheelHubs = readonly (readonly [number, number, number])[];
 const halfTurn = mat4.fromYRotation(mat4.create(), Math.PI);
 
 export interface CarMatrixOptions {
-  /** Spin and steer the wheels (book §4.x, the car as a hierarchy); off, they stay fixed to the body. */
+  /** Spin and steer the wheels (§4.4.2 "Hierarchies of Frames"); off, they stay fixed to the body. */
   animateWheels: boolean;
 }
 
 /**
- * The car as a hierarchy on the matrix stack (book §4.x, "Hierarchical modelling", the car of client
+ * The car as a hierarchy on the matrix stack (§4.4.2 "Hierarchies of Frames", the car of client
  * 4.0): the car frame carries the body; each wheel is a child of the frame, moved to its hub, turned
  * about the vertical by the steering angle if it is a front wheel, and spun about its axle by the
  * angle it has rolled. Writes the body's matrix into `body` and the four wheels' into `wheels`.

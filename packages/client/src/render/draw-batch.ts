@@ -19,7 +19,8 @@ export function sceneProgram(
 const matrix = new Float32Array(16);
 
 /**
- * Draws a batch's culled instances of one of its mesh's vertex arrays (chapter 5, "Instancing"): one
+ * Draws a batch's culled instances of one of its mesh's vertex arrays (instanced drawing is WebGL2's, not
+ * the book's clients'): one
  * instanced call reading the view's instance buffer, or one call per copy with the model matrix as a
  * uniform when instancing is off (to compare the two, and as the book's clients draw).
  */

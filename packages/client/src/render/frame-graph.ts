@@ -232,7 +232,7 @@ export function lastWriterOf(d: Pick<Declarations, 'accesses'>, target: string):
 
 /**
  * Two targets of one description used in turn by a chain of full-screen passes (blur, bloom, depth of
- * field: chapter 10): each step reads the one the previous step wrote. `next()` names the pair for the
+ * field: §10.1): each step reads the one the previous step wrote. `next()` names the pair for the
  * next step; a pass's setup reads `source` and writes `destination`.
  */
 export class PingPong {

@@ -62,7 +62,8 @@ export function showsCockpit(settings: Settings, cameraName: string): boolean {
  *   driver's view (5)  the cockpit's stencil mask first, the scene, the cockpit itself last;
  *
  * then the renderer presents the screen on the canvas. Later chapters add lines here: shadow maps
- * before the scene (chapter 8), the sky, the mirror, reflections, billboards, particles, post-processing.
+ * before the scene (§8.2 "Shadow Mapping"), the sky (§7.7.3), the rear mirror (§7.6), reflections
+ * (§7.7.4), billboards (chapter 9), particles, post-processing (§10.1).
  */
 export function framePasses(passes: PassLookup, settings: Settings, cameraName: string): Pass[] {
   if (settings.scene === 'triangle') return [passes('triangle')];

@@ -15,7 +15,8 @@ export type TargetSize = readonly [number, number] | { readonly canvasFraction: 
 
 /**
  * What a pass asks for when it creates a target (STYLE.md, "The frame graph, by example"): its size,
- * its colour attachments (several: multiple render targets, the G-buffer of chapter 10), a depth or
+ * its colour attachments (several: multiple render targets, the G-buffer of deferred shading, chapter 10
+ * "Advanced Techniques"), a depth or
  * depth-stencil attachment, 2D / cube / array, mip levels, multisampling.
  */
 export interface TargetDescription {
@@ -36,13 +37,15 @@ export interface TargetFigures {
   name: string;
   width: number;
   height: number;
-  /** Actual formats of its attachments, colours first (a float format that fell back reads `rgba8 (for rgba16f)`). */
+  /** Actual formats of its attachments, colours first (a float format that fell back reads `rgba8 (for
+   * rgba16f)`). */
   formats: string[];
   kind: TextureKind;
   samples: number;
 }
 
-/** The names of a target's attachments, as passes read and write them: `<target>.color` (`.color0`… with MRT), `.depth`, `.stencil`. */
+/** The names of a target's attachments, as passes read and write them: `<target>.color` (`.color0`… with
+ * MRT), `.depth`, `.stencil`. */
 export function attachmentNames(name: string, description: TargetDescription): string[] {
   const colors = description.colors ?? [];
   const names = colors.length === 1 ? [`${name}.color`] : colors.map((_, i) => `${name}.color${i}`);

@@ -33,7 +33,8 @@ export interface DrawItem {
   localBounds: Box6;
   /** True when the instances move (cars): tested one by one each frame instead of through the BVH. */
   dynamic?: boolean;
-  /** Which group of the scene it belongs to, for the settings that switch groups off (chapter 3's trees and lamps). */
+  /** Which group of the scene it belongs to, for the settings that switch groups off (chapter 3's trees
+   * and lamps). */
   group?: 'scenery' | 'treesAndLamps' | 'cars';
   /**
    * How many times the usual polygon offset pushes this item back: the ground shares the road's
@@ -78,11 +79,13 @@ export interface PassBuilder {
   create(name: string, description: TargetDescription, clear?: ClearValues): TargetRef;
   /** An attachment (`screen.color`) or a whole target (`shadow.sun`) this pass draws into. */
   write(name: string, options?: { clear?: ClearValue }): TargetRef;
-  /** An attachment or a whole target this pass samples or tests against: an earlier pass must have written it. */
+  /** An attachment or a whole target this pass samples or tests against: an earlier pass must have written
+   * it. */
   read(name: string): TargetRef;
   /** A view to draw: culled once this frame, its own batches. */
   view(name: string): ViewRef;
-  /** True when an earlier pass of this frame writes this attachment (the inspector says when a buffer is empty by design). */
+  /** True when an earlier pass of this frame writes this attachment (the inspector says when a buffer is
+   * empty by design). */
   written(name: string): boolean;
   /** Every target of the frame known so far, by name, with its description. */
   targets(): ReadonlyMap<string, TargetDescription>;

@@ -2,12 +2,14 @@ import type { GLContext } from '../gl/context';
 import fullScreenVertex from './shaders/full-screen.vert.glsl?raw';
 
 /**
- * The one full-screen triangle every full-screen pass draws (post-processing, chapter 10; the
+ * The one full-screen triangle every full-screen pass draws (post-processing, §10.1.2 uses a full-screen
+ * quad; the
  * inspector): three vertices made from gl_VertexID in `shaders/full-screen.vert.glsl`, so no vertex
  * buffer exists at all, and one triangle instead of two avoids the seam along a quad's diagonal.
  */
 export class FullScreenTriangle {
-  /** The vertex shader to pair with a full-screen fragment shader (it writes `vUv`, 0–1 across the viewport). */
+  /** The vertex shader to pair with a full-screen fragment shader (it writes `vUv`, 0–1 across the
+   * viewport). */
   static readonly vertexShader = fullScreenVertex;
   private readonly context: GLContext;
 

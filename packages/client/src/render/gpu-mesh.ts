@@ -12,11 +12,11 @@ export interface MeshGeometry {
   indices: ArrayLike<number>;
   /** Index pairs of the edges drawn as wireframe; none means no wireframe for this mesh. */
   edges?: ArrayLike<number>;
-  /** Unit x, y, z per vertex (smooth shading, chapter 6). */
+  /** Unit x, y, z per vertex (§6.6, computing the surface normal). */
   normals?: ArrayLike<number>;
-  /** u, v per vertex (texture mapping, chapter 7). */
+  /** u, v per vertex (§7.2, texture coordinates). */
   uvs?: ArrayLike<number>;
-  /** x, y, z, w per vertex (normal mapping, chapter 7). */
+  /** x, y, z, w per vertex (§7.8.4, tangent space normal mapping). */
   tangents?: ArrayLike<number>;
   /** r, g, b per vertex. */
   colors?: ArrayLike<number>;
@@ -150,7 +150,8 @@ export class GpuMesh {
   }
 }
 
-/** Uploads a `@nvmc/scene` mesh with every attribute it has (its vertex layout) and, unless told not to, its edges. */
+/** Uploads a `@nvmc/scene` mesh with every attribute it has (its vertex layout) and, unless told not to,
+ * its edges. */
 export function uploadMesh(context: GLContext, name: string, mesh: Mesh, withEdges = true): GpuMesh {
   return new GpuMesh(context, name, {
     positions: mesh.positions,

@@ -2,7 +2,8 @@ import type { GLContext } from '../gl/context';
 import { Program } from '../gl/program';
 import { composeShader, type ShaderDefines, shaderChunks, variantKey } from './shader-library';
 
-/** A program as a pass asks for it: sources (GLSL ES 3.00, with `#include <chunk>`s) and the variant's defines. */
+/** A program as a pass asks for it: sources (GLSL ES 3.00, with `#include <chunk>`s) and the variant's
+ * defines. */
 export interface ProgramSpec {
   name: string;
   vertex: string;

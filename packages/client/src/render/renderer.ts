@@ -12,7 +12,8 @@ import { type ViewDefinition, type ViewFigures, ViewSet } from './views';
  * The frame's picture before it reaches the page: the scene's colour, depth and stencil at the canvas's
  * size. Every pass that draws the scene draws here, so later passes can sample the scene's depth and the
  * inspector shows the real buffers; the renderer copies its colour onto the canvas after the last pass
- * that draws it. rgba8 for now: the half-float colour and its tone mapping come with chapter 6's lighting.
+ * that draws it. rgba8 for now: the half-float colour and its tone mapping come with chapter 6's lighting
+ * ("Lighting and Shading").
  */
 export const screenTarget: TargetDescription = {
   colors: ['rgba8'],
@@ -71,7 +72,8 @@ export class Renderer {
     this.fullScreen = new FullScreenTriangle(context);
   }
 
-  /** Draws one frame with these passes; does nothing while the context is lost. Throws on an unsound order. */
+  /** Draws one frame with these passes; does nothing while the context is lost. Throws on an unsound
+   * order. */
   render(input: FrameInput, passes: readonly Pass[]): void {
     if (this.context.isLost) return;
     const { state } = this.context;

@@ -42,7 +42,7 @@ export function transformBox(local: Box6, model: ArrayLike<number>, out: Box6 = 
 }
 
 /**
- * Frustum culling of the scene's objects (chapter 5, "Culling": the view frustum test): every copy of
+ * Frustum culling of the scene's objects (§5.5 "Culling": the view frustum test): every copy of
  * every static item (each tree, each lamp, the buildings, the track) goes into a BVH once; for each
  * view the BVH hands back the copies that may be in its frustum, and moving items (the cars' bodies
  * and wheels) are tested copy by copy. The survivors are packed per item into the view's batches,

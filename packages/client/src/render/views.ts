@@ -4,15 +4,17 @@ import type { CameraMatrices, DrawBatch, DrawItem } from './frame';
 import type { MeshArrays } from './gpu-mesh';
 import type { CullingCounts, SceneCuller } from './scene-culler';
 
-/** What a view needs to know beyond its camera; each view has its own (a mirror drawn in the driver's view has no cockpit). */
+/** What a view needs to know beyond its camera; each view has its own (a mirror drawn in the driver's view
+ * has no cockpit). */
 export interface ViewOptions {
-  /** The cockpit is in the stencil buffer: this view's scene draws only where the stencil is not set (book client 5.0). */
+  /** The cockpit is in the stencil buffer: this view's scene draws only where the stencil is not set (book
+   * client 5.0). */
   cockpitMask?: boolean;
 }
 
 /**
  * A view as the frame defines it (ARCHITECTURE.md, "The renderer"): the camera, later the sun (shadow
- * maps, chapter 8), a spotlight, the rear mirror, one face of a cube map (chapter 7) — a name, the
+ * maps, §8.2), a spotlight, the rear mirror, one face of a cube map (§7.7.4.1) — a name, the
  * camera's matrices, how to cull, and its options.
  */
 export interface ViewDefinition {
@@ -90,7 +92,8 @@ export class ViewBatches {
     }));
   }
 
-  /** Uploads every batch's surviving matrices into this view's instance buffers (instanced drawing reads them). */
+  /** Uploads every batch's surviving matrices into this view's instance buffers (instanced drawing reads
+   * them). */
   upload(): void {
     if (!this.context) return;
     for (const batch of this.batches) {
@@ -121,7 +124,8 @@ export class ViewSet {
     this.context = context;
   }
 
-  /** Starts a frame with these views over the culler's items (a new culler, a new race: batches are made anew). */
+  /** Starts a frame with these views over the culler's items (a new culler, a new race: batches are made
+   * anew). */
   begin(culler: SceneCuller | null, definitions: readonly ViewDefinition[]): void {
     if (culler !== this.culler) {
       this.kept.clear();

@@ -1,7 +1,7 @@
 import type { Frustum } from './frustum';
 
 /**
- * A hierarchy of bounding volumes over the scene's objects (book §5.x, "Culling" with bounding
+ * A hierarchy of bounding volumes over the scene's objects (§5.5 "Culling" with bounding
  * volume hierarchies): boxes nested in boxes, so one test against the frustum can cull or accept a
  * whole group (a row of trees, a block of buildings) instead of testing each object. Built once per
  * static scene by median split on the longest axis: each node's objects are sorted by the centre of

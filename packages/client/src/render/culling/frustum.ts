@@ -2,7 +2,7 @@ import type { BBox } from '@nvmc/core';
 import type { ReadonlyMat4 } from 'gl-matrix';
 
 /**
- * The view frustum as six planes, for culling whole objects before they reach the GPU (book §5.x,
+ * The view frustum as six planes, for culling whole objects before they reach the GPU (§5.5 "Culling",
  * "Culling": what lies entirely outside the view volume need not be drawn). The planes come from
  * the view-projection matrix itself (Gribb & Hartmann): a point is inside when −w ≤ x, y, z ≤ w in
  * clip space, and each of those six inequalities is a plane in world space, a sum or difference of

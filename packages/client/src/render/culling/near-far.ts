@@ -2,8 +2,8 @@ import type { ReadonlyMat4 } from 'gl-matrix';
 import type { DepthRange } from '../../cameras/camera';
 
 /**
- * Near and far clipping planes from the scene, not constants (book §5.x, the depth buffer's
- * precision): the depth buffer spreads its precision by the ratio far / near, so the planes should
+ * Near and far clipping planes from the scene, not constants (chapter 5, "Turning Vertices into
+ * Pixels", the depth buffer's precision): the depth buffer spreads its precision by the ratio far / near, so the planes should
  * hug what is actually in view. Far is the farthest box corner along the view direction; near is
  * the nearest box in front of the eye, or, when the eye is inside or beside a box (the driver in the
  * race's bbox), as close as the depth precision allows: far / maxDepthRatio, but never below minNear.

@@ -1,7 +1,7 @@
 import { mat4, type ReadonlyMat4, type ReadonlyVec3 } from 'gl-matrix';
 
 /**
- * The book's matrix stack (`SglMatrixStack`, book §4.x "Hierarchical modelling"): the top is the
+ * The book's matrix stack (`SglMatrixStack`, §4.4.2 "Hierarchies of Frames"): the top is the
  * current transformation; `push` saves it before descending into a child of the hierarchy (the car
  * body, then each wheel), `pop` restores it on the way back up. Every operation post-multiplies the
  * top, so transformations apply to the geometry in the reverse order they are written, as in the book.

@@ -10,7 +10,8 @@ import solidColorFragment from '../shaders/solid-color.frag.glsl?raw';
 export const cockpitProgram = { name: 'cockpit', vertex: clipSpaceVertex, fragment: solidColorFragment };
 
 /**
- * Book client 5.0, first step (chapter 5, "The stencil buffer"): the cockpit written into the screen's
+ * Book client 5.0, first step (chapter 5 ("Turning Vertices into Pixels"), the stencil buffer): the
+ * cockpit written into the screen's
  * stencil (1 where it covers the screen, 0 elsewhere: this pass clears it) before the scene, colour and
  * depth untouched; the driver's view then draws only where the stencil is not 1, so nothing is shaded
  * behind the dashboard and the pillars.

@@ -9,7 +9,8 @@ import bandVertex from '../shaders/windshield-band.vert.glsl?raw';
 import { cockpitProgram } from './cockpit-mask-pass';
 
 /**
- * Book client 5.0, last step (chapter 5, "The stencil buffer"; blending, chapter 9): the cockpit filled
+ * Book client 5.0, last step (chapter 5 ("Turning Vertices into Pixels"), the stencil buffer; §5.3.2
+ * "Blending"): the cockpit filled
  * where the stencil says it is, then the windshield's upper band blended over the view ("over"
  * blending, alpha fading downwards) where the stencil is not set, so the tint lies on the glass and
  * never on the pillars.

@@ -6,7 +6,8 @@ import flatFragmentShader from '../shaders/flat.frag.glsl?raw';
 export interface FlatPassOptions {
   /**
    * Polygon offset [factor, units] applied to the filled triangles so the wireframe drawn afterwards on
-   * the same surfaces wins the depth test (chapter 5, "The depth buffer": polygon offset).
+   * the same surfaces wins the depth test (chapter 5 ("Turning Vertices into Pixels"), the depth buffer
+   * and polygon offset).
    */
   polygonOffset?: [number, number];
   /** Direction towards the fixed light (world space, need not be unit length). */
@@ -17,7 +18,7 @@ export interface FlatPassOptions {
  * Filled geometry in one colour per item (book clients 3.0–5.0), into the screen's colour and depth,
  * which it clears first (the background colour, the far plane). With the `directionalLight` setting
  * each face is shaded by a fixed light, so the sides of buildings and cars read in perspective views
- * (Phong lighting arrives with chapter 6). The face normal comes from the screen-space derivatives of
+ * (Phong lighting arrives with §6.9). The face normal comes from the screen-space derivatives of
  * the world position (`shaders/face-normal.glsl`), so every face is flat, as in the book's figures.
  */
 export class FlatPass implements Pass<{ camera: ViewRef }> {

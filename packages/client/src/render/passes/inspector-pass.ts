@@ -46,8 +46,9 @@ interface InspectorResources {
 /**
  * The inspector (ARCHITECTURE.md, "The renderer"): shows one attachment of the frame's real targets as
  * a picture-in-picture in the bottom-right corner of the canvas, after the screen is presented, so a
- * learner sees the buffers the frame is made of — the depth buffer of chapter 5, the cockpit's stencil
- * mask (client 5.0), later shadow maps, the G-buffer, ping-pong buffers. Nothing is drawn again: depth
+ * learner sees the buffers the frame is made of — the depth buffer of chapter 5 ("Turning Vertices into
+ * Pixels"), the cockpit's stencil
+ * mask (client 5.0), later shadow maps (§8.2), the G-buffer, ping-pong buffers. Nothing is drawn again: depth
  * and colour are sampled from the targets the passes drew; the stencil, which GL cannot sample, is
  * turned into a mask by a full-screen draw tested against the screen's own stencil. Its draws are
  * counted apart from the frame's (it is a tool).
@@ -243,7 +244,8 @@ export class InspectorPass implements Pass<InspectorResources> {
   }
 }
 
-/** Distance from the eye of the point at normalised depth z on the view axis, through the inverse projection. */
+/** Distance from the eye of the point at normalised depth z on the view axis, through the inverse
+ * projection. */
 function eyeDistance(inverseProjection: mat4, z: number): number {
   const m = inverseProjection;
   const w = m[11] * z + m[15];

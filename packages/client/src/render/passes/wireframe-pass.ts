@@ -4,7 +4,8 @@ import type { ViewRef } from '../frame-graph';
 import solidColorFragment from '../shaders/solid-color.frag.glsl?raw';
 
 /**
- * The edges of every item drawn as lines over the filled geometry (chapter 5, "The depth buffer"). The
+ * The edges of every item drawn as lines over the filled geometry (chapter 5 ("Turning Vertices into
+ * Pixels"), the depth buffer). The
  * filled triangles were pushed back with polygon offset by the flat pass, so lines lying on them pass a
  * LEQUAL depth test instead of stitching in and out of the surface.
  */

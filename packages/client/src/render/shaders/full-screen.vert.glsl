@@ -1,5 +1,5 @@
 // One triangle covering the viewport, from gl_VertexID alone (no vertex buffer): what every
-// full-screen pass draws (post-processing, chapter 10; the inspector's picture). vUv runs 0–1 across.
+// full-screen pass draws (post-processing, §10.1.2; the inspector's picture). vUv runs 0–1 across.
 out vec2 vUv;
 void main() {
   vec2 corner = vec2(float((gl_VertexID << 1) & 2), float(gl_VertexID & 2));

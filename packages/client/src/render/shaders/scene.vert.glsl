@@ -1,4 +1,4 @@
-// The vertex shader of every pass that draws the scene's meshes (chapter 4, "Viewing transformations":
+// The vertex shader of every pass that draws the scene's meshes (§4.6 "Viewing Transformations":
 // model, then view and projection). With INSTANCED the model matrix comes per instance from the view's
 // instance buffer (one draw call for every copy of a tree); without, one call per copy sets uModelMatrix.
 layout(location = 0) in vec3 aPosition;
