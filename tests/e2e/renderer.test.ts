@@ -111,4 +111,19 @@ describe('the renderer: frame graph, views, programs on first use', () => {
         if (pixelsBefore.pixel(x, y).join() !== pixelsAfter.pixel(x, y).join()) differing++;
     expect(differing).toBe(0);
   });
+
+  it('captions the picture: the buffer, its format and what the colours mean, or why it is empty', async () => {
+    const depth = await open({ chapter: 5, inspector: 'depth' });
+    const caption = (await clientState(depth)).render.inspectorCaption;
+    expect(caption).toBe(
+      'screen.depth (depth24-stencil8, 640×360): distance from the camera, linearised: near white, far black, nothing drawn black',
+    );
+    await expect.poll(() => depth.locator('#nvmc-inspector-caption').textContent()).toBe(caption);
+    // Chapter 4 draws no cockpit: its stencil is empty by design, and nothing is drawn for it.
+    const stencil = await open({ chapter: 4, inspector: 'stencil' });
+    const state = await clientState(stencil);
+    expect(state.render.inspectorCaption).toContain('screen.stencil: empty by design');
+    expect(state.render.inspectorDrawCalls).toBe(0);
+    expect(state.render.targets.map((t) => t.name)).toEqual(['screen']);
+  });
 });

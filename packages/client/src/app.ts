@@ -70,6 +70,7 @@ export class ClientApp implements TestHookSource {
     views: [],
     programs: [],
     inspectorDrawCalls: 0,
+    inspectorCaption: null,
   };
   /** The pass names last described by `onFrameGraph`; null while the frame graph is off. */
   private describedPasses: string | null = null;
@@ -300,6 +301,7 @@ export class ClientApp implements TestHookSource {
       views: figures.views,
       programs: figures.programs,
       inspectorDrawCalls: figures.toolDrawCalls,
+      inspectorCaption: this.options.tools?.inspector.caption ?? null,
     });
     this.lastCamera = camera;
     this.frameCount++;

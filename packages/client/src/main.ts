@@ -25,6 +25,7 @@ import { installTestHook, type TestHookSource } from './test-hook';
 import { ClientTools } from './ui/client-tools';
 import { type ClientErrorKind, showErrorOverlay } from './ui/error-overlay';
 import { fillHudFigures } from './ui/hud-figures';
+import { InspectorCaption } from './ui/inspector-caption';
 import { LogPanel } from './ui/log-panel';
 import { parseClientParams } from './url-params';
 
@@ -184,6 +185,8 @@ async function start(log: LogPanel): Promise<TestHookSource> {
       },
     });
   const cameras = cameraRig(session.race);
+  // The inspector's caption over its picture: the buffer, its format, what the colours mean.
+  const inspectorCaption = new InspectorCaption(canvas);
   // HUD (H), inspector (I), screenshot (P), pause (Esc): ui/client-tools.ts.
   const tools = new ClientTools(
     {
@@ -206,7 +209,10 @@ async function start(log: LogPanel): Promise<TestHookSource> {
       log: (message) => log.log(message),
     },
     context,
-    new InspectorPass({ selected: settings.inspector === 'none' ? null : settings.inspector }),
+    new InspectorPass({
+      selected: settings.inspector === 'none' ? null : settings.inspector,
+      onCaption: (text) => inspectorCaption.show(text),
+    }),
     { hudVisible: settings.hud },
   );
   const app: ClientApp = new ClientApp({

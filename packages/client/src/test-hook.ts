@@ -1,117 +1,10 @@
-import type { BBox, CarInput, NetStatsFigures, RaceStatus, Vec3 } from '@nvmc/core';
-import { type GLSelfTestReport, runGLSelfTest } from './gl/self-test';
-import type { TargetFigures } from './render/frame-resources';
-import type { ViewFigures } from './render/views';
-import type { Session, SessionKind } from './session/session';
-import type { Settings } from './settings/settings';
+import type { ClientState } from './client-state';
+import type { GLSelfTestReport } from './gl/self-test';
 import type { CameraPathSpec } from './ui/camera-path';
 import { cameraPathProblem } from './ui/camera-path';
 import type { ClientTools, RenderStatsReport } from './ui/client-tools';
 
-/** What `window.nvmc.state()` reports: plain values, safe to send out of the page. */
-export interface ClientState {
-  race: { id: string; name: string; bbox: BBox };
-  seed: number;
-  paused: boolean;
-  tick: number;
-  /** Simulation time, seconds. */
-  time: number;
-  car: {
-    position: Vec3;
-    /** Yaw θ, book convention. */
-    orientation: number;
-    /** [sin θ, 0, cos θ] */
-    forward: Vec3;
-    linearVelocity: Vec3;
-    /** ‖v‖ · 3.6, as the book's speedometer. */
-    speedKmh: number;
-  };
-  /** Every car shown (bots and other players included), in id order. */
-  cars: {
-    id: number;
-    name: string;
-    bot: boolean;
-    position: Vec3;
-    orientation: number;
-    speedKmh: number;
-    /** Laps completed. */
-    lap: number;
-  }[];
-  session: { kind: SessionKind; playerCarId: number; laps: number; phase: RaceStatus['phase'] };
-  /** Netcode figures of a remote session (null when playing locally). */
-  net: NetStatsFigures | null;
-  /** The player's input now (keys ramped, or the gamepad). */
-  input: CarInput;
-  /** The top camera's matrices of the last frame, column-major, so a test can project points itself. */
-  camera: { view: number[]; projection: number[]; viewProjection: number[] };
-  /** The background colour, linear RGB in [0, 1]: what a pixel with nothing drawn on it holds. */
-  clearColor: [number, number, number];
-  /** Drawing-buffer size of the canvas, pixels. */
-  canvas: { width: number; height: number };
-  frames: number;
-  /** The settings the client draws with (chapter preset plus changes). */
-  settings: Settings;
-  /** What the renderer did in the last frame. */
-  render: RenderFigures;
-}
-
-/** The renderer's figures of one frame (the HUD shows them; tests check them). */
-/** The part of `state()` that comes from the session alone (the app and the book clients both report it). */
-export function sessionState(
-  session: Session,
-): Pick<ClientState, 'race' | 'seed' | 'paused' | 'tick' | 'time' | 'car' | 'cars' | 'session' | 'net'> {
-  const { race, playerCar: car } = session;
-  return {
-    race: { id: race.id, name: race.name, bbox: [...race.bbox] },
-    seed: session.seed,
-    paused: session.paused,
-    tick: session.tick,
-    time: session.time,
-    car: {
-      position: [...car.position],
-      orientation: car.orientation,
-      forward: [Math.sin(car.orientation), 0, Math.cos(car.orientation)],
-      linearVelocity: [...car.linearVelocity],
-      speedKmh: Math.hypot(...car.linearVelocity) * 3.6,
-    },
-    cars: session.cars().map((c) => ({
-      id: c.id,
-      name: c.name,
-      bot: session.isBot(c.id),
-      position: [...c.position],
-      orientation: c.orientation,
-      speedKmh: Math.hypot(...c.linearVelocity) * 3.6,
-      lap: c.lap,
-    })),
-    session: {
-      kind: session.kind,
-      playerCarId: session.playerCarId,
-      laps: session.laps,
-      phase: session.raceStatus().phase,
-    },
-    net: session.stats(),
-  };
-}
-
-export interface RenderFigures {
-  drawCalls: number;
-  triangles: number;
-  /** Scene objects (each tree, lamp, car body, wheel…) drawn and skipped by frustum culling. */
-  objectsDrawn: number;
-  objectsCulled: number;
-  /** The frame's passes, in order. */
-  passes: string[];
-  /** Name of the current camera. */
-  camera: string;
-  /** Every target of the last frame (ARCHITECTURE.md, "The renderer": the frame graph's resources). */
-  targets: TargetFigures[];
-  /** Every view culled in the last frame, with its own counts. */
-  views: ViewFigures[];
-  /** The program variants compiled so far (compiled on first use). */
-  programs: string[];
-  /** Draw calls of the inspector, counted apart from `drawCalls`. */
-  inspectorDrawCalls: number;
-}
+export { type ClientState, type RenderFigures, sessionState } from './client-state';
 
 /**
  * The small surface tests drive the client through (`window.nvmc`): wait for the first frame, read the
@@ -225,7 +118,8 @@ export function installTestHook(target: Window, ready: Promise<TestHookSource>):
       return started().state();
     },
     roomId: () => sessions().roomId(),
-    glSelfTest: () => runGLSelfTest(target.document),
+    // The self-test (400 lines of GL checks) is loaded only when called: it stays out of the start chunk.
+    glSelfTest: async () => (await import('./gl/self-test')).runGLSelfTest(target.document),
   };
   // A rejected ready promise is reported by the page itself; don't also raise an unhandled rejection.
   hook.ready.catch(() => {});

@@ -119,6 +119,7 @@ function bookClientState(page: BookClientPage, frames: number): ClientState {
       views: [],
       programs: [],
       inspectorDrawCalls: 0,
+      inspectorCaption: null,
     },
   };
 }

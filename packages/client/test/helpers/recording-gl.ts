@@ -16,7 +16,9 @@ export function recordingContext(): {
   const gl = new Proxy(
     {},
     {
-      get(_target, name: string) {
+      get(_target, name: string | symbol) {
+        // Symbols (what a test's failure message asks of an object) are not GL.
+        if (typeof name !== 'string') return undefined;
         if (/^[A-Z0-9_]+$/.test(name)) {
           if (!constants.has(name)) constants.set(name, 0x1000 + constants.size);
           return constants.get(name);

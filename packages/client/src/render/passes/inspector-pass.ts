@@ -3,7 +3,7 @@ import { Framebuffer } from '../../gl/framebuffer';
 import type { Texture } from '../../gl/texture';
 import type { Frame, FrameSetup, Pass, PassBuilder } from '../frame';
 import { canvasTarget, type TargetRef, type ViewRef } from '../frame-graph';
-import type { RenderTarget } from '../frame-resources';
+import { attachmentNames, type RenderTarget } from '../frame-resources';
 import { FullScreenTriangle } from '../full-screen-triangle';
 import fillFragment from '../shaders/fill.frag.glsl?raw';
 import inspectFragment from '../shaders/inspect.frag.glsl?raw';
@@ -34,6 +34,8 @@ export interface InspectorPassOptions {
   margin?: number;
   /** The attachment shown at start (a short name or `<target>.<attachment>`), or null for none. */
   selected?: string | null;
+  /** Told the caption whenever it changes (the page shows it over the picture). */
+  onCaption?: ((caption: string | null) => void) | null;
 }
 
 interface InspectorResources {
@@ -62,11 +64,15 @@ export class InspectorPass implements Pass<InspectorResources> {
   private maskFramebuffer: { fb: Framebuffer; color: Texture; depth: Texture } | null = null;
   private readonly inverseProjection = mat4.create();
   private captionText: string | null = null;
+  private readonly onCaption: ((caption: string | null) => void) | null;
+  /** Every attachment of the last frame's targets but the inspector's own (what the I key cycles through). */
+  private available: string[] = [];
 
-  constructor({ size = 1 / 3, margin = 8, selected = null }: InspectorPassOptions = {}) {
+  constructor({ size = 1 / 3, margin = 8, selected = null, onCaption = null }: InspectorPassOptions = {}) {
     if (!(size > 0 && size <= 1)) throw new Error(`render: inspector: size ${size} is not in (0, 1]`);
     this.size = size;
     this.margin = margin;
+    this.onCaption = onCaption;
     this.selectedName = null;
     this.select(selected);
   }
@@ -102,18 +108,41 @@ export class InspectorPass implements Pass<InspectorResources> {
     this.selectedName = name;
   }
 
-  /** The next short name, then none, then the first again (the I key). */
+  /**
+   * The next buffer (the I key): the screen's depth, stencil and colour by their short names, then every
+   * other attachment of the frame's targets (shadow maps, G-buffer, ping-pong buffers), then none.
+   */
   cycle(): string | null {
-    const names = Object.keys(inspectorShortcuts);
+    const screen = Object.values(inspectorShortcuts) as string[];
+    const names = [
+      ...Object.keys(inspectorShortcuts),
+      ...this.available.filter((name) => !screen.includes(name)),
+    ];
     const index = this.selectedName === null ? -1 : names.indexOf(this.selectedName);
     this.selectedName = index + 1 < names.length ? names[index + 1] : null;
     return this.selectedName;
   }
 
   setup(b: PassBuilder, frame: FrameSetup): InspectorResources {
+    const resources = this.declare(b, frame);
+    return resources;
+  }
+
+  private setCaption(text: string | null): void {
+    if (text === this.captionText) return;
+    this.captionText = text;
+    this.onCaption?.(text);
+  }
+
+  private declare(b: PassBuilder, frame: FrameSetup): InspectorResources {
     const none = { shown: null, mask: null, camera: null };
+    this.available = [];
+    for (const [name, description] of b.targets())
+      if (!name.startsWith('inspector.'))
+        for (const attachment of attachmentNames(name, description))
+          if (b.written(attachment)) this.available.push(attachment);
     if (this.selectedName === null) {
-      this.captionText = null;
+      this.setCaption(null);
       return none;
     }
     const attachment =
@@ -121,17 +150,19 @@ export class InspectorPass implements Pass<InspectorResources> {
     const targetName = attachment.slice(0, attachment.lastIndexOf('.'));
     const description = b.targets().get(targetName);
     if (!description) {
-      this.captionText = `${attachment}: no target "${targetName}" in this frame`;
+      this.setCaption(`${attachment}: no target "${targetName}" in this frame`);
       return none;
     }
     if (!b.written(attachment)) {
-      this.captionText = `${attachment}: empty by design — no pass of this frame writes it${
-        attachment === 'screen.stencil'
-          ? ' (the cockpit mask of chapter 5 does, in the driver’s view)'
-          : attachment === 'screen.depth'
-            ? ' (the first triangle of chapter 2 has no depth)'
-            : ''
-      }`;
+      this.setCaption(
+        `${attachment}: empty by design — no pass of this frame writes it${
+          attachment === 'screen.stencil'
+            ? ' (the cockpit mask of chapter 5 does, in the driver’s view)'
+            : attachment === 'screen.depth'
+              ? ' (the first triangle of chapter 2 has no depth)'
+              : ''
+        }`,
+      );
       return none;
     }
     const kindOfAttachment = attachment.slice(targetName.length + 1);
@@ -150,7 +181,6 @@ export class InspectorPass implements Pass<InspectorResources> {
     const mask = kind === 'mask' ? b.create('inspector.mask', { colors: ['rgba8'], filter: 'linear' }) : null;
     b.write(canvasTarget);
     const camera = kind === 'depth' && frame.viewNames.includes('camera') ? b.view('camera') : null;
-    this.captionText = `${attachment}: ${meanings[kind]}`;
     return { shown: { attachment, ref, kind }, mask, camera };
   }
 
@@ -163,13 +193,15 @@ export class InspectorPass implements Pass<InspectorResources> {
       attachmentKind === 'stencil' || attachmentKind === 'depth'
         ? target.formats[target.formats.length - 1]
         : target.formats[Number(attachmentKind.slice(5)) || 0];
-    this.captionText = `${shown.attachment} (${format}, ${target.width}×${target.height}): ${meanings[shown.kind]}`;
+    this.setCaption(
+      `${shown.attachment} (${format}, ${target.width}×${target.height}): ${meanings[shown.kind]}`,
+    );
     let texture: Texture | null =
       attachmentKind === 'depth' || attachmentKind === 'stencil'
         ? target.depth
         : (target.colors[Number(attachmentKind.slice(5)) || 0] ?? null);
     if (!texture) {
-      this.captionText = `${shown.attachment}: multisampled, cannot be shown before it is resolved`;
+      this.setCaption(`${shown.attachment}: multisampled, cannot be shown before it is resolved`);
       return;
     }
     if (shown.kind === 'mask' && mask) texture = this.drawMask(frame, target, mask.target);
