@@ -3,7 +3,7 @@ import { Framebuffer } from '../../gl/framebuffer';
 import type { Texture } from '../../gl/texture';
 import type { Frame, FrameSetup, Pass, PassBuilder } from '../frame';
 import { canvasTarget, type TargetRef, type ViewRef } from '../frame-graph';
-import { attachmentNames, type RenderTarget } from '../frame-resources';
+import { attachmentNames, type RenderTarget, type TargetDescription } from '../frame-resources';
 import { FullScreenTriangle } from '../full-screen-triangle';
 import fillFragment from '../shaders/fill.frag.glsl?raw';
 import inspectFragment from '../shaders/inspect.frag.glsl?raw';
@@ -124,8 +124,7 @@ export class InspectorPass implements Pass<InspectorResources> {
   }
 
   setup(b: PassBuilder, frame: FrameSetup): InspectorResources {
-    const resources = this.declare(b, frame);
-    return resources;
+    return this.declare(b, frame);
   }
 
   private setCaption(text: string | null): void {
@@ -165,18 +164,7 @@ export class InspectorPass implements Pass<InspectorResources> {
       );
       return none;
     }
-    const kindOfAttachment = attachment.slice(targetName.length + 1);
-    const kind: InspectKind =
-      kindOfAttachment === 'stencil'
-        ? 'mask'
-        : kindOfAttachment === 'depth'
-          ? 'depth'
-          : (description.kind ?? '2d') === 'cube'
-            ? 'cube'
-            : (description.colors?.[Number(kindOfAttachment.slice(5)) || 0] ?? 'rgba8').startsWith('r') &&
-                !(description.colors?.[0] ?? 'rgba8').startsWith('rgba')
-              ? 'channel'
-              : 'color';
+    const kind = inspectKind(attachment.slice(targetName.length + 1), description);
     const ref = b.read(attachment);
     const mask = kind === 'mask' ? b.create('inspector.mask', { colors: ['rgba8'], filter: 'linear' }) : null;
     b.write(canvasTarget);
@@ -274,6 +262,19 @@ export class InspectorPass implements Pass<InspectorResources> {
     frame.fullScreen.draw();
     return color;
   }
+}
+
+/**
+ * How to show an attachment (`color1`, `depth`, `stencil` of a target so described): the stencil as a
+ * mask, depth linearised, a cube map unfolded, a colour of fewer than four channels (r32f, rg16f…) as
+ * its first channel in grey, anything else as colour.
+ */
+function inspectKind(attachment: string, description: TargetDescription): InspectKind {
+  if (attachment === 'stencil') return 'mask';
+  if (attachment === 'depth') return 'depth';
+  if ((description.kind ?? '2d') === 'cube') return 'cube';
+  const format = description.colors?.[Number(attachment.slice('color'.length)) || 0] ?? 'rgba8';
+  return format.startsWith('rgba') ? 'color' : 'channel';
 }
 
 /** Distance from the eye of the point at normalised depth z on the view axis, through the inverse
