@@ -72,7 +72,7 @@ export class ClientApp implements TestHookSource {
     inspectorDrawCalls: 0,
     inspectorCaption: null,
   };
-  /** The pass names last described by `onFrameGraph`; null while the frame graph is off. */
+  /** The frame graph last described by `onFrameGraph` (its lines); null while the frame graph is off. */
   private describedPasses: string | null = null;
   private frameCount = 0;
   private lastTimestamp: number | null = null;
