@@ -10,9 +10,9 @@ import { drivingKeysFrom, drivingKeysOfControls, Keyboard } from './input/keyboa
 import { PlayerInput } from './input/player-input';
 import { hasTouchScreen, TouchControls } from './input/touch-controls';
 import { CarDrawItems } from './render/car-hierarchy';
-import { createPasses, type PassSet } from './render/frame-plan';
+import { PassRegistry } from './render/frame-plan';
 import { InspectorPass } from './render/passes/inspector-pass';
-import { edgeShade, palette, raceDrawItems } from './render/race-draw-items';
+import { raceDrawItems } from './render/race-draw-items';
 import { Renderer } from './render/renderer';
 import { LocalSession, type LocalSessionOptions } from './session/local-session';
 import { RemoteSession } from './session/remote-session';
@@ -26,6 +26,7 @@ import { ChapterCard } from './ui/chapter-card';
 import { ClientTools } from './ui/client-tools';
 import { type ClientErrorKind, showErrorOverlay } from './ui/error-overlay';
 import { fillHudFigures } from './ui/hud-figures';
+import { InspectorCaption } from './ui/inspector-caption';
 import { LogPanel } from './ui/log-panel';
 import { parseClientParams } from './url-params';
 
@@ -99,13 +100,8 @@ async function start(log: LogPanel): Promise<TestHookSource> {
   log.log(`WebGL2: ${context.gl.getParameter(context.gl.VERSION)}`);
 
   const renderer = new Renderer(context);
-  let passes: PassSet;
-  try {
-    passes = createPasses(context);
-  } catch (error) {
-    if (error instanceof ShaderError) throw new ClientFailure('shader', error.message);
-    throw error;
-  }
+  // Passes are made, and their programs compiled, the first frame that uses them.
+  const passes = new PassRegistry(context);
 
   log.log(`loading race "${params.race}"…`);
   const race = await loadRace(params.race);
@@ -208,6 +204,8 @@ async function start(log: LogPanel): Promise<TestHookSource> {
       },
     });
   const cameras = cameraRig(session.race);
+  // The inspector's caption over its picture: the buffer, its format, what the colours mean.
+  const inspectorCaption = new InspectorCaption(canvas);
   // HUD (H), inspector (I), screenshot (P), pause (Esc): ui/client-tools.ts.
   const tools = new ClientTools(
     {
@@ -230,7 +228,10 @@ async function start(log: LogPanel): Promise<TestHookSource> {
       log: (message) => log.log(message),
     },
     context,
-    new InspectorPass(context, { selected: settings.inspector === 'none' ? null : settings.inspector }),
+    new InspectorPass({
+      selected: settings.inspector === 'none' ? null : settings.inspector,
+      onCaption: (text) => inspectorCaption.show(text),
+    }),
     { hudVisible: settings.hud },
   );
   const app: ClientApp = new ClientApp({
@@ -240,14 +241,7 @@ async function start(log: LogPanel): Promise<TestHookSource> {
     session,
     input,
     raceItems: raceDrawItems(context, session.race),
-    cars: new CarDrawItems(context, {
-      body: palette.carBody,
-      bodyEdges: edgeShade(palette.carBody),
-      rivalBody: palette.rivalCarBody,
-      rivalBodyEdges: edgeShade(palette.rivalCarBody),
-      wheel: palette.carWheel,
-      wheelEdges: [0.4, 0.4, 0.4],
-    }),
+    cars: new CarDrawItems(context),
     cameras,
     settings,
     onFrameGraph: (lines) => {
@@ -343,7 +337,9 @@ const starting = start(log).catch((error: unknown) => {
   const failure =
     error instanceof ClientFailure
       ? error
-      : new ClientFailure('internal', (error as Error).stack ?? String(error));
+      : error instanceof ShaderError
+        ? new ClientFailure('shader', error.message)
+        : new ClientFailure('internal', (error as Error).stack ?? String(error));
   log.log(failure.message, 'error');
   showErrorOverlay(document, failure.kind, failure.message);
   throw failure;

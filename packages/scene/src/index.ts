@@ -1,6 +1,8 @@
 // @nvmc/scene: geometry shared by the client and the ray tracer. Pure TypeScript: no DOM, no GL.
 
 export * from './bounds';
+export * from './lights';
+export * from './materials';
 export * from './mesh';
 export * from './mesh-builder';
 export * from './normals';

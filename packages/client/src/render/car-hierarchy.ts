@@ -1,11 +1,10 @@
-import { aabb, edges, type Mesh, carParts as sceneCarParts } from '@nvmc/scene';
+import { aabb, type CarMaterials, carMaterials, type Mesh, carParts as sceneCarParts } from '@nvmc/scene';
 import { mat4, type ReadonlyMat4 } from 'gl-matrix';
 import type { GLContext } from '../gl/context';
 import type { Box6, DrawItem } from './frame';
-import { GpuMesh } from './gpu-mesh';
+import { uploadMesh } from './gpu-mesh';
 import { MatrixStack } from './math/matrix-stack';
-
-type Rgb = readonly [number, number, number];
+import { edgeShade } from './race-draw-items';
 
 /** What the renderer needs of a car to draw it (a `CarState` of the core has all of it). */
 export interface CarPose {
@@ -17,7 +16,8 @@ export interface CarPose {
   wheelSpin: number;
 }
 
-/** Where the wheels sit in the car model's space (forward +z, left +x): front-left, front-right, rear-left, rear-right. */
+/** Where the wheels sit in the car model's space (forward +z, left +x): front-left, front-right,
+ * rear-left, rear-right. */
 export type WheelHubs = readonly (readonly [number, number, number])[];
 
 /**
@@ -27,12 +27,12 @@ export type WheelHubs = readonly (readonly [number, number, number])[];
 const halfTurn = mat4.fromYRotation(mat4.create(), Math.PI);
 
 export interface CarMatrixOptions {
-  /** Spin and steer the wheels (book §4.x, the car as a hierarchy); off, they stay fixed to the body. */
+  /** Spin and steer the wheels (§4.4.2 "Hierarchies of Frames"); off, they stay fixed to the body. */
   animateWheels: boolean;
 }
 
 /**
- * The car as a hierarchy on the matrix stack (book §4.x, "Hierarchical modelling", the car of client
+ * The car as a hierarchy on the matrix stack (§4.4.2 "Hierarchies of Frames", the car of client
  * 4.0): the car frame carries the body; each wheel is a child of the frame, moved to its hub, turned
  * about the vertical by the steering angle if it is a front wheel, and spun about its axle by the
  * angle it has rolled. Writes the body's matrix into `body` and the four wheels' into `wheels`.
@@ -88,41 +88,37 @@ export class CarDrawItems {
   readonly hubs: WheelHubs;
   private readonly stack = new MatrixStack();
 
-  constructor(
-    context: GLContext,
-    colors: { body: Rgb; bodyEdges: Rgb; rivalBody: Rgb; rivalBodyEdges: Rgb; wheel: Rgb; wheelEdges: Rgb },
-  ) {
+  /** Wheels' edges: lighter than the black tyre, so the spokes of the book's figures show. */
+  static readonly wheelEdges = [0.4, 0.4, 0.4] as const;
+
+  constructor(context: GLContext, materials: CarMaterials = carMaterials()) {
     const parts = sceneCarParts();
     this.hubs = parts.wheelOffsets;
-    const upload = (mesh: Mesh) =>
-      new GpuMesh(context, mesh.name ?? 'car', {
-        positions: mesh.positions,
-        indices: mesh.indices,
-        edges: edges(mesh),
-      });
+    const uploadPart = (mesh: Mesh) => uploadMesh(context, mesh.name ?? 'car', mesh);
     this.body = {
-      mesh: upload(parts.body),
+      mesh: uploadPart(parts.body),
       instances: [],
-      color: colors.body,
-      edgeColor: colors.bodyEdges,
+      material: materials.body,
+      edgeColor: edgeShade(materials.body.baseColor),
       localBounds: meshBox(parts.body),
       dynamic: true,
+      group: 'cars',
     };
-    // The same mesh as the player's body, but its own instance buffer: a second GpuMesh on the same geometry.
+    // The same mesh as the player's body: each view keeps instance data per item, so they never mix.
     this.rivalBody = {
       ...this.body,
-      mesh: upload(parts.body),
       instances: [],
-      color: colors.rivalBody,
-      edgeColor: colors.rivalBodyEdges,
+      material: materials.rivalBody,
+      edgeColor: edgeShade(materials.rivalBody.baseColor),
     };
     this.wheel = {
-      mesh: upload(parts.wheel),
+      mesh: uploadPart(parts.wheel),
       instances: [],
-      color: colors.wheel,
-      edgeColor: colors.wheelEdges,
+      material: materials.wheel,
+      edgeColor: CarDrawItems.wheelEdges,
       localBounds: meshBox(parts.wheel),
       dynamic: true,
+      group: 'cars',
     };
   }
 
