@@ -1,22 +1,16 @@
-import type { Page } from 'playwright-core';
 import { describe, expect, it } from 'vitest';
 import { cockpitColor, dashboardTop } from '../../packages/client/src/render/cockpit-shape';
-import { clientState, loseAndRestoreContext } from './helpers/browser';
+import { canvasPng, clientState, loseAndRestoreContext } from './helpers/browser';
 import { useBrowser } from './helpers/browser-session';
-import { compareWithGolden, decodePng } from './helpers/golden';
+import { compareImages, decodePng, exactTolerance, expectGolden, readPng } from './helpers/golden';
+import { chapterViews, type GoldenView } from './helpers/golden-views';
 
 // The book's clients, one preset each (docs/chapters.md), on a 640×360 canvas (the page's log panel
-// takes the 120 pixels below it) at a fixed time of a paused race: at t = 5 s the countdown (3 s) is
-// over and the bots are on their way, so wheels spin and steer.
+// takes the 120 pixels below it) at a fixed time of a paused race (helpers/golden-views.ts).
 const size = { width: 640, height: 480 };
 const fixedTime = { t: 5, paused: 1 };
-/**
- * SwiftShader draws the same pixels on every run of the same build; the tolerance only absorbs
- * rasterisation differences between Chromium versions: a colour distance of 0.1 (pixelmatch's scale)
- * and at most 0.2 % of the 230 400 pixels.
- */
-const tolerance = { threshold: 0.1, maxDifferentPixels: 460 };
-const waits = { timeout: 15_000 };
+/** Only to catch a hang: a wait that is not met in this long has failed. */
+const waits = { timeout: 30_000 };
 
 const browser = useBrowser({ timeoutMs: waits.timeout });
 
@@ -25,12 +19,9 @@ async function open(query: Record<string, string | number>) {
   return opened.page;
 }
 
-/** The canvas's own pixels as a PNG (toDataURL: no settings panel or HUD over them). */
-async function canvasScreenshot(page: Page): Promise<Buffer> {
-  const url = await page.evaluate(() =>
-    (document.getElementById('nvmc-canvas') as HTMLCanvasElement).toDataURL('image/png'),
-  );
-  return Buffer.from(url.slice(url.indexOf(',') + 1), 'base64');
+async function openView(view: GoldenView) {
+  const opened = await browser.open({ width: view.width, height: view.height, query: view.query });
+  return opened.page;
 }
 
 /** The pixel of the canvas at normalised device coordinates (x, y), as [r, g, b, a] bytes. */
@@ -45,22 +36,20 @@ function scenePasses(passes: string[]): string[] {
   return passes.filter((name) => name !== 'inspector');
 }
 
-async function expectGolden(page: Page, name: string): Promise<void> {
-  const result = compareWithGolden(name, await canvasScreenshot(page), tolerance);
-  expect(
-    result.differentPixels,
-    `${name}: see ${result.actualPath} and ${result.diffPath}`,
-  ).toBeLessThanOrEqual(tolerance.maxDifferentPixels);
-}
-
 describe("the book's clients, one chapter preset each", () => {
-  for (const chapter of ['2', '3', '4', '5', 'full']) {
-    it(`chapter ${chapter} matches its golden image`, async () => {
-      const page = await open({ chapter });
-      const state = await clientState(page);
-      expect(state.settings.chapter).toBe(chapter);
+  for (const view of chapterViews) {
+    it(`${view.name} matches its golden image, drawn twice`, async () => {
+      // Two pages draw the same frame: both must match, so the tolerance is seen to hold SwiftShader's
+      // run-to-run differences (there are none so far: the two are compared byte for byte as well).
+      const first = await openView(view);
+      const state = await clientState(first);
+      expect(state.settings.chapter).toBe(view.query.chapter);
       expect(state.canvas).toEqual({ width: 640, height: 360 });
-      await expectGolden(page, `chapter-${chapter}`);
+      const once = await canvasPng(first);
+      expectGolden(view.name, once);
+      const again = await canvasPng(await openView(view));
+      expectGolden(view.name, again);
+      expect(compareImages(readPng(once), readPng(again), exactTolerance).failures).toEqual([]);
     });
   }
 
@@ -130,16 +119,21 @@ describe("the book's clients, one chapter preset each", () => {
     const page = await open({ chapter: 4, camera: 'observer', countdown: 0, paused: 0 });
     const viewBefore = (await clientState(page)).camera.view;
     await page.keyboard.down('KeyW');
-    await page.waitForTimeout(600);
-    await page.keyboard.up('KeyW');
+    // However slowly the frames come: the camera flies, and the car gets no throttle from the key.
+    await page.waitForFunction(
+      (before) => window.nvmc!.state().camera.view.some((v, i) => v !== before[i]),
+      viewBefore,
+      waits,
+    );
     const flown = await clientState(page);
-    expect(flown.camera.view).not.toEqual(viewBefore);
+    await page.keyboard.up('KeyW');
+    expect(flown.input.throttle).toBe(0);
     expect(flown.car.speedKmh).toBeLessThan(0.5);
     await page.keyboard.press('Digit2');
     await page.keyboard.down('KeyW');
-    await page.waitForTimeout(600);
+    await page.waitForFunction(() => window.nvmc!.state().input.throttle === 1, undefined, waits);
+    await page.waitForFunction(() => window.nvmc!.state().car.speedKmh > 2, undefined, waits);
     await page.keyboard.up('KeyW');
-    expect((await clientState(page)).car.speedKmh).toBeGreaterThan(2);
   });
 
   it('draws at the device pixel ratio, capped at 2, with the aspect of the window', async () => {
@@ -160,10 +154,10 @@ describe("the book's clients, one chapter preset each", () => {
     const page = await open({ chapter: 5 });
     const state = await clientState(page);
     expect(scenePasses(state.render.passes)).toEqual(['cockpit-mask', 'flat', 'wireframe', 'cockpit']);
-    const withCockpit = decodePng(await canvasScreenshot(page));
+    const withCockpit = decodePng(await canvasPng(page));
     const bare = await open({ chapter: 5, cockpit: 0 });
     expect(scenePasses((await clientState(bare)).render.passes)).toEqual(['flat', 'wireframe']);
-    const without = decodePng(await canvasScreenshot(bare));
+    const without = decodePng(await canvasPng(bare));
     const cockpit = cockpitColor.map((c) => Math.round(c * 255));
     let masked = 0;
     let maskedExpected = 0;
@@ -197,8 +191,12 @@ describe("the book's clients, one chapter preset each", () => {
 
   it('draws the same chapter-4 frame after losing and restoring the WebGL context', async () => {
     const page = await open({ chapter: 4 });
+    const before = await canvasPng(page);
     expect(await loseAndRestoreContext(page)).toBe(true);
-    await expectGolden(page, 'chapter-4');
+    const after = await canvasPng(page);
+    // Every program, buffer and texture rebuilt: not one byte of the frame may change.
+    expect(compareImages(readPng(before), readPng(after), exactTolerance).failures).toEqual([]);
+    expectGolden('chapter-4', after);
   });
 
   it('draws the whole default race at chapter 4 in at most 60 draw calls, thanks to instancing', async () => {

@@ -3,9 +3,9 @@ import { join } from 'node:path';
 import { neutralInput, parseRace, type Race, World } from '@nvmc/core';
 import { racesDir } from '@nvmc/server';
 import { vec4 } from 'gl-matrix';
-import type { Page } from 'playwright-core';
 import { describe, expect, it } from 'vitest';
 import {
+  canvasPng,
   clientState,
   loseAndRestoreContext,
   type OpenClientOptions,
@@ -13,7 +13,8 @@ import {
   waitFrames,
 } from './helpers/browser';
 import { useBrowser } from './helpers/browser-session';
-import { compareWithGolden, decodePng, updatingGoldens } from './helpers/golden';
+import { compareImages, decodePng, exactTolerance, expectGolden, readPng } from './helpers/golden';
+import { topViewCity } from './helpers/golden-views';
 
 // Small viewports: SwiftShader draws on the CPU (a full-screen 1280×720 pass costs ~40 ms).
 const city: Race = parseRace(readFileSync(join(racesDir, 'city.json'), 'utf8'), { fileName: 'city' }).race;
@@ -27,15 +28,6 @@ const browser = useBrowser();
 async function open(options: OpenClientOptions) {
   const query = { chapter: 4, camera: 'top', ...options.query };
   return browser.open({ ...options, query });
-}
-
-/** The canvas as a PNG screenshot (exactly its pixels at deviceScaleFactor 1). */
-/** The canvas's own pixels as a PNG (toDataURL: no settings panel or HUD over them). */
-async function canvasScreenshot(page: Page): Promise<Buffer> {
-  const url = await page.evaluate(() =>
-    (document.getElementById('nvmc-canvas') as HTMLCanvasElement).toDataURL('image/png'),
-  );
-  return Buffer.from(url.slice(url.indexOf(',') + 1), 'base64');
 }
 
 function backgroundBytes(clearColor: readonly number[]): number[] {
@@ -54,7 +46,7 @@ describe('the first client (book client 4.0: the race from above)', () => {
     const state = await clientState(page);
     expect(state.frames).toBeGreaterThan(0);
     expect(state.race.id).toBe('city');
-    const image = decodePng(await canvasScreenshot(page));
+    const image = decodePng(await canvasPng(page));
     expect([image.width, image.height]).toEqual([state.canvas.width, state.canvas.height]);
     const background = backgroundBytes(state.clearColor).join(',');
     const colours = new Map<string, number>();
@@ -174,7 +166,7 @@ describe('the first client (book client 4.0: the race from above)', () => {
         where,
       ).toBeCloseTo(1, 4);
       // And on the picture itself: every border pixel is background, nothing is cut off.
-      const image = decodePng(await canvasScreenshot(page));
+      const image = decodePng(await canvasPng(page));
       const background = backgroundBytes(state.clearColor);
       const offBackground: string[] = [];
       const check = (x: number, y: number) => {
@@ -194,40 +186,24 @@ describe('the first client (book client 4.0: the race from above)', () => {
     }
   });
 
-  it('matches the golden image of the top view at t = 1.5 s', async () => {
-    const { page } = await open({
-      width: 400,
-      height: 345,
-      query: { race: 'city', seed: 1, t: 1.5, paused: 1 },
-    });
-    const state = await clientState(page);
-    expect(state.tick).toBe(90);
-    const png = await canvasScreenshot(page);
-    // SwiftShader is deterministic on one machine; the tolerance absorbs rasterisation differences
-    // between Chromium/SwiftShader versions: a colour distance of 0.1 and 0.2 % of the pixels.
-    const tolerance = {
-      threshold: 0.1,
-      maxDifferentPixels: Math.round(state.canvas.width * state.canvas.height * 0.002),
-    };
-    const result = compareWithGolden('top-view-city', png, tolerance);
-    if (!updatingGoldens)
-      expect(
-        result.differentPixels,
-        `differs from the golden: see ${result.actualPath} and ${result.diffPath}`,
-      ).toBeLessThanOrEqual(tolerance.maxDifferentPixels);
+  it('matches the golden image of the top view at t = 1.5 s, drawn twice', async () => {
+    const view = { width: topViewCity.width, height: topViewCity.height, query: topViewCity.query };
+    const { page } = await browser.open(view);
+    expect((await clientState(page)).tick).toBe(90);
+    const once = await canvasPng(page);
+    expectGolden(topViewCity.name, once);
+    // A second page draws the same frame: SwiftShader gives the same bytes.
+    const again = await canvasPng((await browser.open(view)).page);
+    expectGolden(topViewCity.name, again);
+    expect(compareImages(readPng(once), readPng(again), exactTolerance).failures).toEqual([]);
   });
 
   it('draws the same picture after losing and restoring the WebGL context', async () => {
     const { page } = await open({ width: 320, height: 300, query: { t: 1, paused: 1 } });
-    const before = await canvasScreenshot(page);
+    const before = await canvasPng(page);
     expect(await loseAndRestoreContext(page)).toBe(true);
-    const after = await canvasScreenshot(page);
-    const a = decodePng(before);
-    const b = decodePng(after);
-    let differing = 0;
-    for (let y = 0; y < a.height; y++)
-      for (let x = 0; x < a.width; x++) if (a.pixel(x, y).join() !== b.pixel(x, y).join()) differing++;
-    expect(differing).toBe(0);
+    const after = await canvasPng(page);
+    expect(compareImages(readPng(before), readPng(after), exactTolerance).failures).toEqual([]);
   });
 
   it('explains a bad URL parameter on the page instead of showing a blank canvas', async () => {

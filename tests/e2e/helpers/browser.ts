@@ -114,3 +114,11 @@ export async function loseAndRestoreContext(page: Page): Promise<boolean> {
   await page.waitForFunction((n) => window.nvmc!.frames() > n, framesBefore, { timeout: 15_000 });
   return lost;
 }
+
+/** The canvas's own pixels as a PNG (toDataURL: no settings panel or HUD over them). */
+export async function canvasPng(page: Page): Promise<Buffer> {
+  const url = await page.evaluate(() =>
+    (document.getElementById('nvmc-canvas') as HTMLCanvasElement).toDataURL('image/png'),
+  );
+  return Buffer.from(url.slice(url.indexOf(',') + 1), 'base64');
+}

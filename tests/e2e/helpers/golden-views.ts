@@ -1,0 +1,42 @@
+/**
+ * The views the golden images are taken of, each a fixed frame of a paused race (`?t=…&paused=1`
+ * steps the simulation at fixed ticks, so the frame is the same on every run). Every view shows
+ * something no other one does: the triangle of chapter 2, the top view of chapter 3 (no shading, no
+ * car hierarchy), the chase camera of chapter 4, the cockpit of chapter 5, the full preset from the
+ * front camera (the player's car from ahead, a bot beside it) with the colour inspector's
+ * picture-in-picture, and the top camera of chapter 4 early in the race, at another size.
+ */
+export interface GoldenView {
+  /** The golden is `tests/e2e/goldens/<name>.png`. */
+  name: string;
+  /** The page's size; the log panel takes the 120 pixels below the canvas. */
+  width: number;
+  height: number;
+  query: Record<string, string | number>;
+}
+
+/** At t = 5 s the countdown (3 s) is over and the bots are on their way, so wheels spin and steer. */
+const chapterFrame = { t: 5, paused: 1 };
+
+export const chapterViews: readonly GoldenView[] = [
+  { name: 'chapter-2', width: 640, height: 480, query: { chapter: '2', ...chapterFrame } },
+  { name: 'chapter-3', width: 640, height: 480, query: { chapter: '3', ...chapterFrame } },
+  { name: 'chapter-4', width: 640, height: 480, query: { chapter: '4', ...chapterFrame } },
+  { name: 'chapter-5', width: 640, height: 480, query: { chapter: '5', ...chapterFrame } },
+  {
+    name: 'chapter-full',
+    width: 640,
+    height: 480,
+    query: { chapter: 'full', camera: 'front', inspector: 'color', ...chapterFrame },
+  },
+];
+
+/** Book client 4.0: the race from above at t = 1.5 s (tests/e2e/client.test.ts). */
+export const topViewCity: GoldenView = {
+  name: 'top-view-city',
+  width: 400,
+  height: 345,
+  query: { chapter: 4, camera: 'top', race: 'city', seed: 1, t: 1.5, paused: 1 },
+};
+
+export const goldenViews: readonly GoldenView[] = [...chapterViews, topViewCity];
