@@ -1,8 +1,9 @@
+import { readFileSync } from 'node:fs';
 import type { Page } from 'playwright-core';
 import { describe, expect, it } from 'vitest';
-import { clientState, waitFrames } from './helpers/browser';
+import { canvasPng, clientState, waitFrames } from './helpers/browser';
 import { useBrowser } from './helpers/browser-session';
-import { decodePng } from './helpers/golden';
+import { compareImages, decodePng, exactTolerance, readPng } from './helpers/golden';
 
 // Small viewports: SwiftShader draws on the CPU.
 
@@ -25,6 +26,30 @@ function canvasPixels(page: Page) {
     .locator('#nvmc-canvas')
     .screenshot({ animations: 'disabled' })
     .then((png) => decodePng(png));
+}
+
+/** Resolves after `count` animation frames of the page (counted, not timed). */
+function animationFrames(page: Page, count: number): Promise<void> {
+  return page.evaluate(
+    (n) =>
+      new Promise<void>((done) => {
+        let left = n;
+        const frame = () => (--left <= 0 ? done() : requestAnimationFrame(frame));
+        requestAnimationFrame(frame);
+      }),
+    count,
+  );
+}
+
+/** Presses I until the inspector shows `target`, a frame drawn after each press. */
+async function cycleInspectorTo(page: Page, target: string): Promise<void> {
+  for (let presses = 0; presses < 5; presses++) {
+    if ((await page.evaluate(() => window.nvmc!.renderStats())).inspector === target) return;
+    const frames = await page.evaluate(() => window.nvmc!.frames());
+    await page.keyboard.press('i');
+    await page.waitForFunction((n) => window.nvmc!.frames() > n, frames);
+  }
+  throw new Error(`e2e: the inspector never showed ${target}`);
 }
 
 describe('the HUD, camera menu, pause and inspector', () => {
@@ -62,7 +87,8 @@ describe('the HUD, camera menu, pause and inspector', () => {
     await hudRow(page, 'paused', /PAUSED/);
     const pausedAt = (await clientState(page)).time;
     expect((await clientState(page)).paused).toBe(true);
-    await page.waitForTimeout(500);
+    // Twenty animation frames go by (the app's callback runs in each): the clock does not move.
+    await animationFrames(page, 20);
     expect((await clientState(page)).time).toBe(pausedAt);
     await page.keyboard.press('Escape');
     await expect.poll(async () => (await clientState(page)).time).toBeGreaterThan(pausedAt);
@@ -142,5 +168,66 @@ describe('the HUD, camera menu, pause and inspector', () => {
     expect(white).toBeGreaterThan(w * h * 0.05);
     expect(black).toBeGreaterThan(w * h * 0.05);
     expect(outsideDiffering).toBe(0);
+  });
+
+  it("shows the frame itself, scaled down, with the inspector's colour mode (I three times)", async () => {
+    const page = await open({ chapter: 'full', paused: 1, t: 1 }, 480, 420);
+    await page.evaluate(() => {
+      document.getElementById('nvmc-hud')!.style.visibility = 'hidden';
+    });
+    const plain = await canvasPixels(page);
+    await cycleInspectorTo(page, 'color');
+    expect((await clientState(page)).settings.inspector).toBe('color');
+    const inspected = await canvasPixels(page);
+    const { width, height } = (await clientState(page)).canvas;
+    const [w, h] = [Math.round(width / 3), Math.round(height / 3)];
+    const [x0, y0] = [width - w - 8, height - h - 8];
+    // Each picture pixel against the mean of the 3×3 frame pixels it stands for, upright and (what a
+    // texture read the wrong way up would show) upside down.
+    const blockMean = (bx: number, by: number) => {
+      const sum = [0, 0, 0];
+      for (let dy = 0; dy < 3; dy++)
+        for (let dx = 0; dx < 3; dx++) {
+          const p = plain.pixel(Math.min(width - 1, bx * 3 + dx), Math.min(height - 1, by * 3 + dy));
+          for (let c = 0; c < 3; c++) sum[c] += p[c] / 9;
+        }
+      return sum;
+    };
+    let upright = 0;
+    let flipped = 0;
+    for (let y = 0; y < h; y++)
+      for (let x = 0; x < w; x++) {
+        const shown = inspected.pixel(x0 + x, y0 + y);
+        const a = blockMean(x, y);
+        const b = blockMean(x, h - 1 - y);
+        for (let c = 0; c < 3; c++) {
+          upright += Math.abs(shown[c] - a[c]) / (w * h * 3);
+          flipped += Math.abs(shown[c] - b[c]) / (w * h * 3);
+        }
+      }
+    // A few levels off on average (bilinear filtering of a 3× reduction blurs edges), far from the
+    // picture upside down; and the frame outside it is the plain frame, pixel for pixel.
+    expect(upright).toBeLessThan(6);
+    expect(flipped).toBeGreaterThan(upright * 4);
+    let outsideDiffering = 0;
+    for (let y = 0; y < height; y++)
+      for (let x = 0; x < width; x++) {
+        const inside = x >= x0 && x < x0 + w && y >= y0 && y < y0 + h;
+        if (!inside && plain.pixel(x, y).join() !== inspected.pixel(x, y).join()) outsideDiffering++;
+      }
+    expect(outsideDiffering).toBe(0);
+  });
+
+  it('saves the canvas as a PNG download with P, named after the race and the time', async () => {
+    const page = await open({ chapter: '4', paused: 1, t: 2.5 });
+    const [download] = await Promise.all([page.waitForEvent('download'), page.keyboard.press('p')]);
+    expect(download.suggestedFilename()).toBe('nvmc-city-t2.50.png');
+    const saved = readPng(readFileSync(await download.path()));
+    // Exactly the frame on the canvas.
+    const shown = readPng(await canvasPng(page));
+    expect(compareImages(shown, saved, exactTolerance).failures).toEqual([]);
+    await expect
+      .poll(() => page.locator('#nvmc-log').textContent())
+      .toMatch(/screenshot: nvmc-city-t2\.50\.png \(\d+ KiB\)/);
   });
 });
