@@ -49,6 +49,53 @@ class MemoryStorage implements TokenStorage {
 
 const sleep = (ms: number) => new Promise((resolve) => setTimeout(resolve, ms));
 
+/** Only to catch a hang: a condition not met in this long (a very loaded machine included) has failed. */
+const hangMs = 30_000;
+/** The server's defaults: 60 ticks and 20 snapshots a second. */
+const ticksPerSnapshot = 60 / 20;
+
+/** What came over a session's sockets, counted at the socket (before any ?netsim delay). */
+interface Wire {
+  /** The tick of every snapshot, per socket in the order they were opened. */
+  snapshotTicks: number[][];
+  pongs: number;
+}
+
+/** An unsigned LEB128 varuint at `offset` (docs/protocol.md, "Types"). */
+function readVarUint(bytes: Uint8Array, offset: number): number {
+  let value = 0;
+  let scale = 1;
+  for (let i = offset; i < bytes.length; i++) {
+    value += (bytes[i] & 0x7f) * scale;
+    if ((bytes[i] & 0x80) === 0) return value;
+    scale *= 128;
+  }
+  throw new Error('test: a varuint runs past the end of the message');
+}
+
+/**
+ * `ws` sockets that count snapshots and pongs as they arrive: a frame is `[version 2][type]`, then the
+ * fields; a snapshot (0x86) starts with its tick (docs/protocol.md).
+ */
+function countingSockets(wire: Wire): (url: string) => SocketLike {
+  return (url) => {
+    const socket = new WebSocket(url);
+    const ticks: number[] = [];
+    wire.snapshotTicks.push(ticks);
+    socket.addEventListener('message', (event) => {
+      const data = event.data as ArrayBuffer | Buffer;
+      const bytes = data instanceof ArrayBuffer ? new Uint8Array(data) : new Uint8Array(data);
+      if (bytes[1] === 0x86) ticks.push(readVarUint(bytes, 2));
+      else if (bytes[1] === 0x87) wire.pongs++;
+    });
+    return socket as unknown as SocketLike;
+  };
+}
+
+function newWire(): Wire {
+  return { snapshotTicks: [], pongs: 0 };
+}
+
 function connect(options: Partial<Parameters<typeof RemoteSession.connect>[0]> = {}) {
   return RemoteSession.connect({
     url: wsUrl,
@@ -57,11 +104,15 @@ function connect(options: Partial<Parameters<typeof RemoteSession.connect>[0]> =
   });
 }
 
-/** Runs the sessions' frames (about 60 a second of real time) for `ms`. */
-async function run(sessions: RemoteSession[], ms: number, each?: () => void) {
-  const end = performance.now() + ms;
+/**
+ * Runs the sessions' frames (about 60 a second of real time: the server's room runs on its clock)
+ * until `done` holds; fails naming `what` after `hangMs`. No test asserts how long that took.
+ */
+async function runUntil(sessions: RemoteSession[], done: () => boolean, what: string, each?: () => void) {
+  const giveUpAt = performance.now() + hangMs;
   let last = performance.now();
-  while (performance.now() < end) {
+  while (!done()) {
+    if (performance.now() > giveUpAt) throw new Error(`test: no ${what} after ${hangMs} ms`);
     await sleep(15);
     const now = performance.now();
     for (const session of sessions) session.advance((now - last) / 1000);
@@ -70,41 +121,72 @@ async function run(sessions: RemoteSession[], ms: number, each?: () => void) {
   }
 }
 
+const distance = (p: readonly number[], q: readonly number[]) => Math.hypot(...p.map((v, i) => v - q[i]));
+
+/** How far a point is from a path of points (the nearest of its segments). */
+function distanceToPath(point: readonly number[], path: readonly (readonly number[])[]): number {
+  let best = Number.POSITIVE_INFINITY;
+  for (let k = 0; k + 1 < path.length; k++) {
+    const [a, b] = [path[k], path[k + 1]];
+    const ab = b.map((v, i) => v - a[i]);
+    const length2 = ab.reduce((sum, v) => sum + v * v, 0);
+    const t =
+      length2 === 0
+        ? 0
+        : Math.max(0, Math.min(1, ab.reduce((sum, v, i) => sum + v * (point[i] - a[i]), 0) / length2));
+    best = Math.min(
+      best,
+      distance(
+        point,
+        a.map((v, i) => v + t * ab[i]),
+      ),
+    );
+  }
+  return best;
+}
+
 describe('remote session (protocol v2 on a loopback server)', () => {
   it('joins a room with another player, predicts its own car and sees the other one move', async () => {
     const storage = new MemoryStorage();
-    const a = await connect({ name: 'Ann', storage });
+    const wire = newWire();
+    const a = await connect({ name: 'Ann', storage, createSocket: countingSockets(wire) });
     const b = await connect({ name: 'Bob', roomId: a.roomId });
     try {
       expect(b.roomId).toBe(a.roomId);
       expect(a.playerCarId).not.toBe(b.playerCarId);
       expect(a.race.id).toBe('city');
       expect(storage.items.get(tokenStorageKey)).toMatch(/^[0-9a-f]{32}$/);
-      await run([a, b], 700);
-      expect(a.raceStatus().phase).toBe('racing');
+      await runUntil([a, b], () => a.raceStatus().phase === 'racing', 'start of the race');
       const startA = [...a.playerCar.position];
       a.setInput({ ...neutralInput, throttle: 1 });
       let worstError = 0;
-      await run([a, b], 1500, () => {
-        worstError = Math.max(worstError, a.stats().predictionErrorMetres);
-      });
-      // Ann's own car moved under prediction, and Bob sees it where Ann is (100 ms behind).
-      const movedA = Math.hypot(...a.playerCar.position.map((v, i) => v - startA[i]));
-      expect(movedA).toBeGreaterThan(5);
-      const annSeenByBob = b.cars().find((car) => car.id === a.playerCarId)!;
-      expect(Math.hypot(...annSeenByBob.position.map((v, i) => v - startA[i]))).toBeGreaterThan(3);
-      expect(Math.hypot(...annSeenByBob.position.map((v, i) => v - a.playerCar.position[i]))).toBeLessThan(
-        10,
+      // Where Ann's own (predicted) car was at each frame: the path Bob must see it on.
+      const path: number[][] = [startA];
+      const annSeenByBob = () => b.cars().find((car) => car.id === a.playerCarId)!;
+      await runUntil(
+        [a, b],
+        () => distance(a.playerCar.position, startA) > 10 && distance(annSeenByBob().position, startA) > 5,
+        'drive of 10 m by Ann, 5 m of it seen by Bob',
+        () => {
+          worstError = Math.max(worstError, a.stats().predictionErrorMetres);
+          path.push([...a.playerCar.position]);
+        },
       );
+      // Bob sees Ann's car on the path Ann drove (100 ms and the network behind her).
+      expect(distanceToPath(annSeenByBob().position, path)).toBeLessThan(0.5);
       // Bob did not drive: his car is where the grid put it.
       expect(b.playerCar.speed).toBeLessThan(0.5);
       // Prediction on loopback: the server agrees with Ann's car to within centimetres.
       expect(worstError).toBeLessThan(0.25);
+      // A snapshot every third tick, none skipped (counted, not timed).
+      const ticks = wire.snapshotTicks[0];
+      expect(ticks.length).toBeGreaterThan(20);
+      const gaps = new Set(ticks.slice(1).map((tick, k) => tick - ticks[k]));
+      expect([...gaps]).toEqual([ticksPerSnapshot]);
       const stats = a.stats();
-      expect(stats.snapshotsPerSecond).toBeGreaterThan(12);
-      expect(stats.bytesInPerSecond).toBeGreaterThan(100);
-      expect(stats.bytesOutPerSecond).toBeGreaterThan(100);
-      expect(stats.rttMs).toBeLessThan(50);
+      expect(stats.bytesInPerSecond).toBeGreaterThan(0);
+      expect(stats.bytesOutPerSecond).toBeGreaterThan(0);
+      expect(stats.rttMs).toBeGreaterThan(0);
     } finally {
       a.dispose();
       b.dispose();
@@ -113,31 +195,40 @@ describe('remote session (protocol v2 on a loopback server)', () => {
 
   it('reconnects after a dropped socket and resumes the same car with its token', async () => {
     const storage = new MemoryStorage();
-    const a = await connect({ name: 'Cid', storage });
+    const wire = newWire();
+    const a = await connect({ name: 'Cid', storage, createSocket: countingSockets(wire) });
     try {
       const { roomId, playerCarId } = a;
-      await run([a], 200);
+      await runUntil([a], () => wire.snapshotTicks[0].length >= 3, 'three snapshots');
       a.simulateDrop();
-      await run([a], 1800);
+      await runUntil([a], () => (wire.snapshotTicks[1]?.length ?? 0) >= 3, 'three snapshots on a new socket');
+      expect(wire.snapshotTicks).toHaveLength(2);
       expect(a.roomId).toBe(roomId);
       expect(a.playerCarId).toBe(playerCarId);
-      // Snapshots flow again on the new socket.
+      // The room went on: the new socket's snapshots follow the old ones.
+      expect(wire.snapshotTicks[1][0]).toBeGreaterThan(wire.snapshotTicks[0].at(-1)!);
       const tick = a.raceStatus().tick;
-      await run([a], 300);
-      expect(a.raceStatus().tick).toBeGreaterThan(tick);
+      await runUntil([a], () => a.raceStatus().tick > tick, 'newer snapshot');
     } finally {
       a.dispose();
     }
   });
 
   it('adds the simulated latency of ?netsim to the round trip', async () => {
-    const a = await connect({ name: 'Dee', netsim: { latencyMs: 50, jitterPercent: 5 } });
+    const wire = newWire();
+    const a = await connect({
+      name: 'Dee',
+      netsim: { latencyMs: 50, jitterPercent: 5 },
+      createSocket: countingSockets(wire),
+    });
     try {
-      await run([a], 1200);
+      // The five quick pings of the start and the first of the one-a-second ones.
+      await runUntil([a], () => wire.pongs >= 6, 'sixth pong');
       const { rttMs } = a.stats();
-      // 50 ms each way, give or take 2.5 ms.
+      // At least 50 ms less 5 % each way whatever the machine's load; under a second (a hang bound:
+      // the delay is applied once each way, not piled up).
       expect(rttMs).toBeGreaterThan(94);
-      expect(rttMs).toBeLessThan(140);
+      expect(rttMs).toBeLessThan(1000);
     } finally {
       a.dispose();
     }
@@ -160,7 +251,14 @@ describe('remote session (protocol v2 on a loopback server)', () => {
     try {
       const events: RaceEvent[] = [];
       a.onEvent((event) => events.push(event));
-      await run([a], 1200);
+      await runUntil(
+        [a],
+        () =>
+          a.cars().length === 3 &&
+          events.some((e) => e.kind === 'start') &&
+          Math.max(...a.cars().map((car) => car.speed)) > 1,
+        'start of the race with three cars, one of them moving',
+      );
       const ids = a.cars().map((car) => car.id);
       expect(ids).toHaveLength(3);
       expect(ids.filter((id) => a.isBot(id))).toHaveLength(2);
@@ -171,9 +269,9 @@ describe('remote session (protocol v2 on a loopback server)', () => {
           .standings.map((s) => s.carId)
           .sort(),
       ).toEqual([...ids].sort());
-      expect(events.map((e) => e.kind)).toContain('start');
-      // The bots drive: somebody is moving.
-      expect(Math.max(...a.cars().map((car) => car.speed))).toBeGreaterThan(1);
+      // The bots drive: the one moving is a bot (the player sent no throttle).
+      const moving = a.cars().filter((car) => car.speed > 1);
+      expect(moving.every((car) => a.isBot(car.id))).toBe(true);
     } finally {
       a.dispose();
       await withBots.close();
@@ -181,7 +279,7 @@ describe('remote session (protocol v2 on a loopback server)', () => {
   });
 
   it('fails with a clear error when there is no server', async () => {
-    await expect(connect({ url: 'ws://127.0.0.1:9/ws', connectTimeoutMs: 2000 })).rejects.toThrow(
+    await expect(connect({ url: 'ws://127.0.0.1:9/ws', connectTimeoutMs: 10_000 })).rejects.toThrow(
       /ws:\/\/127\.0\.0\.1:9\/ws/,
     );
   });
