@@ -76,7 +76,8 @@ class PlacesWorld implements RoomWorld {
   }
 }
 
-const member: RoomMember = { onSnapshot() {}, onRoster() {}, onRoomClosed() {} };
+/** A new room member (a member joins a room once). */
+const member = (): RoomMember => ({ onSnapshot() {}, onRoster() {}, onRoomClosed() {} });
 
 function lobby() {
   return new Lobby({
@@ -113,14 +114,34 @@ function refusal(create: () => unknown): LobbyError {
 describe('server limits at and over the limit (defaults, docs/protocol.md)', () => {
   it('opens 200 rooms and refuses the 201st with 4005 until one closes', () => {
     const rooms = lobby();
-    const opened = Array.from({ length: defaultLimits.maxRooms }, () => rooms.create(request));
+    // Rooms of 4 places: 200 of them reserve 800 of the 1024 simulated cars, so the room cap, not
+    // the car budget, is the one reached.
+    const small = { ...request, maxPlayers: 4 };
+    const opened = Array.from({ length: defaultLimits.maxRooms }, () => rooms.create(small));
     expect(rooms.size).toBe(200);
-    const error = refusal(() => rooms.create(request));
+    const error = refusal(() => rooms.create(small));
     expect(error.code).toBe(4005);
     expect(error.message).toBe('the server has its maximum of 200 rooms');
     rooms.close(opened[17], 'test');
-    expect(rooms.create(request).id).toBe(201);
-    expect(() => rooms.create(request)).toThrow(LobbyError);
+    expect(rooms.create(small).id).toBe(201);
+    expect(() => rooms.create(small)).toThrow(LobbyError);
+  });
+
+  it('reserves each room its maxPlayers places of 1024 simulated cars and refuses a room over them', () => {
+    const rooms = lobby();
+    // 128 rooms of 8 places take all 1024; the rooms cap (200) is not reached.
+    const opened = Array.from({ length: 128 }, () => rooms.create(request));
+    expect(rooms.reservedCars).toBe(1024);
+    const error = refusal(() => rooms.create({ ...request, maxPlayers: 1 }));
+    expect(error).toMatchObject({
+      code: 4005,
+      message: 'the server simulates at most 1024 cars and has 0 places left',
+    });
+    // A closed room gives its 8 places back: a room of 9 does not fit in them, one of 8 does.
+    rooms.close(opened[5], 'test');
+    expect(refusal(() => rooms.create({ ...request, maxPlayers: 9 })).code).toBe(4005);
+    expect(rooms.create(request)).toBeDefined();
+    expect(rooms.reservedCars).toBe(1024);
   });
 
   it('lets one player open 3 rooms, refuses the 4th, and counts only rooms still open', () => {
@@ -137,15 +158,15 @@ describe('server limits at and over the limit (defaults, docs/protocol.md)', () 
     const rooms = lobby();
     const room = rooms.create({ ...request, maxPlayers: 64, bots: 64 });
     expect(room.summary()).toMatchObject({ maxPlayers: 16, players: 0, bots: 16 });
-    for (let i = 1; i <= 15; i++) expect(room.join(member, { name: `P${i}` })).not.toBeNull();
+    for (let i = 1; i <= 15; i++) expect(room.join(member(), { name: `P${i}` })).not.toBeNull();
     // 15 players and the one bot left of the 16 places.
     expect(room.summary()).toMatchObject({ players: 15, bots: 1 });
-    expect(room.join(member, { name: 'P16' })).not.toBeNull();
+    expect(room.join(member(), { name: 'P16' })).not.toBeNull();
     expect(room.summary()).toMatchObject({ players: 16, bots: 0 });
-    expect(room.join(member, { name: 'P17' })).toBeNull();
+    expect(room.join(member(), { name: 'P17' })).toBeNull();
     expect(room.summary().players).toBe(16);
     // Spectators are not cars: they join a full race, and the roster and snapshot stay at 16.
-    expect(room.join(member)).toBeNull();
+    expect(room.join(member())).toBeNull();
     const roster = room.roster();
     expect(roster).toHaveLength(16);
     expect(new Set(roster.map((entry) => entry.carId)).size).toBe(16);

@@ -197,7 +197,9 @@ describe('reliability and security', () => {
   });
 
   it('takes 32 spectators a room and refuses the 33rd; refuses a connection over the limit with 503', async () => {
-    server = await startTestServer({ limits: { maxConnections: 40 } });
+    // Every test socket comes from 127.0.0.1: the per-address cap (32, 429; tested in
+    // security/denials.test.ts) is raised above maxConnections so the server-wide one applies first.
+    server = await startTestServer({ limits: { maxConnections: 40, maxSocketsPerAddress: 41 } });
     const maker = await playerInRoom(server, 'Maker');
     const roomId = maker.joined.roomId;
     const spectators: V2TestClient[] = [];
