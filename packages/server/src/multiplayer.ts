@@ -243,6 +243,8 @@ export function attachMultiplayer(http: Server, options: MultiplayerOptions): Mu
     for (const session of sessions) {
       const connection = session.socketConnection;
       connection.guard('heartbeat', () => {
+        // Counted before the check, so the second unanswered ping terminates it at this beat.
+        connection.countMissedPong();
         if (connection.missedPongs >= 2) {
           metrics.kicked('heartbeat');
           log.warn('connection.heartbeat_lost', { connection: connection.id, protocol: connection.protocol });

@@ -57,9 +57,13 @@ export class Connection {
     });
   }
 
-  /** The heartbeat's ping: counts the previous one as missed when no pong answered it. */
-  ping(): void {
+  /** The heartbeat's beat, before it pings: counts the ping still out, if any, as missed. */
+  countMissedPong(): void {
     if (this.pingPayload !== null) this.missedPongs++;
+  }
+
+  /** The heartbeat's ping, with a payload only its own pong echoes. */
+  ping(): void {
     const payload = Buffer.alloc(8);
     payload.writeUInt32BE(this.id >>> 0, 0);
     payload.writeUInt32BE(++this.pingsSent >>> 0, 4);
