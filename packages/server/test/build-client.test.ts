@@ -25,9 +25,11 @@ afterEach(() => {
 });
 
 describe('whether the client build is out of date', () => {
-  it('is when there is no build', () => {
+  it('is when there is no build, and a dist folder without index.html is none', () => {
     const root = folder();
     file(join(root, 'src', 'main.ts'), 1000);
+    expect(clientBuildOutdated(join(root, 'dist'), [join(root, 'src')])).toMatch(/^no build in /);
+    file(join(root, 'dist', 'assets', 'main.js'), 2000);
     expect(clientBuildOutdated(join(root, 'dist'), [join(root, 'src')])).toMatch(/^no build in /);
   });
 
