@@ -17,9 +17,20 @@ export function describeValue(value: unknown): string {
   return String(value);
 }
 
+/**
+ * The largest coordinate or size a race may hold, in metres (1000 km). A finite but huge value such as
+ * 1e308 overflows to Infinity as soon as the track is sampled or measured, so it is refused here.
+ */
+export const maxRaceMagnitude = 1e6;
+
+function outOfRange(value: number): string {
+  return `${value} is outside ±${maxRaceMagnitude} m`;
+}
+
 function numberProblem(value: unknown): string | undefined {
   if (typeof value !== 'number') return `expected a number, got ${describeValue(value)}`;
   if (!Number.isFinite(value)) return 'not finite';
+  if (Math.abs(value) > maxRaceMagnitude) return outOfRange(value);
   return undefined;
 }
 
@@ -47,9 +58,14 @@ export function toRaceIssues(error: z.ZodError): RaceIssue[] {
 
 export const finite = z.number();
 
-export const positive = finite.refine((v) => v > 0, { message: 'must be > 0' });
+/** A length or size in metres: finite and within the race's range. */
+const size = finite.refine((v) => Math.abs(v) <= maxRaceMagnitude, {
+  error: (issue) => outOfRange(issue.input as number),
+});
 
-export const nonNegative = finite.refine((v) => v >= 0, { message: 'must be >= 0' });
+export const positive = size.refine((v) => v > 0, { message: 'must be > 0' });
+
+export const nonNegative = size.refine((v) => v >= 0, { message: 'must be >= 0' });
 
 export const unitInterval = finite.refine((v) => v >= 0 && v <= 1, {
   error: (issue) => `${describeValue(issue.input)} is outside [0, 1]`,
