@@ -2,17 +2,12 @@ import { createServer, type IncomingMessage, type Server, type ServerResponse } 
 import { createServer as createHttpsServer } from 'node:https';
 import type { AddressInfo } from 'node:net';
 import { guardConnections } from './http/connection-guard';
+import type { RequestHandler } from './http/request-handler';
 import { requestPath } from './http/request-path';
 import { staticFiles } from './http/static-files';
 import { defaultLimits } from './limits';
 import { createLogger } from './log';
 import { attachMultiplayer, type Multiplayer, type MultiplayerOptions } from './multiplayer';
-
-/** A request handler that answers true when it handled the request. */
-export type RequestHandler = (
-  request: IncomingMessage,
-  response: ServerResponse,
-) => Promise<boolean> | boolean;
 
 export interface GameServerOptions {
   /** TCP port; 0 picks a free one. */

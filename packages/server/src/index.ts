@@ -2,12 +2,8 @@
 export { BotClient, type BotClientOptions, BotClientShared, type BotClientStats } from './bots/bot-client';
 export { ensureClientBuilt } from './build-client';
 export { v1StateFrame } from './endpoints/v1-endpoint';
-export {
-  createGameServer,
-  type GameServer,
-  type GameServerOptions,
-  type RequestHandler,
-} from './game-server';
+export { createGameServer, type GameServer, type GameServerOptions } from './game-server';
+export type { RequestHandler } from './http/request-handler';
 export { staticFiles } from './http/static-files';
 export { defaultLimits, defaultRates, type ServerLimits, type ServerRates } from './limits';
 export { createLogger, type Logger, silentLogger } from './log';
