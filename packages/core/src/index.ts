@@ -3,6 +3,7 @@
 export * from './net/car-state-codec';
 export * from './net/clock-sync';
 export * from './net/messages';
+export * from './net/net-input';
 export * from './net/net-stats';
 export * from './net/prediction';
 export * from './net/protocol-error';

@@ -6,11 +6,10 @@ import {
   type CarState,
   ClockSync,
   carFlags,
+  carInputFromNet,
   carPose,
   copyCar,
   decodeServerMessage,
-  dequantiseSigned,
-  dequantiseUnit,
   encodeClientMessage,
   errorCodes,
   interpolationTick,
@@ -19,14 +18,13 @@ import {
   type NetSnapshotState,
   NetStats,
   type NetStatsFigures,
+  netInputFromCar,
   neutralInput,
   PROTOCOL_VERSION,
   Predictor,
   parseRace,
   predictionLeadTicks,
   protocolLimits,
-  quantiseSigned,
-  quantiseUnit,
   type Race,
   type RaceEvent,
   type RaceStatus,
@@ -683,22 +681,8 @@ export class RemoteSession implements Session {
   /** One predicted tick with the player's input, as the server will apply it (quantised to bytes). */
   private predictStep(): void {
     const predictor = this.predictor!;
-    const net: NetInput = {
-      seq: this.nextSeq,
-      tick: predictor.tick,
-      throttle: quantiseUnit(this.input.throttle),
-      brake: quantiseUnit(this.input.brake),
-      steer: quantiseSigned(this.input.steer),
-      handbrake: this.input.handbrake,
-      reset: this.input.reset,
-    };
-    predictor.step({
-      throttle: dequantiseUnit(net.throttle),
-      brake: dequantiseUnit(net.brake),
-      steer: dequantiseSigned(net.steer),
-      handbrake: net.handbrake,
-      reset: net.reset,
-    });
+    const net = netInputFromCar(this.input, this.nextSeq, predictor.tick);
+    predictor.step(carInputFromNet(net));
     // After a restart of the prediction the first ticks were stamped already: those stay unsent.
     if (net.tick <= this.lastStampedTick) return;
     this.lastStampedTick = net.tick;

@@ -4,10 +4,10 @@ import {
   encodeClientMessage,
   type NetInput,
   type NetSnapshotState,
+  netInputFromCar,
+  neutralInput,
   ProtocolError,
   parseRace,
-  quantiseSigned,
-  quantiseUnit,
   type Race,
   type ServerMessage,
   snapshotParts,
@@ -238,15 +238,7 @@ export class BotClient {
       // A reset acts on the press: send it once a bundle.
       const reset: boolean = (chosen?.reset ?? false) && !resetSent;
       resetSent ||= reset;
-      inputs.push({
-        seq: ++this.seq,
-        tick: first + k,
-        throttle: quantiseUnit(chosen?.throttle ?? 0),
-        brake: quantiseUnit(chosen?.brake ?? 0),
-        steer: quantiseSigned(chosen?.steer ?? 0),
-        handbrake: chosen?.handbrake ?? false,
-        reset,
-      });
+      inputs.push(netInputFromCar({ ...(chosen ?? neutralInput), reset }, ++this.seq, first + k));
     }
     this.lastTick = first + this.ticksPerSnapshot - 1;
     const bundle = [...this.previous, ...inputs].slice(-8);

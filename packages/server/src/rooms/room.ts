@@ -2,13 +2,13 @@ import {
   type CarInput,
   type CarModelName,
   type CarState,
-  dequantiseSigned,
-  dequantiseUnit,
+  carInputFromNet,
   type NetCarState,
   type NetInput,
   type NetRaceEvent,
   type NetSnapshotState,
   netCarState,
+  neutralInput,
   type Race,
   type RoomPhase,
   type RoomSummary,
@@ -108,8 +108,6 @@ interface CarSlot {
   /** Input set directly (v1 clients, disconnected cars). */
   directInput: CarInput | null;
 }
-
-const neutral: CarInput = { throttle: 0, brake: 0, steer: 0, handbrake: false, reset: false };
 
 /** Snapshots kept as delta baselines (1.6 s at 20 Hz). */
 const HISTORY = 32;
@@ -305,7 +303,7 @@ export class Room {
     if (slot) {
       slot.connected = false;
       slot.queue.length = 0;
-      slot.directInput = { ...neutral, brake: 1 };
+      slot.directInput = { ...neutralInput, brake: 1 };
       this.broadcastRoster();
     }
   }
@@ -561,17 +559,6 @@ export class Room {
 
 function roomPhase(phase: string): RoomPhase {
   return phase === 'countdown' || phase === 'racing' || phase === 'finished' ? phase : 'waiting';
-}
-
-/** A v2 input to the World's input (bytes back to [0, 1] and [−1, 1]). */
-export function carInputFromNet(input: NetInput): CarInput {
-  return {
-    throttle: dequantiseUnit(input.throttle),
-    brake: dequantiseUnit(input.brake),
-    steer: dequantiseSigned(input.steer),
-    handbrake: input.handbrake,
-    reset: input.reset,
-  };
 }
 
 /** Live positions: finished cars by finishing place, then laps, checkpoints passed, distance to the next. */
