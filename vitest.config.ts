@@ -1,14 +1,16 @@
 import { defineConfig } from 'vitest/config';
 
-// Two projects: fast unit/property tests in Node, and browser end-to-end tests that drive
-// Debian's Chromium (SwiftShader WebGL2) against a built client served by our own server.
+// Two projects: fast unit/property tests in Node (with tests/integration/, which join packages that
+// do not depend on each other, e.g. the client's session against the real server), and browser
+// end-to-end tests that drive Debian's Chromium (SwiftShader WebGL2) against a built client served
+// by our own server.
 export default defineConfig({
   test: {
     projects: [
       {
         test: {
           name: 'unit',
-          include: ['packages/*/test/**/*.test.ts'],
+          include: ['packages/*/test/**/*.test.ts', 'tests/integration/**/*.test.ts'],
           environment: 'node',
           testTimeout: 60_000,
         },

@@ -13,7 +13,8 @@ const gameServerPaths = ['^/races/', '^/(ws|nvmc|healthz|metrics)(\\?|$)'];
  * `npm run dev`: our game server (the one `npm start` runs, with its rooms and bots) on a free port of
  * its own, and Vite's dev server passing it every request for the paths above, WebSockets included,
  * so a race loads and `?server=1` plays on it. Vite keeps the client's pages and modules (hot reload).
- * Only while serving: a build does not start a server.
+ * Only while serving: a build does not start a server. The client package does not depend on
+ * @nvmc/server: this dev-only import resolves through the workspace root, which runs `npm run dev`.
  */
 function gameServerForDev(): Plugin {
   let close: (() => Promise<void>) | null = null;

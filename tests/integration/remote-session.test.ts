@@ -10,7 +10,7 @@ import {
   type SocketLike,
   type TokenStorage,
   tokenStorageKey,
-} from '../../src/session/remote-session';
+} from '../../packages/client/src/session/remote-session';
 
 // A real game server on loopback; the sessions speak protocol v2 to it through `ws` sockets.
 let server: GameServer;
