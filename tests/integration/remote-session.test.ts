@@ -16,20 +16,25 @@ import {
 let server: GameServer;
 let wsUrl: string;
 
-beforeAll(async () => {
-  server = await createGameServer({
+/** A game server on a free loopback port with `bots` bots in each room. */
+function startServer(bots: number): Promise<GameServer> {
+  return createGameServer({
     port: 0,
     host: '127.0.0.1',
     clientDir: mkdtempSync(join(tmpdir(), 'nvmc-client-')),
     multiplayer: {
       racesDir,
       log: silentLogger,
-      bots: 0,
+      bots,
       // Half a second of countdown, so the race starts quickly.
       createWorld: ({ race, seed, laps, carModel }) =>
         new World({ race, seed, laps, carModel, countdownTicks: 30 }),
     },
   });
+}
+
+beforeAll(async () => {
+  server = await startServer(0);
   wsUrl = `ws://127.0.0.1:${server.port}/ws`;
 });
 
@@ -235,18 +240,7 @@ describe('remote session (protocol v2 on a loopback server)', () => {
   });
 
   it('shows the room’s bots, marked as bots, and passes on the race events', async () => {
-    const withBots = await createGameServer({
-      port: 0,
-      host: '127.0.0.1',
-      clientDir: mkdtempSync(join(tmpdir(), 'nvmc-client-')),
-      multiplayer: {
-        racesDir,
-        log: silentLogger,
-        bots: 2,
-        createWorld: ({ race, seed, laps, carModel }) =>
-          new World({ race, seed, laps, carModel, countdownTicks: 30 }),
-      },
-    });
+    const withBots = await startServer(2);
     const a = await connect({ url: `ws://127.0.0.1:${withBots.port}/ws`, name: 'Eve' });
     try {
       const events: RaceEvent[] = [];
