@@ -22,6 +22,7 @@ export * from './integrators/whitted';
 export * from './materials/bsdf';
 export * from './materials/fresnel';
 export * from './materials/ggx';
+export * from './parallel/tiles';
 export * from './sampling/frame';
 export * from './sampling/hemisphere';
 export * from './sampling/random-stream';

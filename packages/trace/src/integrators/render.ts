@@ -49,37 +49,67 @@ export function createIntegrator(
  * whatever order (or worker) renders the pixels in.
  */
 export function renderPicture(scene: TraceScene, pose: CameraPose, options: RenderOptions): Picture {
-  const { width, height, samplesPerPixel = 16, seed = 1, method = 'path', onProgress } = options;
-  const camera = new PinholeCamera(pose, width, height);
-  const integrator = createIntegrator(scene, method, { sampler: options.sampler, ...options.path });
+  const { width, height, onProgress } = options;
+  const renderer = new RegionRenderer(scene, pose, options);
   const pixels = new Float32Array(width * height * 3);
-  const ray = new Ray();
-  const random = new RandomStream();
-  const estimate: Rgb = [0, 0, 0];
   for (let y = 0; y < height; y++) {
-    for (let x = 0; x < width; x++) {
-      const pixel = y * width + x;
-      let r = 0;
-      let g = 0;
-      let b = 0;
-      for (let s = 0; s < samplesPerPixel; s++) {
-        random.reset(seed, pixel, s);
-        // Whitted: one ray through the pixel centre for a single sample, jittered for more (antialiasing).
-        const u = samplesPerPixel === 1 ? 0.5 : random.float();
-        const v = samplesPerPixel === 1 ? 0.5 : random.float();
-        camera.primaryRay(x, y, u, v, ray);
-        integrator.radiance(ray, random, estimate);
-        r += estimate[0];
-        g += estimate[1];
-        b += estimate[2];
-      }
-      pixels[pixel * 3] = r / samplesPerPixel;
-      pixels[pixel * 3 + 1] = g / samplesPerPixel;
-      pixels[pixel * 3 + 2] = b / samplesPerPixel;
-    }
+    renderer.render(0, y, width, 1, pixels.subarray(y * width * 3, (y + 1) * width * 3));
     onProgress?.(y + 1, height);
   }
   return { width, height, pixels };
+}
+
+/**
+ * Renders rectangles of one picture: the per-pixel loop that `renderPicture` runs row by row and a
+ * worker runs tile by tile. The same code for both, so a pixel gets the same float operations in the
+ * same order wherever it is rendered — which, with the keyed streams, makes the bytes identical.
+ */
+export class RegionRenderer {
+  private readonly width: number;
+  private readonly samplesPerPixel: number;
+  private readonly seed: number;
+  private readonly camera: PinholeCamera;
+  private readonly integrator: Integrator;
+  private readonly ray = new Ray();
+  private readonly random = new RandomStream();
+  private readonly estimate: Rgb = [0, 0, 0];
+
+  constructor(scene: TraceScene, pose: CameraPose, options: RenderOptions) {
+    const { width, height, samplesPerPixel = 16, seed = 1, method = 'path' } = options;
+    this.width = width;
+    this.samplesPerPixel = samplesPerPixel;
+    this.seed = seed;
+    this.camera = new PinholeCamera(pose, width, height);
+    this.integrator = createIntegrator(scene, method, { sampler: options.sampler, ...options.path });
+  }
+
+  /** The w × h pixels from (x0, y0) into `out` (3 floats a pixel, rows of w from the top). */
+  render(x0: number, y0: number, w: number, h: number, out: Float32Array): void {
+    const { samplesPerPixel, seed, camera, integrator, ray, random, estimate } = this;
+    for (let y = y0; y < y0 + h; y++) {
+      for (let x = x0; x < x0 + w; x++) {
+        const pixel = y * this.width + x;
+        let r = 0;
+        let g = 0;
+        let b = 0;
+        for (let s = 0; s < samplesPerPixel; s++) {
+          random.reset(seed, pixel, s);
+          // Whitted: one ray through the pixel centre for a single sample, jittered for more (antialiasing).
+          const u = samplesPerPixel === 1 ? 0.5 : random.float();
+          const v = samplesPerPixel === 1 ? 0.5 : random.float();
+          camera.primaryRay(x, y, u, v, ray);
+          integrator.radiance(ray, random, estimate);
+          r += estimate[0];
+          g += estimate[1];
+          b += estimate[2];
+        }
+        const k = ((y - y0) * w + (x - x0)) * 3;
+        out[k] = r / samplesPerPixel;
+        out[k + 1] = g / samplesPerPixel;
+        out[k + 2] = b / samplesPerPixel;
+      }
+    }
+  }
 }
 
 /** The accelerator's stats, one line (for progress output). */
