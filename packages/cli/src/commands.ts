@@ -44,8 +44,9 @@ Commands:
   replay FILE [--verify] [--race RACE] describe a replay; --verify re-simulates it and exits 1 on the first
                                        tick whose hash differs (race: RACE, else races/<race id>.json)
   render (--race FILE | --scene cornell) [--camera top|chase|photographer|observer] [--method path|whitted]
-      [--spp N] [--width W] [--height H] [--seed S] [--sampler uniform|rejection|cosine|brdf]
+      [--spp N] [--width W] [--height H] [--threads N] [--seed S] [--sampler uniform|rejection|cosine|brdf]
       [--accelerator bvh|uniform-grid|brute-force] [--exposure EV] -o OUT.png|OUT.pfm
                                        ray-trace the race (or the Cornell box) on the CPU (defaults: path,
-                                       16 spp, 320 wide, 16:9, seed 1); JSON line on stdout, progress on stderr
+                                       16 spp, 320 wide, 16:9, seed 1, threads = cores, same bytes for any
+                                       thread count); JSON line on stdout, progress on stderr
 `;

@@ -18,7 +18,10 @@ describe('nvmc render', () => {
   it('path-traces the Cornell box to a PNG of the asked size, with progress on stderr and a JSON line', async () => {
     const file = join(work, 'cornell.png');
     expect(
-      await render(['--scene', 'cornell', '--spp', '2', '--width', '16', '--height', '12', '-o', file]),
+      await render([
+        ...['--scene', 'cornell', '--spp', '2', '--width', '16', '--height', '12', '--threads', '1'],
+        ...['-o', file],
+      ]),
     ).toBe(0);
     const png = PNG.sync.read(readFileSync(file));
     expect([png.width, png.height]).toEqual([16, 12]);
@@ -68,6 +71,10 @@ describe('nvmc render', () => {
       '--method must be one of path, whitted, got "radiosity"',
     ],
     [['--scene', 'cornell', '-o', 'x.jpg'], '-o x.jpg: OUT must end in .png or .pfm'],
+    [
+      ['--scene', 'cornell', '--threads', '0', '-o', 'x.png'],
+      '--threads must be an integer from 1 to 256, got "0"',
+    ],
     [
       ['--scene', 'cornell', '--camera', 'chase', '-o', join(work, 'x.png')],
       '--camera "chase" is not a camera of this scene (it has cornell)',

@@ -18,15 +18,17 @@ import {
   toneMapToSrgb,
 } from '@nvmc/trace';
 import { PNG } from 'pngjs';
+import { defaultThreadCount, renderInWorkers } from '../render/render-in-workers';
 import { UsageError } from '../usage-error';
 import { integerOption } from './sim';
 import { issueLines, loadRaceFile } from './validate';
 
 /**
  * `nvmc render [--race FILE | --scene cornell] [--camera NAME] [--method path|whitted] [--spp N]
- * [--width W --height H] [--seed S] [--sampler S] [--accelerator A] [--exposure EV] -o OUT`: ray-traces
- * the race scene (or the built-in Cornell box) on the CPU with `@nvmc/trace` (book chapter 11). OUT
- * ending in .png is tone-mapped sRGB, .pfm linear float RGB. Progress goes to stderr.
+ * [--width W --height H] [--threads N] [--seed S] [--sampler S] [--accelerator A] [--exposure EV] -o OUT`:
+ * ray-traces the race scene (or the built-in Cornell box) on the CPU with `@nvmc/trace` (book chapter
+ * 11), on N worker threads (default: the available cores; 1 renders in this thread), the same bytes
+ * for any N. OUT ending in .png is tone-mapped sRGB, .pfm linear float RGB. Progress goes to stderr.
  */
 
 export const builtInScenes = ['cornell'] as const;
@@ -61,6 +63,7 @@ export async function run(args: string[]): Promise<number> {
         sampler: { type: 'string' },
         accelerator: { type: 'string' },
         exposure: { type: 'string' },
+        threads: { type: 'string' },
         output: { type: 'string', short: 'o' },
       },
       strict: true,
@@ -91,6 +94,7 @@ export async function run(args: string[]): Promise<number> {
     scene === 'cornell' ? width : Math.round((width * 9) / 16),
   );
   const seed = integerOption('seed', values.seed, 0, 0xffffffff, 1);
+  const threads = integerOption('threads', values.threads, 1, 256, defaultThreadCount());
   const exposure = values.exposure === undefined ? 0 : Number(values.exposure);
   if (!Number.isFinite(exposure) || !/^-?\d+(\.\d+)?$/.test(values.exposure ?? '0'))
     throw new UsageError(`--exposure must be a number of stops, got "${values.exposure}"`);
@@ -129,28 +133,28 @@ export async function run(args: string[]): Promise<number> {
   const traceScene = buildTraceScene(description, accelerator);
   process.stderr.write(`render: ${describeAccelerator(traceScene.accelerator)}\n`);
   process.stderr.write(
-    `render: ${method}, ${width}×${height}, ${spp} spp, sampler ${sampler}, seed ${seed}, camera ${pose.name}\n`,
+    `render: ${method}, ${width}×${height}, ${spp} spp, sampler ${sampler}, seed ${seed}, camera ${pose.name}, ${threads} thread${threads === 1 ? '' : 's'}\n`,
   );
   const started = performance.now();
   let reported = -1;
-  const picture = renderPicture(traceScene, pose, {
-    width,
-    height,
-    samplesPerPixel: spp,
-    seed,
-    method,
-    sampler,
-    onProgress: (done, total) => {
-      const percent = Math.floor((100 * done) / total);
-      if (percent < reported + 10 && done < total) return;
-      reported = percent;
-      const seconds = (performance.now() - started) / 1000;
-      const left = (seconds / done) * (total - done);
-      process.stderr.write(
-        `render: ${percent}% (${done}/${total} rows), ${seconds.toFixed(1)} s, ~${left.toFixed(0)} s left\n`,
-      );
-    },
-  });
+  const progress = (unit: string) => (done: number, total: number) => {
+    const percent = Math.floor((100 * done) / total);
+    if (percent < reported + 10 && done < total) return;
+    reported = percent;
+    const seconds = (performance.now() - started) / 1000;
+    const left = (seconds / done) * (total - done);
+    process.stderr.write(
+      `render: ${percent}% (${done}/${total} ${unit}), ${seconds.toFixed(1)} s, ~${left.toFixed(0)} s left\n`,
+    );
+  };
+  const options = { width, height, samplesPerPixel: spp, seed, method, sampler };
+  const picture =
+    threads === 1
+      ? renderPicture(traceScene, pose, { ...options, onProgress: progress('rows') })
+      : await renderInWorkers(
+          { description, accelerator, pose, options },
+          { threads, onProgress: progress('tiles') },
+        );
   let bytes: Uint8Array;
   if (format === 'pfm') bytes = encodePfm(picture);
   else {
@@ -161,7 +165,7 @@ export async function run(args: string[]): Promise<number> {
   await writeFile(output, bytes);
   const seconds = (performance.now() - started) / 1000;
   process.stdout.write(
-    `${JSON.stringify({ output, method, width, height, spp, seed, camera: pose.name, triangles: traceScene.triangles.count, seconds: Number(seconds.toFixed(2)) })}\n`,
+    `${JSON.stringify({ output, method, width, height, spp, seed, camera: pose.name, threads, triangles: traceScene.triangles.count, seconds: Number(seconds.toFixed(2)) })}\n`,
   );
   return 0;
 }
