@@ -1,6 +1,6 @@
 /**
  * `npm run bench:trace`: the ray tracer's acceleration structures on the race's triangles (issue 17,
- * Benchmark), one thread. Prints JSON lines:
+ * Benchmark), one thread and all threads. Prints JSON lines:
  *
  *   {"bench":"trace.build","structure":"bvh","triangles":…,"ms":…,"msPerMillionTriangles":…,"nodes":…}
  *   {"bench":"trace.rays","structure":"bvh","rays":"coherent","threads":1,"triangles":…,"raysPerSec":…,"hitFraction":…}
@@ -15,11 +15,19 @@
  * and rays: its build (SAH strategy, as ours) as `threeMeshBvhMs`, its `raycastFirst` (double-sided,
  * as our triangle test) as `threeMeshBvhRaysPerSec`, and `ratio` = ours ÷ theirs.
  *
- * Options: --race=city, --tiles=4, --repeat=3, --grid (also time the uniform grid).
+ * All threads: the incoherent rays split evenly over --threads worker_threads (default: the available
+ * cores), each with its own BVH over the same triangles; a pass (every thread casting its share
+ * `rounds` = 4 times, so a pass is long beside the messages) is timed from starting every thread to the
+ * last one finishing, best of --repeat after two untimed. The same harness on one worker gives
+ * `oneWorkerRaysPerSec`, and `speedup` = all threads ÷ one worker.
+ *
+ * Options: --race=city, --tiles=4, --repeat=3, --threads=N, --grid (also time the uniform grid).
  */
 import { readFileSync } from 'node:fs';
+import { availableParallelism } from 'node:os';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
+import { Worker } from 'node:worker_threads';
 import { parseRace } from '@nvmc/core';
 import { type Mesh, transformMesh } from '@nvmc/scene';
 import {
@@ -54,9 +62,11 @@ function positiveInteger(name: string, fallback: number): number {
 const raceName = option('race', 'city');
 const tiles = positiveInteger('tiles', 4);
 const repeat = positiveInteger('repeat', 3);
+const threads = positiveInteger('threads', availableParallelism());
 const withGrid = process.argv.includes('--grid');
 const root = fileURLToPath(new URL('../', import.meta.url));
-const race = parseRace(readFileSync(join(root, 'races', `${raceName}.json`)), { fileName: raceName }).race;
+const raceFile = join(root, 'races', `${raceName}.json`);
+const race = parseRace(readFileSync(raceFile), { fileName: raceName }).race;
 const meshes: Mesh[] = raceParts(race).map((p) => p.mesh);
 const raceSet = triangleSet(meshes);
 
@@ -216,6 +226,71 @@ for (const [name, structure] of structures.slice(1)) {
     });
   }
 }
+
+/** The rays on `count` worker threads (an even split, one BVH each): best pass, all threads together. */
+async function timeOnThreads(
+  rays: Ray[],
+  count: number,
+): Promise<{ raysPerSec: number; hitFraction: number }> {
+  const rounds = 4;
+  const shared = new Float64Array(new SharedArrayBuffer(rays.length * 6 * 8));
+  rays.forEach((r, i) => {
+    shared.set(r.origin, i * 6);
+    shared.set(r.direction, i * 6 + 3);
+  });
+  const url = new URL('./trace-rays.worker.js', import.meta.url);
+  const workers = Array.from({ length: count }, (_, i) => {
+    const from = Math.floor((rays.length * i) / count);
+    const to = Math.floor((rays.length * (i + 1)) / count);
+    return new Worker(url, {
+      workerData: { raceFile, raceName, rays: shared.buffer, from, to },
+      execArgv: [],
+    });
+  });
+  const answers = () =>
+    Promise.all(
+      workers.map(
+        (w) =>
+          new Promise<unknown>((resolve, reject) => {
+            w.once('message', resolve);
+            w.once('error', reject);
+          }),
+      ),
+    );
+  try {
+    await answers(); // every thread has built its BVH and its rays
+    let best = Infinity;
+    let hits = 0;
+    for (let pass = -1; pass <= repeat; pass++) {
+      const started = performance.now();
+      const done = answers();
+      for (const w of workers) w.postMessage(rounds);
+      hits = ((await done) as number[]).reduce((a, b) => a + b, 0);
+      const ms = performance.now() - started;
+      if (pass > 0) best = Math.min(best, ms);
+    }
+    return {
+      raysPerSec: Math.round((rays.length * rounds * 1000) / best),
+      hitFraction: round(hits / rays.length),
+    };
+  } finally {
+    await Promise.all(workers.map((w) => w.terminate()));
+  }
+}
+
+const onOneWorker = await timeOnThreads(incoherent, 1);
+const onThreads = await timeOnThreads(incoherent, threads);
+print({
+  bench: 'trace.rays',
+  structure: 'bvh',
+  rays: 'incoherent',
+  threads,
+  triangles: raceSet.count,
+  count: incoherent.length,
+  ...onThreads,
+  oneWorkerRaysPerSec: onOneWorker.raysPerSec,
+  speedup: round(onThreads.raysPerSec / onOneWorker.raysPerSec),
+});
 
 function round(x: number): number {
   return Math.round(x * 1000) / 1000;
