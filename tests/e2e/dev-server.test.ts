@@ -14,6 +14,12 @@ const packageJson = JSON.parse(readFileSync(new URL('../../package.json', import
   scripts: { dev: string };
 };
 
+/** The text without its ANSI colour codes (ESC [ … m). */
+function stripAnsi(text: string): string {
+  // biome-ignore lint/suspicious/noControlCharactersInRegex: the escape character is what is matched
+  return text.replace(/\u001b\[[0-9;]*m/g, '');
+}
+
 async function freePort(): Promise<number> {
   const server = createServer();
   server.listen(0, '127.0.0.1');
@@ -40,7 +46,8 @@ beforeAll(async () => {
   const ready = new Promise<void>((resolve, reject) => {
     const read = (chunk: Buffer) => {
       output += chunk.toString();
-      if (output.includes(`:${port}/`)) resolve();
+      // Vite colours its banner when CI is set (.ci/run sets it), wrapping the port in escape codes.
+      if (stripAnsi(output).includes(`:${port}/`)) resolve();
     };
     dev!.stdout!.on('data', read);
     dev!.stderr!.on('data', read);
