@@ -1,4 +1,4 @@
-import type * as z from 'zod';
+import type * as z from 'zod/mini';
 import { bookExtensions, v2Extensions } from './extensions';
 import { raceFromBook } from './from-book';
 import { raceFromV2 } from './from-v2';
@@ -10,7 +10,7 @@ import { v2RaceKeys, v2RaceSchema } from './schema/v2-schema';
 import { readRaceSource } from './source-text';
 
 /**
- * Reading a race file, whichever format: text → value (source-text.ts) → schema (zod) → geometry and
+ * Reading a race file, whichever format: text → value (source-text.ts) → schema (zod/mini) → geometry and
  * derived data (from-book.ts, from-v2.ts). A file with any error loads nothing: `parseRace` throws a
  * RaceError listing every issue found; oddities that do not stop the race are returned as warnings.
  */
@@ -34,7 +34,7 @@ export interface ParseRaceOptions {
 
 const v2Format = 'nvmc-race/2';
 
-function validate<T>(schema: z.ZodType<T>, value: unknown): T {
+function validate<T>(schema: z.ZodMiniType<T>, value: unknown): T {
   const result = schema.safeParse(value, { error: raceErrorMap });
   if (!result.success) throw new RaceError(toRaceIssues(result.error));
   return result.data;

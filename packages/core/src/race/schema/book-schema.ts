@@ -1,4 +1,4 @@
-import * as z from 'zod';
+import * as z from 'zod/mini';
 import type { BookRaceFile } from '../book-document';
 import type { BBox, Mat4, Vec2 } from '../model';
 import { flatPoints, positive, unitInterval, vec3, vector } from './common';
@@ -14,14 +14,16 @@ export const standingObjectSchema = z.object({ position: vec3, height: positive 
 
 export const areaLightSchema = z.object({
   frame: vector<Mat4>(16),
-  size: vector<Vec2>(2).refine((s) => s[0] > 0 && s[1] > 0, { error: 'width and height must be > 0' }),
-  color: vec3.refine((c) => c.every((v) => v >= 0), { error: 'components must be >= 0' }),
+  size: vector<Vec2>(2).check(
+    z.refine((s) => s[0] > 0 && s[1] > 0, { error: 'width and height must be > 0' }),
+  ),
+  color: vec3.check(z.refine((c) => c.every((v) => v >= 0), { error: 'components must be >= 0' })),
 });
 
 export const weatherSchema = z.object({
-  sunLightDirection: vec3.optional(),
-  cloudDensity: unitInterval.optional(),
-  rainStrength: unitInterval.optional(),
+  sunLightDirection: z.optional(vec3),
+  cloudDensity: z.optional(unitInterval),
+  rainStrength: z.optional(unitInterval),
 });
 
 export const bookRaceSchema = z.object({
@@ -30,17 +32,17 @@ export const bookRaceSchema = z.object({
   observerPosition: vec3,
   bbox: vector<BBox>(6),
   track: z.object({ leftCurb: curbs, rightCurb: curbs }),
-  tunnels: z.array(z.object({ height: positive, leftCurb: curbs, rightCurb: curbs })).optional(),
-  arealigths: z.array(areaLightSchema).optional(),
-  lamps: z.array(standingObjectSchema).optional(),
-  trees: z.array(standingObjectSchema).optional(),
-  buildings: z.array(z.object({ outline: flatPoints(4) })).optional(),
-  weather: weatherSchema.optional(),
+  tunnels: z.optional(z.array(z.object({ height: positive, leftCurb: curbs, rightCurb: curbs }))),
+  arealigths: z.optional(z.array(areaLightSchema)),
+  lamps: z.optional(z.array(standingObjectSchema)),
+  trees: z.optional(z.array(standingObjectSchema)),
+  buildings: z.optional(z.array(z.object({ outline: flatPoints(4) }))),
+  weather: z.optional(weatherSchema),
 });
 
 /** The keys the book's format knows, for the "unknown key" warnings. */
 export const bookRaceKeys = Object.keys(bookRaceSchema.shape);
 
 // The schema's output must be the documented type.
-const _bookShapeMatches: z.ZodType<BookRaceFile> = bookRaceSchema;
+const _bookShapeMatches: z.ZodMiniType<BookRaceFile> = bookRaceSchema;
 void _bookShapeMatches;

@@ -1,4 +1,4 @@
-import * as z from 'zod';
+import * as z from 'zod/mini';
 import type { Vec3 } from '../model';
 import { formatPath, type RaceIssue } from '../race-error';
 
@@ -52,30 +52,33 @@ export function raceErrorMap(issue: z.core.$ZodRawIssue): string | undefined {
 }
 
 /** Zod issues as race issues, paths in the `buildings[3].outline[2]` style. */
-export function toRaceIssues(error: z.ZodError): RaceIssue[] {
+export function toRaceIssues(error: z.core.$ZodError): RaceIssue[] {
   return error.issues.map((issue) => ({ path: formatPath(issue.path), message: issue.message }));
 }
 
 export const finite = z.number();
 
 /** A length or size in metres: finite and within the race's range. */
-const size = finite.refine((v) => Math.abs(v) <= maxRaceMagnitude, {
-  error: (issue) => outOfRange(issue.input as number),
-});
+const size = finite.check(
+  z.refine((v) => Math.abs(v) <= maxRaceMagnitude, {
+    error: (issue) => outOfRange(issue.input as number),
+  }),
+);
 
-export const positive = size.refine((v) => v > 0, { message: 'must be > 0' });
+export const positive = size.check(z.refine((v) => v > 0, { message: 'must be > 0' }));
 
-export const nonNegative = size.refine((v) => v >= 0, { message: 'must be >= 0' });
+export const nonNegative = size.check(z.refine((v) => v >= 0, { message: 'must be >= 0' }));
 
-export const unitInterval = finite.refine((v) => v >= 0 && v <= 1, {
-  error: (issue) => `${describeValue(issue.input)} is outside [0, 1]`,
-});
+export const unitInterval = finite.check(
+  z.refine((v) => v >= 0 && v <= 1, {
+    error: (issue) => `${describeValue(issue.input)} is outside [0, 1]`,
+  }),
+);
 
 /** A fixed-length vector of finite numbers, reported as a whole (`trees[12].position: not finite`). */
 export function vector<T extends number[]>(length: number) {
-  return z
-    .array(z.unknown())
-    .superRefine((values, ctx) => {
+  const checked = z.array(z.unknown()).check(
+    z.superRefine((values, ctx) => {
       if (values.length !== length) {
         ctx.addIssue({ code: 'custom', message: `expected ${length} numbers, got ${values.length}` });
         return;
@@ -87,17 +90,20 @@ export function vector<T extends number[]>(length: number) {
           return;
         }
       }
-    })
-    .transform((values) => values as T);
+    }),
+  );
+  return z.pipe(
+    checked,
+    z.transform((values) => values as T),
+  );
 }
 
 export const vec3 = vector<Vec3>(3);
 
 /** A flat array of `stride`-tuples (the book's curbs, stride 3, and outlines, stride 4). */
 export function flatPoints(stride: number) {
-  return z
-    .array(z.unknown())
-    .superRefine((values, ctx) => {
+  const checked = z.array(z.unknown()).check(
+    z.superRefine((values, ctx) => {
       if (values.length % stride !== 0) {
         ctx.addIssue({ code: 'custom', message: `length ${values.length} is not a multiple of ${stride}` });
       }
@@ -110,8 +116,12 @@ export function flatPoints(stride: number) {
           lastPoint = point;
         }
       }
-    })
-    .transform((values) => values as number[]);
+    }),
+  );
+  return z.pipe(
+    checked,
+    z.transform((values) => values as number[]),
+  );
 }
 
 /** Groups a flat array into points: [x0, y0, z0, x1, …] → [[x0, y0, z0], …]. */
