@@ -1,6 +1,5 @@
-import { type DrivingKeys, parseRace, type Race } from '@nvmc/core';
+import type { DrivingKeys, Race } from '@nvmc/core';
 import { ClientApp } from './app';
-import { runBookClient } from './book-clients/run-book-client';
 import { createBookCameras } from './cameras/book-cameras';
 import { CameraRig } from './cameras/camera-rig';
 import { GLContext, NoWebGL2Error } from './gl/context';
@@ -9,17 +8,17 @@ import { readGamepad } from './input/gamepad';
 import { drivingKeysFrom, drivingKeysOfControls, Keyboard } from './input/keyboard';
 import { PlayerInput } from './input/player-input';
 import { hasTouchScreen, TouchControls } from './input/touch-controls';
+import { readRaceFile } from './race/read-race-file';
 import { CarDrawItems } from './render/car-hierarchy';
 import { PassRegistry } from './render/frame-plan';
 import { InspectorPass } from './render/passes/inspector-pass';
 import { raceDrawItems } from './render/race-draw-items';
 import { Renderer } from './render/renderer';
 import { LocalSession, type LocalSessionOptions } from './session/local-session';
-import { RemoteSession } from './session/remote-session';
 import type { Session } from './session/session';
-import { SessionOwner, serverAddress } from './session/session-owner';
+import { connectRemote, roomIdOf, SessionOwner, serverAddress } from './session/session-owner';
 import type { Settings } from './settings/settings';
-import { SettingsPanel } from './settings/settings-panel';
+import type { SettingsPanel } from './settings/settings-panel';
 import { readSettings, writeSettingsTo } from './settings/url-settings';
 import { installTestHook, type TestHookSource } from './test-hook';
 import { ChapterCard } from './ui/chapter-card';
@@ -32,6 +31,9 @@ import { parseClientParams } from './url-params';
 
 /** A repository viewer's address for the chapter card's source files (vite.config.ts, NVMC_SOURCE_URL). */
 declare const __NVMC_SOURCE_URL__: string;
+
+/** The Performance mark the client sets when its first frame is drawn. */
+const firstFrameMark = 'nvmc:first-frame';
 
 /** The page's localStorage, or null where the browser refuses it. */
 function pageStorage(): Storage | null {
@@ -72,7 +74,7 @@ async function loadRace(name: string): Promise<Race> {
       `race: ${url}: HTTP ${response.status} (is there a race named "${name}"?)`,
     );
   try {
-    return parseRace(await response.text(), { fileName: name }).race;
+    return (await readRaceFile(await response.text(), { fileName: name })).race;
   } catch (error) {
     throw new ClientFailure('race', `${url}:\n${(error as Error).message}`);
   }
@@ -134,7 +136,7 @@ async function start(log: LogPanel): Promise<TestHookSource> {
     const url = serverAddress(params.server, window.location);
     log.log(`connecting to ${url}${params.room ? ` room ${params.room}` : ' (quick join)'}…`);
     try {
-      session = await RemoteSession.connect({ ...remoteOptions(), url, roomId: params.room });
+      session = await connectRemote({ ...remoteOptions(), url, roomId: params.room });
     } catch (error) {
       throw new ClientFailure('race', `server: ${(error as Error).message}`);
     }
@@ -153,6 +155,8 @@ async function start(log: LogPanel): Promise<TestHookSource> {
     // ?client=<name>: a client in the book's NVMCClient shape draws instead of the app (book-clients/).
     log.log(`book client "${params.client}" (book-clients/${params.client}.ts) runs on the session`);
     try {
+      // The book clients and their host are loaded only for ?client= (a chunk of their own).
+      const { runBookClient } = await import('./book-clients/run-book-client');
       return await runBookClient({
         name: params.client,
         canvas: element<HTMLCanvasElement>('nvmc-canvas'),
@@ -187,7 +191,8 @@ async function start(log: LogPanel): Promise<TestHookSource> {
   });
   // Set once the app exists: the rig reports its first selection while the app is being made.
   let started: ClientApp | undefined;
-  const panel = new SettingsPanel(settings, { closed: true, onChange: (next) => applySettings(next) });
+  // The settings panel (lil-gui) is made after the first frame (below): the start bundle does not hold it.
+  let panel: SettingsPanel | null = null;
   // The chapter card (C): what this preset is, its book sections, keys, switches and source files.
   const card = new ChapterCard(document, {
     sourceBaseUrl: typeof __NVMC_SOURCE_URL__ === 'string' ? __NVMC_SOURCE_URL__ : '',
@@ -272,7 +277,7 @@ async function start(log: LogPanel): Promise<TestHookSource> {
   app.sessions = {
     connect: (server, room) => owner.connect(server, room),
     playLocal: () => owner.playLocal(),
-    roomId: () => (owner.current instanceof RemoteSession ? owner.current.roomId : 0),
+    roomId: () => roomIdOf(owner.current),
   };
   /** The one place settings change: the app draws with them, the panel shows them, the URL carries them. */
   function applySettings(next: Settings): void {
@@ -281,14 +286,18 @@ async function start(log: LogPanel): Promise<TestHookSource> {
       tools.inspector.select(next.inspector === 'none' ? null : next.inspector);
     app.setSettings(next);
     tools.hud.visible = next.hud;
-    panel.set(next);
+    panel?.set(next);
     card.showChapter(next.chapter);
     const query = writeSettingsTo(new URLSearchParams(window.location.search), next);
     history.replaceState(null, '', query ? `?${query}` : window.location.pathname);
   }
   listenForCameraInput(canvas, app, cameraKeys);
   await app.start();
+  // What the page loaded before this mark is the start bundle (bench/bundle.bench.ts reads it).
+  performance.mark(firstFrameMark);
   log.log('first frame drawn; drive with W/A/S/D or the arrow keys');
+  const { SettingsPanel: Panel } = await import('./settings/settings-panel');
+  panel = new Panel(app.settings, { closed: true, onChange: (next) => applySettings(next) });
   element<HTMLCanvasElement>('nvmc-canvas').focus();
   return app;
 }

@@ -6,7 +6,7 @@
  * ready / state / frames / setTime.
  */
 
-import { NvmcClientHost, runNvmcClientInPage } from '../nvmc-client';
+import { type NvmcClient, NvmcClientHost, runNvmcClientInPage } from '../nvmc-client';
 import type { Session } from '../session/session';
 import type { Settings } from '../settings/settings';
 import { type ClientState, sessionState, type TestHookSource } from '../test-hook';
@@ -19,12 +19,12 @@ const pixelRatioCap = 2;
 class PageHost extends NvmcClientHost {
   frameCount = 0;
   constructor(
-    name: BookClientName,
+    client: NvmcClient,
     private readonly page: { canvas: HTMLCanvasElement; session: Session },
     gl: WebGL2RenderingContext,
     log: (message: string) => void,
   ) {
-    super(bookClients[name](), {
+    super(client, {
       gl,
       session: page.session,
       log,
@@ -69,9 +69,10 @@ function clearColorOf(gl: WebGL2RenderingContext): [number, number, number] {
 const identity = [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1];
 
 /** Starts the client; resolves with the test hook's source once it has run its first frame. */
-export function runBookClient(page: BookClientPage): Promise<TestHookSource> {
+export async function runBookClient(page: BookClientPage): Promise<TestHookSource> {
   const { canvas, session } = page;
-  const host = new PageHost(page.name, { canvas, session }, page.gl, page.log);
+  const client = await bookClients[page.name]();
+  const host = new PageHost(client, { canvas, session }, page.gl, page.log);
   runNvmcClientInPage(host, canvas);
   const source: TestHookSource = {
     frames: () => host.frameCount,

@@ -22,7 +22,6 @@ import {
   neutralInput,
   PROTOCOL_VERSION,
   Predictor,
-  parseRace,
   predictionLeadTicks,
   protocolLimits,
   type Race,
@@ -34,6 +33,7 @@ import {
   snapshotState,
   World,
 } from '@nvmc/core';
+import { parseRace } from '@nvmc/core/race-reader';
 import { DelayLine, type NetSimSettings } from './netsim';
 import { ServerTickClock } from './server-tick-clock';
 import { RaceEventHub, type RaceEventListener, type Session, ticksPerSecond } from './session';

@@ -1,12 +1,26 @@
 import type { Race } from '@nvmc/core';
 import { LocalSession, type LocalSessionOptions } from './local-session';
-import { RemoteSession, type RemoteSessionOptions } from './remote-session';
+import type { RemoteSession, RemoteSessionOptions } from './remote-session';
 import type { Session } from './session';
 
 /** The `/ws` address for `?server=` (`same`: the host that served the page, ws or wss as the page). */
 export function serverAddress(server: string, page: { protocol: string; host: string }): string {
   if (server !== 'same') return server;
   return `${page.protocol === 'https:' ? 'wss' : 'ws'}://${page.host}/ws`;
+}
+
+/**
+ * A session on a server. The network client (the protocol's codecs, prediction, the clock) is a chunk
+ * of its own, loaded the first time a page connects, so local play does not download it.
+ */
+export async function connectRemote(options: RemoteSessionOptions): Promise<RemoteSession> {
+  const { RemoteSession } = await import('./remote-session');
+  return RemoteSession.connect(options);
+}
+
+/** The room of a session on a server; 0 for local play. */
+export function roomIdOf(session: Session): number {
+  return session.kind === 'remote' ? (session as RemoteSession).roomId : 0;
 }
 
 export interface SessionOwnerOptions {
@@ -43,7 +57,7 @@ export class SessionOwner {
     const url = serverAddress(server, page);
     return this.switchTo(async () => {
       this.options.log?.(`session: connecting to ${url}${roomId ? ` room ${roomId}` : ' (quick join)'}…`);
-      const session = await RemoteSession.connect({ ...this.options.remoteOptions(), url, roomId });
+      const session = await connectRemote({ ...this.options.remoteOptions(), url, roomId });
       this.options.log?.(`session: playing in room ${session.roomId} on ${url}`);
       return session;
     });

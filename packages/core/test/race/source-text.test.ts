@@ -1,5 +1,7 @@
+import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
 import { RaceError } from '../../src/race/race-error';
+import { readRaceJson } from '../../src/race/race-text';
 import { maxNestingDepth, maxRaceFileBytes, readRaceSource } from '../../src/race/source-text';
 import { issueLines } from './race-samples';
 
@@ -105,5 +107,31 @@ describe('reading the text of a race file', () => {
   it('refuses a top level that is not an object', () => {
     expect(issueLines('[1, 2, 3]')).toEqual(['$: expected an object, got an array']);
     expect(issueLines('42')).toEqual(['$: expected an object, got 42']);
+  });
+});
+
+describe('reading a strict-JSON race file without JSON5 (readRaceJson, for the browser)', () => {
+  it('reads what readRaceSource reads from strict JSON, -0 as 0, and the shipped races the same', () => {
+    const text = '{"a": [1, 2.5, -0.75, -0], "b": {"c": "d\\u00e9"}, "e": null}';
+    expect(readRaceJson(text)).toEqual(readRaceSource(text));
+    expect(Object.is((readRaceJson(text) as { a: number[] }).a[3], 0)).toBe(true);
+    for (const name of ['city', 'countryside']) {
+      const file = readFileSync(new URL(`../../../../races/${name}.json`, import.meta.url));
+      expect(readRaceJson(file)).toEqual(readRaceSource(file));
+    }
+  });
+
+  it('reads the book assignment around strict JSON, and says undefined for JSON5 it leaves to JSON5', () => {
+    expect(readRaceJson('NVMC.DefaultRace = {"a": 1};')).toEqual({ a: 1 });
+    expect(readRaceJson('NVMC.DefaultRace = { a: 1, };')).toBeUndefined();
+    expect(readRaceJson('{"a": 1} // comment')).toBeUndefined();
+    expect(readRaceJson('{"a": @}')).toBeUndefined();
+  });
+
+  it('refuses what is over the limits with the same errors as readRaceSource', () => {
+    const deep = `${'['.repeat(maxNestingDepth + 1)}${']'.repeat(maxNestingDepth + 1)}`;
+    expect(messageOf(() => readRaceJson(deep))).toBe(messageOf(() => readRaceSource(deep)));
+    const binary = new Uint8Array([0x7b, 0x00, 0x7d]);
+    expect(messageOf(() => readRaceJson(binary))).toBe(messageOf(() => readRaceSource(binary)));
   });
 });
