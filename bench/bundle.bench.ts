@@ -1,51 +1,76 @@
 /**
- * `npm run bench:bundle`: the size of what the browser downloads (issue 11, item 9). Builds the client
- * into a temporary folder and prints one JSON line:
+ * `npm run bench:bundle`: what the browser downloads before the client's first frame (issue 11, item 9).
+ * Builds the client into a temporary folder, serves it with the game server, opens `?chapter=full` and
+ * `?chapter=2` in headless Chromium, and counts the code and style files each page really requested
+ * before its first frame (Resource Timing against the client's `nvmc:first-frame` mark:
+ * tests/e2e/helpers/start-bundle.ts): the entry script, its static imports, the style sheet, and every
+ * chunk an `import()` fetched before that frame. Prints one JSON line:
  *
- *   {"bench":"bundle","startChunkGzipBytes":…,"startChunkBytes":…,"totalGzipBytes":…,"totalBytes":…,"chunks":…}
+ *   {"bench":"bundle","startChunkGzipBytes":…,"startChunkBytes":…,"totalGzipBytes":…,"totalBytes":…,
+ *    "chunks":…,"startFiles":[…],"chapter2StartGzipBytes":…,"chapter2StartFiles":[…]}
  *
- * The start chunk is what `index.html` loads before the client runs: its entry script, every chunk
- * that script imports statically (Vite lists them as `modulepreload` links) and its style sheets.
- * Chunks loaded with `import()` (the GL self-test) count only in the total. Sizes are gzip level 9 of
- * each file, as a server compressing on the fly would send them.
+ * `startChunk…` is `?chapter=full`'s start (the issue's budget: ≤ 150 KB gzip); `total…` is every file of
+ * `assets/`. Sizes are gzip level 9 of each file, as a server compressing on the fly would send them.
  */
-import { mkdtempSync, readdirSync, readFileSync, rmSync } from 'node:fs';
+import { mkdtempSync, readdirSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { gzipSync } from 'node:zlib';
+import { createGameServer, racesDir } from '@nvmc/server';
+import { launchChromium } from '../tests/e2e/helpers/browser';
+import { type BundleSize, bundleSize, filesBeforeFirstFrame } from '../tests/e2e/helpers/start-bundle';
 
-const outDir = mkdtempSync(join(tmpdir(), 'nvmc-bench-bundle-'));
+const clientDir = mkdtempSync(join(tmpdir(), 'nvmc-bench-bundle-'));
+const { build } = await import('vite');
+await build({
+  configFile: fileURLToPath(new URL('../packages/client/vite.config.ts', import.meta.url)),
+  // stdout carries only the JSON line.
+  logLevel: 'error',
+  build: { outDir: clientDir, emptyOutDir: true, sourcemap: false },
+});
+const server = await createGameServer({ port: 0, clientDir, racesDir });
+const browser = await launchChromium();
 try {
-  const { build } = await import('vite');
-  await build({
-    configFile: fileURLToPath(new URL('../packages/client/vite.config.ts', import.meta.url)),
-    logLevel: 'error',
-    build: { outDir, emptyOutDir: true, sourcemap: false },
-  });
-  const html = readFileSync(join(outDir, 'index.html'), 'utf8');
-  const started = [...html.matchAll(/(?:src|href)="\.\/(assets\/[^"]+\.(?:js|css))"/g)].map((m) => m[1]);
-  const assets = readdirSync(join(outDir, 'assets')).map((name) => `assets/${name}`);
-  const size = (file: string) => {
-    const bytes = readFileSync(join(outDir, file));
-    return { bytes: bytes.length, gzip: gzipSync(bytes, { level: 9 }).length };
+  /** The start of the client at this chapter, in a fresh page (a new context: nothing cached). */
+  const startOf = async (chapter: string): Promise<BundleSize> => {
+    const page = await browser.newPage({ viewport: { width: 640, height: 360 } });
+    const errors: string[] = [];
+    page.on('pageerror', (error) => errors.push(error.message));
+    const url = new URL(server.url);
+    url.searchParams.set('chapter', chapter);
+    await page.goto(url.href);
+    try {
+      await page.waitForFunction(() => window.nvmc !== undefined);
+      await page.evaluate(() => window.nvmc!.ready);
+    } catch (error) {
+      throw new Error(`bench:bundle: ?chapter=${chapter} did not start: ${(error as Error).message}`);
+    }
+    const files = await filesBeforeFirstFrame(page);
+    await page.close();
+    if (errors.length > 0) throw new Error(`bench:bundle: ?chapter=${chapter}: ${errors.join('\n')}`);
+    return bundleSize(clientDir, files);
   };
-  const sum = (files: string[]) =>
-    files
-      .map(size)
-      .reduce((a, b) => ({ bytes: a.bytes + b.bytes, gzip: a.gzip + b.gzip }), { bytes: 0, gzip: 0 });
-  const start = sum(started);
-  const total = sum(assets);
+  const full = await startOf('full');
+  const chapter2 = await startOf('2');
+  const all = bundleSize(
+    clientDir,
+    readdirSync(join(clientDir, 'assets')).map((name) => `assets/${name}`),
+  );
   console.log(
     JSON.stringify({
       bench: 'bundle',
-      startChunkGzipBytes: start.gzip,
-      startChunkBytes: start.bytes,
-      totalGzipBytes: total.gzip,
-      totalBytes: total.bytes,
-      chunks: assets.length,
+      startChunkGzipBytes: full.gzipBytes,
+      startChunkBytes: full.bytes,
+      totalGzipBytes: all.gzipBytes,
+      totalBytes: all.bytes,
+      chunks: all.files.length,
+      startFiles: full.files,
+      chapter2StartGzipBytes: chapter2.gzipBytes,
+      chapter2StartFiles: chapter2.files,
     }),
   );
 } finally {
-  rmSync(outDir, { recursive: true, force: true });
+  await browser.close();
+  await server.close();
+  rmSync(clientDir, { recursive: true, force: true });
 }

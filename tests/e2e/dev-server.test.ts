@@ -6,7 +6,7 @@ import { fileURLToPath } from 'node:url';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import WebSocket from 'ws';
 
-// `npm run dev` (Vite's dev server for the client, packages/client/vite.config.ts) serves what
+// `npm run dev` (Vite's dev server for the client, scripts/vite-dev.config.ts) serves what
 // `npm start` serves: the race files, the rooms' WebSockets, health and metrics, next to the client's
 // pages and modules. Started as the npm script starts it, on a free port.
 const repoRoot = fileURLToPath(new URL('../../', import.meta.url));

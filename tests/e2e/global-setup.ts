@@ -1,6 +1,7 @@
 import { fileURLToPath } from 'node:url';
 import { createGameServer, racesDir } from '@nvmc/server';
 import type { TestProject } from 'vitest/node';
+import { testClientDir } from './helpers/client-build';
 
 declare module 'vitest' {
   export interface ProvidedContext {
@@ -10,8 +11,6 @@ declare module 'vitest' {
 }
 
 const clientConfig = fileURLToPath(new URL('../../packages/client/vite.config.ts', import.meta.url));
-// Our own build folder (git-ignored), so the tests never clobber a `packages/client/dist` someone serves.
-const testClientDir = fileURLToPath(new URL('./__output__/client/', import.meta.url));
 
 /** Builds the client once with Vite and serves it with our game server on a free port for every test file. */
 export default async function setup(project: TestProject) {

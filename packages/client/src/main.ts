@@ -20,7 +20,7 @@ import { connectRemote, roomIdOf, SessionOwner, serverAddress } from './session/
 import type { Settings } from './settings/settings';
 import type { SettingsPanel } from './settings/settings-panel';
 import { readSettings, writeSettingsTo } from './settings/url-settings';
-import { installTestHook, type TestHookSource } from './test-hook';
+import { firstFrameMark, installTestHook, type TestHookSource } from './test-hook';
 import { ChapterCard } from './ui/chapter-card';
 import { ClientTools } from './ui/client-tools';
 import { type ClientErrorKind, showErrorOverlay } from './ui/error-overlay';
@@ -31,9 +31,6 @@ import { parseClientParams } from './url-params';
 
 /** A repository viewer's address for the chapter card's source files (vite.config.ts, NVMC_SOURCE_URL). */
 declare const __NVMC_SOURCE_URL__: string;
-
-/** The Performance mark the client sets when its first frame is drawn. */
-const firstFrameMark = 'nvmc:first-frame';
 
 /** The page's localStorage, or null where the browser refuses it. */
 function pageStorage(): Storage | null {
@@ -293,7 +290,7 @@ async function start(log: LogPanel): Promise<TestHookSource> {
   }
   listenForCameraInput(canvas, app, cameraKeys);
   await app.start();
-  // What the page loaded before this mark is the start bundle (bench/bundle.bench.ts reads it).
+  // What the page requested before this mark is the start bundle (bench/bundle.bench.ts measures it).
   performance.mark(firstFrameMark);
   log.log('first frame drawn; drive with W/A/S/D or the arrow keys');
   const { SettingsPanel: Panel } = await import('./settings/settings-panel');

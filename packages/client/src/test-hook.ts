@@ -7,6 +7,12 @@ import type { ClientTools, RenderStatsReport } from './ui/client-tools';
 export { type ClientState, type RenderFigures, sessionState } from './client-state';
 
 /**
+ * The Performance mark (`performance.mark`) the client sets when its first frame is drawn: what the page
+ * requested before it is the start bundle (tests/e2e/helpers/start-bundle.ts, bench/bundle.bench.ts).
+ */
+export const firstFrameMark = 'nvmc:first-frame';
+
+/**
  * The small surface tests drive the client through (`window.nvmc`): wait for the first frame, read the
  * state, move the simulation clock, count frames. It exists in every build: it only reads state and
  * moves the clock of a local session, which the player could do by reloading with `?t=`.
