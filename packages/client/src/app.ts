@@ -6,7 +6,7 @@ import type { CarDrawItems } from './render/car-hierarchy';
 import { nearFarFromBoxes } from './render/culling/near-far';
 import type { CameraMatrices, DrawItem, Pass } from './render/frame';
 import { describeFrame } from './render/frame-description';
-import { framePasses, frameViews, type PassRegistry } from './render/frame-plan';
+import { framePasses, framePassNames, frameViews, type PassRegistry } from './render/frame-plan';
 import type { Renderer } from './render/renderer';
 import { SceneCuller } from './render/scene-culler';
 import type { Session } from './session/session';
@@ -232,8 +232,7 @@ export class ClientApp implements TestHookSource {
     rig.update(elapsed / 1000, this.cameraTarget());
     if (wasGliding || rig.transitioning) this.dirty = true;
     // Paused, the picture only changes on resize, input or setTime: don't redraw the same frame.
-    const drew = this.dirty;
-    if (this.dirty) this.draw();
+    const drew = this.dirty && this.draw();
     this.options.tools?.frameEnd(drew);
   }
 
@@ -261,13 +260,19 @@ export class ClientApp implements TestHookSource {
     return this.options.cameras.matrices(width / height, (view) => nearFarFromBoxes(view, [sceneBox]));
   }
 
-  private draw(): void {
+  /** Draws the frame; false when it could not (context lost, or its passes still loading). */
+  private draw(): boolean {
     const { context, renderer, cars } = this.options;
-    if (context.isLost) return;
-    this.resizeCanvas();
+    if (context.isLost) return false;
     const settings = this.currentSettings;
-    const { width, height } = context.canvas;
     const cameraName = this.options.cameras.current.name;
+    // A pass is loaded the first time a frame needs it (render/frame-plan.ts): draw once it is here.
+    const loaded = this.options.passes.ready(framePassNames(settings, cameraName), () => {
+      this.dirty = true;
+    });
+    if (!loaded) return false;
+    this.resizeCanvas();
+    const { width, height } = context.canvas;
     const camera = this.options.tools?.cameraOverride(width / height) ?? this.cameraMatrices();
     const playerId = this.session.playerCarId;
     cars.place(
@@ -306,6 +311,7 @@ export class ClientApp implements TestHookSource {
     this.lastCamera = camera;
     this.frameCount++;
     this.dirty = false;
+    return true;
   }
 
   /** Prints the frame graph when the `frameGraph` setting is on and the passes differ from the last print. */

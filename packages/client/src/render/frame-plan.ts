@@ -1,45 +1,86 @@
 import type { GLContext } from '../gl/context';
 import type { Settings } from '../settings/settings';
 import type { CameraMatrices, DrawItem, Pass } from './frame';
-import { CockpitMaskPass } from './passes/cockpit-mask-pass';
-import { CockpitPass } from './passes/cockpit-pass';
-import { FlatPass } from './passes/flat-pass';
-import { TrianglePass } from './passes/triangle-pass';
-import { WireframePass } from './passes/wireframe-pass';
 import type { ViewDefinition } from './views';
 
-/** How each pass of the client is made; the registry makes one the first frame that uses it. */
-const passFactories = {
-  triangle: (context: GLContext) => new TrianglePass(context),
-  cockpitMask: (context: GLContext) => new CockpitMaskPass(context),
-  flat: () => new FlatPass(),
-  wireframe: () => new WireframePass(),
-  cockpit: (context: GLContext) => new CockpitPass(context),
-};
+/**
+ * How each pass of the client is made. Each pass (with its shaders) is a chunk of its own, loaded the
+ * first time a frame needs it: a chapter's techniques are not in the start bundle, and `?chapter=2`
+ * downloads the triangle alone (issue 11, the bundle item).
+ */
+const passModules = {
+  triangle: async () => {
+    const { TrianglePass } = await import('./passes/triangle-pass');
+    return (context: GLContext) => new TrianglePass(context);
+  },
+  cockpitMask: async () => {
+    const { CockpitMaskPass } = await import('./passes/cockpit-mask-pass');
+    return (context: GLContext) => new CockpitMaskPass(context);
+  },
+  flat: async () => {
+    const { FlatPass } = await import('./passes/flat-pass');
+    return () => new FlatPass();
+  },
+  wireframe: async () => {
+    const { WireframePass } = await import('./passes/wireframe-pass');
+    return () => new WireframePass();
+  },
+  cockpit: async () => {
+    const { CockpitPass } = await import('./passes/cockpit-pass');
+    return (context: GLContext) => new CockpitPass(context);
+  },
+} satisfies Record<string, () => Promise<(context: GLContext) => Pass>>;
 
-export type PassName = keyof typeof passFactories;
+export type PassName = keyof typeof passModules;
 
 /** A pass by its registry name, made on first use (the plan never makes a pass the settings do not use). */
 export type PassLookup = (name: PassName) => Pass;
 
 /**
- * The client's passes, each created the first time a frame needs it (from the settings), so a chapter
- * that never draws a wireframe never builds its pass, and programs compile on first draw.
+ * The client's passes, each loaded and created the first time a frame needs it (from the settings), so
+ * a chapter that never draws a wireframe never downloads or builds its pass, and programs compile on
+ * first draw. A frame asks `ready` first: while its passes load, it is not drawn.
  */
 export class PassRegistry {
   private readonly context: GLContext;
   private readonly made = new Map<PassName, Pass>();
+  private readonly loading = new Set<PassName>();
+  private failure: Error | null = null;
 
   constructor(context: GLContext) {
     this.context = context;
   }
 
-  readonly get: PassLookup = (name) => {
-    let pass = this.made.get(name);
-    if (!pass) {
-      pass = passFactories[name](this.context) as Pass;
-      this.made.set(name, pass);
+  /**
+   * True when every pass named is made. Otherwise starts loading those that are not (once each) and
+   * calls `onLoaded` when one arrives; a pass that failed to load is thrown here, naming it.
+   */
+  ready(names: readonly PassName[], onLoaded: () => void): boolean {
+    if (this.failure) throw this.failure;
+    let ready = true;
+    for (const name of names) {
+      if (this.made.has(name)) continue;
+      ready = false;
+      if (this.loading.has(name)) continue;
+      this.loading.add(name);
+      passModules[name]().then(
+        (make) => {
+          this.made.set(name, make(this.context));
+          this.loading.delete(name);
+          onLoaded();
+        },
+        (error: unknown) => {
+          this.failure = new Error(`render: pass "${name}" did not load: ${(error as Error).message}`);
+          onLoaded();
+        },
+      );
     }
+    return ready;
+  }
+
+  readonly get: PassLookup = (name) => {
+    const pass = this.made.get(name);
+    if (!pass) throw new Error(`render: pass "${name}" is used before it is loaded (ask ready() first)`);
     return pass;
   };
 
@@ -66,13 +107,18 @@ export function showsCockpit(settings: Settings, cameraName: string): boolean {
  * (§7.7.4), billboards (chapter 9), particles, post-processing (§10.1).
  */
 export function framePasses(passes: PassLookup, settings: Settings, cameraName: string): Pass[] {
-  if (settings.scene === 'triangle') return [passes('triangle')];
+  return framePassNames(settings, cameraName).map(passes);
+}
+
+/** The names of `framePasses`, in order (what the registry must have loaded before the frame draws). */
+export function framePassNames(settings: Settings, cameraName: string): PassName[] {
+  if (settings.scene === 'triangle') return ['triangle'];
   const cockpit = showsCockpit(settings, cameraName);
-  const list: Pass[] = [];
-  if (cockpit) list.push(passes('cockpitMask'));
-  list.push(passes('flat'));
-  if (settings.wireframe) list.push(passes('wireframe'));
-  if (cockpit) list.push(passes('cockpit'));
+  const list: PassName[] = [];
+  if (cockpit) list.push('cockpitMask');
+  list.push('flat');
+  if (settings.wireframe) list.push('wireframe');
+  if (cockpit) list.push('cockpit');
   return list;
 }
 

@@ -1,7 +1,8 @@
 import { mat4 } from 'gl-matrix';
-import { describe, expect, it } from 'vitest';
+import { describe, expect, it, vi } from 'vitest';
+import type { GLContext } from '../../src/gl/context';
 import type { Pass } from '../../src/render/frame';
-import { framePasses, frameViews, type PassLookup } from '../../src/render/frame-plan';
+import { framePasses, frameViews, type PassLookup, PassRegistry } from '../../src/render/frame-plan';
 import { presetSettings } from '../../src/settings/presets';
 
 /** Passes by name only: the plan chooses and orders them, it never draws. */
@@ -51,5 +52,25 @@ describe('the frame as passes chosen by the settings', () => {
       camera,
     );
     expect(view).toMatchObject({ name: 'camera', frustumCulling: false, instancing: false });
+  });
+});
+
+describe('the pass registry: each pass loaded the first time a frame needs it', () => {
+  it('is not ready until the passes asked for have loaded, loads each once, then makes them', async () => {
+    const registry = new PassRegistry({} as GLContext);
+    let loaded = 0;
+    const onLoaded = () => {
+      loaded++;
+    };
+    expect(registry.ready(['flat', 'wireframe'], onLoaded)).toBe(false);
+    expect(registry.ready(['flat', 'wireframe'], onLoaded)).toBe(false);
+    expect(() => registry.get('flat')).toThrow('render: pass "flat" is used before it is loaded');
+    await vi.waitFor(() => expect(loaded).toBe(2));
+    expect(registry.ready(['flat', 'wireframe'], onLoaded)).toBe(true);
+    expect(registry.get('flat').name).toBe('flat');
+    expect(registry.get('flat')).toBe(registry.get('flat'));
+    // Nothing else was loaded or made: the triangle of chapter 2 is not.
+    expect(registry.names().sort()).toEqual(['flat', 'wireframe']);
+    expect(loaded).toBe(2);
   });
 });
