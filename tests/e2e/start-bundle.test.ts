@@ -25,4 +25,19 @@ describe('the start bundle', () => {
     expect(panelChunk).toBeDefined();
     expect(start.files.some((file) => panelChunk!.endsWith(file))).toBe(false);
   });
+
+  it("of ?chapter=2 holds the triangle's pass and none of the passes of chapters 3–5", async () => {
+    const passChunk = (files: string[], name: string) =>
+      files.some((file) => new RegExp(`^assets/${name}-[^/]+\\.js$`).test(file));
+    const { page } = await browser.open({ width: 640, height: 360, query: { chapter: 2 } });
+    const start = await filesBeforeFirstFrame(page);
+    expect(passChunk(start, 'triangle-pass'), start.join(', ')).toBe(true);
+    for (const name of ['flat-pass', 'wireframe-pass', 'cockpit-pass', 'cockpit-mask-pass'])
+      expect(passChunk(start, name), `${name} in ${start.join(', ')}`).toBe(false);
+    // And the other way round: the full preset does not download chapter 2's triangle.
+    const full = await browser.open({ width: 640, height: 360, query: { chapter: 'full' } });
+    const fullStart = await filesBeforeFirstFrame(full.page);
+    expect(passChunk(fullStart, 'flat-pass'), fullStart.join(', ')).toBe(true);
+    expect(passChunk(fullStart, 'triangle-pass'), fullStart.join(', ')).toBe(false);
+  });
 });
