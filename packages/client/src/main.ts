@@ -17,9 +17,10 @@ import { Renderer } from './render/renderer';
 import { LocalSession, type LocalSessionOptions } from './session/local-session';
 import type { Session } from './session/session';
 import { connectRemote, roomIdOf, SessionOwner, serverAddress } from './session/session-owner';
+import { rememberSettings, startSettings } from './settings/remembered-settings';
 import type { Settings } from './settings/settings';
 import type { SettingsPanel } from './settings/settings-panel';
-import { readSettings, writeSettingsTo } from './settings/url-settings';
+import { writeSettingsTo } from './settings/url-settings';
 import { firstFrameMark, installTestHook, type TestHookSource } from './test-hook';
 import { ChapterCard } from './ui/chapter-card';
 import { ClientTools } from './ui/client-tools';
@@ -82,9 +83,18 @@ async function start(log: LogPanel): Promise<TestHookSource> {
   const parsed = parseClientParams(window.location.search);
   if (!parsed.ok) throw new ClientFailure('url', parsed.errors.join('\n'));
   const params = parsed.params;
-  const readSettingsResult = readSettings(new URLSearchParams(window.location.search));
-  if (!readSettingsResult.ok) throw new ClientFailure('url', readSettingsResult.errors.join('\n'));
-  const settings: Settings = readSettingsResult.settings;
+  // The URL's settings when it names any, else those the player left last time (settings/remembered-settings.ts).
+  const storage = pageStorage();
+  const initial = startSettings(new URLSearchParams(window.location.search), storage);
+  if (!initial.result.ok) throw new ClientFailure('url', initial.result.errors.join('\n'));
+  const settings: Settings = initial.result.settings;
+  if (initial.dropped)
+    log.log(`settings: the remembered settings no longer read, dropped: ${initial.dropped}`);
+  if (initial.source === 'remembered') {
+    const query = writeSettingsTo(new URLSearchParams(window.location.search), settings);
+    history.replaceState(null, '', query ? `?${query}` : window.location.pathname);
+    log.log(`settings: as you left them${query ? ` (?${query})` : ''}; a URL naming settings wins`);
+  }
   log.log(
     `chapter ${settings.chapter}: ${settings.scene === 'triangle' ? 'the first triangle' : 'the race'}`,
   );
@@ -193,7 +203,7 @@ async function start(log: LogPanel): Promise<TestHookSource> {
   // The chapter card (C): what this preset is, its book sections, keys, switches and source files.
   const card = new ChapterCard(document, {
     sourceBaseUrl: typeof __NVMC_SOURCE_URL__ === 'string' ? __NVMC_SOURCE_URL__ : '',
-    storage: pageStorage(),
+    storage,
   });
   card.showChapter(settings.chapter);
   const cameraRig = (shown: Race) =>
@@ -287,6 +297,7 @@ async function start(log: LogPanel): Promise<TestHookSource> {
     card.showChapter(next.chapter);
     const query = writeSettingsTo(new URLSearchParams(window.location.search), next);
     history.replaceState(null, '', query ? `?${query}` : window.location.pathname);
+    rememberSettings(storage, next);
   }
   listenForCameraInput(canvas, app, cameraKeys);
   await app.start();
