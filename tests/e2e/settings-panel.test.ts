@@ -157,4 +157,25 @@ describe('the settings panel', () => {
     expect(noWireframe.settings).toMatchObject({ chapter: '5', cockpit: false, wireframe: false });
     expect(urlParam(page, 'wireframe')).toBe('0');
   });
+
+  it('is remembered by the browser for a visit whose URL names no setting; a URL naming one wins', async () => {
+    const page = await open({ chapter: 4, camera: 'top' });
+    const noWireframe = await afterChange(page, () => checkbox(page, 'Wireframe').click());
+    expect(noWireframe.settings.wireframe).toBe(false);
+    // The same browser, a link with no setting in it (only the fixed time): where the player left off.
+    const bare = new URL(page.url());
+    for (const name of ['chapter', 'camera', 'wireframe']) bare.searchParams.delete(name);
+    await page.goto(bare.href);
+    await page.evaluate(() => window.nvmc!.ready);
+    const back = await clientState(page);
+    expect(back.settings).toMatchObject({ chapter: '4', camera: 'top', wireframe: false });
+    expect(back.render.drawCalls).toBe(noWireframe.render.drawCalls);
+    expect(urlParam(page, 'wireframe')).toBe('0');
+    // A shared link naming a setting is shown as it says: chapter 3's preset, wireframe on.
+    const shared = new URL(bare.href);
+    shared.searchParams.set('chapter', '3');
+    await page.goto(shared.href);
+    await page.evaluate(() => window.nvmc!.ready);
+    expect((await clientState(page)).settings).toMatchObject({ chapter: '3', wireframe: true });
+  });
 });
