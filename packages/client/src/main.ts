@@ -1,6 +1,5 @@
-import { type DrivingKeys, parseRace, type Race } from '@nvmc/core';
+import type { DrivingKeys, Race } from '@nvmc/core';
 import { ClientApp } from './app';
-import { runBookClient } from './book-clients/run-book-client';
 import { createBookCameras } from './cameras/book-cameras';
 import { CameraRig } from './cameras/camera-rig';
 import { GLContext, NoWebGL2Error } from './gl/context';
@@ -9,19 +8,20 @@ import { readGamepad } from './input/gamepad';
 import { drivingKeysFrom, drivingKeysOfControls, Keyboard } from './input/keyboard';
 import { PlayerInput } from './input/player-input';
 import { hasTouchScreen, TouchControls } from './input/touch-controls';
+import { readRaceFile } from './race/read-race-file';
 import { CarDrawItems } from './render/car-hierarchy';
 import { PassRegistry } from './render/frame-plan';
 import { InspectorPass } from './render/passes/inspector-pass';
 import { raceDrawItems } from './render/race-draw-items';
 import { Renderer } from './render/renderer';
 import { LocalSession, type LocalSessionOptions } from './session/local-session';
-import { RemoteSession } from './session/remote-session';
 import type { Session } from './session/session';
-import { SessionOwner, serverAddress } from './session/session-owner';
+import { connectRemote, roomIdOf, SessionOwner, serverAddress } from './session/session-owner';
+import { rememberSettings, startSettings } from './settings/remembered-settings';
 import type { Settings } from './settings/settings';
-import { SettingsPanel } from './settings/settings-panel';
-import { readSettings, writeSettingsTo } from './settings/url-settings';
-import { installTestHook, type TestHookSource } from './test-hook';
+import type { SettingsPanel } from './settings/settings-panel';
+import { writeSettingsTo } from './settings/url-settings';
+import { firstFrameMark, installTestHook, type TestHookSource } from './test-hook';
 import { ChapterCard } from './ui/chapter-card';
 import { ClientTools } from './ui/client-tools';
 import { type ClientErrorKind, showErrorOverlay } from './ui/error-overlay';
@@ -72,7 +72,7 @@ async function loadRace(name: string): Promise<Race> {
       `race: ${url}: HTTP ${response.status} (is there a race named "${name}"?)`,
     );
   try {
-    return parseRace(await response.text(), { fileName: name }).race;
+    return (await readRaceFile(await response.text(), { fileName: name })).race;
   } catch (error) {
     throw new ClientFailure('race', `${url}:\n${(error as Error).message}`);
   }
@@ -83,9 +83,18 @@ async function start(log: LogPanel): Promise<TestHookSource> {
   const parsed = parseClientParams(window.location.search);
   if (!parsed.ok) throw new ClientFailure('url', parsed.errors.join('\n'));
   const params = parsed.params;
-  const readSettingsResult = readSettings(new URLSearchParams(window.location.search));
-  if (!readSettingsResult.ok) throw new ClientFailure('url', readSettingsResult.errors.join('\n'));
-  const settings: Settings = readSettingsResult.settings;
+  // The URL's settings when it names any, else those the player left last time (settings/remembered-settings.ts).
+  const storage = pageStorage();
+  const initial = startSettings(new URLSearchParams(window.location.search), storage);
+  if (!initial.result.ok) throw new ClientFailure('url', initial.result.errors.join('\n'));
+  const settings: Settings = initial.result.settings;
+  if (initial.dropped)
+    log.log(`settings: the remembered settings no longer read, dropped: ${initial.dropped}`);
+  if (initial.source === 'remembered') {
+    const query = writeSettingsTo(new URLSearchParams(window.location.search), settings);
+    history.replaceState(null, '', query ? `?${query}` : window.location.pathname);
+    log.log(`settings: as you left them${query ? ` (?${query})` : ''}; a URL naming settings wins`);
+  }
   log.log(
     `chapter ${settings.chapter}: ${settings.scene === 'triangle' ? 'the first triangle' : 'the race'}`,
   );
@@ -134,7 +143,7 @@ async function start(log: LogPanel): Promise<TestHookSource> {
     const url = serverAddress(params.server, window.location);
     log.log(`connecting to ${url}${params.room ? ` room ${params.room}` : ' (quick join)'}…`);
     try {
-      session = await RemoteSession.connect({ ...remoteOptions(), url, roomId: params.room });
+      session = await connectRemote({ ...remoteOptions(), url, roomId: params.room });
     } catch (error) {
       throw new ClientFailure('race', `server: ${(error as Error).message}`);
     }
@@ -153,6 +162,8 @@ async function start(log: LogPanel): Promise<TestHookSource> {
     // ?client=<name>: a client in the book's NVMCClient shape draws instead of the app (book-clients/).
     log.log(`book client "${params.client}" (book-clients/${params.client}.ts) runs on the session`);
     try {
+      // The book clients and their host are loaded only for ?client= (a chunk of their own).
+      const { runBookClient } = await import('./book-clients/run-book-client');
       return await runBookClient({
         name: params.client,
         canvas: element<HTMLCanvasElement>('nvmc-canvas'),
@@ -187,11 +198,12 @@ async function start(log: LogPanel): Promise<TestHookSource> {
   });
   // Set once the app exists: the rig reports its first selection while the app is being made.
   let started: ClientApp | undefined;
-  const panel = new SettingsPanel(settings, { closed: true, onChange: (next) => applySettings(next) });
+  // The settings panel (lil-gui) is made after the first frame (below): the start bundle does not hold it.
+  let panel: SettingsPanel | null = null;
   // The chapter card (C): what this preset is, its book sections, keys, switches and source files.
   const card = new ChapterCard(document, {
     sourceBaseUrl: typeof __NVMC_SOURCE_URL__ === 'string' ? __NVMC_SOURCE_URL__ : '',
-    storage: pageStorage(),
+    storage,
   });
   card.showChapter(settings.chapter);
   const cameraRig = (shown: Race) =>
@@ -272,7 +284,7 @@ async function start(log: LogPanel): Promise<TestHookSource> {
   app.sessions = {
     connect: (server, room) => owner.connect(server, room),
     playLocal: () => owner.playLocal(),
-    roomId: () => (owner.current instanceof RemoteSession ? owner.current.roomId : 0),
+    roomId: () => roomIdOf(owner.current),
   };
   /** The one place settings change: the app draws with them, the panel shows them, the URL carries them. */
   function applySettings(next: Settings): void {
@@ -281,14 +293,19 @@ async function start(log: LogPanel): Promise<TestHookSource> {
       tools.inspector.select(next.inspector === 'none' ? null : next.inspector);
     app.setSettings(next);
     tools.hud.visible = next.hud;
-    panel.set(next);
+    panel?.set(next);
     card.showChapter(next.chapter);
     const query = writeSettingsTo(new URLSearchParams(window.location.search), next);
     history.replaceState(null, '', query ? `?${query}` : window.location.pathname);
+    rememberSettings(storage, next);
   }
   listenForCameraInput(canvas, app, cameraKeys);
   await app.start();
+  // What the page requested before this mark is the start bundle (bench/bundle.bench.ts measures it).
+  performance.mark(firstFrameMark);
   log.log('first frame drawn; drive with W/A/S/D or the arrow keys');
+  const { SettingsPanel: Panel } = await import('./settings/settings-panel');
+  panel = new Panel(app.settings, { closed: true, onChange: (next) => applySettings(next) });
   element<HTMLCanvasElement>('nvmc-canvas').focus();
   return app;
 }
