@@ -1,5 +1,6 @@
 import { Hit, offsetOrigin, Ray } from '../geometry/ray';
 import { BsdfSample, bsdfPdf, evaluateBsdf, sampleBsdf } from '../materials/bsdf';
+import { irradianceEstimate, type PhotonMap, PhotonNeighbours } from '../photons/photon-map';
 import { Frame } from '../sampling/frame';
 import type { HemisphereSampler } from '../sampling/hemisphere';
 import { sampleCosineHemisphere } from '../sampling/hemisphere';
@@ -19,6 +20,20 @@ export interface PathTracerOptions {
   maxDepth?: number;
   /** Bounces before Russian roulette may end a path. */
   rouletteDepth?: number;
+  /**
+   * A caustic photon map (`--method photons`): at every diffuse vertex the light that arrived through
+   * mirrors and glass is read from the map, and the path tracer's own estimate of that light (a
+   * bounce from a diffuse surface through specular surfaces onto an emitter) is dropped, so no light
+   * is counted twice.
+   */
+  caustics?: CausticGather;
+}
+
+/** The caustic photon map and how it is gathered: the k nearest photons within maxRadius. */
+export interface CausticGather {
+  map: PhotonMap;
+  k: number;
+  maxRadius: number;
 }
 
 /** Power heuristic (β = 2) weight of a strategy with density a against one with density b. */
@@ -43,6 +58,9 @@ export class PathTracer implements Integrator {
   readonly nextEvent: boolean;
   readonly maxDepth: number;
   readonly rouletteDepth: number;
+  readonly caustics: CausticGather | null;
+  private readonly neighbours: PhotonNeighbours | null;
+  private readonly causticIrradiance = new Float64Array(3);
   private readonly ray = new Ray();
   private readonly shadow = new Ray();
   private readonly hit = new Hit();
@@ -58,8 +76,10 @@ export class PathTracer implements Integrator {
 
   constructor(
     private readonly scene: TraceScene,
-    { sampler = 'brdf', nextEvent = true, maxDepth = 8, rouletteDepth = 3 }: PathTracerOptions = {},
+    { sampler = 'brdf', nextEvent = true, maxDepth = 8, rouletteDepth = 3, caustics }: PathTracerOptions = {},
   ) {
+    this.caustics = caustics ?? null;
+    this.neighbours = caustics ? new PhotonNeighbours(caustics.k) : null;
     this.sampler = sampler;
     this.nextEvent = nextEvent;
     this.maxDepth = maxDepth;
@@ -83,6 +103,8 @@ export class PathTracer implements Integrator {
     // How the ray now being traced was chosen: its density and the normal it left, for MIS.
     let previousPdf = 0;
     let previousDelta = true;
+    // Whether the last non-specular vertex was diffuse (where the caustic map is read).
+    let afterDiffuse = false;
     const previousNormal = new Float64Array(3);
     for (let depth = 0; ; depth++) {
       hit.reset();
@@ -106,7 +128,8 @@ export class PathTracer implements Integrator {
       surface.set(scene, ray, hit);
       const material = scene.materials[scene.materialOf[hit.triangle]];
       // Emission seen by this ray: all of it from the camera or a mirror, MIS-weighted after a bounce.
-      if (surface.front && isEmissive(material)) {
+      const causticCounted = this.caustics !== null && afterDiffuse && previousDelta;
+      if (surface.front && isEmissive(material) && !causticCounted) {
         const e = material.emission as Rgb;
         let w = 1;
         if (this.nextEvent && !previousDelta) {
@@ -131,6 +154,23 @@ export class PathTracer implements Integrator {
         out[0] += t0 * light[0];
         out[1] += t1 * light[1];
         out[2] += t2 * light[2];
+      }
+      if (!specular) afterDiffuse = material.kind === 'diffuse';
+      if (this.caustics && this.neighbours && material.kind === 'diffuse') {
+        // Caustic radiance: (ρ/π)·E_caustic, E from the photons' density (the map's photons arrived
+        // on the front of the geometric normal of the side this ray sees).
+        const { map, maxRadius } = this.caustics;
+        const E = irradianceEstimate(
+          map,
+          this.neighbours,
+          surface.p,
+          surface.ng,
+          maxRadius,
+          this.causticIrradiance,
+        );
+        out[0] += (t0 * material.albedo[0] * E[0]) / Math.PI;
+        out[1] += (t1 * material.albedo[1] * E[1]) / Math.PI;
+        out[2] += (t2 * material.albedo[2] * E[2]) / Math.PI;
       }
       // The bounce (book: `(newRay, factor) = sampleHemisphere(...)`, color += factor · getPathColor).
       if (!sampleBsdf(material, wo, surface.front, this.sampler, random, sample)) break;

@@ -1,16 +1,18 @@
 import type { Accelerator } from '../accel/accelerator';
 import { PinholeCamera } from '../camera/pinhole-camera';
 import { Ray } from '../geometry/ray';
+import type { RadiosityMap } from '../radiosity/vertex-radiosity';
 import type { HemisphereSampler } from '../sampling/hemisphere';
 import { RandomStream } from '../sampling/random-stream';
 import type { Rgb } from '../scene/materials';
 import type { CameraPose, TraceScene } from '../scene/trace-scene';
 import type { Integrator } from './integrator';
-import { PathTracer, type PathTracerOptions } from './path-tracer';
+import { type CausticGather, PathTracer, type PathTracerOptions } from './path-tracer';
+import { RadiosityView } from './radiosity-view';
 import { WhittedTracer } from './whitted';
 
-export type RenderMethod = 'path' | 'whitted';
-export const renderMethods: readonly RenderMethod[] = ['path', 'whitted'];
+export type RenderMethod = 'path' | 'whitted' | 'photons' | 'radiosity';
+export const renderMethods: readonly RenderMethod[] = ['path', 'whitted', 'photons', 'radiosity'];
 
 export interface RenderOptions {
   width: number;
@@ -20,6 +22,10 @@ export interface RenderOptions {
   method?: RenderMethod;
   sampler?: HemisphereSampler;
   path?: PathTracerOptions;
+  /** `photons`: the caustic photon map (built once with `tracePhotons`) and its gather. */
+  caustics?: CausticGather;
+  /** `radiosity`: the solution to show (`computeRadiosity(...).map`). */
+  radiosity?: RadiosityMap;
   /** Called after each finished row with (rows done, rows). */
   onProgress?: (done: number, total: number) => void;
 }
@@ -35,9 +41,20 @@ export function createIntegrator(
   scene: TraceScene,
   method: RenderMethod,
   options: PathTracerOptions = {},
+  radiosity?: RadiosityMap,
 ): Integrator {
-  if (method === 'path') return new PathTracer(scene, options);
+  if (method === 'path') return new PathTracer(scene, { ...options, caustics: undefined });
   if (method === 'whitted') return new WhittedTracer(scene);
+  if (method === 'photons') {
+    if (!options.caustics)
+      throw new Error('trace: method "photons" needs a caustic photon map (tracePhotons)');
+    return new PathTracer(scene, options);
+  }
+  if (method === 'radiosity') {
+    if (!radiosity)
+      throw new Error('trace: method "radiosity" needs a radiosity solution (computeRadiosity)');
+    return new RadiosityView(scene, radiosity);
+  }
   throw new Error(`trace: unknown method "${method}" (expected ${renderMethods.join(', ')})`);
 }
 
@@ -80,7 +97,12 @@ export class RegionRenderer {
     this.samplesPerPixel = samplesPerPixel;
     this.seed = seed;
     this.camera = new PinholeCamera(pose, width, height);
-    this.integrator = createIntegrator(scene, method, { sampler: options.sampler, ...options.path });
+    this.integrator = createIntegrator(
+      scene,
+      method,
+      { sampler: options.sampler, ...options.path, caustics: options.caustics },
+      options.radiosity,
+    );
   }
 
   /** The w × h pixels from (x0, y0) into `out` (3 floats a pixel, rows of w from the top). */
