@@ -5,17 +5,26 @@ import {
   type AcceleratorKind,
   acceleratorKinds,
   buildTraceScene,
+  type CausticGather,
+  computeRadiosity,
   cornellBox,
   describeAccelerator,
   encodePfm,
+  type FormFactorMethod,
+  formFactorMethods,
   type HemisphereSampler,
   hemisphereSamplers,
+  type RadiosityMap,
+  type RadiositySolver,
   type RenderMethod,
   raceScene,
+  radiosityExport,
+  radiositySolvers,
   renderMethods,
   renderPicture,
   type SceneDescription,
   toneMapToSrgb,
+  tracePhotons,
 } from '@nvmc/trace';
 import { PNG } from 'pngjs';
 import { defaultThreadCount, renderInWorkers } from '../render/render-in-workers';
@@ -31,7 +40,7 @@ import { issueLines, loadRaceFile } from './validate';
  * for any N. OUT ending in .png is tone-mapped sRGB, .pfm linear float RGB. Progress goes to stderr.
  */
 
-export const builtInScenes = ['cornell'] as const;
+export const builtInScenes = ['cornell', 'cornell-glass'] as const;
 
 /** One of `choices`, or the UsageError naming the option and what it accepts. */
 function choiceOption<T extends string>(
@@ -64,6 +73,11 @@ export async function run(args: string[]): Promise<number> {
         accelerator: { type: 'string' },
         exposure: { type: 'string' },
         threads: { type: 'string' },
+        solver: { type: 'string' },
+        'form-factors': { type: 'string' },
+        'max-patch-area': { type: 'string' },
+        'radiosity-out': { type: 'string' },
+        photons: { type: 'string' },
         output: { type: 'string', short: 'o' },
       },
       strict: true,
@@ -84,6 +98,23 @@ export async function run(args: string[]): Promise<number> {
     acceleratorKinds,
     'bvh',
   );
+  const solver = choiceOption<RadiositySolver>('solver', values.solver, radiositySolvers, 'gauss-seidel');
+  const formFactors = choiceOption<FormFactorMethod>(
+    'form-factors',
+    values['form-factors'],
+    formFactorMethods,
+    'mc',
+  );
+  const maxPatchAreaText = values['max-patch-area'];
+  const maxPatchArea = maxPatchAreaText === undefined ? (scene ? 0.002 : 16) : Number(maxPatchAreaText);
+  if (!(maxPatchArea > 0 && Number.isFinite(maxPatchArea)))
+    throw new UsageError(`--max-patch-area must be a positive number (m²), got "${maxPatchAreaText}"`);
+  const radiosityOut = values['radiosity-out'];
+  if (radiosityOut !== undefined && method !== 'radiosity')
+    throw new UsageError('--radiosity-out FILE.json needs --method radiosity');
+  if (radiosityOut !== undefined && !radiosityOut.toLowerCase().endsWith('.json'))
+    throw new UsageError(`--radiosity-out ${radiosityOut}: FILE must end in .json`);
+  const photons = integerOption('photons', values.photons, 1, 100_000_000, 200_000);
   const spp = integerOption('spp', values.spp, 1, 65536, 16);
   const width = integerOption('width', values.width, 1, 8192, 320);
   const height = integerOption(
@@ -91,7 +122,7 @@ export async function run(args: string[]): Promise<number> {
     values.height,
     1,
     8192,
-    scene === 'cornell' ? width : Math.round((width * 9) / 16),
+    scene !== undefined ? width : Math.round((width * 9) / 16),
   );
   const seed = integerOption('seed', values.seed, 0, 0xffffffff, 1);
   const threads = integerOption('threads', values.threads, 1, 256, defaultThreadCount());
@@ -120,10 +151,10 @@ export async function run(args: string[]): Promise<number> {
       return 1;
     }
   } else {
-    description = cornellBox();
+    description = cornellBox({ glassSphere: scene === 'cornell-glass' });
   }
   const cameras = description.cameras ?? [];
-  const cameraName = values.camera ?? (scene === 'cornell' ? 'cornell' : 'photographer');
+  const cameraName = values.camera ?? (scene !== undefined ? 'cornell' : 'photographer');
   const pose = cameras.find((c) => c.name === cameraName);
   if (!pose)
     throw new UsageError(
@@ -147,7 +178,38 @@ export async function run(args: string[]): Promise<number> {
       `render: ${percent}% (${done}/${total} ${unit}), ${seconds.toFixed(1)} s, ~${left.toFixed(0)} s left\n`,
     );
   };
-  const options = { width, height, samplesPerPixel: spp, seed, method, sampler };
+  let radiosity: RadiosityMap | undefined;
+  let caustics: CausticGather | undefined;
+  if (method === 'radiosity') {
+    const solved = computeRadiosity(traceScene, {
+      maxPatchArea,
+      formFactors,
+      solver,
+      seed,
+      onIteration: (k, residual) => {
+        if (solver !== 'shooting' || k <= 10 || k % 100 === 0)
+          process.stderr.write(
+            `radiosity: ${solver} iteration ${k}, residual ${residual.toExponential(3)}\n`,
+          );
+      },
+    });
+    const { patches, solution } = solved;
+    process.stderr.write(
+      `radiosity: ${patches.count} patches (largest area ${maxPatchArea} m²), ${formFactors} form factors: ${solved.rows} rows, ${solved.rays} rays; ${solution.converged ? 'converged' : 'NOT converged'} after ${solution.iterations} iterations, residual ${(solution.residuals.at(-1) ?? 0).toExponential(3)}\n`,
+    );
+    radiosity = solved.map;
+    if (radiosityOut !== undefined) {
+      await writeFile(radiosityOut, `${JSON.stringify(radiosityExport(radiosity))}\n`);
+      process.stderr.write(`radiosity: vertex colours written to ${radiosityOut}\n`);
+    }
+  }
+  if (method === 'photons') {
+    const map = tracePhotons(traceScene, { photons, seed });
+    // Gather radius: a hundredth of the scene's size; 50 photons or fewer within it.
+    caustics = { map, k: 50, maxRadius: traceScene.size / 100 };
+    process.stderr.write(`photons: ${photons} traced from the lights, ${map.count} caustic photons stored\n`);
+  }
+  const options = { width, height, samplesPerPixel: spp, seed, method, sampler, radiosity, caustics };
   const picture =
     threads === 1
       ? renderPicture(traceScene, pose, { ...options, onProgress: progress('rows') })

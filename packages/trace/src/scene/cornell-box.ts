@@ -1,13 +1,17 @@
-import type { Mesh } from '@nvmc/scene';
+import { type Mesh, sphere, transformMesh } from '@nvmc/scene';
+import { mat4 } from 'gl-matrix';
 import type { Material, Rgb } from './materials';
 import type { SceneDescription } from './trace-scene';
 
 /**
- * The Cornell Box as published by the Cornell Program of Computer Graphics ("Cornell Box data"):
- * every quad below is their vertex list in millimetres (x left, y up, z into the box), scaled to
- * metres. Colours: the usual RGB reduction of their measured reflectance spectra (white, red, green)
- * and of the light's emission spectrum; the camera is theirs (at (278, 273, −800) mm, looking +z,
- * 35 mm lens on a 25 mm film: a field of view of 2·atan(12.5/35) = 39.3°).
+ * The Cornell Box as published by the Cornell University Program of Computer Graphics ("The Cornell
+ * Box", its data page, graphics.cornell.edu/online/box/data.html): every quad below is their vertex
+ * list in millimetres (x left, y up, z into the box), scaled to metres; the camera is theirs (at
+ * (278, 273, −800) mm, looking +z, 35 mm lens on a 25 mm film: a field of view of
+ * 2·atan(12.5/35) = 39.3°). They give the colours as measured spectra (reflectance of the white,
+ * red and green paints, emission of the light, 400–700 nm); the RGB values below are the usual
+ * reduction of those spectra used by RGB renderers' versions of the scene (pbrt-v4's and
+ * Mitsuba's test scenes, after Bitterli's rendering resources), not our own fit.
  */
 const quads: Record<string, number[][]> = {
   floor: [
@@ -136,15 +140,35 @@ function quadsMesh(list: number[][][], name: string): Mesh {
   return { positions: Float32Array.from(positions), indices: Uint32Array.from(indices), name };
 }
 
+export interface CornellBoxOptions {
+  /**
+   * Not the published box: its tall block replaced by a glass sphere (radius 0.1 m, index 1.5) for
+   * the caustic of `--method photons` (`--scene cornell-glass`).
+   */
+  glassSphere?: boolean;
+}
+
 /** The Cornell Box: five walls, the two blocks and the ceiling light, with the published camera. */
-export function cornellBox(): SceneDescription {
+export function cornellBox({ glassSphere = false }: CornellBoxOptions = {}): SceneDescription {
   const materials: Material[] = [
     { kind: 'diffuse', albedo: [...cornellColours.white] },
     { kind: 'diffuse', albedo: [...cornellColours.red] },
     { kind: 'diffuse', albedo: [...cornellColours.green] },
     { kind: 'diffuse', albedo: [0.78, 0.78, 0.78], emission: [...cornellColours.lightEmission] },
+    { kind: 'dielectric', ior: 1.5 },
   ];
-  const [white, red, green, light] = [0, 1, 2, 3];
+  const [white, red, green, light, glass] = [0, 1, 2, 3, 4];
+  const ball = sphere({ subdivisions: 4 });
+  const radius = 0.1;
+  const sphereMesh = transformMesh(
+    ball,
+    mat4.fromRotationTranslationScale(
+      mat4.create(),
+      [0, 0, 0, 1],
+      [0.37, radius, 0.33],
+      [radius, radius, radius],
+    ),
+  );
   return {
     objects: [
       { mesh: quadsMesh([quads.floor, quads.ceiling, quads.back], 'walls'), material: white },
@@ -152,7 +176,9 @@ export function cornellBox(): SceneDescription {
       { mesh: quadsMesh([quads.green], 'green wall'), material: green },
       { mesh: quadsMesh([quads.light], 'light'), material: light },
       { mesh: quadsMesh(shortBlock, 'short block'), material: white },
-      { mesh: quadsMesh(tallBlock, 'tall block'), material: white },
+      glassSphere
+        ? { mesh: { ...sphereMesh, name: 'glass sphere' }, material: glass }
+        : { mesh: quadsMesh(tallBlock, 'tall block'), material: white },
     ],
     materials,
     sky: null,

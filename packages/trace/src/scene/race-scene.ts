@@ -1,5 +1,18 @@
 import type { Race } from '@nvmc/core';
-import { carParts, lampLightPosition, type Mesh, mergeMeshes, quad, transformMesh } from '@nvmc/scene';
+import {
+  type AreaLight,
+  carMaterials,
+  carParts,
+  type DirectionalLight,
+  type Mesh,
+  mergeMeshes,
+  quad,
+  raceLights,
+  raceMaterials,
+  type Material as SceneMaterial,
+  type PointLight as ScenePointLight,
+  transformMesh,
+} from '@nvmc/scene';
 import { mat4 } from 'gl-matrix';
 import type { PointLight, Sky, SunLight } from './lights';
 import type { Material, Rgb } from './materials';
@@ -7,44 +20,51 @@ import { raceParts } from './race-geometry';
 import type { CameraPose, SceneDescription, SceneObject } from './trace-scene';
 
 /**
- * THE ADAPTER from a race to the tracer's scene — the one place to change when `@nvmc/scene` gains
- * materials and lights as plain data (another branch is adding them): until then every colour, light
- * strength and camera below is derived here from the race file and the client's top-view palette.
- * Geometry is not derived here: it is `@nvmc/scene`'s race meshes, as the game draws them.
+ * THE ADAPTER from a race to the tracer's scene. Geometry, materials and lights are `@nvmc/scene`'s
+ * — the race meshes, `raceMaterials`/`carMaterials` and `raceLights`, the data the game's renderer
+ * draws with — turned into the tracer's terms here: a material's base colour, roughness and
+ * metalness become a Lambertian or a rough conductor, and the lights' relative strengths are scaled
+ * to the tracer's units by the factors below (chosen by eye for a pleasant exposure at 1.0: the
+ * shared data has no photometric units). Only the sky, the cameras and those scales are ours.
  */
 
-/** Colours of the parts the race file gives no colour for (the client's top-view palette, linear). */
-const palette = {
-  buildings: [0.78, 0.7, 0.58],
-  tunnels: [0.52, 0.48, 0.44],
-  treeTrunk: [0.4, 0.26, 0.14],
-  treeCrown: [0.12, 0.38, 0.16],
-  lampPole: [0.55, 0.56, 0.6],
-  lampHead: [0.95, 0.88, 0.45],
-  carBody: [0.95, 0.75, 0.1],
-  carWheel: [0.05, 0.05, 0.05],
-} as const satisfies Record<string, Rgb>;
-
-/** Light strengths, chosen by eye for a pleasant exposure at 1.0 (no photometric source exists yet). */
+/** From the shared lights' intensities to the tracer's units. */
 const lighting = {
-  /** Irradiance of the sun at its highest, W/m² relative units. */
+  /** Irradiance of the sun at intensity 1, relative units (W/m²-like). */
   sunIrradiance: 3.2,
   /** The sun's angular radius: the real 0.27° widened a little so the soft shadow edges show. */
   sunAngularRadius: (0.5 * Math.PI) / 180,
   /** Scale of the race's sky colours as radiance. */
   skyScale: 0.9,
-  /** Each lamp's intensity, W/sr, warm white. */
-  lampIntensity: [14, 11, 7] as Rgb,
-  /** Radiance of the tunnels' area lights per unit of the file's colour. */
+  /** A lamp's intensity (W/sr) at the shared light's intensity 1. */
+  lampIntensity: 15,
+  /** Radiance of an emissive surface (the lamp heads) per unit of the material's emission. */
+  emissionRadiance: 2,
+  /** Radiance of the tunnels' area lights per unit of the light's colour × intensity. */
   areaLightRadiance: 6,
 } as const;
+
+/** A shared material as the tracer's: metals (metalness ≥ ½) are GGX conductors, the rest Lambertian. */
+export function traceMaterial(m: SceneMaterial): Material {
+  const emission = m.emission.some((c) => c > 0)
+    ? (m.emission.map((c) => c * lighting.emissionRadiance) as Rgb)
+    : undefined;
+  if (m.metalness >= 0.5)
+    return {
+      kind: 'conductor',
+      f0: [...m.baseColor] as Rgb,
+      roughness: m.roughness,
+      ...(emission ? { emission } : {}),
+    };
+  return { kind: 'diffuse', albedo: [...m.baseColor] as Rgb, ...(emission ? { emission } : {}) };
+}
 
 export interface RaceSceneOptions {
   /** Put the player's car on the start line (default true). */
   car?: boolean;
 }
 
-/** The race as a scene: `@nvmc/scene` meshes, materials and lights derived from the race file. */
+/** The race as a scene: `@nvmc/scene` meshes, materials and lights. */
 export function raceScene(race: Race, { car = true }: RaceSceneOptions = {}): SceneDescription {
   const materials: Material[] = [];
   const byName = new Map<string, number>();
@@ -52,67 +72,65 @@ export function raceScene(race: Race, { car = true }: RaceSceneOptions = {}): Sc
     if (!byName.has(name)) byName.set(name, materials.push(m) - 1);
     return byName.get(name) as number;
   };
-  const diffuse = (name: string, albedo: Rgb) => material(name, { kind: 'diffuse', albedo });
-  const partMaterial: Record<string, number> = {
-    ground: diffuse('ground', race.materials[race.groundSurface].color),
-    track: diffuse('track', race.materials[race.track.surface].color),
-    curbs: diffuse('curbs', race.materials.curb.color),
-    buildings: diffuse('buildings', palette.buildings),
-    tunnels: diffuse('tunnels', palette.tunnels),
-    'tree.trunk': diffuse('tree.trunk', palette.treeTrunk),
-    'tree.crown': diffuse('tree.crown', palette.treeCrown),
-    'lamp.pole': material('lamp.pole', { kind: 'conductor', f0: [0.6, 0.6, 0.62], roughness: 0.35 }),
-    'lamp.head': material('lamp.head', {
-      kind: 'diffuse',
-      albedo: palette.lampHead,
-      emission: [2, 1.7, 1.1],
-    }),
-  };
-  const objects: SceneObject[] = raceParts(race).map((part) => ({
-    mesh: part.mesh,
-    material: partMaterial[part.name] ?? diffuse('other', [0.5, 0.5, 0.5]),
-  }));
-  // The tunnels' area lights: a w × h rectangle in the light frame's x–z plane, shining down (−y).
-  race.areaLights.forEach((light, i) => {
-    const [w, h] = light.size;
-    const frame = mat4.clone(light.frame as unknown as mat4);
-    // quad() lies in z = 0 facing +z: turn it to face −y, then size it and place it with the frame.
-    const local = mat4.fromRotation(mat4.create(), Math.PI / 2, [1, 0, 0]);
-    mat4.scale(local, local, [w / 2, h / 2, 1]);
-    const mesh = transformMesh(quad(), mat4.multiply(mat4.create(), frame, local));
-    const radiance = light.color.map((c) => c * lighting.areaLightRadiance) as Rgb;
-    objects.push({
-      mesh: { ...mesh, name: `areaLight.${i}` },
-      material: material(`areaLight.${i}`, { kind: 'diffuse', albedo: [0.8, 0.8, 0.8], emission: radiance }),
-    });
+  const shared = (m: SceneMaterial) => material(m.name, traceMaterial(m));
+  // The scenery's materials, keyed by the part names of race-meshes.ts (`tree.trunk`, `lamp.head`…).
+  const partMaterial: Record<string, number> = {};
+  for (const m of Object.values(raceMaterials(race))) partMaterial[m.name] = shared(m);
+  const objects: SceneObject[] = raceParts(race).map((part) => {
+    const index = partMaterial[part.name];
+    if (index === undefined)
+      throw new Error(`trace: race part "${part.name}" has no material in @nvmc/scene`);
+    return { mesh: part.mesh, material: index };
   });
-  if (car)
-    objects.push(
-      ...carObjects(race, diffuse('car.body', palette.carBody), diffuse('car.wheel', palette.carWheel)),
-    );
+  const lights = raceLights(race);
+  // The tunnels' area lights: a w × h rectangle in the light frame's x–z plane, shining down (−y) —
+  // the race files' frames keep y vertical and sit the light under the tunnel roof. (lights.ts's
+  // comment says x–y and −z; no renderer draws area lights yet to settle it. Kept as before.)
+  lights
+    .filter((l): l is AreaLight => l.kind === 'area')
+    .forEach((light, i) => {
+      const [w, h] = light.size;
+      const frame = mat4.clone(light.frame as unknown as mat4);
+      // quad() lies in z = 0 facing +z: turn it to face −y, then size it and place it with the frame.
+      const local = mat4.fromRotation(mat4.create(), Math.PI / 2, [1, 0, 0]);
+      mat4.scale(local, local, [w / 2, h / 2, 1]);
+      const mesh = transformMesh(quad(), mat4.multiply(mat4.create(), frame, local));
+      const radiance = light.color.map((c) => c * light.intensity * lighting.areaLightRadiance) as Rgb;
+      objects.push({
+        mesh: { ...mesh, name: light.name },
+        material: material(light.name, { kind: 'diffuse', albedo: [0.8, 0.8, 0.8], emission: radiance }),
+      });
+    });
+  if (car) {
+    const paint = carMaterials();
+    objects.push(...carObjects(race, shared(paint.body), shared(paint.wheel)));
+  }
+  const sun = lights.find((l): l is DirectionalLight => l.kind === 'directional');
   return {
     objects,
     materials,
-    sun: raceSun(race),
+    sun: sun ? traceSun(sun) : null,
     sky: raceSky(race),
-    lamps: race.lamps.map(
-      (lamp): PointLight => ({ position: lampLightPosition(lamp), intensity: [...lighting.lampIntensity] }),
-    ),
+    lamps: lights
+      .filter((l): l is ScenePointLight => l.kind === 'point')
+      .map(
+        (lamp): PointLight => ({
+          position: [...lamp.position],
+          intensity: lamp.color.map((c) => c * lamp.intensity * lighting.lampIntensity) as Rgb,
+        }),
+      ),
     cameras: raceCameras(race),
   };
 }
 
-/** The sun from the race's weather: its direction, dimmed near the horizon and by the clouds. */
-function raceSun(race: Race): SunLight | null {
-  const [x, y, z] = race.environment.weather.sunLightDirection;
+/** The shared sun as the tracer's disc; none below the horizon. */
+function traceSun(sun: DirectionalLight): SunLight | null {
+  const [x, y, z] = sun.direction;
   if (y <= 0) return null;
-  // Lower sun: longer path through the air, redder and weaker light (a simple stand-in for ch. 7's model).
-  const elevation = Math.asin(Math.min(1, y));
-  const redden = Math.max(0, 1 - elevation / (Math.PI / 4));
-  const strength = lighting.sunIrradiance * (1 - 0.6 * race.environment.weather.cloudDensity);
+  const length = Math.hypot(x, y, z);
   return {
-    direction: [x, y, z],
-    irradiance: [strength, strength * (1 - 0.15 * redden), strength * (1 - 0.35 * redden)],
+    direction: [x / length, y / length, z / length],
+    irradiance: sun.color.map((c) => c * sun.intensity * lighting.sunIrradiance) as Rgb,
     angularRadius: lighting.sunAngularRadius,
   };
 }
