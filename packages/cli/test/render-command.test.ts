@@ -61,14 +61,38 @@ describe('nvmc render', () => {
   it.each([
     [['--scene', 'cornell'], '-o OUT is required (OUT ending in .png or .pfm)'],
     [['-o', 'x.png'], 'give exactly one of --race FILE and --scene cornell'],
-    [['--scene', 'box', '-o', 'x.png'], '--scene must be one of cornell, got "box"'],
+    [['--scene', 'box', '-o', 'x.png'], '--scene must be one of cornell, cornell-glass, got "box"'],
     [
       ['--scene', 'cornell', '--spp', '0', '-o', 'x.png'],
       '--spp must be an integer from 1 to 65536, got "0"',
     ],
     [
-      ['--scene', 'cornell', '--method', 'radiosity', '-o', 'x.png'],
-      '--method must be one of path, whitted, got "radiosity"',
+      ['--scene', 'cornell', '--method', 'radiance', '-o', 'x.png'],
+      '--method must be one of path, whitted, photons, radiosity, got "radiance"',
+    ],
+    [
+      ['--scene', 'cornell', '--method', 'radiosity', '--solver', 'newton', '-o', 'x.png'],
+      '--solver must be one of jacobi, gauss-seidel, shooting, got "newton"',
+    ],
+    [
+      ['--scene', 'cornell', '--method', 'radiosity', '--form-factors', 'exact', '-o', 'x.png'],
+      '--form-factors must be one of mc, hemicube, got "exact"',
+    ],
+    [
+      ['--scene', 'cornell', '--method', 'radiosity', '--max-patch-area', 'none', '-o', 'x.png'],
+      '--max-patch-area must be a positive number (m²), got "none"',
+    ],
+    [
+      ['--scene', 'cornell', '--radiosity-out', 'r.json', '-o', 'x.png'],
+      '--radiosity-out FILE.json needs --method radiosity',
+    ],
+    [
+      ['--scene', 'cornell', '--method', 'radiosity', '--radiosity-out', 'r.txt', '-o', 'x.png'],
+      '--radiosity-out r.txt: FILE must end in .json',
+    ],
+    [
+      ['--scene', 'cornell', '--method', 'photons', '--photons', '0', '-o', 'x.png'],
+      '--photons must be an integer from 1 to 100000000, got "0"',
     ],
     [['--scene', 'cornell', '-o', 'x.jpg'], '-o x.jpg: OUT must end in .png or .pfm'],
     [
@@ -81,6 +105,60 @@ describe('nvmc render', () => {
     ],
   ])('refuses %j: %s', async (args, message) => {
     await expect(render(args)).rejects.toThrow(new UsageError(message));
+  });
+
+  it('renders radiosity with the residual of every iteration on stderr and writes the vertex colours', async () => {
+    const file = join(work, 'radiosity.png');
+    const data = join(work, 'radiosity.json');
+    const args = [
+      '--scene',
+      'cornell',
+      '--method',
+      'radiosity',
+      '--solver',
+      'jacobi',
+      '--max-patch-area',
+      '0.02',
+    ];
+    expect(
+      await render([...args, '--width', '12', '--threads', '1', '--radiosity-out', data, '-o', file]),
+    ).toBe(0);
+    expect(PNG.sync.read(readFileSync(file)).width).toBe(12);
+    const iterations = [
+      ...output.stderr.matchAll(/radiosity: jacobi iteration (\d+), residual ([\d.e+-]+)/g),
+    ];
+    expect(iterations.length).toBeGreaterThan(3);
+    expect(iterations.map((m) => Number(m[1]))).toEqual(iterations.map((_, k) => k + 1));
+    expect(Number(iterations.at(-1)?.[2])).toBeLessThan(Number(iterations[0][2]));
+    expect(output.stderr).toMatch(
+      /radiosity: \d+ patches \(largest area 0.02 m²\), mc form factors: .* converged/,
+    );
+    const exported = JSON.parse(readFileSync(data, 'utf8'));
+    expect(exported).toMatchObject({ format: 'nvmc-radiosity', version: 1 });
+    expect(exported.positions.length).toBe(exported.vertexCount * 3);
+    expect(exported.radiance.length).toBe(exported.vertexCount * 3);
+    expect(exported.indices.length).toBe(exported.triangleCount * 3);
+  });
+
+  it('renders photons (caustic map + path tracing) of the glass-sphere Cornell box, the same bytes twice', async () => {
+    const a = join(work, 'photons-a.pfm');
+    const b = join(work, 'photons-b.pfm');
+    const args = [
+      '--scene',
+      'cornell-glass',
+      '--method',
+      'photons',
+      '--photons',
+      '2000',
+      '--spp',
+      '1',
+      '--width',
+      '6',
+    ];
+    expect(await render([...args, '--threads', '1', '-o', a])).toBe(0);
+    expect(output.stderr).toMatch(/photons: 2000 traced from the lights, \d+ caustic photons stored/);
+    expect(await render([...args, '--threads', '1', '-o', b])).toBe(0);
+    expect(readFileSync(a).equals(readFileSync(b))).toBe(true);
   });
 
   it('reports an unreadable race file as the other commands do, exit code 1', async () => {

@@ -50,4 +50,21 @@ describe('rendering on worker threads', () => {
     },
     hang,
   );
+
+  it.each([
+    ['radiosity', ['--scene', 'cornell', '--method', 'radiosity', '--max-patch-area', '0.02']],
+    ['photons', ['--scene', 'cornell-glass', '--method', 'photons', '--photons', '3000']],
+  ])(
+    'nvmc render --method %s on 2 threads (the solution or photon map handed to the workers) writes the bytes of 1',
+    async (name, method) => {
+      const args = [...method, '--spp', '2', '--width', '36', '--height', '33', '--seed', '4'];
+      const one = join(work, `${name}-one.pfm`);
+      const two = join(work, `${name}-two.pfm`);
+      expect(await render([...args, '--threads', '1', '-o', one])).toBe(0);
+      expect(await render([...args, '--threads', '2', '-o', two])).toBe(0);
+      expect(output.stderr).toMatch(/render: 100% \(4\/4 tiles\)/);
+      expect(readFileSync(two).equals(readFileSync(one))).toBe(true);
+    },
+    hang,
+  );
 });
