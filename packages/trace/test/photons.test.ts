@@ -149,4 +149,54 @@ describe('caustic photons', () => {
       expect(Math.abs((a[c] - b[c]) / ((0.5 / Math.PI) * expected[c]) - 1)).toBeLessThan(0.1);
     }
   });
+
+  it('with an area light, the caustic comes from the map alone: the path tracer drops its own diffuse–mirror–light paths', () => {
+    // A 0.2 m square light at (1, 1, 0) facing the mirror (−x), black behind; its image is a square
+    // at (−1, 1, 0) facing +x. The floor at p = (0.5, 0, 0) gets both: the light directly (by light
+    // sampling) and its image (the caustic, from the map).
+    const side = 0.1;
+    const light = quadMesh(
+      [
+        [1, 1 - side, -side],
+        [1, 1 - side, side],
+        [1, 1 + side, side],
+        [1, 1 + side, -side],
+      ],
+      'light',
+    );
+    const radiance: Rgb = [4, 2, 1];
+    const lit = buildTraceScene({
+      objects: [
+        { mesh: floor(0, 5), material: 0 },
+        { mesh: mirrorWall, material: 1 },
+        { mesh: light, material: 2 },
+      ],
+      materials: [...materials, { kind: 'diffuse', albedo: [0, 0, 0], emission: radiance }],
+    });
+    expect(lit.faceNormals[4 * 3]).toBe(-1);
+    const photonMap = tracePhotons(lit, { photons: 200_000, seed: 2 });
+    // Depth 2: p, the mirror, then the light (the path the map replaces) or the floor again (whose
+    // light, diffuse–mirror–diffuse, is not a caustic at p and is left out of the analytic value).
+    const tracer = new PathTracer(lit, { maxDepth: 2, caustics: { map: photonMap, k: 200, maxRadius: 0.5 } });
+    const p = [0.5, 0, 0];
+    // A small square light seen from p at horizontal distance dx, height 1: E ≈ L·A·cos·cos/r².
+    const irradiance = (dx: number) => {
+      const r2 = dx * dx + 1;
+      return radiance.map((L) => (L * (2 * side) ** 2 * (dx / Math.sqrt(r2)) * (1 / Math.sqrt(r2))) / r2);
+    };
+    const direct = irradiance(0.5);
+    const caustic = irradiance(1.5);
+    const E = direct.map((d, c) => d + caustic[c]);
+    const ray = new Ray([p[0], 1, p[2]], [0, -1, 0]);
+    const random = new RandomStream();
+    const sum = [0, 0, 0];
+    const samples = 20_000;
+    for (let s = 0; s < samples; s++) {
+      random.reset(6, 0, s);
+      const L = tracer.radiance(ray, random, [0, 0, 0]);
+      for (let c = 0; c < 3; c++) sum[c] += L[c] / samples;
+    }
+    // The caustic is a third of the total: counted twice (map and paths) the sum would be 30 % more.
+    for (let c = 0; c < 3; c++) expect(Math.abs(sum[c] / ((0.5 / Math.PI) * E[c]) - 1)).toBeLessThan(0.1);
+  });
 });
