@@ -39,7 +39,8 @@ describe('race scene', () => {
     const sun = lights.find((l) => l.kind === 'directional');
     if (!sun || !description.sun) throw new Error('the city race has a sun');
     const length = Math.hypot(...sun.direction);
-    description.sun.direction.forEach((d, a) => expect(d).toBeCloseTo(sun.direction[a] / length, 12));
+    for (let a = 0; a < 3; a++)
+      expect(description.sun.direction[a]).toBeCloseTo(sun.direction[a] / length, 12);
     const ratio = description.sun.irradiance.map((e, c) => e / sun.color[c]);
     expect(ratio[1]).toBeCloseTo(ratio[0], 12);
     expect(ratio[2]).toBeCloseTo(ratio[0], 12);

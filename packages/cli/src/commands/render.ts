@@ -33,11 +33,14 @@ import { integerOption } from './sim';
 import { issueLines, loadRaceFile } from './validate';
 
 /**
- * `nvmc render [--race FILE | --scene cornell] [--camera NAME] [--method path|whitted] [--spp N]
- * [--width W --height H] [--threads N] [--seed S] [--sampler S] [--accelerator A] [--exposure EV] -o OUT`:
- * ray-traces the race scene (or the built-in Cornell box) on the CPU with `@nvmc/trace` (book chapter
- * 11), on N worker threads (default: the available cores; 1 renders in this thread), the same bytes
- * for any N. OUT ending in .png is tone-mapped sRGB, .pfm linear float RGB. Progress goes to stderr.
+ * `nvmc render [--race FILE | --scene cornell|cornell-glass] [--camera NAME]
+ * [--method path|whitted|photons|radiosity] [--spp N] [--width W --height H] [--threads N] [--seed S]
+ * [--sampler S] [--accelerator A] [--exposure EV] [--photons N] [--solver jacobi|gauss-seidel|shooting]
+ * [--form-factors mc|hemicube] [--max-patch-area A] [--radiosity-out FILE.json] -o OUT`: ray-traces the
+ * race scene (or a built-in Cornell box) on the CPU with `@nvmc/trace` (book chapter 11), on N worker
+ * threads (default: the available cores; 1 renders in this thread), the same bytes for any N. The
+ * photon map and the radiosity solution are computed here once, before the threads start, and sent to
+ * them. OUT ending in .png is tone-mapped sRGB, .pfm linear float RGB. Progress goes to stderr.
  */
 
 export const builtInScenes = ['cornell', 'cornell-glass'] as const;

@@ -86,21 +86,19 @@ export function raceScene(race: Race, { car = true }: RaceSceneOptions = {}): Sc
   // The tunnels' area lights: a w × h rectangle in the light frame's x–z plane, shining down (−y) —
   // the race files' frames keep y vertical and sit the light under the tunnel roof. (lights.ts's
   // comment says x–y and −z; no renderer draws area lights yet to settle it. Kept as before.)
-  lights
-    .filter((l): l is AreaLight => l.kind === 'area')
-    .forEach((light, i) => {
-      const [w, h] = light.size;
-      const frame = mat4.clone(light.frame as unknown as mat4);
-      // quad() lies in z = 0 facing +z: turn it to face −y, then size it and place it with the frame.
-      const local = mat4.fromRotation(mat4.create(), Math.PI / 2, [1, 0, 0]);
-      mat4.scale(local, local, [w / 2, h / 2, 1]);
-      const mesh = transformMesh(quad(), mat4.multiply(mat4.create(), frame, local));
-      const radiance = light.color.map((c) => c * light.intensity * lighting.areaLightRadiance) as Rgb;
-      objects.push({
-        mesh: { ...mesh, name: light.name },
-        material: material(light.name, { kind: 'diffuse', albedo: [0.8, 0.8, 0.8], emission: radiance }),
-      });
+  for (const light of lights.filter((l): l is AreaLight => l.kind === 'area')) {
+    const [w, h] = light.size;
+    const frame = mat4.clone(light.frame as unknown as mat4);
+    // quad() lies in z = 0 facing +z: turn it to face −y, then size it and place it with the frame.
+    const local = mat4.fromRotation(mat4.create(), Math.PI / 2, [1, 0, 0]);
+    mat4.scale(local, local, [w / 2, h / 2, 1]);
+    const mesh = transformMesh(quad(), mat4.multiply(mat4.create(), frame, local));
+    const radiance = light.color.map((c) => c * light.intensity * lighting.areaLightRadiance) as Rgb;
+    objects.push({
+      mesh: { ...mesh, name: light.name },
+      material: material(light.name, { kind: 'diffuse', albedo: [0.8, 0.8, 0.8], emission: radiance }),
     });
+  }
   if (car) {
     const paint = carMaterials();
     objects.push(...carObjects(race, shared(paint.body), shared(paint.wheel)));
