@@ -23,3 +23,5 @@ export * from './race/track';
 export * from './race/trees';
 export * from './race/tunnels';
 export * from './tangents';
+export * from './model/car-model';
+export * from './model/model';
