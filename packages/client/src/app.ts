@@ -42,6 +42,8 @@ export interface ClientAppOptions {
   clearColor?: readonly [number, number, number];
   /** With the `frameGraph` setting on, told the frame's passes (one line each) whenever they change. */
   onFrameGraph?: ((lines: string[]) => void) | null;
+  /** The `?car=` model asked for and why it did not load (null: none asked for, or it loaded). */
+  carRequest?: { requested: string | null; error: string | null };
 }
 
 /** Time the cameras are given to settle after a jump of the clock (setTime): long enough for every follow. */
@@ -79,7 +81,13 @@ export class ClientApp implements TestHookSource {
   private dirty = true;
 
   constructor(options: ClientAppOptions) {
-    this.options = { clearColor: [0.114, 0.129, 0.153], tools: null, onFrameGraph: null, ...options };
+    this.options = {
+      clearColor: [0.114, 0.129, 0.153],
+      tools: null,
+      onFrameGraph: null,
+      carRequest: { requested: null, error: null },
+      ...options,
+    };
     this.session = options.session;
     this.session.setPaused(options.paused);
     this.race = options.session.race;
@@ -212,6 +220,12 @@ export class ClientApp implements TestHookSource {
       frames: this.frameCount,
       settings: this.settings,
       render: this.renderFigures(),
+      carModel: {
+        source: this.options.cars.model.source,
+        ...this.options.carRequest,
+        bodyPieces: this.options.cars.model.body.length,
+        wheels: this.options.cars.model.wheels.length,
+      },
     };
   }
 

@@ -50,6 +50,17 @@ export interface ClientState {
   settings: Settings;
   /** What the renderer did in the last frame. */
   render: RenderFigures;
+  /**
+   * The car model drawn for every car (the app only): where it came from, the `?car=` address asked for
+   * and why it did not load (null when it did, or none was asked for), its pieces.
+   */
+  carModel?: {
+    source: string;
+    requested: string | null;
+    error: string | null;
+    bodyPieces: number;
+    wheels: number;
+  };
 }
 
 /** The part of `state()` that comes from the session alone (the app and the book clients both report it). */

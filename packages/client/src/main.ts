@@ -3,6 +3,7 @@ import { ClientApp } from './app';
 import { runBookClient } from './book-clients/run-book-client';
 import { createBookCameras } from './cameras/book-cameras';
 import { CameraRig } from './cameras/camera-rig';
+import { chooseCar } from './car/choose-car';
 import { GLContext, NoWebGL2Error } from './gl/context';
 import { ShaderError } from './gl/program';
 import { readGamepad } from './input/gamepad';
@@ -22,6 +23,7 @@ import type { Settings } from './settings/settings';
 import { SettingsPanel } from './settings/settings-panel';
 import { readSettings, writeSettingsTo } from './settings/url-settings';
 import { installTestHook, type TestHookSource } from './test-hook';
+import { showCarWarning } from './ui/car-warning';
 import { ChapterCard } from './ui/chapter-card';
 import { ClientTools } from './ui/client-tools';
 import { type ClientErrorKind, showErrorOverlay } from './ui/error-overlay';
@@ -168,6 +170,14 @@ async function start(log: LogPanel): Promise<TestHookSource> {
     }
   }
 
+  // The car every car of the race wears: ?car=URL's model, or the built-in one (with a banner saying why).
+  const car = await chooseCar(params.car, window.location.href, (line) => log.log(line));
+  if (car.error !== null) {
+    log.log(car.error, 'error');
+    if (car.requested !== null) showCarWarning(document, car.error);
+  }
+  log.log(`car: ${car.model.source}`);
+
   const keyboard = new Keyboard(window, {
     onKey: (code, down, control) => log.log(`key ${down ? 'down' : 'up'}: ${code} (${control})`),
   });
@@ -241,7 +251,8 @@ async function start(log: LogPanel): Promise<TestHookSource> {
     session,
     input,
     raceItems: raceDrawItems(context, session.race),
-    cars: new CarDrawItems(context),
+    cars: new CarDrawItems(context, car.model),
+    carRequest: { requested: car.requested, error: car.error },
     cameras,
     settings,
     onFrameGraph: (lines) => {

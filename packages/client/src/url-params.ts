@@ -39,6 +39,11 @@ export interface ClientParams {
    * (`?client=chapter2-triangle`; book-clients/index.ts lists the names). Null: the app.
    */
   client: BookClientName | null;
+  /**
+   * A car model to drive instead of the built-in one (`?car=URL`): a glTF 2.0 file (.glb or .gltf) or
+   * an OBJ (.obj, with the .mtl its `mtllib` names), fetched relative to the page. Null: the built-in car.
+   */
+  car: string | null;
 }
 
 export const defaultParams: Readonly<ClientParams> = {
@@ -54,6 +59,7 @@ export const defaultParams: Readonly<ClientParams> = {
   room: 0,
   netsim: null,
   client: null,
+  car: null,
 };
 
 /** Most bots a local race takes (as LocalSession). */
@@ -158,6 +164,12 @@ export function parseClientParams(search: string): ParamsResult {
       errors.push(
         `url: ?client=${JSON.stringify(client)} is not a book client; the names are: ${bookClientNames.join(', ')}`,
       );
+  }
+
+  const car = query.get('car');
+  if (car !== null) {
+    if (car.trim() !== '' && !/\s/.test(car)) params.car = car;
+    else errors.push(`url: ?car=${JSON.stringify(car)} is not the address of a .glb, .gltf or .obj file`);
   }
 
   return errors.length > 0 ? { ok: false, errors } : { ok: true, params };

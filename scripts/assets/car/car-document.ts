@@ -1,4 +1,4 @@
-import { type Document as GltfDocument, Document, type Material as GltfMaterial } from '@gltf-transform/core';
+import { Document, type Document as GltfDocument, type Material as GltfMaterial } from '@gltf-transform/core';
 import { KHRMaterialsEmissiveStrength } from '@gltf-transform/extensions';
 import type { Mesh } from '@nvmc/scene';
 import { bodyParts, type CarPart, wheelHubs, wheelParts } from './car-shape';
@@ -28,7 +28,7 @@ const looks: Record<string, MaterialLook> = {
     emissiveStrength: 4,
   },
   tailLight: {
-    baseColor: [0.75, 0.02, 0.02, 1],
+    baseColor: [0.95, 0.1, 0.06, 1],
     roughness: 0.2,
     metalness: 0,
     emissive: [1, 0.05, 0.03],
@@ -81,7 +81,8 @@ export function carDocument(): GltfDocument {
   scene.addChild(root);
   root.addChild(document.createNode('body').setMesh(meshOf('body', bodyParts())));
   const wheel = meshOf('wheel', wheelParts());
-  for (const { name, hub } of wheelHubs) root.addChild(document.createNode(name).setTranslation(hub).setMesh(wheel));
+  for (const { name, hub } of wheelHubs)
+    root.addChild(document.createNode(name).setTranslation(hub).setMesh(wheel));
   document.getRoot().setDefaultScene(scene);
   return document;
 }

@@ -57,13 +57,17 @@ function bodyBottom(z: number): number {
 /** Half-width: wider over the wheels (the wings), narrower at the doors and towards the ends. */
 const bodyHalfWidth = (z: number): number => {
   const wing = (axle: number) => 0.035 * Math.exp(-(((z - axle) / 0.45) ** 2));
-  return keyCurve([
-    [-halfLength, 0.8],
-    [-1.6, 0.85],
-    [0, 0.835],
-    [1.6, 0.84],
-    [halfLength, 0.74],
-  ])(z) + wing(frontAxle) + wing(rearAxle);
+  return (
+    keyCurve([
+      [-halfLength, 0.8],
+      [-1.6, 0.85],
+      [0, 0.835],
+      [1.6, 0.84],
+      [halfLength, 0.74],
+    ])(z) +
+    wing(frontAxle) +
+    wing(rearAxle)
+  );
 };
 /** Pinches the ends shut: 1 in the middle, falling to 0 at the nose and the tail (a superellipse in plan). */
 const endPinch = (z: number): number => Math.max(0, 1 - Math.abs(z / halfLength) ** 5) ** (1 / 5);
@@ -120,7 +124,12 @@ function isRoof(u: number, v: number): boolean {
 }
 
 /** A mesh moved by translation, scale (a unit sphere to an ellipsoid) and an optional rotation about x. */
-function placed(mesh: Mesh, at: [number, number, number], scale: [number, number, number], name: string): Mesh {
+function placed(
+  mesh: Mesh,
+  at: [number, number, number],
+  scale: [number, number, number],
+  name: string,
+): Mesh {
   const m = mat4.fromTranslation(mat4.create(), at);
   mat4.scale(m, m, scale);
   return { ...transformMesh(mesh, m), name };
@@ -164,7 +173,7 @@ export function bodyParts(): CarPart[] {
   const lamps = (y: number, z: number, x: number, size: [number, number, number], name: string) =>
     mergeMeshes([placed(sphere, [x, y, z], size, name), placed(sphere, [-x, y, z], size, name)], name);
   const headlights = lamps(0.56, 1.98, 0.5, [0.17, 0.06, 0.14], 'headlights');
-  const tailLights = lamps(0.8, -2.1, 0.55, [0.2, 0.045, 0.08], 'tailLights');
+  const tailLights = lamps(0.77, -2.06, 0.5, [0.2, 0.05, 0.08], 'tailLights');
   const grilleTurn = mat4.fromTranslation(mat4.create(), [0, 0.36, 2.12]);
   mat4.rotateY(grilleTurn, grilleTurn, Math.PI / 2);
   const grille = { ...transformMesh(tube(0.03, 0.9, 'grille'), grilleTurn), name: 'grille' };
@@ -178,6 +187,8 @@ export function bodyParts(): CarPart[] {
   // A dark splitter under the nose and a diffuser under the tail: the trim colour.
   const splitter = placed(sphere, [0, 0.2, 1.75], [0.72, 0.04, 0.4], 'splitter');
   const diffuser = placed(sphere, [0, 0.25, -1.95], [0.7, 0.05, 0.22], 'diffuser');
+  // A black panel across the tail the lamps sit on, so they show on any paint (red on red included).
+  const tailPanel = placed(sphere, [0, 0.76, -2.02], [0.74, 0.075, 0.1], 'tailPanel');
   return [
     { mesh: { ...body, name: 'body' }, material: 'paint' },
     { mesh: roof, material: 'paint' },
@@ -185,7 +196,7 @@ export function bodyParts(): CarPart[] {
     { mesh: headlights, material: 'headlight' },
     { mesh: tailLights, material: 'tailLight' },
     { mesh: mergeMeshes([grille, exhausts, mirrors], 'chrome'), material: 'chrome' },
-    { mesh: mergeMeshes([splitter, diffuser], 'trim'), material: 'trim' },
+    { mesh: mergeMeshes([splitter, diffuser, tailPanel], 'trim'), material: 'trim' },
   ];
 }
 

@@ -1,6 +1,8 @@
-import { aabb, type CarMaterials, carMaterials, type Mesh, carParts as sceneCarParts } from '@nvmc/scene';
+import { aabb, type CarModel, type Mesh } from '@nvmc/scene';
 import { mat4, type ReadonlyMat4 } from 'gl-matrix';
 import type { GLContext } from '../gl/context';
+import { boxCarModel } from './box-car';
+import { carPaints, isPaint, paintIndex } from './car-paint';
 import type { Box6, DrawItem } from './frame';
 import { uploadMesh } from './gpu-mesh';
 import { MatrixStack } from './math/matrix-stack';
@@ -29,6 +31,8 @@ const halfTurn = mat4.fromYRotation(mat4.create(), Math.PI);
 export interface CarMatrixOptions {
   /** Spin and steer the wheels (§4.4.2 "Hierarchies of Frames"); off, they stay fixed to the body. */
   animateWheels: boolean;
+  /** Which wheels steer, by hub; the first two (the front ones) when not given. */
+  steers?: readonly boolean[];
 }
 
 /**
@@ -41,7 +45,7 @@ export function carPartMatrices(
   stack: MatrixStack,
   pose: CarPose,
   hubs: WheelHubs,
-  { animateWheels }: CarMatrixOptions,
+  { animateWheels, steers }: CarMatrixOptions,
   body: mat4,
   wheels: readonly mat4[],
 ): void {
@@ -53,8 +57,8 @@ export function carPartMatrices(
     stack.push();
     stack.translate(hub);
     if (animateWheels) {
-      // Front wheels (the first two) steer about the vertical, then every wheel rolls about its axle (x).
-      if (i < 2) stack.rotate(pose.steerAngle, [0, 1, 0]);
+      // Front wheels steer about the vertical, then every wheel rolls about its axle (x).
+      if (steers ? steers[i] : i < 2) stack.rotate(pose.steerAngle, [0, 1, 0]);
       stack.rotate(pose.wheelSpin, [1, 0, 0]);
     }
     mat4.copy(wheels[i], stack.top);
@@ -69,83 +73,136 @@ export function meshBox(mesh: Mesh): Box6 {
   return [min[0], min[1], min[2], max[0], max[1], max[2]];
 }
 
-/** A car to draw, and whether it is the player's (drawn in its own colour). */
+/** A car to draw: its id picks its paint (`car-paint.ts`); the player's own car is left out of the
+ * driver's view, where the cockpit stands for it. */
 export interface PlacedCar extends CarPose {
+  id: number;
   player: boolean;
 }
 
-type MovingItem = DrawItem & { instances: Float32Array[] };
+/** A car item: its instances this frame, taken from a pool of matrices kept from frame to frame. */
+type MovingItem = DrawItem & { instances: Float32Array[]; pool: Float32Array[] };
+
+function append(item: MovingItem, matrix: mat4): void {
+  const at = item.instances.length;
+  if (!item.pool[at]) item.pool[at] = new Float32Array(16);
+  item.pool[at].set(matrix);
+  item.instances.push(item.pool[at]);
+}
+
+/** The items of one owner (the player's car, or the other cars): each body piece, each paint, each wheel. */
+interface OwnerItems {
+  /** Body pieces that are not paint, drawn once per car. */
+  body: MovingItem[];
+  /** The paint pieces, one item per paint of `carPaints` (its instances are the cars wearing it). */
+  paints: MovingItem[][];
+  /** Per wheel of the model: the items of the pieces it shares (the first wheel with the same meshes). */
+  wheels: MovingItem[][];
+}
 
 /**
- * Every car of the session as three instanced draw items: the player's body, the other cars' bodies
- * (one copy each, in the rivals' colour) and the wheels (four per car), placed each frame by
- * `carPartMatrices`.
+ * Every car of the session as instanced draw items built from one car model (`@nvmc/scene`'s
+ * `CarModel`: the built-in glTF car, a `?car=` model, or the box car of chapter 4 when neither
+ * loads): a body piece per material, the paint once per colour, the wheels' pieces (four copies per
+ * car with the built-in car), placed each frame by `carPartMatrices`. The player's car has items of
+ * its own, so the driver's view can leave it out.
  */
 export class CarDrawItems {
-  readonly body: MovingItem;
-  readonly rivalBody: MovingItem;
-  readonly wheel: MovingItem;
+  readonly model: CarModel;
   readonly hubs: WheelHubs;
+  readonly steers: readonly boolean[];
+  private readonly player: OwnerItems;
+  private readonly others: OwnerItems;
+  private readonly all: MovingItem[];
   private readonly stack = new MatrixStack();
+  private readonly body = mat4.create();
+  private readonly wheelMatrices: mat4[];
 
-  /** Wheels' edges: lighter than the black tyre, so the spokes of the book's figures show. */
-  static readonly wheelEdges = [0.4, 0.4, 0.4] as const;
-
-  constructor(context: GLContext, materials: CarMaterials = carMaterials()) {
-    const parts = sceneCarParts();
-    this.hubs = parts.wheelOffsets;
-    const uploadPart = (mesh: Mesh) => uploadMesh(context, mesh.name ?? 'car', mesh);
-    this.body = {
-      mesh: uploadPart(parts.body),
+  constructor(context: GLContext, model: CarModel = boxCarModel()) {
+    this.model = model;
+    this.hubs = model.wheels.map((w) => w.hub);
+    this.steers = model.wheels.map((w) => w.steers);
+    this.wheelMatrices = model.wheels.map(() => mat4.create());
+    // Uploaded once, shared by the player's items and the others' (each view keeps its own instances).
+    const uploads = new Map<string, ReturnType<typeof uploadMesh>>();
+    const upload = (key: string, mesh: Mesh) => {
+      let gpu = uploads.get(key);
+      if (!gpu) {
+        // No wireframe: the edges of a smooth model would cover it.
+        gpu = uploadMesh(context, `car.${key}`, mesh, false);
+        uploads.set(key, gpu);
+      }
+      return gpu;
+    };
+    const item = (
+      key: string,
+      mesh: Mesh,
+      material: DrawItem['material'],
+      playerCar: boolean,
+    ): MovingItem => ({
+      mesh: upload(key, mesh),
       instances: [],
-      material: materials.body,
-      edgeColor: edgeShade(materials.body.baseColor),
-      localBounds: meshBox(parts.body),
+      pool: [],
+      material,
+      edgeColor: edgeShade(material.baseColor),
+      localBounds: meshBox(mesh),
       dynamic: true,
       group: 'cars',
-    };
-    // The same mesh as the player's body: each view keeps instance data per item, so they never mix.
-    this.rivalBody = {
-      ...this.body,
-      instances: [],
-      material: materials.rivalBody,
-      edgeColor: edgeShade(materials.rivalBody.baseColor),
-    };
-    this.wheel = {
-      mesh: uploadPart(parts.wheel),
-      instances: [],
-      material: materials.wheel,
-      edgeColor: CarDrawItems.wheelEdges,
-      localBounds: meshBox(parts.wheel),
-      dynamic: true,
-      group: 'cars',
-    };
+      playerCar,
+    });
+    const owner = (playerCar: boolean): OwnerItems => ({
+      body: model.body
+        .filter((piece) => !isPaint(piece.material.name))
+        .map((piece) => item(piece.key, piece.mesh, piece.material, playerCar)),
+      paints: carPaints.map((paint, p) =>
+        model.body
+          .filter((piece) => isPaint(piece.material.name))
+          .map((piece) =>
+            item(
+              piece.key,
+              piece.mesh,
+              paint === 'model'
+                ? piece.material
+                : { ...piece.material, name: `${piece.material.name}.${p}`, baseColor: paint },
+              playerCar,
+            ),
+          ),
+      ),
+      wheels: model.wheels.map((wheel, w) =>
+        wheel.sharesPiecesWith === w
+          ? wheel.pieces.map((piece) => item(piece.key, piece.mesh, piece.material, playerCar))
+          : [],
+      ),
+    });
+    this.player = owner(true);
+    this.others = owner(false);
+    const flat = (o: OwnerItems) => [...o.body, ...o.paints.flat(), ...o.wheels.flat()];
+    this.all = [...flat(this.player), ...flat(this.others)];
   }
 
   /** The draw items, for the culler. */
   get items(): DrawItem[] {
-    return [this.body, this.rivalBody, this.wheel];
+    return this.all;
   }
 
   /** Places every car's body and wheels for this frame. */
   place(cars: readonly PlacedCar[], options: CarMatrixOptions): void {
-    const wheelsPerCar = this.hubs.length;
-    const players = cars.filter((car) => car.player).length;
-    resize(this.body.instances, players);
-    resize(this.rivalBody.instances, cars.length - players);
-    resize(this.wheel.instances, cars.length * wheelsPerCar);
-    let player = 0;
-    let rival = 0;
-    cars.forEach((car, c) => {
-      const wheels = this.wheel.instances.slice(c * wheelsPerCar, (c + 1) * wheelsPerCar);
-      const body = car.player ? this.body.instances[player++] : this.rivalBody.instances[rival++];
-      carPartMatrices(this.stack, car, this.hubs, options, body, wheels);
-    });
+    for (const item of this.all) item.instances.length = 0;
+    for (const car of cars) {
+      const items = car.player ? this.player : this.others;
+      carPartMatrices(
+        this.stack,
+        car,
+        this.hubs,
+        { steers: this.steers, ...options },
+        this.body,
+        this.wheelMatrices,
+      );
+      for (const item of items.body) append(item, this.body);
+      for (const item of items.paints[paintIndex(car.id)]) append(item, this.body);
+      this.model.wheels.forEach((wheel, w) => {
+        for (const item of items.wheels[wheel.sharesPiecesWith]) append(item, this.wheelMatrices[w]);
+      });
+    }
   }
-}
-
-/** Grows or shrinks a list of matrices to `count`, keeping the matrices it already has. */
-function resize(matrices: Float32Array[], count: number): void {
-  while (matrices.length < count) matrices.push(new Float32Array(16));
-  matrices.length = count;
 }

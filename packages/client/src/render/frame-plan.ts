@@ -82,6 +82,16 @@ function isTreeOrLamp(item: DrawItem): boolean {
 }
 
 /**
+ * What the camera's view draws: every item, less the trees and lamps when they are switched off, less
+ * the player's own car in the driver's view (the eye is inside it: its body would hide the road).
+ */
+function viewIncludes(settings: Settings, cameraName: string): ((item: DrawItem) => boolean) | undefined {
+  const driver = cameraName === 'driver';
+  if (settings.treesAndLamps && !driver) return undefined;
+  return (item) => (settings.treesAndLamps || !isTreeOrLamp(item)) && !(driver && item.playerCar === true);
+}
+
+/**
  * The views of the frame: the camera's, culled as the settings say, with the cockpit's stencil mask
  * when it is the driver's. (Later: the sun for shadow maps, the rear mirror, cube-map faces.)
  */
@@ -93,7 +103,7 @@ export function frameViews(settings: Settings, cameraName: string, camera: Camer
       camera,
       frustumCulling: settings.frustumCulling,
       instancing: settings.instancing,
-      include: settings.treesAndLamps ? undefined : (item) => !isTreeOrLamp(item),
+      include: viewIncludes(settings, cameraName),
       options: { cockpitMask: showsCockpit(settings, cameraName) },
     },
   ];

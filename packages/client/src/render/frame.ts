@@ -36,6 +36,9 @@ export interface DrawItem {
   /** Which group of the scene it belongs to, for the settings that switch groups off (chapter 3's trees
    * and lamps). */
   group?: 'scenery' | 'treesAndLamps' | 'cars';
+  /** Part of the player's own car: the driver's view, from inside it, leaves it out (the cockpit stands
+   * for it, book client 5.0). */
+  playerCar?: boolean;
   /**
    * How many times the usual polygon offset pushes this item back: the ground shares the road's
    * plane, so it is pushed back further and the road always wins the depth test.

@@ -27,7 +27,9 @@ export function gltfIO(): PlatformIO {
 
 /** True when the bytes are a GLB container (its magic is "glTF"). */
 export function isGlb(bytes: Uint8Array): boolean {
-  return bytes.length >= 4 && bytes[0] === 0x67 && bytes[1] === 0x6c && bytes[2] === 0x54 && bytes[3] === 0x46;
+  return (
+    bytes.length >= 4 && bytes[0] === 0x67 && bytes[1] === 0x6c && bytes[2] === 0x54 && bytes[3] === 0x46
+  );
 }
 
 /**
@@ -89,11 +91,15 @@ export function modelFromDocument(document: Document, source: string): Model {
       .map((primitive, p) => ({ primitive, p }))
       .filter(({ primitive }) => primitive.getMode() === Primitive.Mode.TRIANGLES);
     if (primitives.length === 0 && mesh.listPrimitives().length > 0)
-      throw new Error(where(`mesh "${meshName}" has no triangles (only points or lines, which are not drawn)`));
+      throw new Error(
+        where(`mesh "${meshName}" has no triangles (only points or lines, which are not drawn)`),
+      );
     return {
       name: meshName,
       primitives: primitives.map(({ primitive, p }) => ({
-        mesh: readPrimitive(primitive, `${meshName}.${p}`, (what) => where(`mesh "${meshName}" primitive ${p} ${what}`)),
+        mesh: readPrimitive(primitive, `${meshName}.${p}`, (what) =>
+          where(`mesh "${meshName}" primitive ${p} ${what}`),
+        ),
         material: materialIndex(primitive.getMaterial()),
       })),
     };
@@ -108,7 +114,8 @@ export function modelFromDocument(document: Document, source: string): Model {
     }
     const camera = node.getCamera();
     const matrix = Float32Array.from(node.getMatrix());
-    if (!matrix.every(Number.isFinite)) throw new Error(where(`node ${n} "${node.getName()}" has a matrix that is not finite`));
+    if (!matrix.every(Number.isFinite))
+      throw new Error(where(`node ${n} "${node.getName()}" has a matrix that is not finite`));
     return {
       name: node.getName() || `node ${n}`,
       matrix,
@@ -150,7 +157,8 @@ export function modelFromDocument(document: Document, source: string): Model {
 
 function readMaterial(m: GltfMaterial, i: number): Material {
   const [r, g, b] = m.getBaseColorFactor();
-  const strength = m.getExtension<EmissiveStrength>('KHR_materials_emissive_strength')?.getEmissiveStrength() ?? 1;
+  const strength =
+    m.getExtension<EmissiveStrength>('KHR_materials_emissive_strength')?.getEmissiveStrength() ?? 1;
   const [er, eg, eb] = m.getEmissiveFactor();
   const textures: Record<string, string> = {};
   const texture = (role: string, t: ReturnType<GltfMaterial['getBaseColorTexture']>) => {
@@ -206,7 +214,8 @@ function readPrimitive(primitive: Primitive, name: string, fail: (what: string) 
   const indices = indexAccessor?.getArray() ?? Uint32Array.from({ length: count }, (_, i) => i);
   if (indices.length % 3 !== 0) throw new Error(fail(`has ${indices.length} indices, not a multiple of 3`));
   for (let i = 0; i < indices.length; i++)
-    if (!(indices[i] < count)) throw new Error(fail(`index ${i} is ${indices[i]}, past its ${count} vertices`));
+    if (!(indices[i] < count))
+      throw new Error(fail(`index ${i} is ${indices[i]}, past its ${count} vertices`));
   mesh.indices = indexArray(indices, count);
   return mesh;
 }
@@ -232,6 +241,7 @@ function floats(
   if (count !== undefined && accessor.getCount() !== count)
     throw new Error(fail(`${attribute} has ${accessor.getCount()} values for ${count} vertices`));
   for (let i = 0; i < out.length; i++)
-    if (!Number.isFinite(out[i])) throw new Error(fail(`${attribute} value ${Math.floor(i / size)} is not finite`));
+    if (!Number.isFinite(out[i]))
+      throw new Error(fail(`${attribute} value ${Math.floor(i / size)} is not finite`));
   return out;
 }

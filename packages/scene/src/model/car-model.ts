@@ -102,7 +102,8 @@ export function carModelFromModel(model: Model, box: CarBox): CarModel {
   const turned = turn ? mergeAabbs(all.map((p) => aabb(transformMesh(p.mesh, fit).positions))) : raw;
   const length = turned.max[2] - turned.min[2];
   const width = turned.max[0] - turned.min[0];
-  if (!(length > 0 && width > 0)) throw new Error(`model: ${model.source}: is flat (its box has no length or width)`);
+  if (!(length > 0 && width > 0))
+    throw new Error(`model: ${model.source}: is flat (its box has no length or width)`);
   const scale = Math.min(box.length / length, box.width / width);
   const centre = [(turned.min[0] + turned.max[0]) / 2, turned.min[1], (turned.min[2] + turned.max[2]) / 2];
   const move = mat4.fromScaling(mat4.create(), [scale, scale, scale]);

@@ -71,7 +71,9 @@ export function worldMatrices(model: Model): Float32Array[] {
   const world: Float32Array[] = new Array(model.nodes.length);
   const visit = (index: number, parent: Float32Array | null, path: number[]) => {
     if (path.includes(index))
-      throw new Error(`model: ${model.source}: node ${index} "${model.nodes[index].name}" is its own ancestor`);
+      throw new Error(
+        `model: ${model.source}: node ${index} "${model.nodes[index].name}" is its own ancestor`,
+      );
     const local = model.nodes[index].matrix;
     world[index] = parent ? multiply(parent, local) : local.slice();
     for (const child of model.nodes[index].children) visit(child, world[index], [...path, index]);

@@ -1,8 +1,8 @@
 import { MTLLoader, OBJLoader } from '@loaders.gl/obj';
 import type { Material } from '../materials';
 import { indexArray, type Mesh } from '../mesh';
-import { computeNormals } from '../normals';
 import type { Model } from '../model/model';
+import { computeNormals } from '../normals';
 
 const identity = [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1];
 
@@ -27,7 +27,9 @@ export function readObj(text: string, source: string, mtlText?: string): Model {
   const positions = Float32Array.from(position.value as ArrayLike<number>);
   for (let i = 0; i < positions.length; i++)
     if (!Number.isFinite(positions[i]))
-      throw new Error(where(`vertex ${Math.floor(i / 3)} of the faces has a coordinate that is not a number`));
+      throw new Error(
+        where(`vertex ${Math.floor(i / 3)} of the faces has a coordinate that is not a number`),
+      );
   const count = positions.length / 3;
   let mesh: Mesh = {
     name: 'obj',
@@ -70,7 +72,9 @@ export function readObj(text: string, source: string, mtlText?: string): Model {
   }
   return {
     source,
-    nodes: [{ name: 'obj', matrix: Float32Array.from(identity), children: [], mesh: 0, light: null, camera: null }],
+    nodes: [
+      { name: 'obj', matrix: Float32Array.from(identity), children: [], mesh: 0, light: null, camera: null },
+    ],
     roots: [0],
     meshes: [{ name: 'obj', primitives: [{ mesh, material: 0 }] }],
     materials: [material],

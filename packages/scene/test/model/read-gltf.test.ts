@@ -105,7 +105,9 @@ describe('readGltf: a broken file', () => {
 
   it('rejects a GLB cut short, naming the file', async () => {
     const bytes = carBytes();
-    await expect(readGltf(bytes.subarray(0, 2000), 'short.glb')).rejects.toThrow(/^model: short\.glb: not a glTF 2\.0 file: /);
+    await expect(readGltf(bytes.subarray(0, 2000), 'short.glb')).rejects.toThrow(
+      /^model: short\.glb: not a glTF 2\.0 file: /,
+    );
   });
 
   it('rejects a primitive with an index past its vertices, naming the mesh and primitive', async () => {
