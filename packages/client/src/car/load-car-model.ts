@@ -3,6 +3,7 @@ import { type CarModel, carModelFromModel, type Model } from '@nvmc/scene';
 
 /**
  * Fetches a car model (glTF 2.0: .glb or .gltf; Wavefront OBJ: .obj with the .mtl its `mtllib` names)
+ * (a `data:` address says which by its type, `model/obj`, `model/gltf-binary` or `model/gltf+json`)
  * and fits it into the physics car's box (`carModelFromModel`). The readers (gltf-transform,
  * loaders.gl) come in their own chunk, fetched with the first model, so the page's start stays small.
  * A failure is an error naming the address and what went wrong (`car: cars/x.glb: HTTP 404`).
@@ -13,7 +14,7 @@ export async function loadCarModel(url: string, baseUrl: string): Promise<CarMod
   const bytes = await fetchBytes(url, address);
   let model: Model;
   try {
-    if (/\.obj$/i.test(new URL(address).pathname)) {
+    if (/\.obj$/i.test(new URL(address).pathname) || /^data:model\/obj[;,]/i.test(address)) {
       const text = new TextDecoder().decode(bytes);
       const library = /^mtllib\s+(.+?)\s*$/m.exec(text)?.[1];
       const mtl = library

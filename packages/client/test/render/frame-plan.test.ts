@@ -1,6 +1,6 @@
 import { mat4 } from 'gl-matrix';
 import { describe, expect, it } from 'vitest';
-import type { Pass } from '../../src/render/frame';
+import type { DrawItem, Pass } from '../../src/render/frame';
 import { framePasses, frameViews, type PassLookup } from '../../src/render/frame-plan';
 import { presetSettings } from '../../src/settings/presets';
 
@@ -51,5 +51,18 @@ describe('the frame as passes chosen by the settings', () => {
       camera,
     );
     expect(view).toMatchObject({ name: 'camera', frustumCulling: false, instancing: false });
+  });
+
+  it("leaves the player's own car out of the driver's view only (the eye is inside it)", () => {
+    const item = (playerCar: boolean, group: DrawItem['group']) => ({ playerCar, group }) as DrawItem;
+    const own = item(true, 'cars');
+    const rival = item(false, 'cars');
+    const lamp = item(false, 'treesAndLamps');
+    const five = presetSettings('5');
+    const driver = frameViews(five, 'driver', camera)[0].include!;
+    expect([own, rival, lamp].map(driver)).toEqual([false, true, true]);
+    expect(frameViews(five, 'chase', camera)[0].include).toBeUndefined();
+    const noTrees = frameViews({ ...five, treesAndLamps: false }, 'driver', camera)[0].include!;
+    expect([own, rival, lamp].map(noTrees)).toEqual([false, true, false]);
   });
 });
