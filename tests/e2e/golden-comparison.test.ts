@@ -119,9 +119,12 @@ function pixelOf(viewProjection: number[], point: readonly number[], width: numb
 
 /**
  * Groups smaller than this may pass: a tree far down the road is a few pixels, below any budget that
- * still holds rasterisation noise. Cars, lamp posts and near trees are all larger.
+ * still holds rasterisation noise. Cars, lamp posts and near trees are larger, but for the bots of the
+ * city's small top view: the glTF car, rounded at its ends, covers 8 to 10 pixels there (2 rows of the
+ * 400-pixel view), where the window budget holds 8, so only the larger ones can be caught there;
+ * chapter 3's top view, where each bot covers some 20, catches every one.
  */
-const smallestObjectPixels = 12;
+const smallestObjectPixels = 9;
 
 describe('the golden comparison fails a regression it should see', () => {
   for (const view of goldenViews) {

@@ -56,21 +56,21 @@ function bodyBottom(z: number): number {
 }
 /** Half-width: wider over the wheels (the wings), narrower at the doors and towards the ends. */
 const bodyHalfWidth = (z: number): number => {
-  const wing = (axle: number) => 0.035 * Math.exp(-(((z - axle) / 0.45) ** 2));
+  const wing = (axle: number) => 0.03 * Math.exp(-(((z - axle) / 0.45) ** 2));
   return (
     keyCurve([
-      [-halfLength, 0.8],
-      [-1.6, 0.85],
-      [0, 0.835],
-      [1.6, 0.84],
-      [halfLength, 0.74],
+      [-halfLength, 0.82],
+      [-1.6, 0.87],
+      [0, 0.86],
+      [1.6, 0.87],
+      [halfLength, 0.78],
     ])(z) +
     wing(frontAxle) +
     wing(rearAxle)
   );
 };
 /** Pinches the ends shut: 1 in the middle, falling to 0 at the nose and the tail (a superellipse in plan). */
-const endPinch = (z: number): number => Math.max(0, 1 - Math.abs(z / halfLength) ** 5) ** (1 / 5);
+const endPinch = (z: number): number => Math.max(0, 1 - Math.abs(z / halfLength) ** 7) ** (1 / 7);
 
 function bodySurface(u: number, v: number): [number, number, number] {
   const z = -halfLength + v * carLength;

@@ -45,7 +45,7 @@ export interface GoldenTolerance {
  * The goldens' tolerance. SwiftShader draws the same bytes for the same frame on every run (each
  * golden test draws its view twice and the two must be identical), so this leaves room only for the
  * few pixels a compiler or Chromium update may round differently — not for a missing object: the
- * smallest car of the top views covers 15 pixels, the chase view's lamp post a few hundred.
+ * cars of chapter 3's top view cover some 20 pixels (those of the small city top view 8 to 10), the chase view's lamp post a few hundred.
  */
 export const goldenTolerance: GoldenTolerance = {
   threshold: 0.025,
