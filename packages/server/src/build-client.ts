@@ -13,6 +13,8 @@ export const clientSourcePaths = [
   'packages/client/public',
   'packages/scene/src',
   'packages/core/src',
+  // The built-in car (assets/cars/nvmc-car.glb) is bundled as a file of the build.
+  'assets/cars',
 ];
 
 /** The newest file under `paths` (files or folders; missing ones are skipped), or null when none. */
