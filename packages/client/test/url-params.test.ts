@@ -23,7 +23,18 @@ describe('client URL parameters', () => {
       room: 0,
       netsim: null,
       client: null,
+      car: null,
     });
+  });
+
+  it('takes ?car= as the address of a model, and refuses an empty or spaced one', () => {
+    const parsed = parseClientParams('?car=cars%2Fmine.glb');
+    expect(parsed.ok && parsed.params.car).toBe('cars/mine.glb');
+    expect(parseClientParams('?car=')).toEqual({
+      ok: false,
+      errors: ['url: ?car="" is not the address of a .glb, .gltf or .obj file'],
+    });
+    expect(parseClientParams('?car=my%20car.obj').ok).toBe(false);
   });
 
   it('lists every client file of book-clients/ in book-clients/index.ts, by its file name', () => {
