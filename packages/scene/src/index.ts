@@ -5,6 +5,8 @@ export * from './lights';
 export * from './materials';
 export * from './mesh';
 export * from './mesh-builder';
+export * from './model/car-model';
+export * from './model/model';
 export * from './normals';
 export * from './polygon/ear-clipping';
 export * from './primitives/cone';
