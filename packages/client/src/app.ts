@@ -1,4 +1,5 @@
-import type { Race } from '@nvmc/core';
+import type { Race, Vec3 } from '@nvmc/core';
+import { carHeadlights, type SpotLight } from '@nvmc/scene';
 import type { CameraRig } from './cameras/camera-rig';
 import type { GLContext } from './gl/context';
 import type { PlayerInput } from './input/player-input';
@@ -7,6 +8,7 @@ import { nearFarFromBoxes } from './render/culling/near-far';
 import type { CameraMatrices, DrawItem, Pass } from './render/frame';
 import { describeFrame } from './render/frame-description';
 import { framePasses, frameViews, type PassRegistry } from './render/frame-plan';
+import { FrameLightBuilder, type FrameLights, headlightsOn } from './render/lighting/frame-lights';
 import type { Renderer } from './render/renderer';
 import { SceneCuller } from './render/scene-culler';
 import type { Session } from './session/session';
@@ -57,6 +59,9 @@ export class ClientApp implements TestHookSource {
   private race: Race;
   private session: Session;
   private culler: SceneCuller;
+  private lightBuilder: FrameLightBuilder;
+  private readonly headlights: SpotLight[];
+  private lastLights: FrameLights | null = null;
   private currentSettings: Settings;
   private lastCamera: CameraMatrices | null = null;
   private readonly figures: RenderFigures = {
@@ -71,6 +76,7 @@ export class ClientApp implements TestHookSource {
     programs: [],
     inspectorDrawCalls: 0,
     inspectorCaption: null,
+    lights: { directional: [], point: [], spot: [], area: [] },
   };
   /** The frame graph last described by `onFrameGraph` (its lines); null while the frame graph is off. */
   private describedPasses: string | null = null;
@@ -85,6 +91,9 @@ export class ClientApp implements TestHookSource {
     this.race = options.session.race;
     this.currentSettings = { ...options.settings };
     this.culler = new SceneCuller([...options.raceItems, ...options.cars.items]);
+    this.lightBuilder = new FrameLightBuilder(this.race);
+    const box = options.cars.body.localBounds;
+    this.headlights = carHeadlights({ min: box.slice(0, 3) as Vec3, max: box.slice(3, 6) as Vec3 });
     options.cameras.select(this.currentSettings.camera, { immediately: true });
     // A restored context starts blank: draw again even when paused.
     options.context.onRestored(() => {
@@ -105,6 +114,7 @@ export class ClientApp implements TestHookSource {
    */
   replaceSession(session: Session, scene?: { raceItems: readonly DrawItem[]; cameras: CameraRig }): void {
     this.session = session;
+    if (session.race !== this.race) this.lightBuilder = new FrameLightBuilder(session.race);
     this.race = session.race;
     if (scene) {
       this.options.raceItems = scene.raceItems;
@@ -153,6 +163,11 @@ export class ClientApp implements TestHookSource {
     this.dirty = true;
   }
 
+  /** True when the headlights shone in the last frame (the F key switches them to the other state). */
+  headlightsShining(): boolean {
+    return this.lastLights !== null && headlightsOn(this.currentSettings, this.lastLights.night);
+  }
+
   /** Starts the animation loop; resolves once the first frame is on the canvas. */
   start(): Promise<void> {
     return new Promise((firstFrame, failed) => {
@@ -192,6 +207,12 @@ export class ClientApp implements TestHookSource {
       targets: this.figures.targets.map((t) => ({ ...t, formats: [...t.formats] })),
       views: this.figures.views.map((v) => ({ ...v })),
       programs: [...this.figures.programs],
+      lights: {
+        directional: this.figures.lights.directional.map((l) => ({ ...l })),
+        point: this.figures.lights.point.map((l) => ({ ...l })),
+        spot: this.figures.lights.spot.map((l) => ({ ...l })),
+        area: this.figures.lights.area.map((l) => ({ ...l })),
+      },
     };
   }
 
@@ -274,6 +295,14 @@ export class ClientApp implements TestHookSource {
       this.session.cars().map((car) => ({ ...car, player: car.id === playerId })),
       { animateWheels: settings.carHierarchy },
     );
+    const lit = settings.lighting && settings.scene === 'race';
+    const lights = lit
+      ? this.lightBuilder.build(settings, camera.view, {
+          bodies: [...cars.body.instances, ...cars.rivalBody.instances],
+          headlights: this.headlights,
+        })
+      : null;
+    this.lastLights = lights;
     const passes: Pass[] = framePasses(this.options.passes.get, settings, cameraName);
     if (this.options.tools) passes.push(this.options.tools.inspector);
     renderer.render(
@@ -282,6 +311,7 @@ export class ClientApp implements TestHookSource {
         height,
         settings,
         clearColor: this.options.clearColor,
+        lights,
         views: frameViews(settings, cameraName, camera),
         culler: settings.scene === 'race' ? this.culler : null,
       },
@@ -302,6 +332,7 @@ export class ClientApp implements TestHookSource {
       programs: figures.programs,
       inspectorDrawCalls: figures.toolDrawCalls,
       inspectorCaption: this.options.tools?.inspector.caption ?? null,
+      lights: lights ? lights.list : { directional: [], point: [], spot: [], area: [] },
     });
     this.lastCamera = camera;
     this.frameCount++;

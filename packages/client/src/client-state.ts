@@ -1,5 +1,6 @@
 // What the client reports of itself (`window.nvmc.state()`), apart from the test hook that serves it.
 import type { BBox, CarInput, NetStatsFigures, RaceStatus, Vec3 } from '@nvmc/core';
+import type { AreaLight, DirectionalLight, PointLight, SpotLight } from '@nvmc/scene';
 import type { TargetFigures } from './render/frame-resources';
 import type { ViewFigures } from './render/views';
 import type { Session, SessionKind } from './session/session';
@@ -91,6 +92,16 @@ export function sessionState(
 
 /** The renderer's figures of one frame (the HUD shows them; tests check them). */
 export interface RenderFigures {
+  /**
+   * The lights in the last frame's light list, world space, before any per-tile culling (chapter 6):
+   * the sun or the moon, every lit lamp, the headlights that shine, the area lights; empty when unlit.
+   */
+  lights: {
+    directional: DirectionalLight[];
+    point: PointLight[];
+    spot: SpotLight[];
+    area: AreaLight[];
+  };
   drawCalls: number;
   triangles: number;
   /** Scene objects (each tree, lamp, car body, wheel…) drawn and skipped by frustum culling. */

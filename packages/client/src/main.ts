@@ -25,6 +25,7 @@ import { installTestHook, type TestHookSource } from './test-hook';
 import { ChapterCard } from './ui/chapter-card';
 import { ClientTools } from './ui/client-tools';
 import { type ClientErrorKind, showErrorOverlay } from './ui/error-overlay';
+import { isClientKey } from './ui/hotkeys';
 import { fillHudFigures } from './ui/hud-figures';
 import { InspectorCaption } from './ui/inspector-caption';
 import { LogPanel } from './ui/log-panel';
@@ -287,6 +288,12 @@ async function start(log: LogPanel): Promise<TestHookSource> {
     history.replaceState(null, '', query ? `?${query}` : window.location.pathname);
   }
   listenForCameraInput(canvas, app, cameraKeys);
+  // F switches the headlights (book 6.7.5 Spotlights; `auto` turns them on at night): the panel and the
+  // URL follow.
+  window.addEventListener('keydown', (event) => {
+    if (event.code !== 'KeyF' || !isClientKey(event) || !app.settings.lighting) return;
+    applySettings({ ...app.settings, headlights: app.headlightsShining() ? 'off' : 'on' });
+  });
   await app.start();
   log.log('first frame drawn; drive with W/A/S/D or the arrow keys');
   element<HTMLCanvasElement>('nvmc-canvas').focus();

@@ -1,6 +1,7 @@
 // @nvmc/scene: geometry shared by the client and the ray tracer. Pure TypeScript: no DOM, no GL.
 
 export * from './bounds';
+export * from './brdf';
 export * from './lights';
 export * from './materials';
 export * from './mesh';

@@ -22,27 +22,36 @@ export interface PointLight {
   range: number;
 }
 
-/** A headlight: a point lighting a cone (chapter 6, "Light sources": spotlights). */
+/**
+ * A headlight: a point lighting a cone (book 6.7.5 Spotlights): intensity I_0 (cos α)^f along a
+ * direction α from the axis (eq. 6.41), nothing past the cut-off angle β.
+ */
 export interface SpotLight {
   kind: 'spot';
   name: string;
   position: Vec3;
   /** Unit vector along the cone's axis. */
   direction: Vec3;
-  /** Half-angle of the cone, radians, and where the light starts to fade (inner half-angle). */
+  /** The cut-off β: half-angle of the cone, radians. */
   cutoff: number;
-  innerCutoff: number;
+  /** The fall-off exponent f. */
+  exponent: number;
   color: Vec3;
   intensity: number;
   range: number;
 }
 
-/** A rectangle giving off light on one side (the race's area lights; chapter 11, radiosity). */
+/**
+ * A rectangle giving off light on one side (the race's area lights, book chapter 6: area lights; chapter
+ * 11, radiosity). As the book's client 6.2 draws it: the rectangle lies in its frame's x–z plane, from
+ * −size to +size along x and z, and shines towards its frame's −y (down, in the tunnels).
+ */
 export interface AreaLight {
   kind: 'area';
   name: string;
-  /** 4×4 column-major matrix placing the rectangle: its x and y span it, −z is where it shines. */
+  /** 4×4 column-major matrix placing the rectangle (axes then origin). */
   frame: readonly number[];
+  /** Half-extents along the frame's x and z. */
   size: readonly [number, number];
   color: Vec3;
   intensity: number;
@@ -87,25 +96,51 @@ export function raceLights(race: Race): Light[] {
 }
 
 /**
- * A car's two headlights in its model space (forward +z, left +x, as `carParts` builds it), from the
- * front of its body's box: the renderer carries them with the car's frame.
+ * The headlights of the book's client 6.2, in the car frame of the book (front −z): positions (∓0.6,
+ * 0.5, −1.9), axes normalize(−0.2, 0.2, −1) and normalize(0, 0.2, −1), cut-off cos β = 0.2, fall-off
+ * exponent 8 (docs/chapters.md; ../shared/book/chapters-6-11.md 6.F).
+ */
+export const bookHeadlights = {
+  positions: [
+    [-0.6, 0.5, -1.9],
+    [0.6, 0.5, -1.9],
+  ] as const,
+  directions: [
+    [-0.2, 0.2, -1],
+    [0, 0.2, -1],
+  ] as const,
+  cosCutoff: 0.2,
+  exponent: 8,
+};
+
+/**
+ * A car's two headlights in its model space (forward +z, left +x, as `carParts` builds it): the book's
+ * positions, axes, cut-off and fall-off turned half a turn (the book's car faces −z), moved with the
+ * front of the body's box (the book's lamps stand 0.2 m behind the front of its 4.2 m car) and kept
+ * inside its width. The renderer carries them with the car's frame.
  */
 export function carHeadlights(bodyBox: { min: Vec3; max: Vec3 }): SpotLight[] {
   const { min, max } = bodyBox;
   const halfWidth = (max[0] - min[0]) / 2;
-  const y = min[1] + 0.45 * (max[1] - min[1]);
-  const down = Math.sin((3 * Math.PI) / 180);
-  const direction: Vec3 = [0, -down, Math.cos((3 * Math.PI) / 180)];
   const centre = (min[0] + max[0]) / 2;
-  return [1, -1].map((side) => ({
-    kind: 'spot',
-    name: side > 0 ? 'headlight.left' : 'headlight.right',
-    position: [centre + side * 0.7 * halfWidth, y, max[2]],
-    direction,
-    cutoff: (25 * Math.PI) / 180,
-    innerCutoff: (15 * Math.PI) / 180,
-    color: [1, 0.97, 0.9],
-    intensity: 2,
-    range: 60,
-  }));
+  return bookHeadlights.positions.map((bookPosition, i) => {
+    const [dx, dy, dz] = bookHeadlights.directions[i];
+    const length = Math.hypot(dx, dy, dz);
+    const x = -bookPosition[0];
+    return {
+      kind: 'spot',
+      name: x > 0 ? 'headlight.left' : 'headlight.right',
+      position: [
+        centre + Math.sign(x) * Math.min(Math.abs(x), 0.8 * halfWidth),
+        bookPosition[1],
+        max[2] - 0.2,
+      ],
+      direction: [-dx / length, dy / length, -dz / length],
+      cutoff: Math.acos(bookHeadlights.cosCutoff),
+      exponent: bookHeadlights.exponent,
+      color: [1, 0.93, 0.8],
+      intensity: 45,
+      range: 60,
+    };
+  });
 }

@@ -9,8 +9,13 @@ type Rgb = readonly [number, number, number];
  */
 export interface Material {
   name: string;
-  /** Linear RGB in [0, 1]. */
+  /** RGB in [0, 1], in `baseColorSpace`. */
   baseColor: Rgb;
+  /**
+   * `linear` (glTF's factors, the default) or `srgb`: a colour picked by eye to be shown as it is (the
+   * race's and the built-in car's colours, which chapters 3–5 draw unlit), which lighting decodes first.
+   */
+  baseColorSpace?: 'linear' | 'srgb';
   /** 0 mirror-smooth … 1 fully rough. */
   roughness: number;
   /** 0 dielectric … 1 metal. */
@@ -33,6 +38,7 @@ function material(
   return {
     name,
     baseColor,
+    baseColorSpace: 'srgb',
     roughness: 0.8,
     metalness: 0,
     specular: 0.5,

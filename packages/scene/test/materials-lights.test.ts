@@ -40,14 +40,21 @@ describe('materials and lights as plain data, built from the race and the car', 
     expect(lights.filter((l) => l.kind === 'area')).toHaveLength(race.areaLights.length);
   });
 
-  it("puts the headlights at the front of the car's body, left and right, shining forward", () => {
+  it("puts the headlights where the book's client 6.2 does, turned to the car facing +z", () => {
     const box = aabb(carParts().body.positions);
     const [left, right] = carHeadlights(box);
-    expect(left.position[2]).toBe(box.max[2]);
-    expect(left.position[0]).toBeGreaterThan(0);
-    expect(right.position[0]).toBeCloseTo(-left.position[0], 9);
-    expect(left.direction[2]).toBeGreaterThan(0.99);
-    expect(Math.hypot(...left.direction)).toBeCloseTo(1, 12);
-    expect(left.innerCutoff).toBeLessThan(left.cutoff);
+    // The book's (∓0.6, 0.5, −1.9) in a car facing −z, 0.2 m behind the front of its body.
+    expect(left.position).toEqual([0.6, 0.5, box.max[2] - 0.2]);
+    expect(right.position).toEqual([-0.6, 0.5, box.max[2] - 0.2]);
+    // normalize(−0.2, 0.2, −1) and normalize(0, 0.2, −1), turned half a turn.
+    const k = 1 / Math.hypot(0.2, 0.2, 1);
+    expect(left.direction.map((v) => +v.toFixed(12))).toEqual(
+      [0.2 * k, 0.2 * k, k].map((v) => +v.toFixed(12)),
+    );
+    expect(right.direction[0]).toBeCloseTo(0, 12);
+    expect(Math.hypot(...right.direction)).toBeCloseTo(1, 12);
+    // The book compares cos α with cutOff = 0.2 and raises it to the fall-off 8.
+    expect(Math.cos(left.cutoff)).toBeCloseTo(0.2, 12);
+    expect(left.exponent).toBe(8);
   });
 });

@@ -120,6 +120,7 @@ function bookClientState(page: BookClientPage, frames: number): ClientState {
       programs: [],
       inspectorDrawCalls: 0,
       inspectorCaption: null,
+      lights: { directional: [], point: [], spot: [], area: [] },
     },
   };
 }

@@ -4,6 +4,8 @@ import type { CameraMatrices, DrawItem, Pass } from './frame';
 import { CockpitMaskPass } from './passes/cockpit-mask-pass';
 import { CockpitPass } from './passes/cockpit-pass';
 import { FlatPass } from './passes/flat-pass';
+import { LitPass } from './passes/lit-pass';
+import { ToneMapPass } from './passes/tone-map-pass';
 import { TrianglePass } from './passes/triangle-pass';
 import { WireframePass } from './passes/wireframe-pass';
 import type { ViewDefinition } from './views';
@@ -13,6 +15,8 @@ const passFactories = {
   triangle: (context: GLContext) => new TrianglePass(context),
   cockpitMask: (context: GLContext) => new CockpitMaskPass(context),
   flat: () => new FlatPass(),
+  lit: (context: GLContext) => new LitPass(context),
+  toneMap: () => new ToneMapPass(),
   wireframe: () => new WireframePass(),
   cockpit: (context: GLContext) => new CockpitPass(context),
 };
@@ -60,6 +64,9 @@ export function showsCockpit(settings: Settings, cameraName: string): boolean {
  *   chapter 2          the triangle alone;
  *   chapters 3–4       the filled scene, then its wireframe (chapter 5, "The depth buffer");
  *   driver's view (5)  the cockpit's stencil mask first, the scene, the cockpit itself last;
+ *   chapter 6          the lit scene into a half-float target, tone mapped onto the screen (its depth
+ *                      copied along), then the wireframe and the cockpit (its mask after the scene:
+ *                      the lit scene has its own depth and stencil);
  *
  * then the renderer presents the screen on the canvas. Later chapters add lines here: shadow maps
  * before the scene (§8.2 "Shadow Mapping"), the sky (§7.7.3), the rear mirror (§7.6), reflections
@@ -69,6 +76,13 @@ export function framePasses(passes: PassLookup, settings: Settings, cameraName: 
   if (settings.scene === 'triangle') return [passes('triangle')];
   const cockpit = showsCockpit(settings, cameraName);
   const list: Pass[] = [];
+  if (settings.lighting) {
+    list.push(passes('lit'), passes('toneMap'));
+    if (cockpit) list.push(passes('cockpitMask'));
+    if (settings.wireframe) list.push(passes('wireframe'));
+    if (cockpit) list.push(passes('cockpit'));
+    return list;
+  }
   if (cockpit) list.push(passes('cockpitMask'));
   list.push(passes('flat'));
   if (settings.wireframe) list.push(passes('wireframe'));

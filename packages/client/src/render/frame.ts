@@ -6,6 +6,7 @@ import type { TargetRef, ViewRef } from './frame-graph';
 import type { TargetDescription } from './frame-resources';
 import type { FullScreenTriangle } from './full-screen-triangle';
 import type { GpuMesh, MeshArrays } from './gpu-mesh';
+import type { FrameLights } from './lighting/frame-lights';
 import type { ProgramCache } from './program-cache';
 import type { View } from './views';
 
@@ -64,6 +65,8 @@ export interface FrameSetup {
   clearColor: readonly [number, number, number];
   /** Names of the views this frame defines (the camera, later the sun, the mirror…). */
   viewNames: readonly string[];
+  /** The frame's lights in view space (chapter 6); null when the frame is not lit. */
+  lights: FrameLights | null;
 }
 
 /** What every pass's execute is given: the setup's figures plus the GL context, programs and helpers. */

@@ -22,7 +22,9 @@ export const screenTarget: TargetDescription = {
 };
 
 /** What one frame is drawn from (the app builds it each frame from the settings). */
-export interface FrameInput extends Omit<FrameSetup, 'viewNames'> {
+export interface FrameInput extends Omit<FrameSetup, 'viewNames' | 'lights'> {
+  /** The frame's lights (chapter 6); none when the frame is not lit. */
+  lights?: FrameSetup['lights'];
   /** The views this frame may draw, each culled once if a pass asks for it. */
   views: readonly ViewDefinition[];
   /** The scene's items and their BVH; null when the frame draws no scene (chapter 2). */
@@ -83,6 +85,7 @@ export class Renderer {
       settings: input.settings,
       clearColor: input.clearColor,
       viewNames: input.views.map((v) => v.name),
+      lights: input.lights ?? null,
     };
     state.resetCounters();
     this.views.begin(input.culler, input.views);

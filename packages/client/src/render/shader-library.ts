@@ -1,4 +1,6 @@
+import brdf from './shaders/brdf.glsl?raw';
 import faceNormal from './shaders/face-normal.glsl?raw';
+import lighting from './shaders/lighting.glsl?raw';
 import linearDepth from './shaders/linear-depth.glsl?raw';
 
 /**
@@ -7,7 +9,9 @@ import linearDepth from './shaders/linear-depth.glsl?raw';
  * lookups and tone mapping are written once.
  */
 export const shaderChunks: Readonly<Record<string, string>> = {
+  brdf,
   'face-normal': faceNormal,
+  lighting,
   'linear-depth': linearDepth,
 };
 

@@ -102,6 +102,28 @@ const chapter5: Omit<Preset, 'title' | 'bookClients' | 'values'> = {
   ],
 };
 
+const chapter6: Omit<Preset, 'title' | 'bookClients' | 'values'> = {
+  sections: [
+    'chapter 6: computing the surface normal (average, area- and angle-weighted, the crease angle) and the inverse transpose',
+    'chapter 6, light sources: the sun (client 6.0), the street lamps as point lights (6.1), 6.7.5 Spotlights: the headlights, the area lights of the tunnels (6.2)',
+    'chapter 6: the Phong illumination model, 6.9.2 shading techniques (flat, Gouraud, Phong; client 6.3)',
+    'chapter 6, advanced reflection models: Cook–Torrance, Oren–Nayar, Minnaert',
+  ],
+  sources: [
+    'packages/scene/src/normals.ts',
+    'packages/scene/src/lights.ts',
+    'packages/scene/src/brdf.ts',
+    `${client}/render/lighting/time-of-day.ts`,
+    `${client}/render/lighting/frame-lights.ts`,
+    `${client}/render/lighting/light-tiles.ts`,
+    `${client}/render/passes/lit-pass.ts`,
+    `${client}/render/passes/tone-map-pass.ts`,
+    `${client}/render/shaders/lighting.glsl`,
+    `${client}/render/shaders/brdf.glsl`,
+    `${client}/render/shaders/tone-map.frag.glsl`,
+  ],
+};
+
 export const presets: Readonly<Record<Chapter, Preset>> = {
   '2': {
     title: 'The first client: a triangle',
@@ -129,10 +151,24 @@ export const presets: Readonly<Record<Chapter, Preset>> = {
     ...chapter5,
     values: { camera: 'driver' },
   },
+  '6': {
+    title: 'Lighting and shading: the sun over the day, street lamps, headlights, reflection models',
+    bookClients:
+      '6.0 the sun; 6.1 the street lamps (all of them); 6.2 headlights and tunnel lights; 6.3 Phong ' +
+      'lighting; the Cook-Torrance client',
+    ...chapter6,
+    values: { wireframe: false },
+  },
   full: {
     title: 'Everything built so far',
     bookClients: 'all of the above',
-    sections: [...chapter2.sections, ...chapter3.sections, ...chapter4.sections, ...chapter5.sections],
+    sections: [
+      ...chapter2.sections,
+      ...chapter3.sections,
+      ...chapter4.sections,
+      ...chapter5.sections,
+      ...chapter6.sections,
+    ],
     sources: [`${client}/settings/presets.ts`, `${client}/render/frame-plan.ts`],
     values: {},
   },

@@ -20,7 +20,7 @@ import { cameraNames } from '../cameras/book-cameras';
  */
 
 /** The book's chapters that have a client, in order; 'full' is everything built so far. */
-export const chapters = ['2', '3', '4', '5', 'full'] as const;
+export const chapters = ['2', '3', '4', '5', '6', 'full'] as const;
 export type Chapter = (typeof chapters)[number];
 
 interface SettingCommon {
@@ -198,6 +198,86 @@ export const settingsSpec = {
     introducedIn: '3',
     default: true,
     before: true,
+  }),
+  lighting: toggle({
+    label: 'Lighting',
+    help: 'The sun, the street lamps, the headlights and the tunnel lights, linear into a half-float target, then tone mapped (book chapter 6, Lighting and Shading).',
+    introducedIn: '6',
+    default: true,
+    before: false,
+  }),
+  brdf: choice(['lambert', 'phong', 'blinn-phong', 'cook-torrance', 'oren-nayar', 'minnaert'] as const, {
+    label: 'Reflection model',
+    help: 'The BRDF every material is lit with, its parameters from the material (book chapter 6: the Phong model, Cook–Torrance, Oren–Nayar, Minnaert).',
+    introducedIn: '6',
+    default: 'cook-torrance',
+  }),
+  shading: choice(['flat', 'gouraud', 'phong'] as const, {
+    label: 'Shading',
+    help: 'One normal per face, lighting per vertex interpolated, or normals interpolated and lighting per pixel (book 6.9.2, shading techniques).',
+    introducedIn: '6',
+    default: 'phong',
+  }),
+  timeOfDay: range({
+    label: 'Time of day (h)',
+    help: "Moves the sun along its arc over the race, with its colour and the sky's; 21 is night (book chapter 6, light sources: the sun).",
+    introducedIn: '6',
+    default: 15,
+    min: 0,
+    max: 24,
+    step: 0.25,
+  }),
+  headlights: choice(['auto', 'on', 'off'] as const, {
+    label: 'Headlights',
+    help: "Two spotlights per car at the book's positions, cut-off and fall-off (book 6.7.5 Spotlights); auto turns them on at night, H switches.",
+    introducedIn: '6',
+    default: 'auto',
+  }),
+  streetLamps: toggle({
+    label: 'Street lamps',
+    help: 'Every lamp of the race a point light at its head, lighting the half space below it (book chapter 6, point lights; client 6.1).',
+    introducedIn: '6',
+    default: true,
+    before: false,
+  }),
+  attenuation: choice(['inverse-square', 'book'] as const, {
+    label: 'Attenuation',
+    help: "How a point light fades: 1/r² faded to zero at its range (6.37), or the book clients' colour/(0.03·π²·r²).",
+    introducedIn: '6',
+    default: 'inverse-square',
+  }),
+  areaLights: choice(['off', 'points'] as const, {
+    label: 'Area lights',
+    help: "The tunnels' area lights, each sampled by a 3×2 grid of point lights as the book's client 6.2 does (book chapter 6, area lights).",
+    introducedIn: '6',
+    default: 'points',
+  }),
+  lightCulling: choice(['tiles', 'none'] as const, {
+    label: 'Light culling',
+    help: 'Point lights binned per 16×16-pixel screen tile, each pixel looping over its tile only (tiled forward shading, not in the book); none loops over every light.',
+    introducedIn: '6',
+    default: 'tiles',
+  }),
+  toneMapping: choice(['none', 'reinhard', 'aces', 'agx'] as const, {
+    label: 'Tone mapping',
+    help: 'How the linear radiance is squeezed into the display range before sRGB encoding (not in the book).',
+    introducedIn: '6',
+    default: 'aces',
+  }),
+  exposure: range({
+    label: 'Exposure',
+    help: 'Scales the linear radiance before tone mapping (not in the book).',
+    introducedIn: '6',
+    default: 1,
+    min: 0.05,
+    max: 8,
+    step: 0.05,
+  }),
+  displaySpace: toggle({
+    label: "Book's display-space look",
+    help: "Lights and colours taken as display values with the book clients' light colours, no tone mapping and no sRGB encoding, as the book's clients draw.",
+    introducedIn: '6',
+    default: false,
   }),
   frameGraph: toggle({
     label: 'Frame graph',

@@ -1,0 +1,231 @@
+import type { Race, Vec3 } from '@nvmc/core';
+import {
+  type AreaLight,
+  type DirectionalLight,
+  type PointLight,
+  raceLights,
+  type SpotLight,
+} from '@nvmc/scene';
+import type { Settings } from '../../settings/settings';
+import { skyAtHour } from './time-of-day';
+
+/** Floats per point light in the light texture: 3 RGBA texels (see `lighting.glsl`). */
+export const floatsPerPointLight = 12;
+/** Spotlights evaluated per frame (uniform arrays): two per car, the player's first. */
+export const maxSpotLights = 16;
+
+/**
+ * The book clients' light colours and distance factors (../shared/book/chapters-6-11.md 6.E–6.G), for
+ * the display-space look: `lc = colour / (k · 3.14² · r²)` with k per kind. Our Lambert divides by π
+ * where the book's does not, so the display-space look multiplies every book colour by π.
+ */
+const book = {
+  sun: [0.6, 0.6, 0.4] as Vec3,
+  lamp: [0.3, 0.3, 0.2] as Vec3,
+  headlight: [0.4, 0.3, 0] as Vec3,
+  area: [0.5, 0.5, 0.5] as Vec3,
+  lampFactor: 0.03,
+  spotFactor: 0.009,
+  // Each of the six samples of an area light: 0.005 · 3 · 2.
+  areaSampleFactor: 0.005 * 6,
+};
+
+/** A street lamp gives off this intensity (its irradiance 1 m below is this many units). */
+const lampIntensity = 26;
+/** An area light's whole intensity, shared by its samples. */
+const areaIntensity = 22;
+
+/** The lights of one frame: world-space lists (the figures) and view-space arrays for the shaders. */
+export interface FrameLights {
+  /** The lights as the frame lists them, world space, before any culling. */
+  list: {
+    directional: DirectionalLight[];
+    point: PointLight[];
+    spot: SpotLight[];
+    area: AreaLight[];
+  };
+  /** Up to two directional lights (the sun, the moon) in view space: towards the light, irradiance. */
+  directional: { direction: Vec3; irradiance: Vec3 }[];
+  ambient: Vec3;
+  sky: Vec3;
+  night: number;
+  /** View-space point lights (lamps, area-light samples), `floatsPerPointLight` floats each. */
+  points: Float32Array;
+  pointCount: number;
+  /** View-space centre and range of each point light, 4 floats each (for binning). */
+  spheres: Float32Array;
+  /** View-space spotlights: position + range, axis + cos cut-off, colour·intensity + exponent. */
+  spots: { position: Float32Array; axis: Float32Array; color: Float32Array; count: number };
+  /** True when `attenuation=book`. */
+  bookAttenuation: boolean;
+}
+
+/** Where each car's headlights are: the body's model matrix (world, model facing +z) per car. */
+export interface CarLightsInput {
+  bodies: readonly Float32Array[];
+  /** The two headlights in the body's model space (`carHeadlights`). */
+  headlights: readonly SpotLight[];
+}
+
+function transformPoint(m: ArrayLike<number>, [x, y, z]: readonly number[]): Vec3 {
+  return [
+    m[0] * x + m[4] * y + m[8] * z + m[12],
+    m[1] * x + m[5] * y + m[9] * z + m[13],
+    m[2] * x + m[6] * y + m[10] * z + m[14],
+  ];
+}
+
+function transformDirection(m: ArrayLike<number>, [x, y, z]: readonly number[]): Vec3 {
+  const d: Vec3 = [
+    m[0] * x + m[4] * y + m[8] * z,
+    m[1] * x + m[5] * y + m[9] * z,
+    m[2] * x + m[6] * y + m[10] * z,
+  ];
+  const l = Math.hypot(...d) || 1;
+  return [d[0] / l, d[1] / l, d[2] / l];
+}
+
+const scale = (v: readonly number[], k: number): Vec3 => [v[0] * k, v[1] * k, v[2] * k];
+
+/** True when the headlights shine this frame: `on`, or `auto` after dusk. */
+export function headlightsOn(settings: Pick<Settings, 'headlights'>, night: number): boolean {
+  return settings.headlights === 'on' || (settings.headlights === 'auto' && night > 0.5);
+}
+
+/**
+ * The samples standing in for an area light (book client 6.2): a 3 × 2 grid in the rectangle's plane —
+ * three along its z (−h, 0, +h), two along its x (−w, +w) — each shining towards the frame's −y.
+ */
+export function areaLightSamples(light: AreaLight): { position: Vec3; normal: Vec3 }[] {
+  const [w, h] = light.size;
+  const f = light.frame;
+  const normal = transformDirection(f, [0, -1, 0]);
+  const samples: { position: Vec3; normal: Vec3 }[] = [];
+  for (let iz = 0; iz < 3; iz++)
+    for (let ix = 0; ix < 2; ix++)
+      samples.push({ position: transformPoint(f, [ix === 0 ? -w : w, 0, (iz - 1) * h]), normal });
+  return samples;
+}
+
+/**
+ * Builds each frame's lights from the race's (the sun moved to the hour, every lamp, the area lights),
+ * the cars' headlights and the settings, in view space as the book's clients evaluate them (every light
+ * position and direction multiplied by the view matrix before upload).
+ */
+export class FrameLightBuilder {
+  private readonly lamps: PointLight[];
+  private readonly areas: AreaLight[];
+  private readonly raceSun: DirectionalLight;
+  private readonly cloudDensity: number;
+  private points = new Float32Array(floatsPerPointLight * 64);
+  private spheres = new Float32Array(4 * 64);
+  private readonly spotPosition = new Float32Array(4 * maxSpotLights);
+  private readonly spotAxis = new Float32Array(4 * maxSpotLights);
+  private readonly spotColor = new Float32Array(4 * maxSpotLights);
+  /** Extra point lights (the light sweep of the benchmark): world positions, on the ground's plane. */
+  extraPoints: PointLight[] = [];
+
+  constructor(race: Race) {
+    const lights = raceLights(race);
+    this.raceSun = lights.find((l): l is DirectionalLight => l.kind === 'directional')!;
+    this.lamps = lights.filter((l): l is PointLight => l.kind === 'point');
+    this.areas = lights.filter((l): l is AreaLight => l.kind === 'area');
+    this.cloudDensity = race.environment.weather.cloudDensity;
+  }
+
+  build(settings: Settings, view: ArrayLike<number>, cars: CarLightsInput): FrameLights {
+    const sky = skyAtHour(settings.timeOfDay, this.raceSun.direction, this.cloudDensity);
+    const bookLook = settings.displaySpace;
+    const directional: FrameLights['directional'] = [];
+    const listDirectional: DirectionalLight[] = [];
+    const sunIrradiance = bookLook ? scale(book.sun, Math.PI * (1 - sky.night)) : sky.sunIrradiance;
+    for (const [name, direction, irradiance] of [
+      ['sun', sky.sunDirection, sunIrradiance],
+      ['moon', sky.moonDirection, bookLook ? [0, 0, 0] : sky.moonIrradiance],
+    ] as const) {
+      if (Math.max(...irradiance) <= 0) continue;
+      const peak = Math.max(...irradiance);
+      listDirectional.push({
+        kind: 'directional',
+        name,
+        direction: [...direction],
+        color: scale(irradiance, 1 / peak),
+        intensity: peak,
+      });
+      directional.push({
+        direction: transformDirection(view, direction),
+        irradiance: [irradiance[0], irradiance[1], irradiance[2]],
+      });
+    }
+
+    // POINT LIGHTS: every lamp, then the samples of every area light.
+    const lamps = settings.streetLamps ? [...this.lamps, ...this.extraPoints] : [...this.extraPoints];
+    const areas = settings.areaLights === 'points' ? this.areas : [];
+    const count = lamps.length + areas.length * 6;
+    if (this.points.length < count * floatsPerPointLight) {
+      this.points = new Float32Array(count * floatsPerPointLight * 2);
+      this.spheres = new Float32Array(count * 4 * 2);
+    }
+    const down = transformDirection(view, [0, -1, 0]);
+    let n = 0;
+    const put = (
+      position: Vec3,
+      range: number,
+      color: Vec3,
+      oneSided: boolean,
+      normal: Vec3,
+      factor: number,
+    ) => {
+      const p = transformPoint(view, position);
+      this.points.set([...p, range, ...color, oneSided ? 1 : 0, ...normal, factor], n * floatsPerPointLight);
+      this.spheres.set([...p, range], n * 4);
+      n++;
+    };
+    const listPoints: PointLight[] = [];
+    for (const lamp of lamps) {
+      const color = bookLook ? scale(book.lamp, Math.PI) : scale(lamp.color, lampIntensity * lamp.intensity);
+      // The book's lamps light only the half space below them (Listing 6.12).
+      put(lamp.position, lamp.range, color, true, down, book.lampFactor);
+      listPoints.push({ ...lamp, intensity: lampIntensity * lamp.intensity });
+    }
+    for (const area of areas) {
+      const color = bookLook
+        ? scale(book.area, Math.PI)
+        : scale(area.color, (areaIntensity * area.intensity) / 6);
+      for (const sample of areaLightSamples(area))
+        put(sample.position, 14, color, true, transformDirection(view, sample.normal), book.areaSampleFactor);
+    }
+
+    // SPOTLIGHTS: two per car while they are on, the player's car first (the app lists it first).
+    const listSpots: SpotLight[] = [];
+    let spots = 0;
+    if (headlightsOn(settings, sky.night)) {
+      for (const body of cars.bodies) {
+        for (const light of cars.headlights) {
+          if (spots >= maxSpotLights) break;
+          const position = transformPoint(body, light.position);
+          const direction = transformDirection(body, light.direction);
+          listSpots.push({ ...light, position, direction });
+          const color = bookLook ? scale(book.headlight, Math.PI) : scale(light.color, light.intensity);
+          this.spotPosition.set([...transformPoint(view, position), light.range], spots * 4);
+          this.spotAxis.set([...transformDirection(view, direction), Math.cos(light.cutoff)], spots * 4);
+          this.spotColor.set([...color, light.exponent], spots * 4);
+          spots++;
+        }
+      }
+    }
+
+    return {
+      list: { directional: listDirectional, point: listPoints, spot: listSpots, area: [...areas] },
+      directional,
+      ambient: bookLook ? [0, 0, 0] : sky.ambientIrradiance,
+      sky: sky.skyRadiance,
+      night: sky.night,
+      points: this.points,
+      pointCount: n,
+      spheres: this.spheres,
+      spots: { position: this.spotPosition, axis: this.spotAxis, color: this.spotColor, count: spots },
+      bookAttenuation: settings.attenuation === 'book' || bookLook,
+    };
+  }
+}

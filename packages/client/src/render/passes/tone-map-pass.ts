@@ -1,0 +1,48 @@
+import type { Frame, Pass, PassBuilder } from '../frame';
+import type { TargetRef } from '../frame-graph';
+import { FullScreenTriangle } from '../full-screen-triangle';
+import { toneMappingDefine } from '../lighting/brdf-models';
+import toneMapFragment from '../shaders/tone-map.frag.glsl?raw';
+
+/**
+ * The lit scene's linear radiance to the screen (not in the book, whose clients light in display
+ * space): exposure, the `toneMapping` curve and the sRGB encoding, one full-screen triangle; then the
+ * scene's depth is copied to the screen's so the passes after it (the wireframe) test against it.
+ */
+export class ToneMapPass implements Pass<{ scene: TargetRef; screen: TargetRef }> {
+  readonly name = 'tone-map';
+
+  setup(b: PassBuilder) {
+    const scene = b.read('scene.color');
+    b.read('scene.depth');
+    const screen = b.write('screen.color');
+    b.write('screen.depth');
+    return { scene, screen };
+  }
+
+  execute(frame: Frame, { scene, screen }: { scene: TargetRef; screen: TargetRef }): void {
+    const { state } = frame.context;
+    const { settings } = frame;
+    state.applyPipeline({ depthTest: false, depthWrite: false, cullFace: 'none', stencil: null });
+    const program = frame.programs.get({
+      name: 'tone-map',
+      vertex: FullScreenTriangle.vertexShader,
+      fragment: toneMapFragment,
+      defines: {
+        TONE_MAPPING: toneMappingDefine[settings.toneMapping],
+        DISPLAY_SPACE: settings.displaySpace,
+      },
+    });
+    program.use();
+    scene.target.colors[0].bind(0);
+    program.setInt('uScene', 0);
+    program.setFloat('uExposure', settings.exposure);
+    frame.fullScreen.draw();
+    state.blitDepth(
+      scene.target.framebuffer().framebuffer,
+      screen.target.framebuffer().framebuffer,
+      frame.width,
+      frame.height,
+    );
+  }
+}

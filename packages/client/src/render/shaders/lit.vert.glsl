@@ -1,0 +1,41 @@
+// The lit scene's vertex shader (book chapter 6): position and normal to view space, the normal by the
+// inverse transpose of the model-view matrix (eqs. 6.29–6.30: it stays perpendicular to the surface
+// under a non-uniform scale). With GOURAUD the lighting itself is computed here, per vertex, and the
+// colour interpolated (6.9 shading techniques).
+layout(location = 0) in vec3 aPosition;
+layout(location = 1) in vec3 aNormal;
+#ifdef INSTANCED
+layout(location = 2) in mat4 aInstanceMatrix;
+#else
+uniform mat4 uModelMatrix;
+#endif
+uniform mat4 uViewMatrix;
+uniform mat4 uProjectionMatrix;
+out vec3 vViewPosition;
+out vec3 vViewNormal;
+#ifdef GOURAUD
+#define VERTEX_LIGHTING
+uniform vec3 uBaseColor;
+uniform float uRoughness;
+uniform float uMetalness;
+uniform float uSpecular;
+out vec3 vRadiance;
+#include <lighting>
+#endif
+void main() {
+#ifdef INSTANCED
+  mat4 model = aInstanceMatrix;
+#else
+  mat4 model = uModelMatrix;
+#endif
+  mat4 modelView = uViewMatrix * model;
+  vec4 viewPosition = modelView * vec4(aPosition, 1.0);
+  vViewPosition = viewPosition.xyz;
+  vViewNormal = transpose(inverse(mat3(modelView))) * aNormal;
+  gl_Position = uProjectionMatrix * viewPosition;
+#ifdef GOURAUD
+  vec3 N = normalize(vViewNormal);
+  Surface s = Surface(uBaseColor, uRoughness, uMetalness, uSpecular);
+  vRadiance = reflectedRadiance(vViewPosition, N, normalize(-vViewPosition), s, vec2(0.0));
+#endif
+}
