@@ -163,6 +163,31 @@ export class ClientApp implements TestHookSource {
     this.dirty = true;
   }
 
+  readScenePixel(x: number, y: number): [number, number, number, number] {
+    const { context, renderer } = this.options;
+    const scene = renderer.pool.get('scene');
+    if (!scene)
+      throw new Error(
+        'client: readScenePixel: the last frame had no lit scene target (chapter 6, lighting on)',
+      );
+    if (
+      !Number.isInteger(x) ||
+      !Number.isInteger(y) ||
+      x < 0 ||
+      y < 0 ||
+      x >= scene.width ||
+      y >= scene.height
+    )
+      throw new Error(
+        `client: readScenePixel(${x}, ${y}) is outside the ${scene.width}×${scene.height} scene`,
+      );
+    const gl = context.gl;
+    context.state.bindFramebuffer(scene.framebuffer().framebuffer);
+    const texel = new Float32Array(4);
+    gl.readPixels(x, scene.height - 1 - y, 1, 1, gl.RGBA, gl.FLOAT, texel);
+    return [texel[0], texel[1], texel[2], texel[3]];
+  }
+
   /** True when the headlights shone in the last frame (the F key switches them to the other state). */
   headlightsShining(): boolean {
     return this.lastLights !== null && headlightsOn(this.currentSettings, this.lastLights.night);

@@ -22,6 +22,11 @@ export interface TestHook {
   setTime(t: number): ClientState;
   /** Frames drawn so far. */
   frames(): number;
+  /**
+   * The lit scene's linear radiance at canvas pixel (x, y) (y down from the top) in the last frame, read
+   * back from the half-float scene target before tone mapping (chapter 6's analytic tests).
+   */
+  readScenePixel(x: number, y: number): [number, number, number, number];
   /** Flies a scripted camera from now on simulation time (benchmarks); null gives the view back. */
   setCameraPath(path: CameraPathSpec | null): void;
   /** Simulation seconds the scripted camera has flown, null when none flies. */
@@ -62,6 +67,7 @@ export interface TestHookSource {
   state(): ClientState;
   setTime(t: number): void;
   frames(): number;
+  readScenePixel(x: number, y: number): [number, number, number, number];
   /** The HUD and timing tools (ui/client-tools.ts), when the client has them. */
   readonly tools: ClientTools | null;
   /** Local/server switching, when the client has it. */
@@ -99,6 +105,7 @@ export function installTestHook(target: Window, ready: Promise<TestHookSource>):
       return started().state();
     },
     frames: () => (source ? source.frames() : 0),
+    readScenePixel: (x, y) => started().readScenePixel(x, y),
     setCameraPath: (path) => {
       const problem = path === null ? null : cameraPathProblem(path);
       if (problem) throw new Error(`client: setCameraPath: ${problem}`);

@@ -82,6 +82,9 @@ export function runBookClient(page: BookClientPage): Promise<TestHookSource> {
       host.frame(0);
     },
     state: () => bookClientState(page, host.frameCount),
+    readScenePixel: () => {
+      throw new Error('client: readScenePixel: a book client draws on the canvas itself (no scene target)');
+    },
     tools: null,
     sessions: null,
   };
