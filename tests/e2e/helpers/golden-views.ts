@@ -2,7 +2,8 @@
  * The views the golden images are taken of, each a fixed frame of a paused race (`?t=…&paused=1`
  * steps the simulation at fixed ticks, so the frame is the same on every run). Every view shows
  * something no other one does: the triangle of chapter 2, the top view of chapter 3 (no shading, no
- * car hierarchy), the chase camera of chapter 4, the cockpit of chapter 5, the full preset from the
+ * car hierarchy), the chase camera of chapter 4, the cockpit of chapter 5, chapter 6's lighting by day
+ * and at 21 h (lamps, headlights, the tunnel's lights), the full preset from the
  * front camera (the player's car from ahead, a bot beside it) with the colour inspector's
  * picture-in-picture, and the top camera of chapter 4 early in the race, at another size.
  */
@@ -23,6 +24,13 @@ export const chapterViews: readonly GoldenView[] = [
   { name: 'chapter-3', width: 640, height: 480, query: { chapter: '3', ...chapterFrame } },
   { name: 'chapter-4', width: 640, height: 480, query: { chapter: '4', ...chapterFrame } },
   { name: 'chapter-5', width: 640, height: 480, query: { chapter: '5', ...chapterFrame } },
+  { name: 'chapter-6-day', width: 640, height: 480, query: { chapter: '6', ...chapterFrame } },
+  {
+    name: 'chapter-6-night',
+    width: 640,
+    height: 480,
+    query: { chapter: '6', timeOfDay: 21, ...chapterFrame },
+  },
   {
     name: 'chapter-full',
     width: 640,
