@@ -10,7 +10,11 @@
  * client's JavaScript time per frame (simulation step, cameras, culling, draw submission), measured
  * in the page with performance.now. Only ratios between presets mean anything on SwiftShader.
  *
- * Options: --seconds=N (default 10), --presets=2,3,4,5,full, --width=1280 --height=720.
+ * Chapter 6 runs as `6` (by day), `6-night` (21 h: every lamp, the headlights, the tunnels' lights) and the
+ * light sweep `6-lights16`, `6-lights64`, `6-lights256` (that many point lights at night over the same view,
+ * binned per screen tile).
+ *
+ * Options: --seconds=N (default 10), --presets=2,3,4,5,6,6-night,full, --width=1280 --height=720.
  */
 import { mkdtempSync, readFileSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
@@ -36,7 +40,19 @@ function positiveNumber(name: string, fallback: number): number {
 const seconds = positiveNumber('seconds', 10);
 const width = positiveNumber('width', 1280);
 const height = positiveNumber('height', 720);
-const presets = option('presets', '2,3,4,5,full').split(',');
+const presets = option('presets', '2,3,4,5,6,6-night,full').split(',');
+
+/** The URL of a bench case: a chapter preset, or chapter 6 at night or with a light sweep. */
+function caseQuery(name: string): { chapter: string; query: Record<string, string> } {
+  // Extra settings after "~": `6-lights64~lightCulling=none`.
+  const [base, ...extras] = name.split('~');
+  const extra = Object.fromEntries(extras.map((pair) => pair.split('=') as [string, string]));
+  if (base === '6-night') return { chapter: '6', query: { timeOfDay: '21', ...extra } };
+  const sweep = /^6-lights(\d+)$/.exec(base);
+  if (sweep)
+    return { chapter: '6', query: { timeOfDay: '21', lightSweep: sweep[1], areaLights: 'off', ...extra } };
+  return { chapter: base, query: extra };
+}
 /** Real time run before measuring: shader compiles, first uploads and the JIT settle. */
 const warmUpMs = 1500;
 const raceName = 'city';
@@ -61,7 +77,9 @@ try {
     page.on('pageerror', (error) => errors.push(error.message));
     const url = new URL(server.url);
     url.searchParams.set('race', raceName);
-    url.searchParams.set('chapter', preset);
+    const { chapter, query } = caseQuery(preset);
+    url.searchParams.set('chapter', chapter);
+    for (const [key, value] of Object.entries(query)) url.searchParams.set(key, value);
     await page.goto(url.href);
     try {
       await page.waitForFunction(() => window.nvmc !== undefined);
@@ -91,7 +109,7 @@ try {
     await page.close();
     if (errors.length > 0)
       throw new Error(`bench:render: preset ${preset}: page errors:\n${errors.join('\n')}`);
-    if (state.settings.chapter !== preset)
+    if (state.settings.chapter !== chapter)
       throw new Error(
         `bench:render: asked for preset ${preset}, the client shows chapter ${state.settings.chapter}`,
       );
@@ -100,6 +118,7 @@ try {
       JSON.stringify({
         bench: 'render',
         preset,
+        pointLights: state.render.lights.point.length + state.render.lights.area.length * 6,
         width: state.canvas.width,
         height: state.canvas.height,
         frames: stats.frames,

@@ -125,6 +125,13 @@ export class ClientApp implements TestHookSource {
     this.dirty = true;
   }
 
+  /** New geometry for the same race (the normals setting changed): drawn from the next frame on. */
+  replaceRaceItems(raceItems: readonly DrawItem[]): void {
+    this.options.raceItems = raceItems;
+    this.culler = new SceneCuller([...raceItems, ...this.options.cars.items]);
+    this.dirty = true;
+  }
+
   /** Draws a frame at the next animation frame even when paused (the inspector changed). */
   redraw(): void {
     this.dirty = true;

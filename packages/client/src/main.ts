@@ -12,7 +12,7 @@ import { hasTouchScreen, TouchControls } from './input/touch-controls';
 import { CarDrawItems } from './render/car-hierarchy';
 import { PassRegistry } from './render/frame-plan';
 import { InspectorPass } from './render/passes/inspector-pass';
-import { raceDrawItems } from './render/race-draw-items';
+import { type RaceNormals, raceDrawItems } from './render/race-draw-items';
 import { Renderer } from './render/renderer';
 import { LocalSession, type LocalSessionOptions } from './session/local-session';
 import { RemoteSession } from './session/remote-session';
@@ -241,7 +241,7 @@ async function start(log: LogPanel): Promise<TestHookSource> {
     passes,
     session,
     input,
-    raceItems: raceDrawItems(context, session.race),
+    raceItems: raceDrawItems(context, session.race, raceNormals(settings)),
     cars: new CarDrawItems(context),
     cameras,
     settings,
@@ -264,7 +264,10 @@ async function start(log: LogPanel): Promise<TestHookSource> {
         next,
         sameRace
           ? undefined
-          : { raceItems: raceDrawItems(context, next.race), cameras: cameraRig(next.race) },
+          : {
+              raceItems: raceDrawItems(context, next.race, raceNormals(app.settings)),
+              cameras: cameraRig(next.race),
+            },
       );
       session = next;
     },
@@ -280,6 +283,9 @@ async function start(log: LogPanel): Promise<TestHookSource> {
     // The panel's inspector choice (the I key cycles the same targets: depth, stencil, colour).
     if (next.inspector !== app.settings.inspector)
       tools.inspector.select(next.inspector === 'none' ? null : next.inspector);
+    const before = app.settings;
+    if (before.normals !== next.normals || before.creaseAngle !== next.creaseAngle)
+      app.replaceRaceItems(raceDrawItems(context, session.race, raceNormals(next)));
     app.setSettings(next);
     tools.hud.visible = next.hud;
     panel.set(next);
@@ -352,3 +358,8 @@ const starting = start(log).catch((error: unknown) => {
   throw failure;
 });
 installTestHook(window, starting);
+
+/** The race meshes' normals as the settings ask (book chapter 6, computing the surface normal). */
+function raceNormals(settings: Settings): RaceNormals {
+  return { weighting: settings.normals, creaseAngle: settings.creaseAngle };
+}

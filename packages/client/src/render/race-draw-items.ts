@@ -1,5 +1,13 @@
 import type { Race } from '@nvmc/core';
-import { type Material, type Mesh, raceMaterials, raceMeshes } from '@nvmc/scene';
+import {
+  computeNormals,
+  type Material,
+  type Mesh,
+  type NormalWeighting,
+  raceMaterials,
+  raceMeshes,
+  splitCreases,
+} from '@nvmc/scene';
 import { mat4 } from 'gl-matrix';
 import type { GLContext } from '../gl/context';
 import { meshBox } from './car-hierarchy';
@@ -32,8 +40,32 @@ function splitInstances(packed: Float32Array): Float32Array[] {
   return out;
 }
 
+/** How the race's vertex normals are made: as `@nvmc/scene` builds each part, or recomputed for all. */
+export interface RaceNormals {
+  weighting: 'built' | NormalWeighting;
+  /** Degrees: faces meeting at more than this keep their own vertices (180: smooth everywhere). */
+  creaseAngle: number;
+}
+
+/**
+ * A mesh's normals recomputed (book chapter 6, computing the surface normal): the vertices the mesh
+ * already splits stay split, then every edge sharper than the crease angle is split too, and each
+ * vertex's normal is its faces' normals summed with the weighting.
+ */
+function withNormals(mesh: Mesh, { weighting, creaseAngle }: RaceNormals): Mesh {
+  if (weighting === 'built') return mesh;
+  const named = { ...mesh, name: mesh.name };
+  return creaseAngle >= 180
+    ? computeNormals(named, { weighting })
+    : { ...splitCreases(named, creaseAngle, { weighting }), name: mesh.name };
+}
+
 /** The race's static scenery (from `@nvmc/scene`) uploaded as draw items with the top view's flat colours. */
-export function raceDrawItems(context: GLContext, race: Race): DrawItem[] {
+export function raceDrawItems(
+  context: GLContext,
+  race: Race,
+  normals: RaceNormals = { weighting: 'built', creaseAngle: 180 },
+): DrawItem[] {
   const meshes = raceMeshes(race);
   const materials = raceMaterials(race);
   const item = (
@@ -43,7 +75,7 @@ export function raceDrawItems(context: GLContext, race: Race): DrawItem[] {
     instances: Float32Array[] = [identity],
   ): DrawItem => ({
     // The ground's two big triangles would only draw one diagonal across the whole race.
-    mesh: uploadMesh(context, name, mesh, name !== 'ground'),
+    mesh: uploadMesh(context, name, withNormals(mesh, normals), name !== 'ground'),
     instances,
     material,
     edgeColor: edgeShade(material.baseColor),

@@ -12,8 +12,8 @@ import { type ViewDefinition, type ViewFigures, ViewSet } from './views';
  * The frame's picture before it reaches the page: the scene's colour, depth and stencil at the canvas's
  * size. Every pass that draws the scene draws here, so later passes can sample the scene's depth and the
  * inspector shows the real buffers; the renderer copies its colour onto the canvas after the last pass
- * that draws it. rgba8 for now: the half-float colour and its tone mapping come with chapter 6's lighting
- * ("Lighting and Shading").
+ * that draws it. rgba8: chapter 6's lit scene is drawn into its own half-float `scene` target and tone
+ * mapped into this one (render/passes/lit-pass.ts, tone-map-pass.ts).
  */
 export const screenTarget: TargetDescription = {
   colors: ['rgba8'],

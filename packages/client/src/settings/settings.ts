@@ -206,6 +206,21 @@ export const settingsSpec = {
     default: true,
     before: false,
   }),
+  normals: choice(['built', 'average', 'area', 'angle'] as const, {
+    label: 'Vertex normals',
+    help: "built: each part's normals as @nvmc/scene makes them; else every race mesh's normals recomputed, each vertex's the average, area- or angle-weighted sum of its faces' normals (book chapter 6, computing the surface normal, eqs. 6.26–6.28).",
+    introducedIn: '6',
+    default: 'built',
+  }),
+  creaseAngle: range({
+    label: 'Crease angle (°)',
+    help: 'With recomputed normals: where two faces meet at more than this angle the vertices are split, so the edge stays sharp (book chapter 6, the crease angle); 180 smooths everything.',
+    introducedIn: '6',
+    default: 180,
+    min: 1,
+    max: 180,
+    step: 1,
+  }),
   brdf: choice(['lambert', 'phong', 'blinn-phong', 'cook-torrance', 'oren-nayar', 'minnaert'] as const, {
     label: 'Reflection model',
     help: 'The BRDF every material is lit with, its parameters from the material (book chapter 6: the Phong model, Cook–Torrance, Oren–Nayar, Minnaert).',
@@ -257,6 +272,15 @@ export const settingsSpec = {
     help: 'Point lights binned per 16×16-pixel screen tile, each pixel looping over its tile only (tiled forward shading, not in the book); none loops over every light.',
     introducedIn: '6',
     default: 'tiles',
+  }),
+  lightSweep: range({
+    label: 'Light sweep',
+    help: "0: the race's own lights; N > 0: N point lights spread over the race instead of the lamps, to watch what the light count costs (the book's client 6.1 exercise; bench:render's sweep).",
+    introducedIn: '6',
+    default: 0,
+    min: 0,
+    max: 1024,
+    step: 1,
   }),
   toneMapping: choice(['none', 'reinhard', 'aces', 'agx'] as const, {
     label: 'Tone mapping',

@@ -122,8 +122,8 @@ export class FrameLightBuilder {
   private readonly spotPosition = new Float32Array(4 * maxSpotLights);
   private readonly spotAxis = new Float32Array(4 * maxSpotLights);
   private readonly spotColor = new Float32Array(4 * maxSpotLights);
-  /** Extra point lights (the light sweep of the benchmark): world positions, on the ground's plane. */
-  extraPoints: PointLight[] = [];
+  private readonly bbox: readonly number[];
+  private sweep: PointLight[] = [];
 
   constructor(race: Race) {
     const lights = raceLights(race);
@@ -131,6 +131,34 @@ export class FrameLightBuilder {
     this.lamps = lights.filter((l): l is PointLight => l.kind === 'point');
     this.areas = lights.filter((l): l is AreaLight => l.kind === 'area');
     this.cloudDensity = race.environment.weather.cloudDensity;
+    this.bbox = race.bbox;
+  }
+
+  /**
+   * `count` lamps spread evenly over the race's box (a sunflower spiral, 4 m up, lighting 16 m round),
+   * made once per count: the `lightSweep` setting's lights in place of the race's lamps.
+   */
+  private sweepLights(count: number): PointLight[] {
+    if (this.sweep.length === count) return this.sweep;
+    const [x0, , z0, x1, , z1] = this.bbox;
+    const golden = Math.PI * (3 - Math.sqrt(5));
+    this.sweep = Array.from({ length: count }, (_, i) => {
+      const r = Math.sqrt((i + 0.5) / count) / 2;
+      const a = i * golden;
+      return {
+        kind: 'point',
+        name: `sweep.${i}`,
+        position: [
+          (x0 + x1) / 2 + r * Math.cos(a) * (x1 - x0),
+          4,
+          (z0 + z1) / 2 + r * Math.sin(a) * (z1 - z0),
+        ],
+        color: [1, 0.9, 0.6],
+        intensity: 1,
+        range: 16,
+      };
+    });
+    return this.sweep;
   }
 
   build(settings: Settings, view: ArrayLike<number>, cars: CarLightsInput): FrameLights {
@@ -159,7 +187,10 @@ export class FrameLightBuilder {
     }
 
     // POINT LIGHTS: every lamp, then the samples of every area light.
-    const lamps = settings.streetLamps ? [...this.lamps, ...this.extraPoints] : [...this.extraPoints];
+    // The street lamps come on at dusk (a real lamp is off by day; the book's clients light them always).
+    const lampsOn = settings.streetLamps && (sky.night > 0 || bookLook);
+    const lamps = settings.lightSweep > 0 ? this.sweepLights(settings.lightSweep) : lampsOn ? this.lamps : [];
+    const lampLevel = bookLook || settings.lightSweep > 0 ? 1 : Math.min(1, 4 * sky.night);
     const areas = settings.areaLights === 'points' ? this.areas : [];
     const count = lamps.length + areas.length * 6;
     if (this.points.length < count * floatsPerPointLight) {
@@ -183,10 +214,12 @@ export class FrameLightBuilder {
     };
     const listPoints: PointLight[] = [];
     for (const lamp of lamps) {
-      const color = bookLook ? scale(book.lamp, Math.PI) : scale(lamp.color, lampIntensity * lamp.intensity);
+      const color = bookLook
+        ? scale(book.lamp, Math.PI)
+        : scale(lamp.color, lampIntensity * lamp.intensity * lampLevel);
       // The book's lamps light only the half space below them (Listing 6.12).
       put(lamp.position, lamp.range, color, true, down, book.lampFactor);
-      listPoints.push({ ...lamp, intensity: lampIntensity * lamp.intensity });
+      listPoints.push({ ...lamp, intensity: lampIntensity * lamp.intensity * lampLevel });
     }
     for (const area of areas) {
       const color = bookLook

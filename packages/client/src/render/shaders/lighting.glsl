@@ -38,11 +38,12 @@ float distanceFalloff(float d, float range, float bookFactor) {
 
 vec3 pointLight(int i, vec3 P, vec3 N, vec3 V, Surface s) {
   vec4 place = texelAt(uPointLights, 3 * i);
-  vec4 colour = texelAt(uPointLights, 3 * i + 1);
-  vec4 side = texelAt(uPointLights, 3 * i + 2);
   vec3 toLight = place.xyz - P;
   float d = length(toLight);
+  // Out of range: the light's other two texels are not even read.
   if (d >= place.w) return vec3(0.0);
+  vec4 colour = texelAt(uPointLights, 3 * i + 1);
+  vec4 side = texelAt(uPointLights, 3 * i + 2);
   vec3 L = toLight / d;
   // One-sided: a lamp lights only the half space below it, an area light's sample only its front.
   if (colour.w > 0.5 && dot(-L, side.xyz) <= 0.0) return vec3(0.0);
