@@ -42,6 +42,7 @@ function pixelOf(state: ClientState, point: readonly number[]) {
 /** The world point at the centre of canvas pixel (x, y) on the horizontal plane y = h. */
 function groundAt(state: ClientState, x: number, y: number, h: number): V3 {
   const inverse = mat4.invert(mat4.create(), state.camera.viewProjection as unknown as mat4);
+  if (!inverse) throw new Error("e2e: the camera's view-projection is not invertible");
   const ndc = [((x + 0.5) / state.canvas.width) * 2 - 1, 1 - ((y + 0.5) / state.canvas.height) * 2];
   const at = (z: number) => {
     const p = vec4.transformMat4(vec4.create(), [ndc[0], ndc[1], z, 1], inverse);

@@ -128,7 +128,10 @@ export class FrameLightBuilder {
   constructor(race: Race) {
     const lights = raceLights(race);
     this.raceSun = lights.find((l): l is DirectionalLight => l.kind === 'directional')!;
-    this.lamps = lights.filter((l): l is PointLight => l.kind === 'point');
+    // Each lamp at the renderer's lamp intensity (the race's lights are of intensity 1).
+    this.lamps = lights
+      .filter((l): l is PointLight => l.kind === 'point')
+      .map((lamp) => ({ ...lamp, intensity: lampIntensity * lamp.intensity }));
     this.areas = lights.filter((l): l is AreaLight => l.kind === 'area');
     this.cloudDensity = race.environment.weather.cloudDensity;
     this.bbox = race.bbox;
@@ -154,7 +157,7 @@ export class FrameLightBuilder {
           (z0 + z1) / 2 + r * Math.sin(a) * (z1 - z0),
         ],
         color: [1, 0.9, 0.6],
-        intensity: 1,
+        intensity: lampIntensity,
         range: 16,
       };
     });
@@ -207,19 +210,38 @@ export class FrameLightBuilder {
       normal: Vec3,
       factor: number,
     ) => {
-      const p = transformPoint(view, position);
-      this.points.set([...p, range, ...color, oneSided ? 1 : 0, ...normal, factor], n * floatsPerPointLight);
-      this.spheres.set([...p, range], n * 4);
+      const [x, y, z] = position;
+      const m = view;
+      const vx = m[0] * x + m[4] * y + m[8] * z + m[12];
+      const vy = m[1] * x + m[5] * y + m[9] * z + m[13];
+      const vz = m[2] * x + m[6] * y + m[10] * z + m[14];
+      const o = n * floatsPerPointLight;
+      const t = this.points;
+      t[o] = vx;
+      t[o + 1] = vy;
+      t[o + 2] = vz;
+      t[o + 3] = range;
+      t[o + 4] = color[0];
+      t[o + 5] = color[1];
+      t[o + 6] = color[2];
+      t[o + 7] = oneSided ? 1 : 0;
+      t[o + 8] = normal[0];
+      t[o + 9] = normal[1];
+      t[o + 10] = normal[2];
+      t[o + 11] = factor;
+      this.spheres[n * 4] = vx;
+      this.spheres[n * 4 + 1] = vy;
+      this.spheres[n * 4 + 2] = vz;
+      this.spheres[n * 4 + 3] = range;
       n++;
     };
     const listPoints: PointLight[] = [];
     for (const lamp of lamps) {
-      const color = bookLook
-        ? scale(book.lamp, Math.PI)
-        : scale(lamp.color, lampIntensity * lamp.intensity * lampLevel);
+      const color = bookLook ? scale(book.lamp, Math.PI) : scale(lamp.color, lamp.intensity * lampLevel);
       // The book's lamps light only the half space below them (Listing 6.12).
       put(lamp.position, lamp.range, color, true, down, book.lampFactor);
-      listPoints.push({ ...lamp, intensity: lampIntensity * lamp.intensity * lampLevel });
+      // The list is for state() and the figures; the shader reads the texture.
+      listPoints.push(lampLevel === 1 ? lamp : { ...lamp, intensity: lamp.intensity * lampLevel });
     }
     for (const area of areas) {
       const color = bookLook

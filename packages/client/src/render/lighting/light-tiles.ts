@@ -8,6 +8,11 @@
  * tile t's list starts; a list is its length followed by that many light indices.
  */
 
+// Scratch arrays reused from frame to frame (binning allocates nothing once they are large enough).
+let rectangles = new Int32Array(0);
+let counts = new Int32Array(0);
+let cursors = new Int32Array(0);
+
 /** Texels per row of the light and tile textures (every WebGL2 implementation allows 2048). */
 export const tileTextureWidth = 1024;
 
@@ -48,10 +53,16 @@ export function binLights(
 ): LightTiles {
   const grid = tileGrid(width, height, tileSize);
   const tileCount = grid.columns * grid.rows;
-  const lists: number[][] = Array.from({ length: tileCount }, () => []);
+  // Two passes without allocating per tile: each light's tile rectangle and the count per tile, then
+  // the lists laid out one after the other and filled.
+  if (rectangles.length < count * 4) rectangles = new Int32Array(count * 8);
+  if (counts.length < tileCount) counts = new Int32Array(tileCount * 2);
+  if (cursors.length < tileCount) cursors = new Int32Array(tileCount * 2);
+  counts.fill(0, 0, tileCount);
   const p = projection;
   let references = 0;
   for (let i = 0; i < count; i++) {
+    rectangles[i * 4] = -1;
     const cx = lights[i * 4];
     const cy = lights[i * 4 + 1];
     const cz = lights[i * 4 + 2];
@@ -72,36 +83,41 @@ export function binLights(
       }
       const nx = (p[0] * x + p[4] * y + p[8] * z + p[12]) / w;
       const ny = (p[1] * x + p[5] * y + p[9] * z + p[13]) / w;
-      minX = Math.min(minX, nx);
-      maxX = Math.max(maxX, nx);
-      minY = Math.min(minY, ny);
-      maxY = Math.max(maxY, ny);
+      if (nx < minX) minX = nx;
+      if (nx > maxX) maxX = nx;
+      if (ny < minY) minY = ny;
+      if (ny > maxY) maxY = ny;
     }
     if (behind === 8) continue;
     if (behind > 0) [minX, minY, maxX, maxY] = [-1, -1, 1, 1];
     if (maxX < -1 || minX > 1 || maxY < -1 || minY > 1) continue;
     // NDC to tiles: x from the left, y from the bottom (gl_FragCoord's origin).
-    const toColumn = (ndc: number) => Math.floor((((ndc + 1) / 2) * width) / tileSize);
-    const toRow = (ndc: number) => Math.floor((((ndc + 1) / 2) * height) / tileSize);
-    const c0 = Math.max(0, toColumn(minX));
-    const c1 = Math.min(grid.columns - 1, toColumn(maxX));
-    const r0 = Math.max(0, toRow(minY));
-    const r1 = Math.min(grid.rows - 1, toRow(maxY));
+    const c0 = Math.max(0, Math.floor((((minX + 1) / 2) * width) / tileSize));
+    const c1 = Math.min(grid.columns - 1, Math.floor((((maxX + 1) / 2) * width) / tileSize));
+    const r0 = Math.max(0, Math.floor((((minY + 1) / 2) * height) / tileSize));
+    const r1 = Math.min(grid.rows - 1, Math.floor((((maxY + 1) / 2) * height) / tileSize));
+    rectangles.set([c0, c1, r0, r1], i * 4);
     for (let row = r0; row <= r1; row++)
-      for (let column = c0; column <= c1; column++) {
-        lists[row * grid.columns + column].push(i);
-        references++;
-      }
+      for (let column = c0; column <= c1; column++) counts[row * grid.columns + column]++;
+    references += (c1 - c0 + 1) * (r1 - r0 + 1);
   }
   const length = tileCount + tileCount + references;
   const size = Math.ceil(length / tileTextureWidth) * tileTextureWidth;
   const data = out && out.length >= size ? out : new Float32Array(size);
   let at = tileCount;
-  lists.forEach((list, t) => {
+  for (let t = 0; t < tileCount; t++) {
     data[t] = at;
-    data[at++] = list.length;
-    for (const light of list) data[at++] = light;
-  });
+    data[at] = counts[t];
+    cursors[t] = at + 1;
+    at += 1 + counts[t];
+  }
+  for (let i = 0; i < count; i++) {
+    const c0 = rectangles[i * 4];
+    if (c0 < 0) continue;
+    const [c1, r0, r1] = [rectangles[i * 4 + 1], rectangles[i * 4 + 2], rectangles[i * 4 + 3]];
+    for (let row = r0; row <= r1; row++)
+      for (let column = c0; column <= c1; column++) data[cursors[row * grid.columns + column]++] = i;
+  }
   return { ...grid, data, length, references };
 }
 
