@@ -171,7 +171,9 @@ describe('the HUD, camera menu, pause and inspector', () => {
   });
 
   it("shows the frame itself, scaled down, with the inspector's colour mode (I three times)", async () => {
-    const page = await open({ chapter: 'full', paused: 1, t: 1 }, 480, 420);
+    // Unlit (chapter 5's frame): the bounds below were measured on it; the lit frame's stronger contrasts
+    // (sunlit concrete beside dark asphalt) move a nearest-sampled 3× reduction further from the 3×3 mean.
+    const page = await open({ chapter: 'full', lighting: 0, paused: 1, t: 1 }, 480, 420);
     await page.evaluate(() => {
       document.getElementById('nvmc-hud')!.style.visibility = 'hidden';
     });
