@@ -13,7 +13,7 @@ import { readRaceFile } from './race/read-race-file';
 import { CarDrawItems } from './render/car-hierarchy';
 import { PassRegistry } from './render/frame-plan';
 import { InspectorPass } from './render/passes/inspector-pass';
-import { raceDrawItems } from './render/race-draw-items';
+import { type RaceNormals, raceDrawItems } from './render/race-draw-items';
 import { Renderer } from './render/renderer';
 import { LocalSession, type LocalSessionOptions } from './session/local-session';
 import type { Session } from './session/session';
@@ -27,6 +27,7 @@ import { showCarWarning } from './ui/car-warning';
 import { ChapterCard } from './ui/chapter-card';
 import { ClientTools } from './ui/client-tools';
 import { type ClientErrorKind, showErrorOverlay } from './ui/error-overlay';
+import { isClientKey } from './ui/hotkeys';
 import { fillHudFigures } from './ui/hud-figures';
 import { InspectorCaption } from './ui/inspector-caption';
 import { LogPanel } from './ui/log-panel';
@@ -262,7 +263,7 @@ async function start(log: LogPanel): Promise<TestHookSource> {
     passes,
     session,
     input,
-    raceItems: raceDrawItems(context, session.race),
+    raceItems: raceDrawItems(context, session.race, raceNormals(settings)),
     cars: new CarDrawItems(context, car.model),
     carRequest: { requested: car.requested, error: car.error },
     cameras,
@@ -286,7 +287,10 @@ async function start(log: LogPanel): Promise<TestHookSource> {
         next,
         sameRace
           ? undefined
-          : { raceItems: raceDrawItems(context, next.race), cameras: cameraRig(next.race) },
+          : {
+              raceItems: raceDrawItems(context, next.race, raceNormals(app.settings)),
+              cameras: cameraRig(next.race),
+            },
       );
       session = next;
     },
@@ -302,6 +306,9 @@ async function start(log: LogPanel): Promise<TestHookSource> {
     // The panel's inspector choice (the I key cycles the same targets: depth, stencil, colour).
     if (next.inspector !== app.settings.inspector)
       tools.inspector.select(next.inspector === 'none' ? null : next.inspector);
+    const before = app.settings;
+    if (before.normals !== next.normals || before.creaseAngle !== next.creaseAngle)
+      app.replaceRaceItems(raceDrawItems(context, session.race, raceNormals(next)));
     app.setSettings(next);
     tools.hud.visible = next.hud;
     panel?.set(next);
@@ -311,6 +318,12 @@ async function start(log: LogPanel): Promise<TestHookSource> {
     rememberSettings(storage, next);
   }
   listenForCameraInput(canvas, app, cameraKeys);
+  // F switches the headlights (book 6.7.5 Spotlights; `auto` turns them on at night): the panel and the
+  // URL follow.
+  window.addEventListener('keydown', (event) => {
+    if (event.code !== 'KeyF' || !isClientKey(event) || !app.settings.lighting) return;
+    applySettings({ ...app.settings, headlights: app.headlightsShining() ? 'off' : 'on' });
+  });
   await app.start();
   // What the page requested before this mark is the start bundle (bench/bundle.bench.ts measures it).
   performance.mark(firstFrameMark);
@@ -373,3 +386,8 @@ const starting = start(log).catch((error: unknown) => {
   throw failure;
 });
 installTestHook(window, starting);
+
+/** The race meshes' normals as the settings ask (book chapter 6, computing the surface normal). */
+function raceNormals(settings: Settings): RaceNormals {
+  return { weighting: settings.normals, creaseAngle: settings.creaseAngle };
+}

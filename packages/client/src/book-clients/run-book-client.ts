@@ -83,6 +83,9 @@ export async function runBookClient(page: BookClientPage): Promise<TestHookSourc
       host.frame(0);
     },
     state: () => bookClientState(page, host.frameCount),
+    readScenePixel: () => {
+      throw new Error('client: readScenePixel: a book client draws on the canvas itself (no scene target)');
+    },
     tools: null,
     sessions: null,
   };
@@ -121,6 +124,7 @@ function bookClientState(page: BookClientPage, frames: number): ClientState {
       programs: [],
       inspectorDrawCalls: 0,
       inspectorCaption: null,
+      lights: { directional: [], point: [], spot: [], area: [] },
     },
   };
 }

@@ -21,6 +21,14 @@ const passModules = {
     const { FlatPass } = await import('./passes/flat-pass');
     return () => new FlatPass();
   },
+  lit: async () => {
+    const { LitPass } = await import('./passes/lit-pass');
+    return (context: GLContext) => new LitPass(context);
+  },
+  toneMap: async () => {
+    const { ToneMapPass } = await import('./passes/tone-map-pass');
+    return () => new ToneMapPass();
+  },
   wireframe: async () => {
     const { WireframePass } = await import('./passes/wireframe-pass');
     return () => new WireframePass();
@@ -101,6 +109,9 @@ export function showsCockpit(settings: Settings, cameraName: string): boolean {
  *   chapter 2          the triangle alone;
  *   chapters 3–4       the filled scene, then its wireframe (chapter 5, "The depth buffer");
  *   driver's view (5)  the cockpit's stencil mask first, the scene, the cockpit itself last;
+ *   chapter 6          the lit scene into a half-float target, tone mapped onto the screen (its depth
+ *                      copied along), then the wireframe and the cockpit (its mask after the scene:
+ *                      the lit scene has its own depth and stencil);
  *
  * then the renderer presents the screen on the canvas. Later chapters add lines here: shadow maps
  * before the scene (§8.2 "Shadow Mapping"), the sky (§7.7.3), the rear mirror (§7.6), reflections
@@ -115,6 +126,13 @@ export function framePassNames(settings: Settings, cameraName: string): PassName
   if (settings.scene === 'triangle') return ['triangle'];
   const cockpit = showsCockpit(settings, cameraName);
   const list: PassName[] = [];
+  if (settings.lighting) {
+    list.push('lit', 'toneMap');
+    if (cockpit) list.push('cockpitMask');
+    if (settings.wireframe) list.push('wireframe');
+    if (cockpit) list.push('cockpit');
+    return list;
+  }
   if (cockpit) list.push('cockpitMask');
   list.push('flat');
   if (settings.wireframe) list.push('wireframe');

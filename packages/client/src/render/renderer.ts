@@ -12,8 +12,8 @@ import { type ViewDefinition, type ViewFigures, ViewSet } from './views';
  * The frame's picture before it reaches the page: the scene's colour, depth and stencil at the canvas's
  * size. Every pass that draws the scene draws here, so later passes can sample the scene's depth and the
  * inspector shows the real buffers; the renderer copies its colour onto the canvas after the last pass
- * that draws it. rgba8 for now: the half-float colour and its tone mapping come with chapter 6's lighting
- * ("Lighting and Shading").
+ * that draws it. rgba8: chapter 6's lit scene is drawn into its own half-float `scene` target and tone
+ * mapped into this one (render/passes/lit-pass.ts, tone-map-pass.ts).
  */
 export const screenTarget: TargetDescription = {
   colors: ['rgba8'],
@@ -22,7 +22,9 @@ export const screenTarget: TargetDescription = {
 };
 
 /** What one frame is drawn from (the app builds it each frame from the settings). */
-export interface FrameInput extends Omit<FrameSetup, 'viewNames'> {
+export interface FrameInput extends Omit<FrameSetup, 'viewNames' | 'lights'> {
+  /** The frame's lights (chapter 6); none when the frame is not lit. */
+  lights?: FrameSetup['lights'];
   /** The views this frame may draw, each culled once if a pass asks for it. */
   views: readonly ViewDefinition[];
   /** The scene's items and their BVH; null when the frame draws no scene (chapter 2). */
@@ -83,6 +85,7 @@ export class Renderer {
       settings: input.settings,
       clearColor: input.clearColor,
       viewNames: input.views.map((v) => v.name),
+      lights: input.lights ?? null,
     };
     state.resetCounters();
     this.views.begin(input.culler, input.views);
