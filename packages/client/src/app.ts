@@ -1,4 +1,4 @@
-import type { Race, Vec3 } from '@nvmc/core';
+import type { Race } from '@nvmc/core';
 import { carHeadlights, type SpotLight } from '@nvmc/scene';
 import type { CameraRig } from './cameras/camera-rig';
 import type { GLContext } from './gl/context';
@@ -100,8 +100,7 @@ export class ClientApp implements TestHookSource {
     this.currentSettings = { ...options.settings };
     this.culler = new SceneCuller([...options.raceItems, ...options.cars.items]);
     this.lightBuilder = new FrameLightBuilder(this.race);
-    const box = options.cars.body.localBounds;
-    this.headlights = carHeadlights({ min: box.slice(0, 3) as Vec3, max: box.slice(3, 6) as Vec3 });
+    this.headlights = carHeadlights(options.cars.model.box);
     options.cameras.select(this.currentSettings.camera, { immediately: true });
     // A restored context starts blank: draw again even when paused.
     options.context.onRestored(() => {
@@ -349,7 +348,7 @@ export class ClientApp implements TestHookSource {
     const lit = settings.lighting && settings.scene === 'race';
     const lights = lit
       ? this.lightBuilder.build(settings, camera.view, {
-          bodies: [...cars.body.instances, ...cars.rivalBody.instances],
+          bodies: cars.bodyMatrices,
           headlights: this.headlights,
         })
       : null;

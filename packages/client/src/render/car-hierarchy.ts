@@ -117,6 +117,8 @@ export class CarDrawItems {
   private readonly stack = new MatrixStack();
   private readonly body = mat4.create();
   private readonly wheelMatrices: mat4[];
+  private readonly placedBodies: Float32Array[] = [];
+  private placedCount = 0;
 
   constructor(context: GLContext, model: CarModel = boxCarModel()) {
     this.model = model;
@@ -185,9 +187,20 @@ export class CarDrawItems {
     return this.all;
   }
 
+  /** The body's model matrix of every car placed this frame, in order (where the headlights are). */
+  get bodyMatrices(): readonly Float32Array[] {
+    return this.placedBodies.slice(0, this.placedCount);
+  }
+
+  private keepBody(body: mat4): void {
+    if (this.placedCount === this.placedBodies.length) this.placedBodies.push(new Float32Array(16));
+    mat4.copy(this.placedBodies[this.placedCount++], body);
+  }
+
   /** Places every car's body and wheels for this frame. */
   place(cars: readonly PlacedCar[], options: CarMatrixOptions): void {
     for (const item of this.all) item.instances.length = 0;
+    this.placedCount = 0;
     for (const car of cars) {
       const items = car.player ? this.player : this.others;
       carPartMatrices(
@@ -199,6 +212,7 @@ export class CarDrawItems {
         this.wheelMatrices,
       );
       for (const item of items.body) append(item, this.body);
+      this.keepBody(this.body);
       for (const item of items.paints[paintIndex(car.id)]) append(item, this.body);
       this.model.wheels.forEach((wheel, w) => {
         for (const item of items.wheels[wheel.sharesPiecesWith]) append(item, this.wheelMatrices[w]);
