@@ -34,6 +34,11 @@ export interface GameServerOptions {
   metricsAddress?: { port: number; host?: string };
   /** Serve the client's source maps (`*.map`); off by default, as they hold the full sources. */
   sourceMaps?: boolean;
+  /**
+   * False: take no port; connections come in through `http.emit('connection', socket)` (a worker
+   * process of `nvmc start --workers`, handed its sockets by the primary). Default true.
+   */
+  listen?: boolean;
 }
 
 export interface GameServer {
@@ -60,6 +65,7 @@ export async function createGameServer({
   tls,
   metricsAddress,
   sourceMaps = false,
+  listen: takePort = true,
 }: GameServerOptions): Promise<GameServer> {
   const startedAt = Date.now();
   let multiplayer: Multiplayer | undefined;
@@ -112,7 +118,7 @@ export async function createGameServer({
   else http.on('upgrade', (_request, socket) => socket.destroy());
   let metricsServer: Server | undefined;
   try {
-    await listen(http, port, host);
+    if (takePort) await listen(http, port, host);
     if (metricsAddress) {
       metricsServer = createServer(async (request, response) => {
         try {
@@ -131,7 +137,7 @@ export async function createGameServer({
     if (http.listening) http.close();
     throw error;
   }
-  const actualPort = (http.address() as AddressInfo).port;
+  const actualPort = takePort ? (http.address() as AddressInfo).port : 0;
   const shownHost =
     host === '0.0.0.0' || host === '::' ? 'localhost' : host === '127.0.0.1' ? 'localhost' : host;
   const metricsInfo = metricsServer?.address() as AddressInfo | undefined;
@@ -151,6 +157,11 @@ export async function createGameServer({
         multiplayer.terminate();
       }
       await new Promise<void>((closed) => {
+        if (!http.listening) {
+          http.closeAllConnections();
+          closed();
+          return;
+        }
         http.close(() => closed());
         http.closeAllConnections();
       });

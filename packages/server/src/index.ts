@@ -1,6 +1,7 @@
 // @nvmc/server: HTTP (static client, health, metrics) and the WebSocket rooms (/ws v2, /nvmc v1).
 export { BotClient, type BotClientOptions, BotClientShared, type BotClientStats } from './bots/bot-client';
 export { ensureClientBuilt } from './build-client';
+export { type Cluster, type ClusterOptions, startCluster } from './cluster/primary';
 export { v1StateFrame } from './endpoints/v1-endpoint';
 export { createGameServer, type GameServer, type GameServerOptions } from './game-server';
 export type { RequestHandler } from './http/request-handler';

@@ -3,6 +3,7 @@ import type { Duplex } from 'node:stream';
 import { World } from '@nvmc/core';
 import { WebSocketServer } from 'ws';
 import { AddressLimits } from './address-limits';
+import type { ProcessState, RoomDirectory } from './directory/room-directory';
 import type { Connection } from './endpoints/connection';
 import { V1Session } from './endpoints/v1-endpoint';
 import { V2Session } from './endpoints/v2-endpoint';
@@ -55,6 +56,14 @@ export interface MultiplayerOptions {
   allowedOrigins?: readonly string[];
   /** Called after every room tick with its duration in ms (benchmarks). */
   onRoomTick?: (roomId: number, milliseconds: number) => void;
+  /**
+   * The rooms of the other workers or nodes, and the way players move between them (docs/scaling.md);
+   * omitted: this process is the whole server.
+   */
+  directory?: RoomDirectory;
+  /** Room ids and player ids of this process's series (unique across workers and nodes). */
+  roomIds?: { first: number; step: number };
+  playerIds?: { first: number; step: number };
 }
 
 export interface Multiplayer {
@@ -70,6 +79,8 @@ export interface Multiplayer {
   close(code?: number, reason?: string): void;
   /** Cuts the sockets still open after `close` (a peer that does not read never completes the close handshake). */
   terminate(): void;
+  /** This process's rooms and players, as the room directory publishes them. */
+  processState(): ProcessState;
 }
 
 const defaultWorld: WorldFactory = ({ race, seed, laps, carModel }) =>
@@ -118,6 +129,7 @@ export function attachMultiplayer(http: Server, options: MultiplayerOptions): Mu
     createWorld: options.createWorld ?? defaultWorld,
     seed: options.seed,
     quickJoinBots: options.bots ?? 0,
+    roomIds: options.roomIds,
     onRoomCreated: (room) => {
       loop.add(room);
       log.info('room.created', { room: room.id, race: room.raceId, carModel: room.carModel });
@@ -130,7 +142,8 @@ export function attachMultiplayer(http: Server, options: MultiplayerOptions): Mu
   let v1Room: Room | undefined;
   const context: ServerContext = {
     lobby,
-    players: new PlayerRegistry(),
+    players: new PlayerRegistry(options.playerIds),
+    directory: options.directory,
     limits,
     rates,
     log,
@@ -279,6 +292,20 @@ export function attachMultiplayer(http: Server, options: MultiplayerOptions): Mu
       return sessions.size;
     },
     connections: () => [...sessions].map((session) => session.socketConnection),
+    processState: () => ({
+      rooms: lobby.list(),
+      players: context.players
+        .all()
+        .map(
+          (player) =>
+            [player.tokenHex, player.id, player.name, player.roomId] as [
+              string,
+              number,
+              string,
+              number | null,
+            ],
+        ),
+    }),
     metricsHandler: (request, response) => {
       if (requestPath(request.url) !== '/metrics') return false;
       response.writeHead(200, { 'content-type': 'text/plain; version=0.0.4; charset=utf-8' });
@@ -294,6 +321,7 @@ export function attachMultiplayer(http: Server, options: MultiplayerOptions): Mu
       log.info('server.closing', { code, reason, connections: sessions.size, rooms: lobby.size });
       clearInterval(heartbeat);
       clearInterval(idle);
+      options.directory?.close();
       loop.stop();
       lobby.closeAll('shutdown');
       // Players waiting out their reconnection grace have nothing to come back to.

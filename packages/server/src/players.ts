@@ -21,17 +21,36 @@ export interface Player {
 export class PlayerRegistry {
   private readonly byId = new Map<number, Player>();
   private readonly byToken = new Map<string, Player>();
-  private nextId = 1;
+  private nextId: number;
+  private readonly idStep: number;
+
+  /** Player ids `first`, `first + step`, … (each worker or node its own series, as for room ids). */
+  constructor(ids: { first: number; step: number } = { first: 1, step: 1 }) {
+    this.nextId = ids.first;
+    this.idStep = ids.step;
+  }
 
   get size(): number {
     return this.byId.size;
   }
 
   create(name: string, connection: object): Player {
+    const id = this.nextId;
+    this.nextId += this.idStep;
+    return this.adopt(id, name, connection);
+  }
+
+  /**
+   * Takes over a player another process had (moved here, or their worker stopped): the same id and
+   * name, a fresh token.
+   */
+  adopt(id: number, name: string, connection: object): Player {
+    const existing = this.byId.get(id);
+    if (existing) this.forget(existing);
     const token = new Uint8Array(randomBytes(16));
     const tokenHex = Buffer.from(token).toString('hex');
     const player: Player = {
-      id: this.nextId++,
+      id,
       name,
       token,
       tokenHex,

@@ -1,4 +1,5 @@
 import type { AddressLimits } from './address-limits';
+import type { RoomDirectory } from './directory/room-directory';
 import type { ServerLimits, ServerRates } from './limits';
 import type { Logger } from './log';
 import type { ServerMetrics } from './metrics';
@@ -20,4 +21,6 @@ export interface ServerContext {
   serverTime(): number;
   /** The room book clients join (classic model, the operator's race). */
   v1Room(): Room;
+  /** The rooms of the other workers or nodes (`nvmc start --workers`, `--redis`); absent: this process alone. */
+  directory?: RoomDirectory;
 }

@@ -6,7 +6,7 @@ import type { GameServer } from './game-server';
  * exits at once with 1. Returns a function that removes the handlers.
  */
 export function closeOnSignals(
-  server: GameServer,
+  server: Pick<GameServer, 'close'>,
   {
     signals = ['SIGTERM', 'SIGINT'],
     exit = (code: number) => process.exit(code),

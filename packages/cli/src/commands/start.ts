@@ -1,4 +1,5 @@
 import { readFileSync } from 'node:fs';
+import { availableParallelism } from 'node:os';
 import { basename } from 'node:path';
 import { parseArgs } from 'node:util';
 import {
@@ -8,6 +9,7 @@ import {
   type LoadedRace,
   loadRaceText,
   racesDir,
+  startCluster,
 } from '@nvmc/server';
 import { UsageError } from '../usage-error';
 import { issueLines } from './validate';
@@ -15,10 +17,11 @@ import { issueLines } from './validate';
 /**
  * `nvmc start [--port N] [--host H] [--rebuild] [--v1-race FILE] [--snapshot-hz N] [--bots N]
  * [--tls-cert FILE --tls-key FILE] [--metrics-port N [--metrics-host H]] [--allowed-origins LIST]
- * [--source-maps] [--max-per-address N]`: build the client if it is missing or older than its
+ * [--source-maps] [--max-per-address N] [--workers N|auto]`: build the client if it is missing or older than its
  * sources (`--rebuild`: always), and serve the game and its rooms (/ws, /nvmc and /) on one port,
  * over HTTPS/wss when given a certificate. SIGTERM and SIGINT close every room and socket with close
- * code 1001 ("going away") before exiting.
+ * code 1001 ("going away") before exiting. `--workers N` runs the rooms on N worker processes
+ * behind the one port (`auto`: one per core; docs/scaling.md).
  */
 export async function run(args: string[]): Promise<number> {
   let values: {
@@ -35,6 +38,7 @@ export async function run(args: string[]): Promise<number> {
     'allowed-origins'?: string;
     'source-maps'?: boolean;
     'max-per-address'?: string;
+    workers?: string;
   };
   try {
     ({ values } = parseArgs({
@@ -53,6 +57,7 @@ export async function run(args: string[]): Promise<number> {
         'allowed-origins': { type: 'string' },
         'source-maps': { type: 'boolean' },
         'max-per-address': { type: 'string' },
+        workers: { type: 'string' },
       },
       strict: true,
       allowPositionals: false,
@@ -88,7 +93,30 @@ export async function run(args: string[]): Promise<number> {
     ?.split(',')
     .map((origin) => origin.trim())
     .filter((origin) => origin.length > 0);
+  const workers = parseWorkers(values.workers ?? defaultWorkers);
+  if (workers > 1 && tls) {
+    throw new UsageError(
+      `--workers ${workers} with --tls-cert: the primary process routes connections by their request line, which TLS hides; put a TLS proxy in front (README "Deploying behind TLS") or run --workers 1`,
+    );
+  }
   const clientDir = await ensureClientBuilt({ force: values.rebuild, log: (line) => console.log(line) });
+  if (workers > 1) {
+    return startWorkers(workers, {
+      port,
+      host: values.host ?? '0.0.0.0',
+      metricsAddress,
+      server: {
+        clientDir,
+        racesDir,
+        v1Race: v1Race ? { raceId: v1Race.raceId, text: v1Race.text } : undefined,
+        bots,
+        snapshotHz,
+        allowedOrigins,
+        limits,
+        sourceMaps: values['source-maps'] ?? false,
+      },
+    });
+  }
   let server: Awaited<ReturnType<typeof createGameServer>>;
   try {
     server = await createGameServer({
@@ -116,6 +144,25 @@ export async function run(args: string[]): Promise<number> {
   console.log(`EnvyMyCar is running at ${server.url} (protocol v2 on /ws, the book's v1 on / and /nvmc)`);
   if (server.metricsUrl) console.log(`Metrics at ${server.metricsUrl}`);
   closeOnSignals(server);
+  return -1;
+}
+
+/** `--workers` when not given: one process (see docs/scaling.md for the measurement behind it). */
+const defaultWorkers = '1';
+
+/** `--workers N|auto`: `auto` is one worker per core the system offers this process. */
+function parseWorkers(text: string): number {
+  if (text === 'auto') return availableParallelism();
+  return parseInteger(text, '--workers', 1, 64);
+}
+
+async function startWorkers(workers: number, options: Omit<Parameters<typeof startCluster>[0], 'workers'>) {
+  const cluster = await startCluster({ workers, ...options });
+  console.log(
+    `EnvyMyCar is running at ${cluster.url} on ${workers} worker processes (protocol v2 on /ws, the book's v1 on / and /nvmc)`,
+  );
+  if (cluster.metricsUrl) console.log(`Metrics at ${cluster.metricsUrl}`);
+  closeOnSignals({ close: () => cluster.close() });
   return -1;
 }
 

@@ -540,7 +540,33 @@ export class RemoteSession implements Session {
         return;
       case 'roomList':
         return;
+      case 'redirect':
+        this.followRedirect(message.url, message.roomId);
+        return;
     }
+  }
+
+  /**
+   * The room is on another worker or node (docs/scaling.md): open a socket there; the hello with
+   * the token carries the player over and the server there puts us in the room.
+   */
+  private followRedirect(url: string, roomId: number): void {
+    let target: string;
+    try {
+      target = new URL(url, this.options.url).href;
+    } catch {
+      this.options.log(`session: the server redirected to "${url}", which is not an address`);
+      return;
+    }
+    this.options.log(`session: room ${roomId} is at ${target}`);
+    this.options.url = target;
+    this.options.roomId = roomId;
+    const previous = this.socket;
+    // Forgotten first, so its close is not taken for a dropped connection.
+    this.socket = null;
+    this.stopTimers();
+    previous?.close(1000, 'redirected');
+    this.open();
   }
 
   private onWelcome(token: Uint8Array): void {

@@ -28,6 +28,7 @@ export const ServerMessageType = {
   pong: 0x87,
   error: 0x88,
   left: 0x89,
+  redirect: 0x8a,
 } as const;
 
 /** Field limits both ends enforce. */
@@ -44,6 +45,8 @@ export const protocolLimits = {
   carsPerSnapshot: 64,
   eventsPerSnapshot: 128,
   errorMessageBytes: 256,
+  /** The address in a `redirect` (UTF-8 bytes). */
+  redirectUrlBytes: 512,
   /** A race file or car specs sent as a resource (server → client only). */
   resourceBytes: 8 * 1024 * 1024,
 } as const;
@@ -210,7 +213,13 @@ export type ServerMessage =
   | SnapshotMessage
   | { type: 'pong'; clientTime: number; serverTime: number; serverTick: number }
   | { type: 'error'; code: number; message: string }
-  | { type: 'left' };
+  | { type: 'left' }
+  /**
+   * The room asked for lives on another server process or node: open a socket to `url` (absolute, or
+   * relative to the current socket's address) and say hello there with the reconnection token; the
+   * server there knows the player and puts them in room `roomId`.
+   */
+  | { type: 'redirect'; url: string; roomId: number };
 
 /** Error codes of the `error` message (and WebSocket close codes where the server disconnects). */
 export const errorCodes = {

@@ -448,6 +448,11 @@ export function encodeServerMessage(message: ServerMessage, baseline?: NetSnapsh
         .finish();
     case 'left':
       return header(ServerMessageType.left).finish();
+    case 'redirect':
+      return header(ServerMessageType.redirect)
+        .string(message.url, protocolLimits.redirectUrlBytes)
+        .varuint(message.roomId)
+        .finish();
   }
 }
 
@@ -579,6 +584,13 @@ export function decodeServerMessage(
       break;
     case ServerMessageType.left:
       message = { type: 'left' };
+      break;
+    case ServerMessageType.redirect:
+      message = {
+        type: 'redirect',
+        url: reader.string(protocolLimits.redirectUrlBytes, 'redirect.url'),
+        roomId: reader.varuint('redirect.roomId'),
+      };
       break;
     default:
       throw new ProtocolError(`type: 0x${type.toString(16).padStart(2, '0')} is not a server message`);

@@ -11,6 +11,7 @@ import {
   type ServerMessage,
 } from '@nvmc/core';
 import type { RawData, WebSocket } from 'ws';
+import type { QuickJoinPlace, TokenClaim, Transfer } from '../directory/room-directory';
 import { cleanPlayerName } from '../limits';
 import type { Player } from '../players';
 import { LobbyError } from '../rooms/lobby';
@@ -35,6 +36,13 @@ export class V2Session implements RoomMember {
   /** Events of snapshots skipped for backpressure, sent with the next one. */
   private heldEvents: NetRaceEvent[] = [];
   private rejectedInputs = 0;
+  /**
+   * Frames that arrived while a room-directory request of this session was out (in order; null
+   * when none is out): they are handled once it is answered, so a session's messages never overtake.
+   */
+  private waitingFrames: { data: RawData; isBinary: boolean }[] | null = null;
+  /** Told to move to another process: frames are ignored until the client closes this socket. */
+  private redirected = false;
 
   constructor(
     socket: WebSocket,
@@ -77,7 +85,15 @@ export class V2Session implements RoomMember {
 
   private onFrame(data: RawData, isBinary: boolean): void {
     // A kicked or failed connection's frames still in flight are not handled.
-    if (this.connection.closed) return;
+    if (this.connection.closed || this.redirected) return;
+    if (this.waitingFrames) {
+      if (this.waitingFrames.length >= maxWaitingFrames) {
+        this.connection.kick(4001, 'too many messages while the room directory answered', 'flood');
+        return;
+      }
+      this.waitingFrames.push({ data, isBinary });
+      return;
+    }
     const bytes = toBytes(data);
     if (!this.connection.admit(bytes.length)) return;
     if (!isBinary) {
@@ -111,10 +127,10 @@ export class V2Session implements RoomMember {
         return;
       }
       case 'listRooms': {
-        this.send({
-          type: 'roomList',
-          rooms: this.context.lobby.list().slice(0, protocolLimits.roomsPerList),
-        });
+        // This process's rooms, then those of the other workers or nodes.
+        const rooms = this.context.lobby.list();
+        if (this.context.directory) rooms.push(...this.context.directory.remoteRooms());
+        this.send({ type: 'roomList', rooms: rooms.slice(0, protocolLimits.roomsPerList) });
         return;
       }
       case 'createRoom': {
@@ -139,8 +155,21 @@ export class V2Session implements RoomMember {
         return;
       }
       case 'joinRoom': {
+        const { directory } = this.context;
+        if (message.roomId === 0 && directory) {
+          if (this.room) this.leaveRoom();
+          this.afterDirectory(directory.quickJoin(this.context.lobby.allocateRoomId()), (place) =>
+            this.takePlace(place, message.spectate),
+          );
+          return;
+        }
         const room =
           message.roomId === 0 ? this.context.lobby.quickJoinRoom() : this.context.lobby.find(message.roomId);
+        const elsewhere = room ? undefined : directory?.locate(message.roomId);
+        if (elsewhere) {
+          this.moveTo(elsewhere, { roomId: message.roomId, spectate: message.spectate });
+          return;
+        }
         if (!room) {
           this.error(errorCodes.roomNotFound, `room ${message.roomId} does not exist`);
           return;
@@ -209,8 +238,15 @@ export class V2Session implements RoomMember {
       this.connection.close(errorCodes.badName, 'bad name');
       return;
     }
-    const { players } = this.context;
+    const { players, directory } = this.context;
     const returning = token ? players.byTokenBytes(token) : undefined;
+    if (!returning && token && directory) {
+      // A token this process never gave: the player may come from another worker or node.
+      this.afterDirectory(directory.claimToken(Buffer.from(token).toString('hex')), (claim) =>
+        this.helloClaimed(cleaned, claim),
+      );
+      return;
+    }
     if (returning) {
       // The same player again: take over from a dropped (or stale) connection.
       if (returning.dropTimer) clearTimeout(returning.dropTimer);
@@ -246,6 +282,128 @@ export class V2Session implements RoomMember {
       name: cleaned,
       connection: this.connection.id,
     });
+  }
+
+  /** The answer of the directory about a token from elsewhere. */
+  private helloClaimed(name: string, claim: TokenClaim): void {
+    const { players, log } = this.context;
+    switch (claim.kind) {
+      case 'transfer': {
+        const { transfer } = claim;
+        this.player = players.adopt(transfer.playerId, transfer.name, this);
+        this.sendWelcome();
+        log.info('player.arrived', { player: transfer.playerId, room: transfer.roomId });
+        const room = this.context.lobby.find(transfer.roomId);
+        if (room) this.joinRoom(room, transfer.spectate);
+        else this.error(errorCodes.roomNotFound, `room ${transfer.roomId} does not exist`);
+        this.settle(transfer.reservation);
+        return;
+      }
+      case 'roomGone': {
+        this.player = players.adopt(claim.playerId, claim.name, this);
+        this.sendWelcome();
+        log.info('player.room_gone', { player: claim.playerId, room: claim.roomId });
+        this.error(
+          errorCodes.roomNotFound,
+          `room ${claim.roomId ?? '?'} is gone: the server process that ran it stopped; you are back in the lobby`,
+        );
+        return;
+      }
+      case 'elsewhere':
+        // Another process holds this player (a reconnection that reached the wrong one).
+        this.redirect(claim.url, claim.roomId);
+        return;
+      case 'unknown':
+        this.player = players.create(name, this);
+        this.sendWelcome();
+        log.info('player.hello', { player: this.player.id, name, connection: this.connection.id });
+        return;
+    }
+  }
+
+  /** Quick-join's place from the directory: a room here (opened now if new), or another process's. */
+  private takePlace(place: QuickJoinPlace, spectate: boolean): void {
+    if (place.url !== null) {
+      this.moveTo(place.url, { roomId: place.roomId, spectate, reservation: place.reservation });
+      return;
+    }
+    let room = this.context.lobby.find(place.roomId);
+    try {
+      if (!room && place.create) room = this.context.lobby.createQuickRoom(place.roomId);
+    } catch (error) {
+      this.context.directory?.release(place.reservation);
+      throw error;
+    }
+    if (room) this.joinRoom(room, spectate);
+    else this.error(errorCodes.roomNotFound, `room ${place.roomId} does not exist`);
+    this.settle(place.reservation);
+  }
+
+  /** The player is in (or did not get in): publish, then give the held place back (in that order). */
+  private settle(reservation: string | undefined): void {
+    const { directory } = this.context;
+    if (!directory) return;
+    directory.publishNow();
+    if (reservation) directory.release(reservation);
+  }
+
+  /** Hands this player to the process at `url`, then tells the client to go there. */
+  private moveTo(url: string, where: Omit<Transfer, 'playerId' | 'name'>): void {
+    const player = this.player!;
+    const directory = this.context.directory!;
+    if (this.room) this.leaveRoom();
+    const transfer: Transfer = { playerId: player.id, name: player.name, ...where };
+    this.afterDirectory(directory.offerTransfer(player.tokenHex, transfer), () => {
+      this.context.log.info('player.moved', { player: player.id, room: where.roomId, to: url });
+      // The player is the other process's now; this socket only waits for the client to close it.
+      this.context.players.forget(player);
+      this.player = null;
+      this.redirect(url, where.roomId);
+    });
+  }
+
+  private redirect(url: string, roomId: number): void {
+    this.send({ type: 'redirect', url, roomId });
+    this.redirected = true;
+    // A client that does not follow is closed after a while.
+    setTimeout(() => this.connection.close(1000, 'redirected'), redirectCloseMs).unref();
+  }
+
+  /**
+   * Runs `then` with the directory's answer; frames arriving meanwhile wait and are handled after,
+   * in order. A failed request (the directory unreachable) is an error message to this client.
+   */
+  private afterDirectory<T>(request: Promise<T>, then: (value: T) => void): void {
+    this.waitingFrames = [];
+    request
+      .then(
+        (value) => this.connection.guard('directory', () => then(value)),
+        (error: Error) =>
+          this.connection.guard('directory', () => {
+            this.context.log.warn('directory.failed', {
+              connection: this.connection.id,
+              error: error.message,
+            });
+            if (!this.player) {
+              this.connection.close(1011, 'the room directory is unavailable');
+              return;
+            }
+            this.error(errorCodes.roomNotFound, `the room directory is unavailable: ${error.message}`);
+          }),
+      )
+      .finally(() => {
+        const waiting = this.waitingFrames ?? [];
+        this.waitingFrames = null;
+        for (let i = 0; i < waiting.length; i++) {
+          if (this.waitingFrames) {
+            // A frame started another request: the rest wait for that one.
+            (this.waitingFrames as { data: RawData; isBinary: boolean }[]).unshift(...waiting.slice(i));
+            return;
+          }
+          const frame = waiting[i];
+          this.connection.guard('frame', () => this.onFrame(frame.data, frame.isBinary));
+        }
+      });
   }
 
   private sendWelcome(): void {
@@ -434,7 +592,12 @@ export class V2Session implements RoomMember {
 }
 
 /** Messages sent even when the socket is backed up (the session's state depends on them). */
-const essential = new Set<ServerMessage['type']>(['welcome', 'joined', 'roster', 'left']);
+const essential = new Set<ServerMessage['type']>(['welcome', 'joined', 'roster', 'left', 'redirect']);
+
+/** Frames a session may send while one room-directory request is out (more: closed for flooding). */
+const maxWaitingFrames = 64;
+/** A redirected client that keeps this socket open is closed after this long (ms). */
+const redirectCloseMs = 10_000;
 
 function toBytes(data: RawData): Uint8Array {
   if (Array.isArray(data)) return new Uint8Array(Buffer.concat(data));

@@ -55,7 +55,15 @@ export interface LobbyOptions {
   seed?: number;
   /** Bots filling the empty places of quick-joined rooms. */
   quickJoinBots?: number;
+  /**
+   * Room ids `first`, `first + step`, …: each worker of a machine (`nvmc start --workers`) or node
+   * (`--redis`) has its own series, so ids are unique across them. Default 1, 2, 3, …
+   */
+  roomIds?: { first: number; step: number };
 }
+
+/** Places of the rooms quick-join opens. */
+export const quickRoomPlaces = 8;
 
 export class LobbyError extends Error {
   constructor(
@@ -91,10 +99,20 @@ export class Lobby {
   private readonly emptySince = new Map<number, number>();
   /** Creator (player id and address) of each open room a player created. */
   private readonly creators = new Map<number, { id: number; address?: string }>();
-  private nextRoomId = 1;
+  private nextRoomId: number;
+  private readonly roomIdStep: number;
 
   constructor(options: LobbyOptions) {
     this.options = options;
+    this.nextRoomId = options.roomIds?.first ?? 1;
+    this.roomIdStep = options.roomIds?.step ?? 1;
+  }
+
+  /** Takes the next id of this lobby's series (for a room the directory may ask it to open). */
+  allocateRoomId(): number {
+    const id = this.nextRoomId;
+    this.nextRoomId += this.roomIdStep;
+    return id;
   }
 
   get size(): number {
@@ -149,8 +167,10 @@ export class Lobby {
     this.resources.set(loaded.hash, { kind: 'race', body: loaded.text });
   }
 
-  create(request: CreateRoomRequest): Room {
+  /** Opens a room; `id` is one `allocateRoomId` gave (default: the next of the series). */
+  create(request: CreateRoomRequest, id?: number): Room {
     const { limits } = this.options;
+    if (id !== undefined && this.rooms.has(id)) throw new Error(`room ${id} is open already`);
     if (this.rooms.size >= limits.maxRooms) {
       throw new LobbyError(4005, `the server has its maximum of ${limits.maxRooms} rooms`);
     }
@@ -180,7 +200,7 @@ export class Lobby {
     const specsText = JSON.stringify(request.carModel === 'classic' ? defaultClassicSpec : defaultArcadeSpec);
     const carSpecsHash = contentHash(specsText);
     this.resources.set(carSpecsHash, { kind: 'carSpecs', body: specsText });
-    const id = this.nextRoomId++;
+    id ??= this.allocateRoomId();
     const room = new Room({
       id,
       name: request.name || `Room ${id}`,
@@ -213,16 +233,21 @@ export class Lobby {
       if (!room.hasPlace() || room.phase() === 'finished') continue;
       if (!best || room.players > best.players) best = room;
     }
-    return (
-      best ??
-      this.create({
+    return best ?? this.createQuickRoom();
+  }
+
+  /** A new room as quick-join opens them: the default race, 3 laps, arcade, 8 places. */
+  createQuickRoom(id?: number): Room {
+    return this.create(
+      {
         name: '',
         raceId: this.options.defaultRaceId,
         laps: 3,
         carModel: 'arcade',
-        maxPlayers: 8,
+        maxPlayers: quickRoomPlaces,
         bots: this.options.quickJoinBots ?? 0,
-      })
+      },
+      id,
     );
   }
 

@@ -280,4 +280,9 @@ export const serverMessage: fc.Arbitrary<ServerMessage> = fc.oneof(
     message: edgeString(protocolLimits.errorMessageBytes),
   }),
   fc.constant({ type: 'left' as const }),
+  fc.record({
+    type: fc.constant('redirect' as const),
+    url: edgeString(protocolLimits.redirectUrlBytes),
+    roomId: uint,
+  }),
 );

@@ -213,4 +213,5 @@ export const sampleServerMessages: Record<string, ServerMessage> = {
   pong: { type: 'pong', clientTime: 1234.5, serverTime: 5000.125, serverTick: 300 },
   error: { type: 'error', code: 4003, message: 'room 7 is full' },
   left: { type: 'left' },
+  redirect: { type: 'redirect', url: 'ws://10.0.0.7:8081/ws?worker=2', roomId: 3 },
 };

@@ -1,0 +1,87 @@
+import type { Socket } from 'node:net';
+import { createGameServer } from '../game-server';
+import { createLogger, silentLogger } from '../log';
+import { loadRaceText } from '../rooms/lobby';
+import { workerUrl } from './request-head';
+import { type ClusterMessage, WorkerDirectory } from './worker-directory';
+import { type WorkerStart, workerEnvironmentKey } from './worker-start';
+
+/**
+ * A server worker process (`nvmc start --workers N`): the game server without a port of its own.
+ * The primary process hands it the connections for its rooms (socket and the bytes of the HTTP
+ * head it read); its rooms, their tick grid, snapshots and every limit of the hardening are this
+ * worker's alone, and the other workers' rooms come from the primary's directory.
+ */
+
+const start = JSON.parse(process.env[workerEnvironmentKey] ?? 'null') as WorkerStart | null;
+if (!start || !process.send)
+  throw new Error('worker-main: start me through the primary process (nvmc start --workers)');
+const send = (message: ClusterMessage) => {
+  if (process.connected) process.send?.(message);
+};
+const { slot, workers, server: options } = start;
+const log = options.quiet
+  ? silentLogger
+  : createLogger({ sink: (line) => process.stdout.write(`{"worker":${slot},${line.slice(1)}\n`) });
+const directory = new WorkerDirectory(slot, send, workerUrl);
+const v1Race = options.v1Race
+  ? (({ warnings: _warnings, ...race }) => race)(loadRaceText(options.v1Race.raceId, options.v1Race.text))
+  : undefined;
+const server = await createGameServer({
+  listen: false,
+  clientDir: options.clientDir,
+  racesDir: options.racesDir,
+  sourceMaps: options.sourceMaps,
+  multiplayer: {
+    racesDir: options.racesDir,
+    v1Race,
+    bots: options.bots,
+    rates: { snapshotHz: options.snapshotHz },
+    // Worker 1 holds the book clients' room (the primary sends it /nvmc and /).
+    openV1Room: slot === 1,
+    allowedOrigins: options.allowedOrigins,
+    limits: options.limits,
+    log,
+    directory,
+    roomIds: { first: start.roomIdFirst, step: workers },
+    playerIds: { first: start.playerIdFirst, step: workers },
+  },
+});
+const multiplayer = server.multiplayer!;
+directory.start(() => multiplayer.processState());
+
+let closing = false;
+const shutDown = () => {
+  if (closing) return;
+  closing = true;
+  server.close(1001).then(
+    () => process.exit(0),
+    () => process.exit(1),
+  );
+};
+process.on('message', (message: ClusterMessage, handle: unknown) => {
+  switch (message.type) {
+    case 'connection': {
+      const socket = handle as Socket | undefined;
+      if (!socket) return;
+      // As if the socket had connected here: the HTTP server parses the head the primary read.
+      server.http.emit('connection', socket);
+      socket.emit('data', Buffer.from(message.head, 'base64'));
+      socket.resume();
+      return;
+    }
+    case 'metrics':
+      send({ type: 'metricsText', id: message.id, text: multiplayer.context.metrics.render() });
+      return;
+    case 'shutdown':
+      shutDown();
+      return;
+    default:
+      directory.receive(message);
+  }
+});
+// The primary decides when workers stop (Ctrl-C reaches the whole process group).
+process.on('SIGINT', () => {});
+process.on('SIGTERM', shutDown);
+process.on('disconnect', shutDown);
+send({ type: 'ready' });

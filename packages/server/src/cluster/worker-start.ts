@@ -1,0 +1,28 @@
+import type { ServerLimits } from '../limits';
+
+/** What the primary process tells a worker it starts (JSON in the `NVMC_WORKER` environment variable). */
+export interface WorkerServerOptions {
+  clientDir: string;
+  racesDir: string;
+  /** The book clients' race, as `nvmc start --v1-race` read it (worker 1 opens the "Book race"). */
+  v1Race?: { raceId: string; text: string };
+  bots: number;
+  snapshotHz: number;
+  allowedOrigins?: string[];
+  limits?: Partial<ServerLimits>;
+  sourceMaps: boolean;
+  /** Drop the workers' logs (tests). */
+  quiet?: boolean;
+}
+
+export interface WorkerStart {
+  /** 1…workers. */
+  slot: number;
+  workers: number;
+  /** The first room and player ids of this worker's series (step: `workers`). */
+  roomIdFirst: number;
+  playerIdFirst: number;
+  server: WorkerServerOptions;
+}
+
+export const workerEnvironmentKey = 'NVMC_WORKER';
