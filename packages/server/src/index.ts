@@ -2,6 +2,8 @@
 export { BotClient, type BotClientOptions, BotClientShared, type BotClientStats } from './bots/bot-client';
 export { ensureClientBuilt } from './build-client';
 export { type Cluster, type ClusterOptions, startCluster } from './cluster/primary';
+export { RedisDirectory, type RedisDirectoryOptions } from './directory/redis-directory';
+export type { RoomDirectory } from './directory/room-directory';
 export { v1StateFrame } from './endpoints/v1-endpoint';
 export { createGameServer, type GameServer, type GameServerOptions } from './game-server';
 export type { RequestHandler } from './http/request-handler';

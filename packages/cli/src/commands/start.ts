@@ -8,6 +8,7 @@ import {
   ensureClientBuilt,
   type LoadedRace,
   loadRaceText,
+  RedisDirectory,
   racesDir,
   startCluster,
 } from '@nvmc/server';
@@ -17,11 +18,12 @@ import { issueLines } from './validate';
 /**
  * `nvmc start [--port N] [--host H] [--rebuild] [--v1-race FILE] [--snapshot-hz N] [--bots N]
  * [--tls-cert FILE --tls-key FILE] [--metrics-port N [--metrics-host H]] [--allowed-origins LIST]
- * [--source-maps] [--max-per-address N] [--workers N|auto]`: build the client if it is missing or older than its
+ * [--source-maps] [--max-per-address N] [--workers N|auto] [--redis URL --public-url URL]`: build the client if it is missing or older than its
  * sources (`--rebuild`: always), and serve the game and its rooms (/ws, /nvmc and /) on one port,
  * over HTTPS/wss when given a certificate. SIGTERM and SIGINT close every room and socket with close
  * code 1001 ("going away") before exiting. `--workers N` runs the rooms on N worker processes
- * behind the one port (`auto`: one per core; docs/scaling.md).
+ * behind the one port (`auto`: one per core); `--redis` joins the nodes that share that Redis in
+ * one lobby, this node reachable at `--public-url` (docs/scaling.md).
  */
 export async function run(args: string[]): Promise<number> {
   let values: {
@@ -39,6 +41,8 @@ export async function run(args: string[]): Promise<number> {
     'source-maps'?: boolean;
     'max-per-address'?: string;
     workers?: string;
+    redis?: string;
+    'public-url'?: string;
   };
   try {
     ({ values } = parseArgs({
@@ -58,6 +62,8 @@ export async function run(args: string[]): Promise<number> {
         'source-maps': { type: 'boolean' },
         'max-per-address': { type: 'string' },
         workers: { type: 'string' },
+        redis: { type: 'string' },
+        'public-url': { type: 'string' },
       },
       strict: true,
       allowPositionals: false,
@@ -93,7 +99,22 @@ export async function run(args: string[]): Promise<number> {
     ?.split(',')
     .map((origin) => origin.trim())
     .filter((origin) => origin.length > 0);
-  const workers = parseWorkers(values.workers ?? defaultWorkers);
+  if (values.redis && !values['public-url']) {
+    throw new UsageError(
+      '--redis needs --public-url ws://THIS-NODE:PORT/ws (where other nodes send players)',
+    );
+  }
+  if (values['public-url'] && !values.redis) throw new UsageError('--public-url goes with --redis');
+  if (values['public-url'] && !/^wss?:\/\/[^/]+\/ws$/.test(values['public-url'])) {
+    throw new UsageError(`--public-url: "${values['public-url']}" is not a ws://HOST:PORT/ws address`);
+  }
+  // With --redis one process is one node (run more nodes for more cores).
+  const workers = parseWorkers(values.workers ?? (values.redis ? '1' : defaultWorkers));
+  if (workers > 1 && values.redis) {
+    throw new UsageError(
+      `--workers ${workers} with --redis: run one node per core instead (docs/scaling.md)`,
+    );
+  }
   if (workers > 1 && tls) {
     throw new UsageError(
       `--workers ${workers} with --tls-cert: the primary process routes connections by their request line, which TLS hides; put a TLS proxy in front (README "Deploying behind TLS") or run --workers 1`,
@@ -117,6 +138,15 @@ export async function run(args: string[]): Promise<number> {
       },
     });
   }
+  let directory: RedisDirectory | undefined;
+  if (values.redis) {
+    try {
+      directory = await RedisDirectory.connect({ url: values.redis, publicUrl: values['public-url']! });
+    } catch (error) {
+      if (error instanceof RangeError) throw new UsageError(error.message);
+      throw error;
+    }
+  }
   let server: Awaited<ReturnType<typeof createGameServer>>;
   try {
     server = await createGameServer({
@@ -135,12 +165,20 @@ export async function run(args: string[]): Promise<number> {
         openV1Room: true,
         allowedOrigins,
         limits,
+        directory,
+        roomIds: directory?.ids,
+        playerIds: directory?.ids,
       },
     });
   } catch (error) {
+    directory?.close();
     if (error instanceof RangeError) throw new UsageError(error.message);
     throw error;
   }
+  const multiplayer = server.multiplayer!;
+  directory?.start(() => multiplayer.processState());
+  if (directory)
+    console.log(`Room directory: ${values.redis}, this node ${directory.node} at ${values['public-url']}`);
   console.log(`EnvyMyCar is running at ${server.url} (protocol v2 on /ws, the book's v1 on / and /nvmc)`);
   if (server.metricsUrl) console.log(`Metrics at ${server.metricsUrl}`);
   closeOnSignals(server);
