@@ -9,6 +9,12 @@
  * trial runs first (`--warmup-seconds`, default 60; see WARMUP_CLIENTS).
  *
  * Options: `--clients N` (one trial only, for profiling), `--warmup-seconds S` (0: none).
+ * Issue 19: `--workers 1,2` measures the ceiling for each worker count in one run (`1`: the server
+ * in this process as above; more: `nvmc start --workers N`'s primary and worker processes, one
+ * cluster kept for all trials of that count so its JIT warms up once), printing
+ * `{"bench":"server.ceiling","workers":N,…}`; `--fixed-trials K` then runs the 1000-client trial K
+ * times with the default worker count (`server.fixed`); `--search-seconds S` bounds each search
+ * (default 270); `--redis-cost` measures the Redis room directory's cost per join and room-second.
  * `npm run bench:server` runs it with the young generation `npm start` gives the server
  * (`--max-semi-space-size=64`, see packages/cli/bin/nvmc.js); the warm-up line reports the flags.
  * Child role: `tsx bench/server.bench.ts --load URL COUNT` (prints {"ready":…} once connected).
@@ -24,11 +30,15 @@ import { World } from '@nvmc/core';
 import {
   BotClient,
   BotClientShared,
+  type Cluster,
   createGameServer,
+  defaultWorkerCount,
   racesDir,
   silentLogger,
+  startCluster,
   v1StateFrame,
 } from '@nvmc/server';
+import { measureRedisCost } from './server-redis-cost';
 
 // A full collection before each measuring window, so one trial's garbage is not collected in the next's.
 setFlagsFromString('--expose_gc');
@@ -73,6 +83,8 @@ async function loadGenerator(url: string, count: number): Promise<void> {
 }
 
 interface Trial {
+  workers?: number;
+  roomsPerWorker?: number[];
   bench: 'server.load';
   clients: number;
   rooms: number;
@@ -130,7 +142,159 @@ function waitForLine(child: ChildProcess): Promise<{ ready: number; failed: numb
   });
 }
 
-async function trial(clients: number, settleMs = SETTLE_MS): Promise<Trial> {
+/** The load generator, connected: its process and how many bots joined. */
+async function startLoad(url: string, clients: number) {
+  const child = spawn(
+    process.execPath,
+    [
+      '--max-semi-space-size=64',
+      '--import',
+      'tsx',
+      fileURLToPath(import.meta.url),
+      '--load',
+      url,
+      String(clients),
+    ],
+    { stdio: ['ignore', 'pipe', 'inherit'] },
+  );
+  const { ready } = await waitForLine(child);
+  return { child, ready };
+}
+
+const benchLimits = {
+  maxConnections: 5000,
+  maxRooms: 1000,
+  maxSocketsPerAddress: 5000,
+  maxConnectionsPerAddress: 5000,
+  maxSimulatedCars: 8000,
+};
+
+/** One cluster per worker count, kept across its trials (rooms of a finished trial close after 1 s empty). */
+const clusters = new Map<number, Cluster>();
+async function clusterOf(workers: number): Promise<Cluster> {
+  const existing = clusters.get(workers);
+  if (existing) return existing;
+  const cluster = await startCluster({
+    workers,
+    port: 0,
+    log: silentLogger,
+    server: {
+      clientDir: racesDir,
+      racesDir,
+      bots: 0,
+      snapshotHz: SNAP_HZ,
+      sourceMaps: false,
+      quiet: true,
+      limits: benchLimits,
+      countdownTicks: COUNTDOWN_TICKS,
+      idleRoomMs: 1000,
+      openV1Room: false,
+    },
+  });
+  clusters.set(workers, cluster);
+  return cluster;
+}
+
+/** `trial` for `workers` > 1: the same load and window, the figures gathered from the worker processes. */
+async function clusterTrial(workers: number, clients: number, settleMs = SETTLE_MS): Promise<Trial> {
+  const cluster = await clusterOf(workers);
+  const rooms = async () => (await cluster.stats(false)).flatMap((stats) => stats.rooms);
+  // The previous trial's rooms close once empty.
+  const emptyDeadline = performance.now() + 30_000;
+  while ((await rooms()).length > 0 && performance.now() < emptyDeadline) {
+    await new Promise((done) => setTimeout(done, 200));
+  }
+  const { child, ready } = await startLoad(`ws://127.0.0.1:${cluster.port}/ws`, clients);
+  try {
+    await new Promise((done) => setTimeout(done, settleMs));
+    const settleDeadline = performance.now() + 30_000;
+    while ((await rooms()).some((room) => room.phase !== 'racing') && performance.now() < settleDeadline) {
+      await new Promise((done) => setTimeout(done, 100));
+    }
+    const catchUpDeadline = performance.now() + 5000;
+    do {
+      await new Promise((done) => setTimeout(done, 100));
+    } while ((await rooms()).some((room) => room.owed > 1) && performance.now() < catchUpDeadline);
+    const before = await cluster.stats(true);
+    const primaryCpu0 = process.cpuUsage();
+    const loadCpu0 = processCpuSeconds(child.pid!);
+    const t0 = performance.now();
+    await new Promise((done) => setTimeout(done, MEASURE_MS));
+    const after = await cluster.stats(false);
+    const seconds = (performance.now() - t0) / 1000;
+    const primaryCpu = process.cpuUsage(primaryCpu0);
+    const loadCpu = processCpuSeconds(child.pid!) - loadCpu0;
+    const start = new Map(before.flatMap((stats) => stats.rooms.map((room) => [room.id, room])));
+    let below = 0;
+    let dropped = 0;
+    let ticksRun = 0;
+    let minHz = Number.POSITIVE_INFINITY;
+    let workerCpuMicros = 0;
+    let bytesOut = 0;
+    let bytesIn = 0;
+    let rss = 0;
+    const busy: number[] = [];
+    const roomsPerWorker: number[] = [];
+    const tickSamples: number[] = [];
+    for (const stats of after) {
+      const earlier = before.find((b) => b.slot === stats.slot);
+      if (!earlier) continue;
+      workerCpuMicros += stats.cpuMicros - earlier.cpuMicros;
+      bytesOut += stats.bytesOut - earlier.bytesOut;
+      bytesIn += stats.bytesIn - earlier.bytesIn;
+      rss += stats.rssBytes;
+      const active = stats.eventLoop.active - earlier.eventLoop.active;
+      const idle = stats.eventLoop.idle - earlier.eventLoop.idle;
+      busy.push(active / Math.max(1e-9, active + idle));
+      roomsPerWorker.push(stats.rooms.length);
+      for (const ms of stats.tickMs) tickSamples.push(ms);
+      for (const room of stats.rooms) {
+        const first = start.get(room.id) ?? { ticks: 0, dropped: 0 };
+        dropped += room.dropped - first.dropped;
+        ticksRun += room.ticks - first.ticks;
+        const hz = (room.ticks - first.ticks) / seconds;
+        minHz = Math.min(minHz, hz);
+        if (hz < TICK_HZ * 0.98) below++;
+      }
+    }
+    tickSamples.sort((a, b) => a - b);
+    const perClient = (bytes: number) => round(bytes / Math.max(1, ready) / seconds, 0);
+    const serverCpuMicros = workerCpuMicros + primaryCpu.user + primaryCpu.system;
+    return {
+      bench: 'server.load',
+      workers,
+      roomsPerWorker,
+      clients,
+      rooms: roomsPerWorker.reduce((a, b) => a + b, 0),
+      tickHz: TICK_HZ,
+      snapHz: SNAP_HZ,
+      tickMsP50: round(percentile(tickSamples, 50), 3),
+      tickMsP99: round(percentile(tickSamples, 99), 3),
+      roomsBelow60Hz: below,
+      minRoomTickHz: round(Number.isFinite(minHz) ? minHz : 0, 1),
+      downBytesPerClientPerSec: perClient(bytesOut),
+      upBytesPerClientPerSec: perClient(bytesIn),
+      // Every worker and the primary (which only routes connections and answers the directory).
+      cpuPct: round((serverCpuMicros / 1e6 / seconds) * 100, 0),
+      rssMB: round(rss / 2 ** 20, 0),
+      loadCpuPct: round((loadCpu / seconds) * 100, 0),
+      loadAvg1: round(loadavg()[0], 1),
+      ticksDropped: dropped,
+      loopDelayP99Ms: 0,
+      loopDelayMaxMs: 0,
+      mainThreadBusy: round(Math.max(0, ...busy), 2),
+      cpuMsPerRoomTick: round(serverCpuMicros / 1000 / Math.max(1, ticksRun), 3),
+      clientsReady: ready,
+      v1DownBytesPerClientPerSec: 0,
+    } as Trial;
+  } finally {
+    child.kill('SIGTERM');
+    await new Promise((done) => child.once('exit', done));
+  }
+}
+
+async function trial(clients: number, settleMs = SETTLE_MS, workers = 1): Promise<Trial> {
+  if (workers > 1) return clusterTrial(workers, clients, settleMs);
   const tickSamples: number[] = [];
   let measuring = false;
   const server = await createGameServer({
@@ -267,11 +431,121 @@ async function trial(clients: number, settleMs = SETTLE_MS): Promise<Trial> {
 
 const healthy = (t: Trial) => t.clientsReady === t.clients && t.roomsBelow60Hz === 0 && t.tickMsP99 < 8;
 
+/** `--name VALUE` of the command line, or undefined. */
+function option(name: string): string | undefined {
+  const at = process.argv.indexOf(name);
+  return at >= 0 ? process.argv[at + 1] : undefined;
+}
+
+/**
+ * The ceiling on whole rooms for one worker count, up to the 1000-client target: a 1000-client probe
+ * first (each failed probe gets two retries: other jobs share the cores), then bisection below it
+ * within `budgetMs`.
+ */
+async function ceilingFor(
+  workers: number,
+  budgetMs: number,
+): Promise<{ low: number; best?: Trial; resolved: boolean }> {
+  const started = performance.now();
+  const maxRooms = Math.ceil(1000 / PER_ROOM);
+  let best: Trial | undefined;
+  const probe = async (rooms: number): Promise<boolean> => {
+    let result = await trial(rooms * PER_ROOM, SETTLE_MS, workers);
+    console.log(JSON.stringify({ ...result, bench: 'server.ceiling-probe', workers }));
+    for (let retry = 1; retry <= 2 && !healthy(result); retry++) {
+      result = await trial(rooms * PER_ROOM, SETTLE_MS, workers);
+      console.log(JSON.stringify({ ...result, bench: 'server.ceiling-probe', workers, retry }));
+    }
+    if (healthy(result) && (!best || result.clients > best.clients)) best = result;
+    return healthy(result);
+  };
+  if (await probe(maxRooms)) return { low: maxRooms, best, resolved: true };
+  let low = 0;
+  let high = maxRooms;
+  while (high - low > 1 && performance.now() - started < budgetMs) {
+    const rooms = Math.floor((low + high) / 2);
+    if (await probe(rooms)) low = rooms;
+    else high = rooms;
+  }
+  return { low, best, resolved: high - low <= 1 };
+}
+
+/** Issue 19's run: the ceiling per worker count, then the fixed 1000-client trials. */
+async function workersRun(workerCounts: number[], warmupSeconds: number): Promise<void> {
+  const budgetMs = Number(option('--search-seconds') ?? 270) * 1000;
+  for (const workers of workerCounts) {
+    if (warmupSeconds > 0) {
+      const warm = await trial(WARMUP_CLIENTS, warmupSeconds * 1000, workers);
+      console.log(JSON.stringify({ ...warm, bench: 'server.warmup', workers, warmupSeconds }));
+    }
+    const { low, best, resolved } = await ceilingFor(workers, budgetMs);
+    console.log(
+      JSON.stringify({
+        bench: 'server.ceiling',
+        workers,
+        clients: low * PER_ROOM,
+        rooms: low,
+        resolvedToRooms: resolved,
+        criterion:
+          'every room at 60 Hz (>= 58.8 achieved) and room tick p99 < 8 ms; searched up to 1000 clients',
+        cpuMsPerRoomTick: best?.cpuMsPerRoomTick ?? null,
+        tickMsP99: best?.tickMsP99 ?? null,
+        cpuPct: best?.cpuPct ?? null,
+        loadCpuPct: best?.loadCpuPct ?? null,
+        roomsPerWorker: best?.roomsPerWorker ?? null,
+      }),
+    );
+  }
+  const fixedTrials = Number(option('--fixed-trials') ?? 0);
+  if (fixedTrials > 0) {
+    const workers = Number(option('--fixed-workers') ?? defaultWorkerCount);
+    const slowest: number[] = [];
+    let held = 0;
+    for (let i = 0; i < fixedTrials; i++) {
+      const result = await trial(1000, SETTLE_MS, workers);
+      console.log(JSON.stringify({ ...result, bench: 'server.fixed-trial', workers, trial: i + 1 }));
+      slowest.push(result.minRoomTickHz);
+      if (result.clientsReady === 1000 && result.roomsBelow60Hz === 0) held++;
+    }
+    console.log(
+      JSON.stringify({
+        bench: 'server.fixed',
+        clients: 1000,
+        workers,
+        trials: fixedTrials,
+        held,
+        slowestRoomHz: slowest,
+      }),
+    );
+  }
+  for (const cluster of clusters.values()) await cluster.close();
+}
+
 async function main(): Promise<void> {
   const warmupAt = process.argv.indexOf('--warmup-seconds');
   const warmupSeconds = warmupAt >= 0 ? Number(process.argv[warmupAt + 1]) : 60;
   if (!Number.isFinite(warmupSeconds) || warmupSeconds < 0)
     throw new Error(`--warmup-seconds: expected a number of seconds >= 0, got ${process.argv[warmupAt + 1]}`);
+  if (process.argv.includes('--redis-cost')) {
+    for (const line of await measureRedisCost()) console.log(JSON.stringify(line));
+    return;
+  }
+  const workersOption = option('--workers');
+  if (workersOption !== undefined && option('--clients') !== undefined) {
+    // One trial with the first worker count (for profiling).
+    const workers = Number(workersOption.split(',')[0]);
+    console.log(JSON.stringify(await trial(Number(option('--clients')), SETTLE_MS, workers)));
+    for (const cluster of clusters.values()) await cluster.close();
+    return;
+  }
+  if (workersOption !== undefined) {
+    const counts = workersOption.split(',').map(Number);
+    if (counts.some((n) => !Number.isInteger(n) || n < 1 || n > 64)) {
+      throw new Error(`--workers: expected worker counts like 1,2, got ${workersOption}`);
+    }
+    await workersRun(counts, warmupSeconds);
+    return;
+  }
   if (warmupSeconds > 0) {
     const warm = await trial(WARMUP_CLIENTS, warmupSeconds * 1000);
     console.log(

@@ -1,7 +1,8 @@
 // @nvmc/server: HTTP (static client, health, metrics) and the WebSocket rooms (/ws v2, /nvmc v1).
 export { BotClient, type BotClientOptions, BotClientShared, type BotClientStats } from './bots/bot-client';
 export { ensureClientBuilt } from './build-client';
-export { type Cluster, type ClusterOptions, startCluster } from './cluster/primary';
+export { type Cluster, type ClusterOptions, defaultWorkerCount, startCluster } from './cluster/primary';
+export type { WorkerStats } from './cluster/worker-directory';
 export { RedisDirectory, type RedisDirectoryOptions } from './directory/redis-directory';
 export type { RoomDirectory } from './directory/room-directory';
 export { v1StateFrame } from './endpoints/v1-endpoint';

@@ -5,6 +5,7 @@ import { parseArgs } from 'node:util';
 import {
   closeOnSignals,
   createGameServer,
+  defaultWorkerCount,
   ensureClientBuilt,
   type LoadedRace,
   loadRaceText,
@@ -185,8 +186,8 @@ export async function run(args: string[]): Promise<number> {
   return -1;
 }
 
-/** `--workers` when not given: one process (see docs/scaling.md for the measurement behind it). */
-const defaultWorkers = '1';
+/** `--workers` when not given (docs/scaling.md has the measurement behind it). */
+const defaultWorkers = String(defaultWorkerCount);
 
 /** `--workers N|auto`: `auto` is one worker per core the system offers this process. */
 function parseWorkers(text: string): number {

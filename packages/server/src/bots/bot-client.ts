@@ -77,7 +77,12 @@ export class BotClient {
   /** Resolves when the client is in a room and driving; rejects on a refusal. */
   readonly ready: Promise<void>;
   readonly closed: Promise<{ code: number; reason: string }>;
-  private readonly socket: WebSocket;
+  private socket!: WebSocket;
+  /** The reconnection token of the welcome: a redirect to another worker or node carries the bot over with it. */
+  private token: Uint8Array | undefined;
+  /** Sent to another worker or node: the server there puts the bot in its room on hello. */
+  private redirected = false;
+  private resolveClosed!: (closed: { code: number; reason: string }) => void;
   private readonly shared: BotClientShared;
   private readonly baselines = new Map<number, NetSnapshotState>();
   private readonly pendingResources = new Map<string, (body: string) => void>();
@@ -96,18 +101,36 @@ export class BotClient {
       this.fail = reject;
     });
     this.ready.catch(() => {});
-    this.socket = new WebSocket(options.url);
-    this.socket.binaryType = 'nodebuffer';
     this.closed = new Promise((resolve) => {
-      this.socket.on('close', (code, reason) => {
-        this.leaveView();
-        this.fail(new Error(`bot ${options.name}: closed ${code} ${reason.toString()}`));
-        resolve({ code, reason: reason.toString() });
-      });
+      this.resolveClosed = resolve;
     });
-    this.socket.on('error', (error) => this.fail(error));
-    this.socket.on('open', () => this.send({ type: 'hello', protocol: 2, name: options.name }));
-    this.socket.on('message', (data: Buffer) => this.onFrame(new Uint8Array(data)));
+    this.open(options.url);
+  }
+
+  private open(url: string): void {
+    const socket = new WebSocket(url);
+    socket.binaryType = 'nodebuffer';
+    this.socket = socket;
+    socket.on('close', (code, reason) => {
+      if (this.socket !== socket) return;
+      this.leaveView();
+      this.fail(new Error(`bot ${this.options.name}: closed ${code} ${reason.toString()}`));
+      this.resolveClosed({ code, reason: reason.toString() });
+    });
+    socket.on('error', (error) => {
+      if (this.socket === socket) this.fail(error);
+    });
+    socket.on('open', () =>
+      this.send({
+        type: 'hello',
+        protocol: 2,
+        name: this.options.name,
+        ...(this.token ? { token: this.token } : {}),
+      }),
+    );
+    socket.on('message', (data: Buffer) => {
+      if (this.socket === socket) this.onFrame(new Uint8Array(data));
+    });
   }
 
   private send(message: ClientMessage): void {
@@ -154,8 +177,18 @@ export class BotClient {
     switch (message.type) {
       case 'welcome':
         this.ticksPerSnapshot = Math.max(1, Math.round(message.tickRate / message.snapshotRate));
-        this.send({ type: 'joinRoom', roomId: this.options.roomId ?? 0, spectate: false });
+        this.token = message.token;
+        if (!this.redirected)
+          this.send({ type: 'joinRoom', roomId: this.options.roomId ?? 0, spectate: false });
         return;
+      case 'redirect': {
+        // The room is on another worker or node (docs/scaling.md): go there with the token.
+        const previous = this.socket;
+        this.redirected = true;
+        this.open(new URL(message.url, previous.url).href);
+        previous.close(1000, 'redirected');
+        return;
+      }
       case 'joined':
         void this.joined(message);
         return;

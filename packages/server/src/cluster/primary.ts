@@ -7,7 +7,7 @@ import { quickRoomPlaces } from '../rooms/lobby';
 import { ClusterLedger } from './cluster-ledger';
 import { mergeMetrics } from './merge-metrics';
 import { maxHeadBytes, routeOf, workerUrl } from './request-head';
-import type { ClusterMessage } from './worker-directory';
+import type { ClusterMessage, WorkerStats } from './worker-directory';
 import { type WorkerServerOptions, type WorkerStart, workerEnvironmentKey } from './worker-start';
 
 /**
@@ -41,9 +41,20 @@ export interface Cluster {
   workerPid(slot: number): number | undefined;
   /** Resolves when worker `slot` (re)started and said it is ready. */
   workerReady(slot: number): Promise<void>;
+  /**
+   * Every live worker's figures (benchmarks); `measure`: collect room tick durations until the next
+   * call (which returns them).
+   */
+  stats(measure: boolean): Promise<WorkerStats[]>;
   /** Stops every worker (their rooms and sockets close with 1001), then the port. */
   close(): Promise<void>;
 }
+
+/**
+ * Worker processes `nvmc start` runs without `--workers` (and the benchmark's fixed trials use):
+ * see docs/scaling.md for the measurement behind it.
+ */
+export const defaultWorkerCount = 1;
 
 const workerEntry = new URL('./worker-entry.js', import.meta.url).pathname;
 /** How long /metrics waits for the workers' figures (ms). */
@@ -70,6 +81,7 @@ export async function startCluster(options: ClusterOptions): Promise<Cluster> {
   let turn = 0;
   let nextMetricsRequest = 1;
   const metricsWaiters = new Map<number, (text: string) => void>();
+  const statsWaiters = new Map<number, (stats: WorkerStats) => void>();
 
   const sendTo = (worker: WorkerSlot, message: ClusterMessage, handle?: Socket) => {
     const child = worker.child;
@@ -110,6 +122,10 @@ export async function startCluster(options: ClusterOptions): Promise<Cluster> {
         return;
       case 'metricsText':
         metricsWaiters.get(message.id)?.(message.text);
+        return;
+      case 'statsReply':
+        statsWaiters.get(message.id)?.(message.stats);
+        statsWaiters.delete(message.id);
         return;
       case 'request': {
         let value: unknown;
@@ -300,6 +316,30 @@ export async function startCluster(options: ClusterOptions): Promise<Cluster> {
       : undefined,
     workerPid: (slot) => slots[slot - 1]?.child?.pid,
     workerReady: (slot) => slots[slot - 1].ready,
+    stats: async (measure) => {
+      const replies = await Promise.all(
+        slots.map(
+          (worker) =>
+            new Promise<WorkerStats | null>((resolve) => {
+              const id = nextMetricsRequest++;
+              const timer = setTimeout(() => {
+                statsWaiters.delete(id);
+                resolve(null);
+              }, metricsTimeoutMs * 5);
+              statsWaiters.set(id, (stats) => {
+                clearTimeout(timer);
+                resolve(stats);
+              });
+              if (!sendTo(worker, { type: 'stats', id, measure })) {
+                clearTimeout(timer);
+                statsWaiters.delete(id);
+                resolve(null);
+              }
+            }),
+        ),
+      );
+      return replies.filter((stats) => stats !== null);
+    },
     close: async () => {
       if (closing) return;
       closing = true;

@@ -25,8 +25,24 @@ export type ClusterMessage =
   | { type: 'directory'; rooms: { slot: number; room: RoomSummary }[] }
   | { type: 'metrics'; id: number }
   | { type: 'metricsText'; id: number; text: string }
+  | { type: 'stats'; id: number; measure: boolean }
+  | { type: 'statsReply'; id: number; stats: WorkerStats }
   | { type: 'connection'; head: string }
   | { type: 'shutdown' };
+
+/** What a worker measured (benchmarks): its rooms' progress, CPU, event-loop use, tick durations. */
+export interface WorkerStats {
+  slot: number;
+  pid: number;
+  rooms: { id: number; phase: string; ticks: number; dropped: number; owed: number }[];
+  cpuMicros: number;
+  eventLoop: { idle: number; active: number };
+  bytesIn: number;
+  bytesOut: number;
+  rssBytes: number;
+  /** Room tick durations (ms) since the last request that asked to measure. */
+  tickMs: number[];
+}
 
 type Request =
   | { what: 'quickJoin'; candidateRoomId: number }

@@ -1,4 +1,6 @@
 import type { Socket } from 'node:net';
+import { performance } from 'node:perf_hooks';
+import { World } from '@nvmc/core';
 import { createGameServer } from '../game-server';
 import { createLogger, silentLogger } from '../log';
 import { loadRaceText } from '../rooms/lobby';
@@ -27,6 +29,9 @@ const directory = new WorkerDirectory(slot, send, workerUrl);
 const v1Race = options.v1Race
   ? (({ warnings: _warnings, ...race }) => race)(loadRaceText(options.v1Race.raceId, options.v1Race.text))
   : undefined;
+let measuring = false;
+let tickMs: number[] = [];
+const { countdownTicks } = options;
 const server = await createGameServer({
   listen: false,
   clientDir: options.clientDir,
@@ -38,13 +43,21 @@ const server = await createGameServer({
     bots: options.bots,
     rates: { snapshotHz: options.snapshotHz },
     // Worker 1 holds the book clients' room (the primary sends it /nvmc and /).
-    openV1Room: slot === 1,
+    openV1Room: slot === 1 && (options.openV1Room ?? true),
+    idleRoomMs: options.idleRoomMs,
     allowedOrigins: options.allowedOrigins,
     limits: options.limits,
     log,
     directory,
     roomIds: { first: start.roomIdFirst, step: workers },
     playerIds: { first: start.playerIdFirst, step: workers },
+    createWorld:
+      countdownTicks === undefined
+        ? undefined
+        : ({ race, seed, laps, carModel }) => new World({ race, seed, laps, carModel, countdownTicks }),
+    onRoomTick: (_room, milliseconds) => {
+      if (measuring) tickMs.push(milliseconds);
+    },
   },
 });
 const multiplayer = server.multiplayer!;
@@ -73,6 +86,39 @@ process.on('message', (message: ClusterMessage, handle: unknown) => {
     case 'metrics':
       send({ type: 'metricsText', id: message.id, text: multiplayer.context.metrics.render() });
       return;
+    case 'stats': {
+      const { lobby, metrics } = multiplayer.context;
+      const { loop } = multiplayer;
+      const cpu = process.cpuUsage();
+      const eventLoop = performance.eventLoopUtilization();
+      send({
+        type: 'statsReply',
+        id: message.id,
+        stats: {
+          slot,
+          pid: process.pid,
+          rooms: lobby.all().map((room) => {
+            const progress = loop.progress(room.id) ?? { ticks: 0, dropped: 0 };
+            return {
+              id: room.id,
+              phase: room.phase(),
+              ticks: progress.ticks,
+              dropped: progress.dropped,
+              owed: loop.owed(room.id) ?? 0,
+            };
+          }),
+          cpuMicros: cpu.user + cpu.system,
+          eventLoop: { idle: eventLoop.idle, active: eventLoop.active },
+          bytesIn: metrics.bytesIn,
+          bytesOut: metrics.bytesOut,
+          rssBytes: process.memoryUsage().rss,
+          tickMs,
+        },
+      });
+      tickMs = [];
+      measuring = message.measure;
+      return;
+    }
     case 'shutdown':
       shutDown();
       return;

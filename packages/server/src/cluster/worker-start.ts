@@ -13,6 +13,12 @@ export interface WorkerServerOptions {
   sourceMaps: boolean;
   /** Drop the workers' logs (tests). */
   quiet?: boolean;
+  /** How long an empty room stays open (ms; default 60 s). */
+  idleRoomMs?: number;
+  /** Open the book clients' "Book race" on worker 1 at start (default true, as `nvmc start`). */
+  openV1Room?: boolean;
+  /** The races' countdown in ticks (benchmarks and tests shorten it; default the World's). */
+  countdownTicks?: number;
 }
 
 export interface WorkerStart {
