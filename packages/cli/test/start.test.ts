@@ -16,6 +16,20 @@ describe('nvmc start arguments', () => {
     expect(result.status).toBe(2);
   });
 
+  it('rejects a bad --workers, --redis without --public-url, and workers with --redis', () => {
+    const run = (...args: string[]) =>
+      spawnSync(process.execPath, [nvmc, 'start', ...args], { encoding: 'utf8' });
+    const zero = run('--workers', '0');
+    expect(zero.status).toBe(2);
+    expect(zero.stderr).toContain('--workers: "0" is not an integer in [1, 64]');
+    const alone = run('--redis', 'redis://127.0.0.1:6379');
+    expect(alone.status).toBe(2);
+    expect(alone.stderr).toContain('--redis needs --public-url');
+    const both = run('--workers', '2', '--redis', 'redis://127.0.0.1:6379', '--public-url', 'ws://a:1/ws');
+    expect(both.status).toBe(2);
+    expect(both.stderr).toContain('--workers 2 with --redis');
+  });
+
   it('rejects an unknown command', () => {
     const result = spawnSync(process.execPath, [nvmc, 'fly'], { encoding: 'utf8' });
     expect(result.status).toBe(2);

@@ -106,7 +106,7 @@ export async function run(args: string[]): Promise<number> {
     );
   }
   if (values['public-url'] && !values.redis) throw new UsageError('--public-url goes with --redis');
-  if (values['public-url'] && !/^wss?:\/\/[^/]+\/ws$/.test(values['public-url'])) {
+  if (values['public-url'] && !/^wss?:\/\/[^/?#]+\/ws(\?\S*)?$/.test(values['public-url'])) {
     throw new UsageError(`--public-url: "${values['public-url']}" is not a ws://HOST:PORT/ws address`);
   }
   // With --redis one process is one node (run more nodes for more cores).
