@@ -1,7 +1,7 @@
 /**
  * `npm run bench:server -- --redis-cost`: what the Redis room directory (`nvmc start --redis`)
  * costs. Two nodes in this process share one real `redis-server` (a free port, no persistence);
- * bot clients quick-join through both in turn, following redirects. Prints the mean time from
+ * bot clients quick-join through both in turn, following redirects. Prints the median time from
  * connecting to driving per join with the directory and without it (one node alone, same bots),
  * then, with every room racing, the Redis commands and the redis-server CPU per room-second.
  */
@@ -65,19 +65,23 @@ async function node(redisUrl: string | undefined) {
   return { server, url: `ws://127.0.0.1:${port}/ws`, rooms: () => multiplayer.context.lobby.size };
 }
 
-/** Mean ms from connecting to driving over `JOINS` sequential quick-joins through `urls` in turn. */
-async function joins(urls: string[]): Promise<{ meanMs: number; bots: BotClient[] }> {
+/**
+ * Median ms from connecting to driving over `JOINS` sequential quick-joins through `urls` in turn
+ * (the median: each node's first join loads the race and builds a World, hundreds of ms, once).
+ */
+async function joins(urls: string[]): Promise<{ medianMs: number; p90Ms: number; bots: BotClient[] }> {
   const shared = new BotClientShared();
   const bots: BotClient[] = [];
-  let total = 0;
+  const times: number[] = [];
   for (let i = 0; i < JOINS; i++) {
     const started = performance.now();
     const bot = new BotClient({ url: urls[i % urls.length], name: `Join ${i + 1}`, shared });
     await bot.ready;
-    total += performance.now() - started;
+    times.push(performance.now() - started);
     bots.push(bot);
   }
-  return { meanMs: total / JOINS, bots };
+  times.sort((x, y) => x - y);
+  return { medianMs: times[Math.floor(JOINS / 2)], p90Ms: times[Math.floor(JOINS * 0.9)], bots };
 }
 
 export async function measureRedisCost(): Promise<Record<string, unknown>[]> {
@@ -132,9 +136,11 @@ export async function measureRedisCost(): Promise<Record<string, unknown>[]> {
         bench: 'server.redis-join',
         joins: JOINS,
         nodes: 2,
-        joinMsWithRedis: Math.round(withRedis.meanMs * 100) / 100,
-        joinMsAlone: Math.round(baseline.meanMs * 100) / 100,
-        directoryMsPerJoin: Math.round((withRedis.meanMs - baseline.meanMs) * 100) / 100,
+        joinMsWithRedis: Math.round(withRedis.medianMs * 100) / 100,
+        joinMsAlone: Math.round(baseline.medianMs * 100) / 100,
+        directoryMsPerJoin: Math.round((withRedis.medianMs - baseline.medianMs) * 100) / 100,
+        joinMsP90WithRedis: Math.round(withRedis.p90Ms * 100) / 100,
+        joinMsP90Alone: Math.round(baseline.p90Ms * 100) / 100,
         note: 'connect, hello, quick-join (a Lua script; a redirect and a second hello when the room is on the other node), race fetched, driving',
       },
       {

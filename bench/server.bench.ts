@@ -499,6 +499,10 @@ async function workersRun(workerCounts: number[], warmupSeconds: number): Promis
   const fixedTrials = Number(option('--fixed-trials') ?? 0);
   if (fixedTrials > 0) {
     const workers = Number(option('--fixed-workers') ?? defaultWorkerCount);
+    if (warmupSeconds > 0 && !workerCounts.includes(workers)) {
+      const warm = await trial(WARMUP_CLIENTS, warmupSeconds * 1000, workers);
+      console.log(JSON.stringify({ ...warm, bench: 'server.warmup', workers, warmupSeconds }));
+    }
     const slowest: number[] = [];
     let held = 0;
     for (let i = 0; i < fixedTrials; i++) {
@@ -536,6 +540,10 @@ async function main(): Promise<void> {
     const workers = Number(workersOption.split(',')[0]);
     console.log(JSON.stringify(await trial(Number(option('--clients')), SETTLE_MS, workers)));
     for (const cluster of clusters.values()) await cluster.close();
+    return;
+  }
+  if (workersOption === undefined && option('--fixed-trials') !== undefined) {
+    await workersRun([], warmupSeconds);
     return;
   }
   if (workersOption !== undefined) {
