@@ -440,13 +440,12 @@ function option(name: string): string | undefined {
 /**
  * The ceiling on whole rooms for one worker count, up to the 1000-client target: a 1000-client probe
  * first (each failed probe gets two retries: other jobs share the cores), then bisection below it
- * within `budgetMs`.
+ * for `budgetMs` after that probe.
  */
 async function ceilingFor(
   workers: number,
   budgetMs: number,
 ): Promise<{ low: number; best?: Trial; resolved: boolean }> {
-  const started = performance.now();
   const maxRooms = Math.ceil(1000 / PER_ROOM);
   let best: Trial | undefined;
   const probe = async (rooms: number): Promise<boolean> => {
@@ -460,6 +459,7 @@ async function ceilingFor(
     return healthy(result);
   };
   if (await probe(maxRooms)) return { low: maxRooms, best, resolved: true };
+  const started = performance.now();
   let low = 0;
   let high = maxRooms;
   while (high - low > 1 && performance.now() - started < budgetMs) {

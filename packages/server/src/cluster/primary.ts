@@ -254,8 +254,25 @@ export async function startCluster(options: ClusterOptions): Promise<Cluster> {
     socket.end('HTTP/1.1 503 Service Unavailable\r\nconnection: close\r\ncontent-length: 0\r\n\r\n');
   };
 
+  /** Connections of each address whose head the primary is still reading (a slow-head flood is capped). */
+  const readingHeads = new Map<string, number>();
   const listener: Server = createNetServer((socket) => {
     socket.on('error', () => {});
+    const address = socket.remoteAddress ?? '';
+    const reading = readingHeads.get(address) ?? 0;
+    if (reading >= limits.maxConnectionsPerAddress) {
+      socket.destroy();
+      return;
+    }
+    readingHeads.set(address, reading + 1);
+    let counted = true;
+    const doneReading = () => {
+      if (!counted) return;
+      counted = false;
+      const left = (readingHeads.get(address) ?? 1) - 1;
+      if (left > 0) readingHeads.set(address, left);
+      else readingHeads.delete(address);
+    };
     const chunks: Buffer[] = [];
     let length = 0;
     const timer = setTimeout(() => socket.destroy(), limits.firstRequestTimeoutMs);
@@ -270,10 +287,14 @@ export async function startCluster(options: ClusterOptions): Promise<Cluster> {
       socket.off('data', onData);
       socket.pause();
       clearTimeout(timer);
+      doneReading();
       route(socket, head);
     };
     socket.on('data', onData);
-    socket.on('close', () => clearTimeout(timer));
+    socket.on('close', () => {
+      clearTimeout(timer);
+      doneReading();
+    });
   });
 
   let metricsServer: ReturnType<typeof createHttpServer> | undefined;
