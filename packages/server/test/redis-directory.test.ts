@@ -121,6 +121,17 @@ describe('two nodes sharing a Redis room directory', () => {
   }, 60_000);
 
   it("drops a killed node's rooms from the other node's lobby within the TTL", async () => {
+    const owner = await hello(a.ws, 'Owner');
+    owner.client.send({
+      type: 'createRoom',
+      name: 'dies',
+      raceId: 'city',
+      laps: 1,
+      carModel: 'arcade',
+      maxPlayers: 4,
+      bots: 0,
+    });
+    await owner.client.next('joined');
     const watcher = await hello(b.ws, 'Watcher');
     const ofA = (ids: number[]) => ids.filter((id) => Math.floor(id / 1_000_000) === a.number % 4000);
     const before = await listedUntil(watcher.client, (ids) => ofA(ids).length > 0);

@@ -49,8 +49,13 @@ type Request =
   | { what: 'offerTransfer'; tokenHex: string; transfer: Transfer }
   | { what: 'claimToken'; tokenHex: string };
 
-/** How long a request to the primary may take before the player gets an error (ms). */
-const requestTimeoutMs = 5000;
+/**
+ * How long a request to the primary may take before the player gets an error (ms). Generous: the
+ * sockets the primary hands over travel on the same channel, and Node sends nothing more to a worker
+ * until it has acknowledged the last socket, so a worker whose event loop lags (a connection storm
+ * on a loaded machine) gets its answers late.
+ */
+const requestTimeoutMs = 30_000;
 
 export class WorkerDirectory implements RoomDirectory {
   private rooms: { slot: number; room: RoomSummary }[] = [];
