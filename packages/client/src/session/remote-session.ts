@@ -566,6 +566,13 @@ export class RemoteSession implements Session {
     this.socket = null;
     this.stopTimers();
     previous?.close(1000, 'redirected');
+    if (this.readyWaiters) {
+      // Still connecting: the give-up timer stopped with the old socket's; the new one gets its own.
+      this.later(() => {
+        if (this.readyWaiters)
+          this.fail(new Error(`session: ${target}: no race after ${this.options.connectTimeoutMs} ms`));
+      }, this.options.connectTimeoutMs);
+    }
     this.open();
   }
 
