@@ -1,13 +1,17 @@
 import { readFileSync } from 'node:fs';
+import { availableParallelism } from 'node:os';
 import { basename } from 'node:path';
 import { parseArgs } from 'node:util';
 import {
   closeOnSignals,
   createGameServer,
+  defaultWorkerCount,
   ensureClientBuilt,
   type LoadedRace,
   loadRaceText,
+  RedisDirectory,
   racesDir,
+  startCluster,
 } from '@nvmc/server';
 import { UsageError } from '../usage-error';
 import { issueLines } from './validate';
@@ -15,10 +19,12 @@ import { issueLines } from './validate';
 /**
  * `nvmc start [--port N] [--host H] [--rebuild] [--v1-race FILE] [--snapshot-hz N] [--bots N]
  * [--tls-cert FILE --tls-key FILE] [--metrics-port N [--metrics-host H]] [--allowed-origins LIST]
- * [--source-maps] [--max-per-address N]`: build the client if it is missing or older than its
+ * [--source-maps] [--max-per-address N] [--workers N|auto] [--redis URL --public-url URL]`: build the client if it is missing or older than its
  * sources (`--rebuild`: always), and serve the game and its rooms (/ws, /nvmc and /) on one port,
  * over HTTPS/wss when given a certificate. SIGTERM and SIGINT close every room and socket with close
- * code 1001 ("going away") before exiting.
+ * code 1001 ("going away") before exiting. `--workers N` runs the rooms on N worker processes
+ * behind the one port (`auto`: one per core); `--redis` joins the nodes that share that Redis in
+ * one lobby, this node reachable at `--public-url` (docs/scaling.md).
  */
 export async function run(args: string[]): Promise<number> {
   let values: {
@@ -35,6 +41,9 @@ export async function run(args: string[]): Promise<number> {
     'allowed-origins'?: string;
     'source-maps'?: boolean;
     'max-per-address'?: string;
+    workers?: string;
+    redis?: string;
+    'public-url'?: string;
   };
   try {
     ({ values } = parseArgs({
@@ -53,6 +62,9 @@ export async function run(args: string[]): Promise<number> {
         'allowed-origins': { type: 'string' },
         'source-maps': { type: 'boolean' },
         'max-per-address': { type: 'string' },
+        workers: { type: 'string' },
+        redis: { type: 'string' },
+        'public-url': { type: 'string' },
       },
       strict: true,
       allowPositionals: false,
@@ -88,7 +100,54 @@ export async function run(args: string[]): Promise<number> {
     ?.split(',')
     .map((origin) => origin.trim())
     .filter((origin) => origin.length > 0);
+  if (values.redis && !values['public-url']) {
+    throw new UsageError(
+      '--redis needs --public-url ws://THIS-NODE:PORT/ws (where other nodes send players)',
+    );
+  }
+  if (values['public-url'] && !values.redis) throw new UsageError('--public-url goes with --redis');
+  if (values['public-url'] && !/^wss?:\/\/[^/?#]+\/ws(\?\S*)?$/.test(values['public-url'])) {
+    throw new UsageError(`--public-url: "${values['public-url']}" is not a ws://HOST:PORT/ws address`);
+  }
+  // With --redis one process is one node (run more nodes for more cores).
+  const workers = parseWorkers(values.workers ?? (values.redis ? '1' : defaultWorkers));
+  if (workers > 1 && values.redis) {
+    throw new UsageError(
+      `--workers ${workers} with --redis: run one node per core instead (docs/scaling.md)`,
+    );
+  }
+  if (workers > 1 && tls) {
+    throw new UsageError(
+      `--workers ${workers} with --tls-cert: the primary process routes connections by their request line, which TLS hides; put a TLS proxy in front (README "Deploying behind TLS") or run --workers 1`,
+    );
+  }
   const clientDir = await ensureClientBuilt({ force: values.rebuild, log: (line) => console.log(line) });
+  if (workers > 1) {
+    return startWorkers(workers, {
+      port,
+      host: values.host ?? '0.0.0.0',
+      metricsAddress,
+      server: {
+        clientDir,
+        racesDir,
+        v1Race: v1Race ? { raceId: v1Race.raceId, text: v1Race.text } : undefined,
+        bots,
+        snapshotHz,
+        allowedOrigins,
+        limits,
+        sourceMaps: values['source-maps'] ?? false,
+      },
+    });
+  }
+  let directory: RedisDirectory | undefined;
+  if (values.redis) {
+    try {
+      directory = await RedisDirectory.connect({ url: values.redis, publicUrl: values['public-url']! });
+    } catch (error) {
+      if (error instanceof RangeError) throw new UsageError(error.message);
+      throw error;
+    }
+  }
   let server: Awaited<ReturnType<typeof createGameServer>>;
   try {
     server = await createGameServer({
@@ -107,15 +166,42 @@ export async function run(args: string[]): Promise<number> {
         openV1Room: true,
         allowedOrigins,
         limits,
+        directory,
+        roomIds: directory?.ids,
+        playerIds: directory?.ids,
       },
     });
   } catch (error) {
+    directory?.close();
     if (error instanceof RangeError) throw new UsageError(error.message);
     throw error;
   }
+  const multiplayer = server.multiplayer!;
+  directory?.start(() => multiplayer.processState());
+  if (directory)
+    console.log(`Room directory: ${values.redis}, this node ${directory.node} at ${values['public-url']}`);
   console.log(`EnvyMyCar is running at ${server.url} (protocol v2 on /ws, the book's v1 on / and /nvmc)`);
   if (server.metricsUrl) console.log(`Metrics at ${server.metricsUrl}`);
   closeOnSignals(server);
+  return -1;
+}
+
+/** `--workers` when not given (docs/scaling.md has the measurement behind it). */
+const defaultWorkers = String(defaultWorkerCount);
+
+/** `--workers N|auto`: `auto` is one worker per core the system offers this process. */
+function parseWorkers(text: string): number {
+  if (text === 'auto') return availableParallelism();
+  return parseInteger(text, '--workers', 1, 64);
+}
+
+async function startWorkers(workers: number, options: Omit<Parameters<typeof startCluster>[0], 'workers'>) {
+  const cluster = await startCluster({ workers, ...options });
+  console.log(
+    `EnvyMyCar is running at ${cluster.url} on ${workers} worker processes (protocol v2 on /ws, the book's v1 on / and /nvmc)`,
+  );
+  if (cluster.metricsUrl) console.log(`Metrics at ${cluster.metricsUrl}`);
+  closeOnSignals({ close: () => cluster.close() });
   return -1;
 }
 
