@@ -32,12 +32,20 @@ describe('the start bundle', () => {
     const { page } = await browser.open({ width: 640, height: 360, query: { chapter: 2 } });
     const start = await filesBeforeFirstFrame(page);
     expect(passChunk(start, 'triangle-pass'), start.join(', ')).toBe(true);
-    for (const name of ['flat-pass', 'wireframe-pass', 'cockpit-pass', 'cockpit-mask-pass'])
+    for (const name of [
+      'flat-pass',
+      'lit-pass',
+      'tone-map-pass',
+      'wireframe-pass',
+      'cockpit-pass',
+      'cockpit-mask-pass',
+    ])
       expect(passChunk(start, name), `${name} in ${start.join(', ')}`).toBe(false);
-    // And the other way round: the full preset does not download chapter 2's triangle.
+    // And the other way round: the full preset (lit, chapter 6) does not download chapter 2's triangle.
     const full = await browser.open({ width: 640, height: 360, query: { chapter: 'full' } });
     const fullStart = await filesBeforeFirstFrame(full.page);
-    expect(passChunk(fullStart, 'flat-pass'), fullStart.join(', ')).toBe(true);
+    expect(passChunk(fullStart, 'lit-pass'), fullStart.join(', ')).toBe(true);
+    expect(passChunk(fullStart, 'tone-map-pass'), fullStart.join(', ')).toBe(true);
     expect(passChunk(fullStart, 'triangle-pass'), fullStart.join(', ')).toBe(false);
   });
 });

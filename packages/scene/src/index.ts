@@ -7,6 +7,7 @@ export * from './materials';
 export * from './mesh';
 export * from './mesh-builder';
 export * from './model/car-model';
+export * from './model/car-pack';
 export * from './model/model';
 export * from './normals';
 export * from './polygon/ear-clipping';

@@ -13,7 +13,7 @@ export const clientSourcePaths = [
   'packages/client/public',
   'packages/scene/src',
   'packages/core/src',
-  // The built-in car (assets/cars/nvmc-car.glb) is bundled as a file of the build.
+  // The built-in car (assets/cars/nvmc-car.glb and the pack the client reads, nvmc-car.carpack) is a file of the build.
   'assets/cars',
 ];
 

@@ -1,7 +1,7 @@
 import type { CarModel } from '@nvmc/scene';
-import builtInCarUrl from '../../../../assets/cars/nvmc-car.glb?url';
+import builtInCarUrl from '../../../../assets/cars/nvmc-car.carpack?url';
 import { boxCarModel } from '../render/box-car';
-import { loadCarModel } from './load-car-model';
+import { loadCarModel, loadCarPack } from './load-car-model';
 
 /** What the race drives: the model, and why it is not the one asked for (null when it is). */
 export interface ChosenCar {
@@ -14,7 +14,8 @@ export interface ChosenCar {
 
 /**
  * The car of the race: `?car=URL`'s model when it loads; otherwise, and without `?car=`, the
- * built-in car (assets/cars/nvmc-car.glb, made by scripts/assets/make-car.ts); and the box car of
+ * built-in car (assets/cars/nvmc-car.glb, made by scripts/assets/make-car.ts, read from its pack
+ * nvmc-car.carpack so that no glTF reader loads before the first frame); and the box car of
  * chapter 4 if even that fails. Never throws: a failure is kept in `error` for the page to show.
  */
 export async function chooseCar(
@@ -35,9 +36,9 @@ export async function chooseCar(
     }
   }
   try {
-    const model = await loadCarModel(builtInCarUrl, baseUrl);
+    const model = await loadCarPack(builtInCarUrl, baseUrl);
     return {
-      model: { ...model, source: 'the built-in car (assets/cars/nvmc-car.glb)' },
+      model,
       requested,
       error: errors[0] ?? null,
     };

@@ -1,5 +1,5 @@
 import { defaultArcadeSpec } from '@nvmc/core';
-import { type CarModel, carModelFromModel, type Model } from '@nvmc/scene';
+import { type CarModel, carModelFromModel, type Model, unpackCarModel } from '@nvmc/scene';
 
 /**
  * Fetches a car model (glTF 2.0: .glb or .gltf; Wavefront OBJ: .obj with the .mtl its `mtllib` names)
@@ -36,6 +36,15 @@ export async function loadCarModel(url: string, baseUrl: string): Promise<CarMod
   } catch (error) {
     throw new Error(`car: ${(error as Error).message}`);
   }
+}
+
+/**
+ * Fetches a car pack (`packCarModel`: a model already read and fitted, the built-in car's form) and
+ * reads it without the glTF readers, so the first frame does not wait for their chunk.
+ */
+export async function loadCarPack(url: string, baseUrl: string): Promise<CarModel> {
+  const bytes = await fetchBytes(url, new URL(url, baseUrl).href);
+  return unpackCarModel(bytes, url);
 }
 
 async function fetchBytes(name: string, address: string): Promise<Uint8Array> {
