@@ -60,8 +60,11 @@ describe('nvmc render', () => {
 
   it.each([
     [['--scene', 'cornell'], '-o OUT is required (OUT ending in .png or .pfm)'],
-    [['-o', 'x.png'], 'give exactly one of --race FILE and --scene cornell'],
-    [['--scene', 'box', '-o', 'x.png'], '--scene must be one of cornell, cornell-glass, got "box"'],
+    [['-o', 'x.png'], 'give exactly one of --race FILE and --scene cornell|cornell-glass|FILE.glb|FILE.gltf'],
+    [
+      ['--scene', 'box', '-o', 'x.png'],
+      '--scene must be one of cornell, cornell-glass or a glTF file (.glb, .gltf), got "box"',
+    ],
     [
       ['--scene', 'cornell', '--spp', '0', '-o', 'x.png'],
       '--spp must be an integer from 1 to 65536, got "0"',
@@ -101,7 +104,7 @@ describe('nvmc render', () => {
     ],
     [
       ['--scene', 'cornell', '--camera', 'chase', '-o', join(work, 'x.png')],
-      '--camera "chase" is not a camera of this scene (it has cornell)',
+      '--camera "chase" is not a camera of this scene (it has "cornell")',
     ],
   ])('refuses %j: %s', async (args, message) => {
     await expect(render(args)).rejects.toThrow(new UsageError(message));

@@ -36,6 +36,7 @@ export * from './sampling/frame';
 export * from './sampling/hemisphere';
 export * from './sampling/random-stream';
 export * from './scene/cornell-box';
+export * from './scene/gltf-scene';
 export * from './scene/lights';
 export * from './scene/materials';
 export * from './scene/race-geometry';

@@ -1,6 +1,7 @@
-import { writeFile } from 'node:fs/promises';
+import { readFile, writeFile } from 'node:fs/promises';
 import { parseArgs } from 'node:util';
 import { RaceError } from '@nvmc/core';
+import { readGltf } from '@nvmc/scene/readers';
 import {
   type AcceleratorKind,
   acceleratorKinds,
@@ -8,10 +9,13 @@ import {
   type CausticGather,
   computeRadiosity,
   cornellBox,
+  defaultGltfCamera,
+  defaultLightModes,
   describeAccelerator,
   encodePfm,
   type FormFactorMethod,
   formFactorMethods,
+  gltfScene,
   type HemisphereSampler,
   hemisphereSamplers,
   type RadiosityMap,
@@ -33,11 +37,11 @@ import { integerOption } from './sim';
 import { issueLines, loadRaceFile } from './validate';
 
 /**
- * `nvmc render [--race FILE | --scene cornell|cornell-glass] [--camera NAME]
+ * `nvmc render [--race FILE | --scene cornell|cornell-glass|FILE.glb|FILE.gltf] [--camera NAME]
  * [--method path|whitted|photons|radiosity] [--spp N] [--width W --height H] [--threads N] [--seed S]
  * [--sampler S] [--accelerator A] [--exposure EV] [--photons N] [--solver jacobi|gauss-seidel|shooting]
  * [--form-factors mc|hemicube] [--max-patch-area A] [--radiosity-out FILE.json] -o OUT`: ray-traces the
- * race scene (or a built-in Cornell box) on the CPU with `@nvmc/trace` (book chapter 11), on N worker
+ * race scene (or a built-in Cornell box, or a glTF scene with its lights and cameras) on the CPU with `@nvmc/trace` (book chapter 11), on N worker
  * threads (default: the available cores; 1 renders in this thread), the same bytes for any N. The
  * photon map and the radiosity solution are computed here once, before the threads start, and sent to
  * them. OUT ending in .png is tone-mapped sRGB, .pfm linear float RGB. Progress goes to stderr.
@@ -81,6 +85,7 @@ export async function run(args: string[]): Promise<number> {
         'max-patch-area': { type: 'string' },
         'radiosity-out': { type: 'string' },
         photons: { type: 'string' },
+        'default-light': { type: 'string' },
         output: { type: 'string', short: 'o' },
       },
       strict: true,
@@ -90,9 +95,23 @@ export async function run(args: string[]): Promise<number> {
     throw new UsageError((error as Error).message);
   }
   if ((values.race === undefined) === (values.scene === undefined))
-    throw new UsageError('give exactly one of --race FILE and --scene cornell');
+    throw new UsageError(
+      'give exactly one of --race FILE and --scene cornell|cornell-glass|FILE.glb|FILE.gltf',
+    );
+  const gltfFile =
+    values.scene !== undefined && /\.(glb|gltf)$/i.test(values.scene) ? values.scene : undefined;
+  if (
+    values.scene !== undefined &&
+    gltfFile === undefined &&
+    !(builtInScenes as readonly string[]).includes(values.scene)
+  )
+    throw new UsageError(
+      `--scene must be one of ${builtInScenes.join(', ')} or a glTF file (.glb, .gltf), got "${values.scene}"`,
+    );
   const scene =
-    values.scene === undefined ? undefined : choiceOption('scene', values.scene, builtInScenes, 'cornell');
+    values.scene === undefined || gltfFile !== undefined
+      ? undefined
+      : (values.scene as (typeof builtInScenes)[number]);
   const method = choiceOption<RenderMethod>('method', values.method, renderMethods, 'path');
   const sampler = choiceOption<HemisphereSampler>('sampler', values.sampler, hemisphereSamplers, 'brdf');
   const accelerator = choiceOption<AcceleratorKind>(
@@ -112,6 +131,8 @@ export async function run(args: string[]): Promise<number> {
   const maxPatchArea = maxPatchAreaText === undefined ? (scene ? 0.002 : 16) : Number(maxPatchAreaText);
   if (!(maxPatchArea > 0 && Number.isFinite(maxPatchArea)))
     throw new UsageError(`--max-patch-area must be a positive number (m²), got "${maxPatchAreaText}"`);
+  if (values['default-light'] !== undefined && gltfFile === undefined)
+    throw new UsageError('--default-light is for a glTF --scene FILE.glb|FILE.gltf');
   const radiosityOut = values['radiosity-out'];
   if (radiosityOut !== undefined && method !== 'radiosity')
     throw new UsageError('--radiosity-out FILE.json needs --method radiosity');
@@ -120,13 +141,6 @@ export async function run(args: string[]): Promise<number> {
   const photons = integerOption('photons', values.photons, 1, 100_000_000, 200_000);
   const spp = integerOption('spp', values.spp, 1, 65536, 16);
   const width = integerOption('width', values.width, 1, 8192, 320);
-  const height = integerOption(
-    'height',
-    values.height,
-    1,
-    8192,
-    scene !== undefined ? width : Math.round((width * 9) / 16),
-  );
   const seed = integerOption('seed', values.seed, 0, 0xffffffff, 1);
   const threads = integerOption('threads', values.threads, 1, 256, defaultThreadCount());
   const exposure = values.exposure === undefined ? 0 : Number(values.exposure);
@@ -143,7 +157,25 @@ export async function run(args: string[]): Promise<number> {
   if (format === null) throw new UsageError(`-o ${output}: OUT must end in .png or .pfm`);
 
   let description: SceneDescription;
-  if (values.race !== undefined) {
+  let aspectRatios: Record<string, number> = {};
+  if (gltfFile !== undefined) {
+    let bytes: Uint8Array;
+    try {
+      bytes = await readFile(gltfFile);
+    } catch (error) {
+      throw new UsageError(
+        `--scene ${gltfFile}: cannot read it (${(error as NodeJS.ErrnoException).code ?? (error as Error).message})`,
+      );
+    }
+    const defaultLight = choiceOption('default-light', values['default-light'], defaultLightModes, 'auto');
+    const result = gltfScene(await readGltf(bytes, gltfFile), { defaultLight });
+    description = result.description;
+    aspectRatios = result.aspectRatios;
+    if (result.defaultLighting)
+      process.stderr.write(
+        `render: ${gltfFile} has no lights and no emissive material: lit by a default sky and sun\n`,
+      );
+  } else if (values.race !== undefined) {
     try {
       const { race, warnings } = await loadRaceFile(values.race);
       process.stderr.write(issueLines(values.race, warnings, 'warning'));
@@ -157,12 +189,22 @@ export async function run(args: string[]): Promise<number> {
     description = cornellBox({ glassSphere: scene === 'cornell-glass' });
   }
   const cameras = description.cameras ?? [];
-  const cameraName = values.camera ?? (scene !== undefined ? 'cornell' : 'photographer');
+  // A glTF scene: its first perspective camera unless --camera names another (or the framing view).
+  const cameraName =
+    values.camera ??
+    (gltfFile !== undefined
+      ? (cameras[0]?.name ?? defaultGltfCamera)
+      : scene !== undefined
+        ? 'cornell'
+        : 'photographer');
   const pose = cameras.find((c) => c.name === cameraName);
   if (!pose)
     throw new UsageError(
-      `--camera "${cameraName}" is not a camera of this scene (it has ${cameras.map((c) => c.name).join(', ')})`,
+      `--camera "${cameraName}" is not a camera of this scene (it has ${cameras.map((c) => `"${c.name}"`).join(', ')})`,
     );
+  // Default height: the glTF camera's aspect ratio, the Cornell box square, a race 16:9.
+  const aspect = aspectRatios[pose.name] ?? (scene !== undefined ? 1 : 16 / 9);
+  const height = integerOption('height', values.height, 1, 8192, Math.max(1, Math.round(width / aspect)));
 
   const traceScene = buildTraceScene(description, accelerator);
   process.stderr.write(`render: ${describeAccelerator(traceScene.accelerator)}\n`);

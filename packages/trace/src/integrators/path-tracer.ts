@@ -5,7 +5,7 @@ import { Frame } from '../sampling/frame';
 import type { HemisphereSampler } from '../sampling/hemisphere';
 import { sampleCosineHemisphere } from '../sampling/hemisphere';
 import type { RandomStream } from '../sampling/random-stream';
-import { skyRadiance } from '../scene/lights';
+import { lampEmission, skyRadiance } from '../scene/lights';
 import { isEmissive, isSpecular, type Rgb } from '../scene/materials';
 import type { TraceScene } from '../scene/trace-scene';
 import type { Integrator } from './integrator';
@@ -256,7 +256,9 @@ export class PathTracer implements Integrator {
       wi[0] = dx / distance;
       wi[1] = dy / distance;
       wi[2] = dz / distance;
-      add(lamp.intensity, scene.lamps.length / distance2, distance * (1 - 1e-6), null);
+      const share = lampEmission(lamp, -wi[0], -wi[1], -wi[2]);
+      if (share > 0)
+        add(lamp.intensity, (share * scene.lamps.length) / distance2, distance * (1 - 1e-6), null);
     }
     // The sky: a cosine-distributed direction round the shading normal, MIS against the bounce.
     if (scene.sky) {

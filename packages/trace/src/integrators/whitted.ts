@@ -1,7 +1,7 @@
 import { Hit, offsetOrigin, Ray } from '../geometry/ray';
 import { fresnelDielectric, fresnelSchlick } from '../materials/fresnel';
 import type { RandomStream } from '../sampling/random-stream';
-import { skyRadiance } from '../scene/lights';
+import { lampEmission, skyRadiance } from '../scene/lights';
 import { isEmissive, type Material, type Rgb } from '../scene/materials';
 import type { TraceScene } from '../scene/trace-scene';
 import type { Integrator } from './integrator';
@@ -130,7 +130,10 @@ export class WhittedTracer implements Integrator {
       const dx = l[0] - p[0];
       const dy = l[1] - p[1];
       const dz = l[2] - p[2];
-      add(dx, dy, dz, 1 - 1e-6, lamp.intensity, 1 / (dx * dx + dy * dy + dz * dz));
+      const distance2 = dx * dx + dy * dy + dz * dz;
+      const r = Math.sqrt(distance2);
+      const share = lampEmission(lamp, -dx / r, -dy / r, -dz / r);
+      if (share > 0) add(dx, dy, dz, 1 - 1e-6, lamp.intensity, share / distance2);
     }
     // Each emitter as a point light at its centre with intensity L·A·cos (hard shadows, as the book's
     // area lights shot at patch centres).

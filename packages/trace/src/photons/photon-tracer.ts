@@ -3,6 +3,7 @@ import { fresnelDielectric, fresnelSchlick } from '../materials/fresnel';
 import { Frame } from '../sampling/frame';
 import { sampleCosineHemisphere } from '../sampling/hemisphere';
 import { RandomStream } from '../sampling/random-stream';
+import { lampEmission } from '../scene/lights';
 import { isSpecular } from '../scene/materials';
 import type { TraceScene } from '../scene/trace-scene';
 import { buildPhotonMap, PhotonList, type PhotonMap } from './photon-map';
@@ -112,9 +113,12 @@ export function tracePhotons(scene: TraceScene, options: PhotonTracingOptions): 
       direction[0] = rxy * Math.cos(phi);
       direction[1] = rxy * Math.sin(phi);
       direction[2] = z;
+      // A spotlight sends uniform directions weighted by its cone (its flux is counted as a point
+      // light's, so the weights average to its real share).
+      const share = lampEmission(lamp, direction[0], direction[1], direction[2]);
       for (let k = 0; k < 3; k++) {
         origin[k] = lamp.position[k];
-        power[k] = source.flux[k] / (photons * chance);
+        power[k] = (share * source.flux[k]) / (photons * chance);
       }
     } else {
       const sun = scene.sun as NonNullable<TraceScene['sun']>;

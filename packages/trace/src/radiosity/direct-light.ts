@@ -2,7 +2,7 @@ import { offsetOrigin, Ray } from '../geometry/ray';
 import { Frame } from '../sampling/frame';
 import { sampleCosineHemisphere } from '../sampling/hemisphere';
 import { RandomStream } from '../sampling/random-stream';
-import { skyRadiance } from '../scene/lights';
+import { lampEmission, skyRadiance } from '../scene/lights';
 import type { Rgb } from '../scene/materials';
 import type { TraceScene } from '../scene/trace-scene';
 import { type Patches, samplePatch } from './patches';
@@ -83,8 +83,9 @@ export function directRadiosity(
         const r = Math.sqrt(r2);
         for (let a = 0; a < 3; a++) wi[a] /= r;
         const cos = wi[0] * normal[0] + wi[1] * normal[1] + wi[2] * normal[2];
-        if (cos > 0 && !shadowed(r * (1 - 1e-6)))
-          for (let c = 0; c < 3; c++) H[c] += (lamp.intensity[c] * cos * lamps.length) / r2;
+        const share = lampEmission(lamp, -wi[0], -wi[1], -wi[2]);
+        if (cos > 0 && share > 0 && !shadowed(r * (1 - 1e-6)))
+          for (let c = 0; c < 3; c++) H[c] += (share * lamp.intensity[c] * cos * lamps.length) / r2;
       }
       if (scene.emitterTotal > 0) {
         // One emissive triangle by area × power (density per area power/total), a uniform point on it.

@@ -12,10 +12,31 @@ export interface SunLight {
   angularRadius: number;
 }
 
-/** A point lamp (book ch. 6, the point light): `intensity` in W/sr, falling off as 1/r². */
+/**
+ * A point lamp (book ch. 6, the point light): `intensity` in W/sr, falling off as 1/r². With `spot`
+ * it is a spotlight (book ch. 6, the spotlight): full intensity within `cosInner` of `direction`
+ * (unit, the way it shines), none past `cosOuter`, and between them KHR_lights_punctual's smooth
+ * fade (the square of a linear ramp in the cosine).
+ */
 export interface PointLight {
   position: Rgb;
   intensity: Rgb;
+  spot?: { direction: Rgb; cosInner: number; cosOuter: number };
+}
+
+/**
+ * The share of a lamp's intensity sent along the unit direction (x, y, z) from the lamp: 1 for a
+ * point light, the spot's cone fade otherwise.
+ */
+export function lampEmission(lamp: PointLight, x: number, y: number, z: number): number {
+  const spot = lamp.spot;
+  if (!spot) return 1;
+  const d = spot.direction;
+  const cos = x * d[0] + y * d[1] + z * d[2];
+  if (cos <= spot.cosOuter) return 0;
+  if (cos >= spot.cosInner) return 1;
+  const ramp = (cos - spot.cosOuter) / Math.max(1e-3, spot.cosInner - spot.cosOuter);
+  return ramp * ramp;
 }
 
 /**
