@@ -1,9 +1,11 @@
 import { readFileSync } from 'node:fs';
-import { parseRace } from '@nvmc/core';
-import { carMaterials, raceLights, raceMaterials } from '@nvmc/scene';
+import { defaultArcadeSpec, parseRace } from '@nvmc/core';
+import { aabb, carMaterials, carModelFromModel, mergeAabbs, raceLights, raceMaterials } from '@nvmc/scene';
+import { readGltf } from '@nvmc/scene/readers';
 import { describe, expect, it } from 'vitest';
 import { raceParts } from '../src/scene/race-geometry';
 import { raceScene, traceMaterial } from '../src/scene/race-scene';
+import type { SceneDescription } from '../src/scene/trace-scene';
 
 // The race adapter takes its materials and lights from @nvmc/scene (materials.ts, lights.ts), the
 // data the game's renderer uses, not from tables of its own.
@@ -53,5 +55,35 @@ describe('race scene', () => {
     // One emissive rectangle (two triangles) per area light.
     const areas = lights.filter((l) => l.kind === 'area');
     expect(description.objects.filter((o) => o.mesh.name?.startsWith('area.')).length).toBe(areas.length);
+  });
+});
+
+describe('race scene with the built-in glTF car', () => {
+  it('puts every triangle of the fitted model on the start line, its windows glass and chrome metal', async () => {
+    const bytes = new Uint8Array(readFileSync(new URL('../../../assets/cars/nvmc-car.glb', import.meta.url)));
+    const carModel = carModelFromModel(await readGltf(bytes, 'nvmc-car.glb'), defaultArcadeSpec);
+    const withModel = raceScene(race, { carModel });
+    const without = raceScene(race, { car: false });
+    const triangles = (d: SceneDescription) => d.objects.reduce((n, o) => n + o.mesh.indices.length / 3, 0);
+    const modelTriangles = [...carModel.body, ...carModel.wheels.flatMap((w) => w.pieces)].reduce(
+      (n, p) => n + p.mesh.indices.length / 3,
+      0,
+    );
+    expect(triangles(withModel)).toBe(triangles(without) + modelTriangles);
+    const carObjects = withModel.objects.slice(without.objects.length);
+    const box = mergeAabbs(carObjects.map((o) => aabb(o.mesh.positions)));
+    // Standing on the start (the ground at the start's height), about the car's size round it.
+    expect(box.min[1]).toBeCloseTo(race.startPosition[1], 3);
+    for (const a of [0, 2]) {
+      expect(box.min[a]).toBeLessThan(race.startPosition[a]);
+      expect(box.max[a]).toBeGreaterThan(race.startPosition[a]);
+    }
+    const diagonal = Math.hypot(box.max[0] - box.min[0], box.max[2] - box.min[2]);
+    expect(diagonal).toBeCloseTo(
+      Math.hypot(carModel.box.max[0] - carModel.box.min[0], carModel.box.max[2] - carModel.box.min[2]),
+      1,
+    );
+    const kinds = new Set(carObjects.map((o) => withModel.materials[o.material].kind));
+    expect(kinds).toEqual(new Set(['diffuse', 'conductor', 'dielectric']));
   });
 });

@@ -31,6 +31,7 @@ import {
   tracePhotons,
 } from '@nvmc/trace';
 import { PNG } from 'pngjs';
+import { loadBuiltInCar } from '../render/built-in-car';
 import { defaultThreadCount, renderInWorkers } from '../render/render-in-workers';
 import { UsageError } from '../usage-error';
 import { integerOption } from './sim';
@@ -179,7 +180,7 @@ export async function run(args: string[]): Promise<number> {
     try {
       const { race, warnings } = await loadRaceFile(values.race);
       process.stderr.write(issueLines(values.race, warnings, 'warning'));
-      description = raceScene(race);
+      description = raceScene(race, { carModel: await loadBuiltInCar() });
     } catch (error) {
       if (!(error instanceof RaceError)) throw error;
       process.stderr.write(issueLines(values.race, error.issues));

@@ -1,6 +1,7 @@
 import type { Race } from '@nvmc/core';
 import {
   type AreaLight,
+  type CarModel,
   carMaterials,
   carParts,
   type DirectionalLight,
@@ -14,6 +15,7 @@ import {
   transformMesh,
 } from '@nvmc/scene';
 import { mat4 } from 'gl-matrix';
+import { gltfTraceMaterial } from './gltf-scene';
 import type { PointLight, Sky, SunLight } from './lights';
 import type { Material, Rgb } from './materials';
 import { raceParts } from './race-geometry';
@@ -62,10 +64,16 @@ export function traceMaterial(m: SceneMaterial): Material {
 export interface RaceSceneOptions {
   /** Put the player's car on the start line (default true). */
   car?: boolean;
+  /**
+   * The car as a fitted glTF model (`carModelFromModel`, as the client fits it: the built-in
+   * assets/cars/nvmc-car.glb in `nvmc render`), its materials read as a glTF scene's — the windows
+   * glass, the chrome a mirror-like conductor — instead of `@nvmc/scene`'s box car.
+   */
+  carModel?: CarModel;
 }
 
 /** The race as a scene: `@nvmc/scene` meshes, materials and lights. */
-export function raceScene(race: Race, { car = true }: RaceSceneOptions = {}): SceneDescription {
+export function raceScene(race: Race, { car = true, carModel }: RaceSceneOptions = {}): SceneDescription {
   const materials: Material[] = [];
   const byName = new Map<string, number>();
   const material = (name: string, m: Material) => {
@@ -99,7 +107,11 @@ export function raceScene(race: Race, { car = true }: RaceSceneOptions = {}): Sc
       material: material(light.name, { kind: 'diffuse', albedo: [0.8, 0.8, 0.8], emission: radiance }),
     });
   }
-  if (car) {
+  if (car && carModel) {
+    objects.push(
+      ...modelCarObjects(race, carModel, (m) => material(`car model.${m.name}`, gltfTraceMaterial(m))),
+    );
+  } else if (car) {
     const paint = carMaterials();
     objects.push(...carObjects(race, shared(paint.body), shared(paint.wheel)));
   }
@@ -149,8 +161,7 @@ function raceSky(race: Race): Sky {
 /** The car at the start position, facing the start heading (book frame: forward [sin θ, 0, cos θ]). */
 function carObjects(race: Race, body: number, wheel: number): SceneObject[] {
   const parts = carParts();
-  const place = mat4.fromTranslation(mat4.create(), race.startPosition);
-  mat4.rotateY(place, place, race.startHeading);
+  const place = startPlacement(race);
   const wheels: Mesh[] = parts.wheelOffsets.map((offset) =>
     transformMesh(parts.wheel, mat4.fromTranslation(mat4.create(), offset)),
   );
@@ -158,6 +169,31 @@ function carObjects(race: Race, body: number, wheel: number): SceneObject[] {
     { mesh: transformMesh(parts.body, place), material: body },
     { mesh: transformMesh(mergeMeshes(wheels), place), material: wheel },
   ];
+}
+
+/** The fitted model car at the start, its wheels moved from their hub-centred frames onto their hubs. */
+function modelCarObjects(
+  race: Race,
+  model: CarModel,
+  materialIndex: (m: SceneMaterial) => number,
+): SceneObject[] {
+  const place = startPlacement(race);
+  const objects: SceneObject[] = model.body.map((piece) => ({
+    mesh: transformMesh(piece.mesh, place),
+    material: materialIndex(piece.material),
+  }));
+  for (const wheel of model.wheels) {
+    const onHub = mat4.translate(mat4.create(), place, [wheel.hub[0], wheel.hub[1], wheel.hub[2]]);
+    for (const piece of wheel.pieces)
+      objects.push({ mesh: transformMesh(piece.mesh, onHub), material: materialIndex(piece.material) });
+  }
+  return objects;
+}
+
+/** From the car frame to the world at the start position and heading. */
+function startPlacement(race: Race): mat4 {
+  const place = mat4.fromTranslation(mat4.create(), race.startPosition);
+  return mat4.rotateY(place, place, race.startHeading);
 }
 
 /** The race's cameras as the book's clients place them (chapter 4): top, chase, photographer, observer. */
