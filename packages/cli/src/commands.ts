@@ -12,6 +12,7 @@ export const commands = {
   sim: () => import('./commands/sim'),
   replay: () => import('./commands/replay'),
   render: () => import('./commands/render'),
+  export: () => import('./commands/export'),
 } satisfies Record<string, () => Promise<Command>>;
 
 export type CommandName = keyof typeof commands;
@@ -43,10 +44,14 @@ Commands:
                                        skill 1): results table and final world hash; --record writes a replay
   replay FILE [--verify] [--race RACE] describe a replay; --verify re-simulates it and exits 1 on the first
                                        tick whose hash differs (race: RACE, else races/<race id>.json)
-  render (--race FILE | --scene cornell) [--camera top|chase|photographer|observer] [--method path|whitted]
+  render (--race FILE | --scene cornell|FILE.glb) [--camera top|chase|photographer|observer] [--method path|whitted]
       [--spp N] [--width W] [--height H] [--threads N] [--seed S] [--sampler uniform|rejection|cosine|brdf]
       [--accelerator bvh|uniform-grid|brute-force] [--exposure EV] -o OUT.png|OUT.pfm
                                        ray-trace the race (or the Cornell box) on the CPU (defaults: path,
                                        16 spp, 320 wide, 16:9, seed 1, threads = cores, same bytes for any
                                        thread count); JSON line on stdout, progress on stderr
+                                       (--scene FILE.glb|FILE.gltf: a glTF scene, its lights and cameras)
+  export --race FILE --to gltf -o OUT.glb
+                                       the race scene as binary glTF: meshes, PBR materials, the car,
+                                       the sun and lamps (KHR_lights_punctual), the cameras
 `;

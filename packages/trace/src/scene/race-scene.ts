@@ -30,8 +30,8 @@ import type { CameraPose, SceneDescription, SceneObject } from './trace-scene';
  * shared data has no photometric units). Only the sky, the cameras and those scales are ours.
  */
 
-/** From the shared lights' intensities to the tracer's units. */
-const lighting = {
+/** From the shared lights' intensities to the tracer's units (also what `nvmc export` writes). */
+export const raceLighting = {
   /** Irradiance of the sun at intensity 1, relative units (W/m²-like). */
   sunIrradiance: 3.2,
   /** The sun's angular radius: the real 0.27° widened a little so the soft shadow edges show. */
@@ -49,7 +49,7 @@ const lighting = {
 /** A shared material as the tracer's: metals (metalness ≥ ½) are GGX conductors, the rest Lambertian. */
 export function traceMaterial(m: SceneMaterial): Material {
   const emission = m.emission.some((c) => c > 0)
-    ? (m.emission.map((c) => c * lighting.emissionRadiance) as Rgb)
+    ? (m.emission.map((c) => c * raceLighting.emissionRadiance) as Rgb)
     : undefined;
   if (m.metalness >= 0.5)
     return {
@@ -95,15 +95,10 @@ export function raceScene(race: Race, { car = true, carModel }: RaceSceneOptions
   // the race files' frames keep y vertical and sit the light under the tunnel roof. (lights.ts's
   // comment says x–y and −z; no renderer draws area lights yet to settle it. Kept as before.)
   for (const light of lights.filter((l): l is AreaLight => l.kind === 'area')) {
-    const [w, h] = light.size;
-    const frame = mat4.clone(light.frame as unknown as mat4);
-    // quad() lies in z = 0 facing +z: turn it to face −y, then size it and place it with the frame.
-    const local = mat4.fromRotation(mat4.create(), Math.PI / 2, [1, 0, 0]);
-    mat4.scale(local, local, [w / 2, h / 2, 1]);
-    const mesh = transformMesh(quad(), mat4.multiply(mat4.create(), frame, local));
-    const radiance = light.color.map((c) => c * light.intensity * lighting.areaLightRadiance) as Rgb;
+    const mesh = areaLightMesh(light);
+    const radiance = light.color.map((c) => c * light.intensity * raceLighting.areaLightRadiance) as Rgb;
     objects.push({
-      mesh: { ...mesh, name: light.name },
+      mesh,
       material: material(light.name, { kind: 'diffuse', albedo: [0.8, 0.8, 0.8], emission: radiance }),
     });
   }
@@ -126,11 +121,21 @@ export function raceScene(race: Race, { car = true, carModel }: RaceSceneOptions
       .map(
         (lamp): PointLight => ({
           position: [...lamp.position],
-          intensity: lamp.color.map((c) => c * lamp.intensity * lighting.lampIntensity) as Rgb,
+          intensity: lamp.color.map((c) => c * lamp.intensity * raceLighting.lampIntensity) as Rgb,
         }),
       ),
     cameras: raceCameras(race),
   };
+}
+
+/** An area light as its emitting rectangle, in world space, facing down. */
+export function areaLightMesh(light: AreaLight): Mesh {
+  const [w, h] = light.size;
+  const frame = mat4.clone(light.frame as unknown as mat4);
+  // quad() lies in z = 0 facing +z: turn it to face −y, then size it and place it with the frame.
+  const local = mat4.fromRotation(mat4.create(), Math.PI / 2, [1, 0, 0]);
+  mat4.scale(local, local, [w / 2, h / 2, 1]);
+  return { ...transformMesh(quad(), mat4.multiply(mat4.create(), frame, local)), name: light.name };
 }
 
 /** The shared sun as the tracer's disc; none below the horizon. */
@@ -140,14 +145,14 @@ function traceSun(sun: DirectionalLight): SunLight | null {
   const length = Math.hypot(x, y, z);
   return {
     direction: [x / length, y / length, z / length],
-    irradiance: sun.color.map((c) => c * sun.intensity * lighting.sunIrradiance) as Rgb,
-    angularRadius: lighting.sunAngularRadius,
+    irradiance: sun.color.map((c) => c * sun.intensity * raceLighting.sunIrradiance) as Rgb,
+    angularRadius: raceLighting.sunAngularRadius,
   };
 }
 
 function raceSky(race: Race): Sky {
   const { zenithColor, horizonColor } = race.environment.sky;
-  const s = lighting.skyScale;
+  const s = raceLighting.skyScale;
   const ground = race.materials[race.groundSurface].color;
   return {
     kind: 'gradient',
@@ -171,23 +176,27 @@ function carObjects(race: Race, body: number, wheel: number): SceneObject[] {
   ];
 }
 
-/** The fitted model car at the start, its wheels moved from their hub-centred frames onto their hubs. */
+/** The fitted model car's pieces in world space at the start, the wheels moved onto their hubs. */
+export function placedCarPieces(race: Race, model: CarModel): { mesh: Mesh; material: SceneMaterial }[] {
+  const place = startPlacement(race);
+  const pieces = model.body.map((piece) => ({
+    mesh: transformMesh(piece.mesh, place),
+    material: piece.material,
+  }));
+  for (const wheel of model.wheels) {
+    const onHub = mat4.translate(mat4.create(), place, [wheel.hub[0], wheel.hub[1], wheel.hub[2]]);
+    for (const piece of wheel.pieces)
+      pieces.push({ mesh: transformMesh(piece.mesh, onHub), material: piece.material });
+  }
+  return pieces;
+}
+
 function modelCarObjects(
   race: Race,
   model: CarModel,
   materialIndex: (m: SceneMaterial) => number,
 ): SceneObject[] {
-  const place = startPlacement(race);
-  const objects: SceneObject[] = model.body.map((piece) => ({
-    mesh: transformMesh(piece.mesh, place),
-    material: materialIndex(piece.material),
-  }));
-  for (const wheel of model.wheels) {
-    const onHub = mat4.translate(mat4.create(), place, [wheel.hub[0], wheel.hub[1], wheel.hub[2]]);
-    for (const piece of wheel.pieces)
-      objects.push({ mesh: transformMesh(piece.mesh, onHub), material: materialIndex(piece.material) });
-  }
-  return objects;
+  return placedCarPieces(race, model).map((p) => ({ mesh: p.mesh, material: materialIndex(p.material) }));
 }
 
 /** From the car frame to the world at the start position and heading. */
