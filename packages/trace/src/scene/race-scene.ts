@@ -1,6 +1,7 @@
 import type { Race } from '@nvmc/core';
 import {
   type AreaLight,
+  type CarModel,
   carMaterials,
   carParts,
   type DirectionalLight,
@@ -14,6 +15,7 @@ import {
   transformMesh,
 } from '@nvmc/scene';
 import { mat4 } from 'gl-matrix';
+import { gltfTraceMaterial } from './gltf-scene';
 import type { PointLight, Sky, SunLight } from './lights';
 import type { Material, Rgb } from './materials';
 import { raceParts } from './race-geometry';
@@ -28,8 +30,8 @@ import type { CameraPose, SceneDescription, SceneObject } from './trace-scene';
  * shared data has no photometric units). Only the sky, the cameras and those scales are ours.
  */
 
-/** From the shared lights' intensities to the tracer's units. */
-const lighting = {
+/** From the shared lights' intensities to the tracer's units (also what `nvmc export` writes). */
+export const raceLighting = {
   /** Irradiance of the sun at intensity 1, relative units (W/m²-like). */
   sunIrradiance: 3.2,
   /** The sun's angular radius: the real 0.27° widened a little so the soft shadow edges show. */
@@ -47,7 +49,7 @@ const lighting = {
 /** A shared material as the tracer's: metals (metalness ≥ ½) are GGX conductors, the rest Lambertian. */
 export function traceMaterial(m: SceneMaterial): Material {
   const emission = m.emission.some((c) => c > 0)
-    ? (m.emission.map((c) => c * lighting.emissionRadiance) as Rgb)
+    ? (m.emission.map((c) => c * raceLighting.emissionRadiance) as Rgb)
     : undefined;
   if (m.metalness >= 0.5)
     return {
@@ -62,10 +64,16 @@ export function traceMaterial(m: SceneMaterial): Material {
 export interface RaceSceneOptions {
   /** Put the player's car on the start line (default true). */
   car?: boolean;
+  /**
+   * The car as a fitted glTF model (`carModelFromModel`, as the client fits it: the built-in
+   * assets/cars/nvmc-car.glb in `nvmc render`), its materials read as a glTF scene's — the windows
+   * glass, the chrome a mirror-like conductor — instead of `@nvmc/scene`'s box car.
+   */
+  carModel?: CarModel;
 }
 
 /** The race as a scene: `@nvmc/scene` meshes, materials and lights. */
-export function raceScene(race: Race, { car = true }: RaceSceneOptions = {}): SceneDescription {
+export function raceScene(race: Race, { car = true, carModel }: RaceSceneOptions = {}): SceneDescription {
   const materials: Material[] = [];
   const byName = new Map<string, number>();
   const material = (name: string, m: Material) => {
@@ -87,19 +95,18 @@ export function raceScene(race: Race, { car = true }: RaceSceneOptions = {}): Sc
   // the race files' frames keep y vertical and sit the light under the tunnel roof. (lights.ts's
   // comment says x–y and −z; no renderer draws area lights yet to settle it. Kept as before.)
   for (const light of lights.filter((l): l is AreaLight => l.kind === 'area')) {
-    const [w, h] = light.size;
-    const frame = mat4.clone(light.frame as unknown as mat4);
-    // quad() lies in z = 0 facing +z: turn it to face −y, then size it and place it with the frame.
-    const local = mat4.fromRotation(mat4.create(), Math.PI / 2, [1, 0, 0]);
-    mat4.scale(local, local, [w / 2, h / 2, 1]);
-    const mesh = transformMesh(quad(), mat4.multiply(mat4.create(), frame, local));
-    const radiance = light.color.map((c) => c * light.intensity * lighting.areaLightRadiance) as Rgb;
+    const mesh = areaLightMesh(light);
+    const radiance = light.color.map((c) => c * light.intensity * raceLighting.areaLightRadiance) as Rgb;
     objects.push({
-      mesh: { ...mesh, name: light.name },
+      mesh,
       material: material(light.name, { kind: 'diffuse', albedo: [0.8, 0.8, 0.8], emission: radiance }),
     });
   }
-  if (car) {
+  if (car && carModel) {
+    objects.push(
+      ...modelCarObjects(race, carModel, (m) => material(`car model.${m.name}`, gltfTraceMaterial(m))),
+    );
+  } else if (car) {
     const paint = carMaterials();
     objects.push(...carObjects(race, shared(paint.body), shared(paint.wheel)));
   }
@@ -114,11 +121,21 @@ export function raceScene(race: Race, { car = true }: RaceSceneOptions = {}): Sc
       .map(
         (lamp): PointLight => ({
           position: [...lamp.position],
-          intensity: lamp.color.map((c) => c * lamp.intensity * lighting.lampIntensity) as Rgb,
+          intensity: lamp.color.map((c) => c * lamp.intensity * raceLighting.lampIntensity) as Rgb,
         }),
       ),
     cameras: raceCameras(race),
   };
+}
+
+/** An area light as its emitting rectangle, in world space, facing down. */
+export function areaLightMesh(light: AreaLight): Mesh {
+  const [w, h] = light.size;
+  const frame = mat4.clone(light.frame as unknown as mat4);
+  // quad() lies in z = 0 facing +z: turn it to face −y, then size it and place it with the frame.
+  const local = mat4.fromRotation(mat4.create(), Math.PI / 2, [1, 0, 0]);
+  mat4.scale(local, local, [w / 2, h / 2, 1]);
+  return { ...transformMesh(quad(), mat4.multiply(mat4.create(), frame, local)), name: light.name };
 }
 
 /** The shared sun as the tracer's disc; none below the horizon. */
@@ -128,14 +145,14 @@ function traceSun(sun: DirectionalLight): SunLight | null {
   const length = Math.hypot(x, y, z);
   return {
     direction: [x / length, y / length, z / length],
-    irradiance: sun.color.map((c) => c * sun.intensity * lighting.sunIrradiance) as Rgb,
-    angularRadius: lighting.sunAngularRadius,
+    irradiance: sun.color.map((c) => c * sun.intensity * raceLighting.sunIrradiance) as Rgb,
+    angularRadius: raceLighting.sunAngularRadius,
   };
 }
 
 function raceSky(race: Race): Sky {
   const { zenithColor, horizonColor } = race.environment.sky;
-  const s = lighting.skyScale;
+  const s = raceLighting.skyScale;
   const ground = race.materials[race.groundSurface].color;
   return {
     kind: 'gradient',
@@ -149,8 +166,7 @@ function raceSky(race: Race): Sky {
 /** The car at the start position, facing the start heading (book frame: forward [sin θ, 0, cos θ]). */
 function carObjects(race: Race, body: number, wheel: number): SceneObject[] {
   const parts = carParts();
-  const place = mat4.fromTranslation(mat4.create(), race.startPosition);
-  mat4.rotateY(place, place, race.startHeading);
+  const place = startPlacement(race);
   const wheels: Mesh[] = parts.wheelOffsets.map((offset) =>
     transformMesh(parts.wheel, mat4.fromTranslation(mat4.create(), offset)),
   );
@@ -158,6 +174,35 @@ function carObjects(race: Race, body: number, wheel: number): SceneObject[] {
     { mesh: transformMesh(parts.body, place), material: body },
     { mesh: transformMesh(mergeMeshes(wheels), place), material: wheel },
   ];
+}
+
+/** The fitted model car's pieces in world space at the start, the wheels moved onto their hubs. */
+export function placedCarPieces(race: Race, model: CarModel): { mesh: Mesh; material: SceneMaterial }[] {
+  const place = startPlacement(race);
+  const pieces = model.body.map((piece) => ({
+    mesh: transformMesh(piece.mesh, place),
+    material: piece.material,
+  }));
+  for (const wheel of model.wheels) {
+    const onHub = mat4.translate(mat4.create(), place, [wheel.hub[0], wheel.hub[1], wheel.hub[2]]);
+    for (const piece of wheel.pieces)
+      pieces.push({ mesh: transformMesh(piece.mesh, onHub), material: piece.material });
+  }
+  return pieces;
+}
+
+function modelCarObjects(
+  race: Race,
+  model: CarModel,
+  materialIndex: (m: SceneMaterial) => number,
+): SceneObject[] {
+  return placedCarPieces(race, model).map((p) => ({ mesh: p.mesh, material: materialIndex(p.material) }));
+}
+
+/** From the car frame to the world at the start position and heading. */
+function startPlacement(race: Race): mat4 {
+  const place = mat4.fromTranslation(mat4.create(), race.startPosition);
+  return mat4.rotateY(place, place, race.startHeading);
 }
 
 /** The race's cameras as the book's clients place them (chapter 4): top, chase, photographer, observer. */
