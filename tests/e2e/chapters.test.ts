@@ -101,6 +101,24 @@ describe("the book's clients, one chapter preset each", () => {
     await expect.poll(() => overlay.getAttribute('data-kind')).toBe('url');
   });
 
+  it('the full preset opens without wireframe edges or the log panel; the ` key shows the log', async () => {
+    const page = await open({});
+    const game = await clientState(page);
+    expect(game.settings).toMatchObject({ chapter: 'full', wireframe: false, logPanel: false });
+    expect(scenePasses(game.render.passes)).toEqual(['flat']);
+    expect(await page.locator('#nvmc-log').isVisible()).toBe(false);
+    expect(game.canvas).toEqual({ width: 640, height: 480 });
+    const frames = await page.evaluate(() => window.nvmc!.frames());
+    await page.locator('#nvmc-canvas').focus();
+    await page.keyboard.press('Backquote');
+    await page.waitForFunction((n) => window.nvmc!.frames() > n, frames, waits);
+    expect(await page.locator('#nvmc-log').isVisible()).toBe(true);
+    const withLog = await clientState(page);
+    expect(withLog.settings.logPanel).toBe(true);
+    expect(withLog.canvas).toEqual({ width: 640, height: 360 });
+    expect(new URL(page.url()).searchParams.get('logPanel')).toBe('1');
+  });
+
   it('a switch turned off in the settings panel changes the frame and the URL', async () => {
     const page = await open({ chapter: 4 });
     expect(scenePasses((await clientState(page)).render.passes)).toEqual(['flat', 'wireframe']);

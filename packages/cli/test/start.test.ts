@@ -58,6 +58,8 @@ describe('nvmc start', () => {
         );
       });
       expect(url).toMatch(/^http:\/\/(localhost|127\.0\.0\.1):[1-9]\d*\/$/);
+      // One line with the address on stdout (a build's notice, if any, went to stderr).
+      expect(out.split('\n')[0]).toMatch(/^EnvyMyCar is running at /);
       const health = await (await fetch(new URL('/healthz', url))).json();
       // The v1 room ("Book race") opens with the server; nobody is connected yet.
       expect(health).toMatchObject({ ok: true, rooms: 1, clients: 0 });

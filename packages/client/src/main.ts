@@ -25,6 +25,7 @@ import { firstFrameMark, installTestHook, type TestHookSource } from './test-hoo
 import { ChapterCard } from './ui/chapter-card';
 import { ClientTools } from './ui/client-tools';
 import { type ClientErrorKind, showErrorOverlay } from './ui/error-overlay';
+import { isClientKey, logPanelKey } from './ui/hotkeys';
 import { fillHudFigures } from './ui/hud-figures';
 import { InspectorCaption } from './ui/inspector-caption';
 import { LogPanel } from './ui/log-panel';
@@ -88,6 +89,9 @@ async function start(log: LogPanel): Promise<TestHookSource> {
   const initial = startSettings(new URLSearchParams(window.location.search), storage);
   if (!initial.result.ok) throw new ClientFailure('url', initial.result.errors.join('\n'));
   const settings: Settings = initial.result.settings;
+  // The log panel shows in the chapter presets that teach with it and under a book client (its
+  // this.log); the game opens without it (` toggles it).
+  log.element.hidden = !settings.logPanel && params.client === null;
   if (initial.dropped)
     log.log(`settings: the remembered settings no longer read, dropped: ${initial.dropped}`);
   if (initial.source === 'remembered') {
@@ -293,6 +297,7 @@ async function start(log: LogPanel): Promise<TestHookSource> {
       tools.inspector.select(next.inspector === 'none' ? null : next.inspector);
     app.setSettings(next);
     tools.hud.visible = next.hud;
+    log.element.hidden = !next.logPanel;
     panel?.set(next);
     card.showChapter(next.chapter);
     const query = writeSettingsTo(new URLSearchParams(window.location.search), next);
@@ -300,6 +305,10 @@ async function start(log: LogPanel): Promise<TestHookSource> {
     rememberSettings(storage, next);
   }
   listenForCameraInput(canvas, app, cameraKeys);
+  window.addEventListener('keydown', (event) => {
+    if (event.code !== logPanelKey || !isClientKey(event)) return;
+    applySettings({ ...app.settings, logPanel: !app.settings.logPanel });
+  });
   await app.start();
   // What the page requested before this mark is the start bundle (bench/bundle.bench.ts measures it).
   performance.mark(firstFrameMark);

@@ -59,6 +59,7 @@ export async function ensureClientBuilt(options: { force?: boolean; log?: (line:
   if (reason === null) return clientDist;
   log(`building the client (vite): ${reason}…`);
   const { build } = await import('vite');
-  await build({ configFile: join(clientRoot, 'vite.config.ts'), logLevel: 'warn' });
+  // Quiet: `nvmc start` prints the one line with the address; the bundler's errors still show (it throws).
+  await build({ configFile: join(clientRoot, 'vite.config.ts'), logLevel: 'error' });
   return clientDist;
 }

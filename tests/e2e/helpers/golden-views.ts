@@ -9,7 +9,7 @@
 export interface GoldenView {
   /** The golden is `tests/e2e/goldens/<name>.png`. */
   name: string;
-  /** The page's size; the log panel takes the 120 pixels below the canvas. */
+  /** The page's size; where the preset shows the log panel, it takes the 120 pixels below the canvas. */
   width: number;
   height: number;
   query: Record<string, string | number>;
@@ -24,9 +24,10 @@ export const chapterViews: readonly GoldenView[] = [
   { name: 'chapter-4', width: 640, height: 480, query: { chapter: '4', ...chapterFrame } },
   { name: 'chapter-5', width: 640, height: 480, query: { chapter: '5', ...chapterFrame } },
   {
+    // The full preset opens without the log panel: the whole page is the 640×360 canvas.
     name: 'chapter-full',
     width: 640,
-    height: 480,
+    height: 360,
     query: { chapter: 'full', camera: 'front', inspector: 'color', ...chapterFrame },
   },
 ];

@@ -4,6 +4,7 @@ import { parseArgs } from 'node:util';
 import {
   closeOnSignals,
   createGameServer,
+  createLogger,
   ensureClientBuilt,
   type LoadedRace,
   loadRaceText,
@@ -88,7 +89,8 @@ export async function run(args: string[]): Promise<number> {
     ?.split(',')
     .map((origin) => origin.trim())
     .filter((origin) => origin.length > 0);
-  const clientDir = await ensureClientBuilt({ force: values.rebuild, log: (line) => console.log(line) });
+  // The build's notice goes to stderr: stdout is the one line with the address.
+  const clientDir = await ensureClientBuilt({ force: values.rebuild, log: (line) => console.error(line) });
   let server: Awaited<ReturnType<typeof createGameServer>>;
   try {
     server = await createGameServer({
@@ -107,6 +109,8 @@ export async function run(args: string[]): Promise<number> {
         openV1Room: true,
         allowedOrigins,
         limits,
+        // The rooms' structured log (JSON lines) goes to stderr: stdout is the one line with the address.
+        log: createLogger({ sink: (line) => process.stderr.write(`${line}\n`) }),
       },
     });
   } catch (error) {

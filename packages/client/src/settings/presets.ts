@@ -109,25 +109,25 @@ export const presets: Readonly<Record<Chapter, Preset>> = {
       "none exactly: chapter 2's first WebGL program, one triangle in clip space. The book's client 2.0 " +
       'drives a triangle-shaped car with W/A/S/D: open ?client=chapter3-top-view for that',
     ...chapter2,
-    values: {},
+    values: { logPanel: true },
   },
   '3': {
     title: 'Primitives: the race built from curbs, extrusions, cylinders and cones, seen from above',
     bookClients: "chapter 3's clients: the track from the curbs, buildings, trees and lamps from primitives",
     ...chapter3,
-    values: {},
+    values: { wireframe: true, logPanel: true },
   },
   '4': {
     title: 'Transformations and cameras: the car hierarchy and the book cameras',
     bookClients: '4.0 top orthographic view; 4.1 chase camera; 4.2 photographer and observer',
     ...chapter4,
-    values: {},
+    values: { wireframe: true, logPanel: true },
   },
   '5': {
     title: 'Turning vertices into pixels: depth, culling, the cockpit',
     bookClients: "5.0 the driver's view with the cockpit in the stencil buffer",
     ...chapter5,
-    values: { camera: 'driver' },
+    values: { camera: 'driver', wireframe: true, logPanel: true },
   },
   full: {
     title: 'Everything built so far',

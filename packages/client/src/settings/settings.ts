@@ -102,8 +102,8 @@ export const settingsSpec = {
     label: 'Wireframe',
     help: 'Edges over the filled triangles, which polygon offset pushes back so the edges win the depth test (book chapter 5, the depth buffer).',
     introducedIn: '3',
-    default: true,
-    before: false,
+    // The game (full) draws no edges; the chapter 3–5 presets, which teach the triangles, turn them on.
+    default: false,
   }),
   directionalLight: toggle({
     label: 'Directional shade',
@@ -198,6 +198,13 @@ export const settingsSpec = {
     introducedIn: '3',
     default: true,
     before: true,
+  }),
+  logPanel: toggle({
+    label: 'Log panel',
+    help: "The book's NVMC.log under the canvas: what the client does, key by key (the ` key shows and hides it).",
+    introducedIn: '2',
+    // The game (full) opens without it; the chapter presets, which teach with it, show it.
+    default: false,
   }),
   frameGraph: toggle({
     label: 'Frame graph',

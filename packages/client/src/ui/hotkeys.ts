@@ -5,6 +5,9 @@
  */
 export type HotkeyAction = 'toggleHud' | 'cycleInspector' | 'screenshot' | 'togglePause';
 
+/** Shows and hides the log panel (the `logPanel` setting; main.ts applies it like any setting). */
+export const logPanelKey = 'Backquote';
+
 /** `KeyboardEvent.code` per action: physical keys, the same place on every layout. */
 export const hotkeyBindings: Readonly<Record<string, HotkeyAction>> = {
   KeyH: 'toggleHud',

@@ -47,6 +47,10 @@ describe('chapter presets', () => {
       backFaceCulling: true,
     });
     const full = presetSettings('full');
+    // The game is presentable: no triangle edges, no log panel; the chapters that teach with them keep them.
+    expect(full).toMatchObject({ wireframe: false, logPanel: false });
+    for (const chapter of ['3', '4', '5'] as const) expect(presetSettings(chapter).wireframe).toBe(true);
+    for (const chapter of ['2', '3', '4', '5'] as const) expect(presetSettings(chapter).logPanel).toBe(true);
     for (const name of settingNames) {
       if (name !== 'chapter') expect(full[name]).toBe(settingsSpec[name].default);
     }
@@ -62,7 +66,7 @@ describe('chapter presets', () => {
       previous = shown;
     }
     expect(settingsShownIn('full')).toEqual(settingNames);
-    expect(settingsShownIn('2')).toEqual(['chapter', 'devicePixelRatioCap']);
+    expect(settingsShownIn('2')).toEqual(['chapter', 'devicePixelRatioCap', 'logPanel']);
   });
 
   it('settingProblem names the setting and what it accepts', () => {
