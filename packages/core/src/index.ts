@@ -22,6 +22,7 @@ export { raceToBookFile } from './race/to-book';
 export { raceToV2File } from './race/to-v2';
 export type * from './race/v2-document';
 export * from './replay/index';
+export * from './sim/bots/autopilot';
 export type { CarModelName } from './sim/car-models/car-model';
 export * from './sim/car-models/classic-physics';
 export * from './sim/car-spec';
