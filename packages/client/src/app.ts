@@ -9,7 +9,7 @@ import { describeFrame } from './render/frame-description';
 import { framePasses, framePassNames, frameViews, type PassRegistry } from './render/frame-plan';
 import type { Renderer } from './render/renderer';
 import { SceneCuller } from './render/scene-culler';
-import type { Session } from './session/session';
+import { type Session, ticksPerSecond } from './session/session';
 import type { Settings } from './settings/settings';
 import {
   type ClientState,
@@ -178,8 +178,18 @@ export class ClientApp implements TestHookSource {
   setTime(time: number): void {
     if (!this.session.canSeek)
       throw new Error(`client: setTime: a ${this.session.kind} session's clock cannot be moved`);
-    this.session.setInput(this.options.input.input());
-    this.session.seek(time);
+    const input = this.options.input;
+    const target = Math.round(time * ticksPerSecond);
+    if (input.autopiloted && target > this.session.tick) {
+      // The autopilot decides every tick, as the world's bots do: a fast-forward is raced, not coasted.
+      while (this.session.tick < target) {
+        this.session.setInput(input.update(1 / ticksPerSecond));
+        this.session.seek((this.session.tick + 1) / ticksPerSecond);
+      }
+    } else {
+      this.session.setInput(input.input());
+      this.session.seek(time);
+    }
     this.options.cameras.update(settleSeconds, this.cameraTarget());
     this.draw();
   }

@@ -1,4 +1,4 @@
-import type { DrivingKeys, Race } from '@nvmc/core';
+import { Autopilot, type CarInput, type DrivingKeys, neutralInput, type Race } from '@nvmc/core';
 import { ClientApp } from './app';
 import { createBookCameras } from './cameras/book-cameras';
 import { CameraRig } from './cameras/camera-rig';
@@ -25,7 +25,7 @@ import { firstFrameMark, installTestHook, type TestHookSource } from './test-hoo
 import { ChapterCard } from './ui/chapter-card';
 import { ClientTools } from './ui/client-tools';
 import { type ClientErrorKind, showErrorOverlay } from './ui/error-overlay';
-import { isClientKey, logPanelKey } from './ui/hotkeys';
+import { autopilotKey, isClientKey, logPanelKey } from './ui/hotkeys';
 import { fillHudFigures } from './ui/hud-figures';
 import { InspectorCaption } from './ui/inspector-caption';
 import { LogPanel } from './ui/log-panel';
@@ -190,7 +190,25 @@ async function start(log: LogPanel): Promise<TestHookSource> {
   const touch =
     hasTouchScreen(window) && canvas.parentElement ? new TouchControls(canvas.parentElement) : null;
   const cameraKeys = new Set<string>();
+  // ?autopilot=1 and the O key: the core's bot drives the player's car through the input path of the keys.
+  const autopilot = {
+    on: params.autopilot,
+    pilot: null as { race: Race; driver: Autopilot } | null,
+    decide(): CarInput {
+      if (session.raceStatus().phase !== 'racing') return { ...neutralInput };
+      if (this.pilot?.race !== session.race)
+        this.pilot = { race: session.race, driver: new Autopilot(session.race, { seed: params.seed }) };
+      return this.pilot.driver.input(session.playerCar, session.cars());
+    },
+  };
+  if (params.autopilot) log.log('autopilot (?autopilot=1): the bot drives your car; O gives it back');
+  window.addEventListener('keydown', (event) => {
+    if (event.code !== autopilotKey || !isClientKey(event)) return;
+    autopilot.on = !autopilot.on;
+    log.log(autopilot.on ? 'autopilot on: the bot drives your car' : 'autopilot off: you drive');
+  });
   const input = new PlayerInput({
+    autopilot,
     // Keys the current camera took (the observer flies with W/A/S/D) do not drive the car as well.
     keys: () => withoutKeys(keyboard.keys(), cameraKeys),
     touch: touch ? () => drivingKeysOfControls(touch.held()) : undefined,

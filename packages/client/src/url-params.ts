@@ -39,6 +39,8 @@ export interface ClientParams {
    * (`?client=chapter2-triangle`; book-clients/index.ts lists the names). Null: the app.
    */
   client: BookClientName | null;
+  /** The core's bot drives the player's car (`?autopilot=1`; the O key toggles it): demos and tests. */
+  autopilot: boolean;
 }
 
 export const defaultParams: Readonly<ClientParams> = {
@@ -54,6 +56,7 @@ export const defaultParams: Readonly<ClientParams> = {
   room: 0,
   netsim: null,
   client: null,
+  autopilot: false,
 };
 
 /** Most bots a local race takes (as LocalSession). */
@@ -109,6 +112,13 @@ export function parseClientParams(search: string): ParamsResult {
     if (paused === '1' || paused === 'true') params.paused = true;
     else if (paused === '0' || paused === 'false') params.paused = false;
     else errors.push(`url: ?paused=${JSON.stringify(paused)} is not one of 1, 0, true, false`);
+  }
+
+  const autopilot = query.get('autopilot');
+  if (autopilot !== null) {
+    if (autopilot === '1' || autopilot === 'true') params.autopilot = true;
+    else if (autopilot === '0' || autopilot === 'false') params.autopilot = false;
+    else errors.push(`url: ?autopilot=${JSON.stringify(autopilot)} is not one of 1, 0, true, false`);
   }
 
   const model = query.get('model');

@@ -23,6 +23,16 @@ describe('client URL parameters', () => {
       room: 0,
       netsim: null,
       client: null,
+      autopilot: false,
+    });
+  });
+
+  it('takes ?autopilot=1 (the bot drives the player) and names a bad value', () => {
+    expect(parseClientParams('?autopilot=1')).toMatchObject({ ok: true, params: { autopilot: true } });
+    expect(parseClientParams('?autopilot=0')).toMatchObject({ ok: true, params: { autopilot: false } });
+    expect(parseClientParams('?autopilot=yes')).toEqual({
+      ok: false,
+      errors: ['url: ?autopilot="yes" is not one of 1, 0, true, false'],
     });
   });
 

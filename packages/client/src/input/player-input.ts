@@ -38,6 +38,11 @@ export interface PlayerInputSources {
   touch?(): DrivingKeys;
   /** The gamepad now, or null. */
   gamepad?(): GamepadReading | null;
+  /**
+   * The autopilot (the core's bot driving the player's car). While it is on, its decision takes the
+   * devices' place: the car gets it through the same path as the keys.
+   */
+  autopilot?: { readonly on: boolean; decide(): CarInput };
 }
 
 /**
@@ -57,10 +62,19 @@ export class PlayerInput {
       ? mergeKeys(this.sources.keys(), this.sources.touch())
       : this.sources.keys();
     const ramped = this.ramp.update(keys, Math.max(0, Math.min(dtSeconds, 0.25)));
+    if (this.autopiloted) {
+      this.current = { ...this.sources.autopilot!.decide() };
+      return this.input();
+    }
     const pad = this.sources.gamepad?.() ?? null;
     const padInput = pad ? gamepadInput(pad) : null;
     this.current = padInput && gamepadInUse(padInput) ? padInput : ramped;
     return this.input();
+  }
+
+  /** True while the autopilot drives (its source gives an input). */
+  get autopiloted(): boolean {
+    return this.sources.autopilot?.on ?? false;
   }
 
   /** The input of the last update. */

@@ -8,6 +8,9 @@ export type HotkeyAction = 'toggleHud' | 'cycleInspector' | 'screenshot' | 'togg
 /** Shows and hides the log panel (the `logPanel` setting; main.ts applies it like any setting). */
 export const logPanelKey = 'Backquote';
 
+/** Turns the autopilot (the core's bot at the wheel of the player's car) on and off; main.ts handles it. */
+export const autopilotKey = 'KeyO';
+
 /** `KeyboardEvent.code` per action: physical keys, the same place on every layout. */
 export const hotkeyBindings: Readonly<Record<string, HotkeyAction>> = {
   KeyH: 'toggleHud',

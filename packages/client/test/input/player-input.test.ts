@@ -27,6 +27,20 @@ describe('player input', () => {
     expect(input.input()).toMatchObject({ throttle: 0, steer: 0 });
   });
 
+  it('drives with the autopilot while it is on, in place of the keys, and with the keys again once off', () => {
+    const autopilot = {
+      on: true,
+      decide: () => ({ throttle: 0.8, brake: 0, steer: 0.25, handbrake: false, reset: false }),
+    };
+    const input = new PlayerInput({ keys: () => ({ ...noKeys, brake: true }), autopilot });
+    expect(input.autopiloted).toBe(true);
+    expect(input.update(0.1)).toMatchObject({ throttle: 0.8, brake: 0, steer: 0.25 });
+    autopilot.on = false;
+    expect(input.autopiloted).toBe(false);
+    for (let i = 0; i < 10; i++) input.update(0.1);
+    expect(input.input()).toMatchObject({ throttle: 0, brake: 1, steer: 0 });
+  });
+
   it('merges the touch buttons with the keyboard', () => {
     const input = new PlayerInput({
       keys: () => ({ ...noKeys, accelerate: true }),
