@@ -27,5 +27,6 @@ export type { CarModelName } from './sim/car-models/car-model';
 export * from './sim/car-models/classic-physics';
 export * from './sim/car-spec';
 export * from './sim/inputs';
+export * from './sim/rules/race-figures';
 export * from './sim/world';
 export { type BotState, copyCar } from './sim/world-state';
