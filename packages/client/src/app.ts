@@ -17,6 +17,7 @@ import {
   type SessionControl,
   sessionState,
   type TestHookSource,
+  type UiState,
 } from './test-hook';
 import type { ClientTools } from './ui/client-tools';
 
@@ -42,6 +43,14 @@ export interface ClientAppOptions {
   clearColor?: readonly [number, number, number];
   /** With the `frameGraph` setting on, told the frame's passes (one line each) whenever they change. */
   onFrameGraph?: ((lines: string[]) => void) | null;
+  /** The player's screens (race HUD, results): told each animation frame, asked for `state().ui`. */
+  screens?: AppScreens | null;
+}
+
+/** The player's screens over the canvas (main.ts makes them): updated once a frame after the draw. */
+export interface AppScreens {
+  update(session: Session, viewProjection: ArrayLike<number> | null): void;
+  state(): UiState;
 }
 
 /** Time the cameras are given to settle after a jump of the clock (setTime): long enough for every follow. */
@@ -79,7 +88,13 @@ export class ClientApp implements TestHookSource {
   private dirty = true;
 
   constructor(options: ClientAppOptions) {
-    this.options = { clearColor: [0.114, 0.129, 0.153], tools: null, onFrameGraph: null, ...options };
+    this.options = {
+      clearColor: [0.114, 0.129, 0.153],
+      tools: null,
+      onFrameGraph: null,
+      screens: null,
+      ...options,
+    };
     this.session = options.session;
     this.session.setPaused(options.paused);
     this.race = options.session.race;
@@ -192,6 +207,7 @@ export class ClientApp implements TestHookSource {
     }
     this.options.cameras.update(settleSeconds, this.cameraTarget());
     this.draw();
+    this.options.screens?.update(this.session, this.lastCamera?.viewProjection ?? null);
   }
 
   /** What the renderer did in the last frame: draw calls, triangles, objects drawn and culled, passes. */
@@ -222,6 +238,7 @@ export class ClientApp implements TestHookSource {
       frames: this.frameCount,
       settings: this.settings,
       render: this.renderFigures(),
+      ...(this.options.screens ? { ui: this.options.screens.state() } : {}),
     };
   }
 
@@ -243,6 +260,7 @@ export class ClientApp implements TestHookSource {
     if (wasGliding || rig.transitioning) this.dirty = true;
     // Paused, the picture only changes on resize, input or setTime: don't redraw the same frame.
     const drew = this.dirty && this.draw();
+    this.options.screens?.update(this.session, this.lastCamera?.viewProjection ?? null);
     this.options.tools?.frameEnd(drew);
   }
 

@@ -1,5 +1,5 @@
 // What the client reports of itself (`window.nvmc.state()`), apart from the test hook that serves it.
-import type { BBox, CarInput, NetStatsFigures, RaceStatus, Vec3 } from '@nvmc/core';
+import type { BBox, CarInput, NetStatsFigures, RaceStatus, Standing, Vec3 } from '@nvmc/core';
 import type { TargetFigures } from './render/frame-resources';
 import type { ViewFigures } from './render/views';
 import type { Session, SessionKind } from './session/session';
@@ -34,7 +34,16 @@ export interface ClientState {
     /** Laps completed. */
     lap: number;
   }[];
-  session: { kind: SessionKind; playerCarId: number; laps: number; phase: RaceStatus['phase'] };
+  session: {
+    kind: SessionKind;
+    playerCarId: number;
+    laps: number;
+    phase: RaceStatus['phase'];
+    /** The standings (lap times in ticks, DNFs) once the player has finished or the race is over; else null. */
+    results: Standing[] | null;
+  };
+  /** What the player's screens show (the app; a book client has none). */
+  ui?: UiState;
   /** Netcode figures of a remote session (null when playing locally). */
   net: NetStatsFigures | null;
   /** The player's input now (keys ramped, or the gamepad). */
@@ -52,11 +61,24 @@ export interface ClientState {
   render: RenderFigures;
 }
 
+/** The player's screens: which one shows, the race HUD's countdown call and minimap, the autopilot. */
+export interface UiState {
+  screen: 'start' | 'race' | 'results';
+  /** "3", "2", "1", "GO" or null, as the race HUD shows it. */
+  countdown: string | null;
+  /** True while the race HUD shows the minimap. */
+  minimap: boolean;
+  /** True while the core's bot drives the player's car. */
+  autopilot: boolean;
+}
+
 /** The part of `state()` that comes from the session alone (the app and the book clients both report it). */
 export function sessionState(
   session: Session,
 ): Pick<ClientState, 'race' | 'seed' | 'paused' | 'tick' | 'time' | 'car' | 'cars' | 'session' | 'net'> {
   const { race, playerCar: car } = session;
+  const status = session.raceStatus();
+  const over = status.phase === 'finished' || car.finishTick >= 0 || car.dnf;
   return {
     race: { id: race.id, name: race.name, bbox: [...race.bbox] },
     seed: session.seed,
@@ -83,7 +105,8 @@ export function sessionState(
       kind: session.kind,
       playerCarId: session.playerCarId,
       laps: session.laps,
-      phase: session.raceStatus().phase,
+      phase: status.phase,
+      results: over ? status.standings : null,
     },
     net: session.stats(),
   };

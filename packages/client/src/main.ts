@@ -1,5 +1,5 @@
 import { Autopilot, type CarInput, type DrivingKeys, neutralInput, type Race } from '@nvmc/core';
-import { ClientApp } from './app';
+import { type AppScreens, ClientApp } from './app';
 import { createBookCameras } from './cameras/book-cameras';
 import { CameraRig } from './cameras/camera-rig';
 import { GLContext, NoWebGL2Error } from './gl/context';
@@ -29,6 +29,8 @@ import { autopilotKey, isClientKey, logPanelKey } from './ui/hotkeys';
 import { fillHudFigures } from './ui/hud-figures';
 import { InspectorCaption } from './ui/inspector-caption';
 import { LogPanel } from './ui/log-panel';
+import { RaceHud } from './ui/race-hud';
+import { ResultsScreen } from './ui/results-screen';
 import { parseClientParams } from './url-params';
 
 /** A repository viewer's address for the chapter card's source files (vite.config.ts, NVMC_SOURCE_URL). */
@@ -193,11 +195,12 @@ async function start(log: LogPanel): Promise<TestHookSource> {
   // ?autopilot=1 and the O key: the core's bot drives the player's car through the input path of the keys.
   const autopilot = {
     on: params.autopilot,
-    pilot: null as { race: Race; driver: Autopilot } | null,
+    pilot: null as { session: Session; driver: Autopilot } | null,
     decide(): CarInput {
       if (session.raceStatus().phase !== 'racing') return { ...neutralInput };
-      if (this.pilot?.race !== session.race)
-        this.pilot = { race: session.race, driver: new Autopilot(session.race, { seed: params.seed }) };
+      // A fresh mind for each race (Race again makes a new session).
+      if (this.pilot?.session !== session)
+        this.pilot = { session, driver: new Autopilot(session.race, { seed: params.seed }) };
       return this.pilot.driver.input(session.playerCar, session.cars());
     },
   };
@@ -268,7 +271,43 @@ async function start(log: LogPanel): Promise<TestHookSource> {
     }),
     { hudVisible: settings.hud },
   );
+  // The player's screens over the race: the race HUD, and the results once the player has finished.
+  const screensParent = element<HTMLElement>('nvmc-client');
+  const raceHud = new RaceHud(screensParent);
+  const results = new ResultsScreen(screensParent, {
+    raceAgain: () => {
+      void owner.playLocal().catch((error: Error) => log.log(error.message, 'error'));
+    },
+    // The page without its parameters: the start of the game, as a new player opens it.
+    backToStart: () => window.location.assign(window.location.pathname),
+  });
+  const screens: AppScreens = {
+    update: (shown, viewProjection) => {
+      const status = shown.raceStatus();
+      const player = shown.playerCar;
+      const over = status.phase === 'finished' || player.finishTick >= 0 || player.dnf;
+      results.show(over ? status.standings : null, shown.playerCarId);
+      raceHud.visible = app.settings.scene === 'race' && !results.visible;
+      if (!raceHud.visible) return;
+      raceHud.update({
+        race: shown.race,
+        status,
+        cars: shown.cars(),
+        playerCarId: shown.playerCarId,
+        viewProjection,
+        canvasWidth: canvas.clientWidth,
+        canvasHeight: canvas.clientHeight,
+      });
+    },
+    state: () => ({
+      screen: results.visible ? 'results' : 'race',
+      countdown: raceHud.visible ? raceHud.state.countdown : null,
+      minimap: raceHud.state.minimap,
+      autopilot: autopilot.on,
+    }),
+  };
   const app: ClientApp = new ClientApp({
+    screens,
     context,
     renderer,
     passes,

@@ -4,7 +4,7 @@ import type { CameraPathSpec } from './ui/camera-path';
 import { cameraPathProblem } from './ui/camera-path';
 import type { ClientTools, RenderStatsReport } from './ui/client-tools';
 
-export { type ClientState, type RenderFigures, sessionState } from './client-state';
+export { type ClientState, type RenderFigures, sessionState, type UiState } from './client-state';
 
 /**
  * The Performance mark (`performance.mark`) the client sets when its first frame is drawn: what the page
