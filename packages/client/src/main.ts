@@ -1,4 +1,12 @@
-import { Autopilot, type CarInput, type DrivingKeys, neutralInput, type Race } from '@nvmc/core';
+import {
+  Autopilot,
+  type CarInput,
+  type DrivingKeys,
+  neutralInput,
+  type Race,
+  RaceError,
+  raceIssueLines,
+} from '@nvmc/core';
 import { type AppScreens, ClientApp } from './app';
 import { createBookCameras } from './cameras/book-cameras';
 import { CameraRig } from './cameras/camera-rig';
@@ -29,8 +37,10 @@ import { autopilotKey, isClientKey, logPanelKey } from './ui/hotkeys';
 import { fillHudFigures } from './ui/hud-figures';
 import { InspectorCaption } from './ui/inspector-caption';
 import { LogPanel } from './ui/log-panel';
+import { readProfile, rememberProfile } from './ui/player-profile';
 import { RaceHud } from './ui/race-hud';
 import { ResultsScreen } from './ui/results-screen';
+import { StartScreen } from './ui/start-screen';
 import { parseClientParams } from './url-params';
 
 /** A repository viewer's address for the chapter card's source files (vite.config.ts, NVMC_SOURCE_URL). */
@@ -86,6 +96,9 @@ async function start(log: LogPanel): Promise<TestHookSource> {
   const parsed = parseClientParams(window.location.search);
   if (!parsed.ok) throw new ClientFailure('url', parsed.errors.join('\n'));
   const params = parsed.params;
+  // A page opened with no parameters is a new player's: the start screen over a live race. Any
+  // parameter (a chapter, a race, a test's fixed time) jumps straight into the race, as links always did.
+  const startScreenFirst = window.location.search === '';
   // The URL's settings when it names any, else those the player left last time (settings/remembered-settings.ts).
   const storage = pageStorage();
   const initial = startSettings(new URLSearchParams(window.location.search), storage);
@@ -119,7 +132,9 @@ async function start(log: LogPanel): Promise<TestHookSource> {
   const passes = new PassRegistry(context);
 
   log.log(`loading race "${params.race}"…`);
-  const race = await loadRace(params.race);
+  // The race a local session is made on: the URL's, or a race file opened from the start screen.
+  let race = await loadRace(params.race);
+  let profile = readProfile(storage);
   log.log(
     `race "${race.name}" loaded: ${race.track.leftCurb.length} curb points, ${race.tunnels.length} tunnels, ` +
       `${race.buildings.length} buildings, ${race.trees.length} trees, ${race.lamps.length} lamps`,
@@ -132,6 +147,7 @@ async function start(log: LogPanel): Promise<TestHookSource> {
     bots: params.bots,
     laps: params.laps,
     countdownTicks: params.countdown * 60,
+    playerName: profile.name,
   });
   const remoteOptions = () => ({
     name: 'Player',
@@ -194,7 +210,8 @@ async function start(log: LogPanel): Promise<TestHookSource> {
   const cameraKeys = new Set<string>();
   // ?autopilot=1 and the O key: the core's bot drives the player's car through the input path of the keys.
   const autopilot = {
-    on: params.autopilot,
+    // The start screen's race behind it is an attract mode: the bot drives the player's car too.
+    on: params.autopilot || startScreenFirst,
     pilot: null as { session: Session; driver: Autopilot } | null,
     decide(): CarInput {
       if (session.raceStatus().phase !== 'racing') return { ...neutralInput };
@@ -281,13 +298,59 @@ async function start(log: LogPanel): Promise<TestHookSource> {
     // The page without its parameters: the start of the game, as a new player opens it.
     backToStart: () => window.location.assign(window.location.pathname),
   });
+  const startScreen = new StartScreen(screensParent, profile, {
+    raceNow: (choice, chosen) => {
+      rememberProfile(storage, chosen);
+      const query = new URLSearchParams({
+        race: choice.race,
+        laps: String(choice.laps),
+        bots: String(choice.bots),
+        model: choice.model,
+      });
+      window.location.assign(`${window.location.pathname}?${query}`);
+    },
+    openRaceFile: (file) => void openRaceFile(file),
+    profileChanged: (changed) => {
+      rememberProfile(storage, changed);
+      profile = readProfile(storage);
+    },
+  });
+  startScreen.visible = startScreenFirst;
+  /** A race file from the picker or dropped on the page: validated as `nvmc validate` does, then raced. */
+  async function openRaceFile(file: File): Promise<void> {
+    let opened: Race;
+    try {
+      opened = (await readRaceFile(await file.text(), { fileName: file.name })).race;
+    } catch (error) {
+      const message =
+        error instanceof RaceError ? raceIssueLines(file.name, error.issues) : (error as Error).message;
+      startScreen.showProblem(message.trimEnd());
+      log.log(message.trimEnd(), 'error');
+      return;
+    }
+    startScreen.showProblem(null);
+    race = opened;
+    autopilot.on = params.autopilot;
+    await owner.playLocal();
+    startScreen.visible = false;
+    log.log(`race file ${file.name}: racing "${opened.name}" locally`);
+  }
+  window.addEventListener('dragover', (event) => {
+    if (startScreen.visible) event.preventDefault();
+  });
+  window.addEventListener('drop', (event) => {
+    if (!startScreen.visible) return;
+    event.preventDefault();
+    const file = event.dataTransfer?.files[0];
+    if (file) void openRaceFile(file);
+  });
   const screens: AppScreens = {
     update: (shown, viewProjection) => {
       const status = shown.raceStatus();
       const player = shown.playerCar;
       const over = status.phase === 'finished' || player.finishTick >= 0 || player.dnf;
-      results.show(over ? status.standings : null, shown.playerCarId);
-      raceHud.visible = app.settings.scene === 'race' && !results.visible;
+      results.show(over && !startScreen.visible ? status.standings : null, shown.playerCarId);
+      raceHud.visible = app.settings.scene === 'race' && !results.visible && !startScreen.visible;
       if (!raceHud.visible) return;
       raceHud.update({
         race: shown.race,
@@ -300,7 +363,7 @@ async function start(log: LogPanel): Promise<TestHookSource> {
       });
     },
     state: () => ({
-      screen: results.visible ? 'results' : 'race',
+      screen: startScreen.visible ? 'start' : results.visible ? 'results' : 'race',
       countdown: raceHud.visible ? raceHud.state.countdown : null,
       minimap: raceHud.state.minimap,
       autopilot: autopilot.on,

@@ -15,7 +15,7 @@ export * from './race/defaults';
 export { formatBookRace, formatV2Race } from './race/format-file';
 export type * from './race/model';
 export { parseRace } from './race/parse-race';
-export { RaceError, type RaceIssue } from './race/race-error';
+export { RaceError, type RaceIssue, raceIssueLines } from './race/race-error';
 export { maxNestingDepth, maxRaceFileBytes, readRaceJson } from './race/race-text';
 export { type ParsedRace, type ParseRaceOptions, parseRaceValue } from './race/race-value';
 export { raceToBookFile } from './race/to-book';

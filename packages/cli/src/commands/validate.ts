@@ -1,6 +1,6 @@
 import { readFile, stat } from 'node:fs/promises';
 import { parseArgs } from 'node:util';
-import { maxRaceFileBytes, type ParsedRace, parseRace, RaceError, type RaceIssue } from '@nvmc/core';
+import { maxRaceFileBytes, type ParsedRace, parseRace, RaceError, raceIssueLines } from '@nvmc/core';
 import { UsageError } from '../usage-error';
 
 /**
@@ -35,10 +35,8 @@ export async function loadRaceFile(file: string): Promise<ParsedRace> {
   return parseRace(bytes, { fileName: file });
 }
 
-/** `error: FILE: PATH: REASON`, one line per issue. */
-export function issueLines(file: string, issues: readonly RaceIssue[], kind = 'error'): string {
-  return issues.map((issue) => `${kind}: ${file}: ${issue.path}: ${issue.message}\n`).join('');
-}
+/** `error: FILE: PATH: REASON`, one line per issue (core's raceIssueLines: the client's picker says the same). */
+export const issueLines = raceIssueLines;
 
 function summary(file: string, { race, format, warnings, trackPointsAsWritten }: ParsedRace) {
   return {

@@ -30,6 +30,8 @@ export interface LocalSessionOptions {
   laps?: number;
   /** Countdown before the start, ticks (default 180: three seconds). */
   countdownTicks?: number;
+  /** The player's name in the standings (default "You"). */
+  playerName?: string;
 }
 
 /** Most bots a local race takes: the grid and a small CPU. */
@@ -72,6 +74,7 @@ export class LocalSession implements Session {
     bots = 3,
     laps = 3,
     countdownTicks = 180,
+    playerName = 'You',
   }: LocalSessionOptions) {
     if (!Number.isInteger(bots) || bots < 0 || bots > maxLocalBots)
       throw new Error(`session: bots must be an integer in [0, ${maxLocalBots}], got ${bots}`);
@@ -81,7 +84,7 @@ export class LocalSession implements Session {
     this.carModel = carModel;
     this.botCount = bots;
     this.world = new World({ race, seed, laps, carModel, countdownTicks });
-    this.world.addCar({ id: localPlayerId, name: 'You' });
+    this.world.addCar({ id: localPlayerId, name: playerName });
     for (let k = 0; k < bots; k++) this.world.addCar({ id: k + 1, bot: { skill: botSkill(k, bots) } });
     this.initial = this.world.snapshot();
   }

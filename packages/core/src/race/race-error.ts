@@ -20,6 +20,14 @@ export class RaceError extends Error {
   }
 }
 
+/**
+ * `error: FILE: PATH: REASON`, one line per issue: how `nvmc validate` and the client's race-file
+ * picker report a race file, word for word.
+ */
+export function raceIssueLines(file: string, issues: readonly RaceIssue[], kind = 'error'): string {
+  return issues.map((issue) => `${kind}: ${file}: ${issue.path}: ${issue.message}\n`).join('');
+}
+
 /** A JSON path from its segments: `['buildings', 3, 'outline', 2]` → `buildings[3].outline[2]`. */
 export function formatPath(segments: readonly PropertyKey[]): string {
   let path = '';

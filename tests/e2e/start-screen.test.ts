@@ -1,0 +1,66 @@
+import { readFileSync } from 'node:fs';
+import { describe, expect, it } from 'vitest';
+import { clientState } from './helpers/browser';
+import { useBrowser } from './helpers/browser-session';
+
+// The start screen (issue 18 item 1): a page opened with no parameters shows it over a live race;
+// Race now jumps into a race with a countdown; a race file is validated as `nvmc validate` does.
+const size = { width: 640, height: 480 };
+const waits = { timeout: 60_000 };
+
+const browser = useBrowser({ timeoutMs: waits.timeout });
+
+/** Drops a file with this text on the page, as a drag from the desktop does. */
+async function dropFile(page: import('playwright-core').Page, name: string, text: string) {
+  await page.evaluate(
+    ([fileName, content]) => {
+      const transfer = new DataTransfer();
+      transfer.items.add(new File([content], fileName, { type: 'application/json' }));
+      window.dispatchEvent(new DragEvent('drop', { dataTransfer: transfer, cancelable: true }));
+    },
+    [name, text] as const,
+  );
+}
+
+describe('the start screen', () => {
+  it('shows over the live race with no URL parameters; Race now starts a race with a countdown', async () => {
+    const { page } = await browser.open({ ...size });
+    const start = await clientState(page);
+    expect(start.ui).toMatchObject({ screen: 'start', autopilot: true });
+    expect(await page.locator('#nvmc-start').isVisible()).toBe(true);
+    // Attract mode: the race runs behind the screen (its clock moves on its own).
+    await page.waitForFunction((tick) => window.nvmc!.state().tick > tick + 30, start.tick, waits);
+    await page.locator('#nvmc-start label', { hasText: 'Your name' }).locator('input').fill('Ada');
+    await page
+      .locator('#nvmc-start label', { hasText: 'Your name' })
+      .locator('input')
+      .dispatchEvent('change');
+    await page.locator('#nvmc-start label', { hasText: 'Laps' }).locator('input').fill('1');
+    await page.locator('#nvmc-start label', { hasText: 'Bots' }).locator('input').fill('2');
+    await page.locator('button[data-action=race-now]').click();
+    await page.waitForURL(/laps=1/, waits);
+    await page.evaluate(() => window.nvmc!.ready);
+    const race = await clientState(page);
+    expect(race.ui).toMatchObject({ screen: 'race', autopilot: false });
+    expect(race.session.laps).toBe(1);
+    expect(race.cars).toHaveLength(3);
+    // The name was remembered: the standings carry it.
+    expect(race.cars.find((car) => car.id === race.session.playerCarId)!.name).toBe('Ada');
+    await page.waitForFunction(() => window.nvmc!.state().ui!.countdown !== null, undefined, waits);
+    expect(['3', '2', '1', 'GO']).toContain((await clientState(page)).ui!.countdown);
+  });
+
+  it("refuses a broken race file with the validator's message, and races a good one dropped on the page", async () => {
+    const { page } = await browser.open({ ...size });
+    await dropFile(page, 'broken.json', '{"format": "nvmc-race/2", "name": 5}');
+    const problem = page.locator('#nvmc-start .start-problem');
+    await expect.poll(() => problem.textContent(), waits).toMatch(/^error: broken\.json: /);
+    expect((await clientState(page)).ui!.screen).toBe('start');
+    const countryside = readFileSync(new URL('../../races/countryside.json', import.meta.url), 'utf8');
+    await dropFile(page, 'countryside.json', countryside);
+    await page.waitForFunction(() => window.nvmc!.state().ui!.screen === 'race', undefined, waits);
+    const state = await clientState(page);
+    expect(state.race.id).toBe('countryside');
+    expect(state.tick).toBeLessThan(60);
+  });
+});
