@@ -100,6 +100,11 @@ describe('the HUD, camera menu, pause and inspector', () => {
     await page.evaluate(() => {
       // The HUD overlay would cover pixels of the canvas screenshot: hide it for the comparison.
       document.getElementById('nvmc-hud')!.style.visibility = 'hidden';
+      // And the player's race HUD, whose minimap sits where the picture-in-picture is, and the chapter
+      // card, which covers the canvas's bottom where the preset has no log panel under it (full).
+      document.getElementById('nvmc-race-hud')!.style.visibility = 'hidden';
+      const card = document.getElementById('nvmc-chapter-card');
+      if (card) card.style.visibility = 'hidden';
     });
     const plain = await canvasPixels(page);
     const framesBefore = await page.evaluate(() => window.nvmc!.frames());
@@ -139,6 +144,11 @@ describe('the HUD, camera menu, pause and inspector', () => {
     const page = await open({ chapter: '5', paused: 1, t: 1 }, 480, 420);
     await page.evaluate(() => {
       document.getElementById('nvmc-hud')!.style.visibility = 'hidden';
+      // And the player's race HUD, whose minimap sits where the picture-in-picture is, and the chapter
+      // card, which covers the canvas's bottom where the preset has no log panel under it (full).
+      document.getElementById('nvmc-race-hud')!.style.visibility = 'hidden';
+      const card = document.getElementById('nvmc-chapter-card');
+      if (card) card.style.visibility = 'hidden';
     });
     expect((await clientState(page)).render.camera).toBe('driver');
     const plain = await canvasPixels(page);
@@ -174,6 +184,11 @@ describe('the HUD, camera menu, pause and inspector', () => {
     const page = await open({ chapter: 'full', paused: 1, t: 1 }, 480, 420);
     await page.evaluate(() => {
       document.getElementById('nvmc-hud')!.style.visibility = 'hidden';
+      // And the player's race HUD, whose minimap sits where the picture-in-picture is, and the chapter
+      // card, which covers the canvas's bottom where the preset has no log panel under it (full).
+      document.getElementById('nvmc-race-hud')!.style.visibility = 'hidden';
+      const card = document.getElementById('nvmc-chapter-card');
+      if (card) card.style.visibility = 'hidden';
     });
     const plain = await canvasPixels(page);
     await cycleInspectorTo(page, 'color');

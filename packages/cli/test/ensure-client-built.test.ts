@@ -57,7 +57,8 @@ describe('ensureClientBuilt', () => {
     expect(vite.build).toHaveBeenCalledTimes(1);
     expect(vite.build).toHaveBeenCalledWith({
       configFile: join(clientRoot, 'vite.config.ts'),
-      logLevel: 'warn',
+      // Quiet (nvmc start prints one line): the bundler's warnings are not shown, its errors are.
+      logLevel: 'error',
     });
     expect(lines).toEqual([`building the client (vite): no build in ${clientDist}…`]);
   });
