@@ -11,7 +11,7 @@ import { framePasses, framePassNames, frameViews, type PassRegistry } from './re
 import { FrameLightBuilder, type FrameLights, headlightsOn } from './render/lighting/frame-lights';
 import type { Renderer } from './render/renderer';
 import { SceneCuller } from './render/scene-culler';
-import type { Session } from './session/session';
+import { type Session, ticksPerSecond } from './session/session';
 import type { Settings } from './settings/settings';
 import {
   type ClientState,
@@ -19,6 +19,7 @@ import {
   type SessionControl,
   sessionState,
   type TestHookSource,
+  type UiState,
 } from './test-hook';
 import type { ClientTools } from './ui/client-tools';
 
@@ -46,6 +47,14 @@ export interface ClientAppOptions {
   onFrameGraph?: ((lines: string[]) => void) | null;
   /** The `?car=` model asked for and why it did not load (null: none asked for, or it loaded). */
   carRequest?: { requested: string | null; error: string | null };
+  /** The player's screens (race HUD, results): told each animation frame, asked for `state().ui`. */
+  screens?: AppScreens | null;
+}
+
+/** The player's screens over the canvas (main.ts makes them): updated once a frame after the draw. */
+export interface AppScreens {
+  update(session: Session, viewProjection: ArrayLike<number> | null): void;
+  state(): UiState;
 }
 
 /** Time the cameras are given to settle after a jump of the clock (setTime): long enough for every follow. */
@@ -92,6 +101,7 @@ export class ClientApp implements TestHookSource {
       tools: null,
       onFrameGraph: null,
       carRequest: { requested: null, error: null },
+      screens: null,
       ...options,
     };
     this.session = options.session;
@@ -232,10 +242,21 @@ export class ClientApp implements TestHookSource {
   setTime(time: number): void {
     if (!this.session.canSeek)
       throw new Error(`client: setTime: a ${this.session.kind} session's clock cannot be moved`);
-    this.session.setInput(this.options.input.input());
-    this.session.seek(time);
+    const input = this.options.input;
+    const target = Math.round(time * ticksPerSecond);
+    if (input.autopiloted && target > this.session.tick) {
+      // The autopilot decides every tick, as the world's bots do: a fast-forward is raced, not coasted.
+      while (this.session.tick < target) {
+        this.session.setInput(input.update(1 / ticksPerSecond));
+        this.session.seek((this.session.tick + 1) / ticksPerSecond);
+      }
+    } else {
+      this.session.setInput(input.input());
+      this.session.seek(time);
+    }
     this.options.cameras.update(settleSeconds, this.cameraTarget());
     this.draw();
+    this.options.screens?.update(this.session, this.lastCamera?.viewProjection ?? null);
   }
 
   /** What the renderer did in the last frame: draw calls, triangles, objects drawn and culled, passes. */
@@ -278,6 +299,7 @@ export class ClientApp implements TestHookSource {
         bodyPieces: this.options.cars.model.body.length,
         wheels: this.options.cars.model.wheels.length,
       },
+      ...(this.options.screens ? { ui: this.options.screens.state() } : {}),
     };
   }
 
@@ -299,6 +321,7 @@ export class ClientApp implements TestHookSource {
     if (wasGliding || rig.transitioning) this.dirty = true;
     // Paused, the picture only changes on resize, input or setTime: don't redraw the same frame.
     const drew = this.dirty && this.draw();
+    this.options.screens?.update(this.session, this.lastCamera?.viewProjection ?? null);
     this.options.tools?.frameEnd(drew);
   }
 

@@ -1,5 +1,13 @@
-import type { DrivingKeys, Race } from '@nvmc/core';
-import { ClientApp } from './app';
+import {
+  Autopilot,
+  type CarInput,
+  type DrivingKeys,
+  neutralInput,
+  type Race,
+  RaceError,
+  raceIssueLines,
+} from '@nvmc/core';
+import { type AppScreens, ClientApp } from './app';
 import { createBookCameras } from './cameras/book-cameras';
 import { CameraRig } from './cameras/camera-rig';
 import { chooseCar } from './car/choose-car';
@@ -27,10 +35,14 @@ import { showCarWarning } from './ui/car-warning';
 import { ChapterCard } from './ui/chapter-card';
 import { ClientTools } from './ui/client-tools';
 import { type ClientErrorKind, showErrorOverlay } from './ui/error-overlay';
-import { isClientKey } from './ui/hotkeys';
+import { autopilotKey, isClientKey, logPanelKey } from './ui/hotkeys';
 import { fillHudFigures } from './ui/hud-figures';
 import { InspectorCaption } from './ui/inspector-caption';
 import { LogPanel } from './ui/log-panel';
+import { readProfile, rememberProfile } from './ui/player-profile';
+import { RaceHud } from './ui/race-hud';
+import { ResultsScreen } from './ui/results-screen';
+import { StartScreen } from './ui/start-screen';
 import { parseClientParams } from './url-params';
 
 /** A repository viewer's address for the chapter card's source files (vite.config.ts, NVMC_SOURCE_URL). */
@@ -86,11 +98,17 @@ async function start(log: LogPanel): Promise<TestHookSource> {
   const parsed = parseClientParams(window.location.search);
   if (!parsed.ok) throw new ClientFailure('url', parsed.errors.join('\n'));
   const params = parsed.params;
+  // A page opened with no parameters is a new player's: the start screen over a live race. Any
+  // parameter (a chapter, a race, a test's fixed time) jumps straight into the race, as links always did.
+  const startScreenFirst = window.location.search === '';
   // The URL's settings when it names any, else those the player left last time (settings/remembered-settings.ts).
   const storage = pageStorage();
   const initial = startSettings(new URLSearchParams(window.location.search), storage);
   if (!initial.result.ok) throw new ClientFailure('url', initial.result.errors.join('\n'));
   const settings: Settings = initial.result.settings;
+  // The log panel shows in the chapter presets that teach with it and under a book client (its
+  // this.log); the game opens without it (` toggles it).
+  log.element.hidden = !settings.logPanel && params.client === null;
   if (initial.dropped)
     log.log(`settings: the remembered settings no longer read, dropped: ${initial.dropped}`);
   if (initial.source === 'remembered') {
@@ -116,7 +134,9 @@ async function start(log: LogPanel): Promise<TestHookSource> {
   const passes = new PassRegistry(context);
 
   log.log(`loading race "${params.race}"…`);
-  const race = await loadRace(params.race);
+  // The race a local session is made on: the URL's, or a race file opened from the start screen.
+  let race = await loadRace(params.race);
+  let profile = readProfile(storage);
   log.log(
     `race "${race.name}" loaded: ${race.track.leftCurb.length} curb points, ${race.tunnels.length} tunnels, ` +
       `${race.buildings.length} buildings, ${race.trees.length} trees, ${race.lamps.length} lamps`,
@@ -129,6 +149,7 @@ async function start(log: LogPanel): Promise<TestHookSource> {
     bots: params.bots,
     laps: params.laps,
     countdownTicks: params.countdown * 60,
+    playerName: profile.name,
   });
   const remoteOptions = () => ({
     name: 'Player',
@@ -197,7 +218,27 @@ async function start(log: LogPanel): Promise<TestHookSource> {
   const touch =
     hasTouchScreen(window) && canvas.parentElement ? new TouchControls(canvas.parentElement) : null;
   const cameraKeys = new Set<string>();
+  // ?autopilot=1 and the O key: the core's bot drives the player's car through the input path of the keys.
+  const autopilot = {
+    // The start screen's race behind it is an attract mode: the bot drives the player's car too.
+    on: params.autopilot || startScreenFirst,
+    pilot: null as { session: Session; driver: Autopilot } | null,
+    decide(): CarInput {
+      if (session.raceStatus().phase !== 'racing') return { ...neutralInput };
+      // A fresh mind for each race (Race again makes a new session).
+      if (this.pilot?.session !== session)
+        this.pilot = { session, driver: new Autopilot(session.race, { seed: params.seed }) };
+      return this.pilot.driver.input(session.playerCar, session.cars());
+    },
+  };
+  if (params.autopilot) log.log('autopilot (?autopilot=1): the bot drives your car; O gives it back');
+  window.addEventListener('keydown', (event) => {
+    if (event.code !== autopilotKey || !isClientKey(event)) return;
+    autopilot.on = !autopilot.on;
+    log.log(autopilot.on ? 'autopilot on: the bot drives your car' : 'autopilot off: you drive');
+  });
   const input = new PlayerInput({
+    autopilot,
     // Keys the current camera took (the observer flies with W/A/S/D) do not drive the car as well.
     keys: () => withoutKeys(keyboard.keys(), cameraKeys),
     touch: touch ? () => drivingKeysOfControls(touch.held()) : undefined,
@@ -257,7 +298,89 @@ async function start(log: LogPanel): Promise<TestHookSource> {
     }),
     { hudVisible: settings.hud },
   );
+  // The player's screens over the race: the race HUD, and the results once the player has finished.
+  const screensParent = element<HTMLElement>('nvmc-client');
+  const raceHud = new RaceHud(screensParent);
+  const results = new ResultsScreen(screensParent, {
+    raceAgain: () => {
+      void owner.playLocal().catch((error: Error) => log.log(error.message, 'error'));
+    },
+    // The page without its parameters: the start of the game, as a new player opens it.
+    backToStart: () => window.location.assign(window.location.pathname),
+  });
+  const startScreen = new StartScreen(screensParent, profile, {
+    raceNow: (choice, chosen) => {
+      rememberProfile(storage, chosen);
+      const query = new URLSearchParams({
+        race: choice.race,
+        laps: String(choice.laps),
+        bots: String(choice.bots),
+        model: choice.model,
+      });
+      window.location.assign(`${window.location.pathname}?${query}`);
+    },
+    openRaceFile: (file) => void openRaceFile(file),
+    profileChanged: (changed) => {
+      rememberProfile(storage, changed);
+      profile = readProfile(storage);
+    },
+  });
+  startScreen.visible = startScreenFirst;
+  /** A race file from the picker or dropped on the page: validated as `nvmc validate` does, then raced. */
+  async function openRaceFile(file: File): Promise<void> {
+    let opened: Race;
+    try {
+      opened = (await readRaceFile(await file.text(), { fileName: file.name })).race;
+    } catch (error) {
+      const message =
+        error instanceof RaceError ? raceIssueLines(file.name, error.issues) : (error as Error).message;
+      startScreen.showProblem(message.trimEnd());
+      log.log(message.trimEnd(), 'error');
+      return;
+    }
+    startScreen.showProblem(null);
+    race = opened;
+    autopilot.on = params.autopilot;
+    await owner.playLocal();
+    startScreen.visible = false;
+    log.log(`race file ${file.name}: racing "${opened.name}" locally`);
+  }
+  window.addEventListener('dragover', (event) => {
+    if (startScreen.visible) event.preventDefault();
+  });
+  window.addEventListener('drop', (event) => {
+    if (!startScreen.visible) return;
+    event.preventDefault();
+    const file = event.dataTransfer?.files[0];
+    if (file) void openRaceFile(file);
+  });
+  const screens: AppScreens = {
+    update: (shown, viewProjection) => {
+      const status = shown.raceStatus();
+      const player = shown.playerCar;
+      const over = status.phase === 'finished' || player.finishTick >= 0 || player.dnf;
+      results.show(over && !startScreen.visible ? status.standings : null, shown.playerCarId);
+      raceHud.visible = app.settings.scene === 'race' && !results.visible && !startScreen.visible;
+      if (!raceHud.visible) return;
+      raceHud.update({
+        race: shown.race,
+        status,
+        cars: shown.cars(),
+        playerCarId: shown.playerCarId,
+        viewProjection,
+        canvasWidth: canvas.clientWidth,
+        canvasHeight: canvas.clientHeight,
+      });
+    },
+    state: () => ({
+      screen: startScreen.visible ? 'start' : results.visible ? 'results' : 'race',
+      countdown: raceHud.visible ? raceHud.state.countdown : null,
+      minimap: raceHud.state.minimap,
+      autopilot: autopilot.on,
+    }),
+  };
   const app: ClientApp = new ClientApp({
+    screens,
     context,
     renderer,
     passes,
@@ -311,6 +434,7 @@ async function start(log: LogPanel): Promise<TestHookSource> {
       app.replaceRaceItems(raceDrawItems(context, session.race, raceNormals(next)));
     app.setSettings(next);
     tools.hud.visible = next.hud;
+    log.element.hidden = !next.logPanel;
     panel?.set(next);
     card.showChapter(next.chapter);
     const query = writeSettingsTo(new URLSearchParams(window.location.search), next);
@@ -323,6 +447,10 @@ async function start(log: LogPanel): Promise<TestHookSource> {
   window.addEventListener('keydown', (event) => {
     if (event.code !== 'KeyF' || !isClientKey(event) || !app.settings.lighting) return;
     applySettings({ ...app.settings, headlights: app.headlightsShining() ? 'off' : 'on' });
+  });
+  window.addEventListener('keydown', (event) => {
+    if (event.code !== logPanelKey || !isClientKey(event)) return;
+    applySettings({ ...app.settings, logPanel: !app.settings.logPanel });
   });
   await app.start();
   // What the page requested before this mark is the start bundle (bench/bundle.bench.ts measures it).

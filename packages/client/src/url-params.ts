@@ -44,6 +44,8 @@ export interface ClientParams {
    * an OBJ (.obj, with the .mtl its `mtllib` names), fetched relative to the page. Null: the built-in car.
    */
   car: string | null;
+  /** The core's bot drives the player's car (`?autopilot=1`; the O key toggles it): demos and tests. */
+  autopilot: boolean;
 }
 
 export const defaultParams: Readonly<ClientParams> = {
@@ -60,6 +62,7 @@ export const defaultParams: Readonly<ClientParams> = {
   netsim: null,
   client: null,
   car: null,
+  autopilot: false,
 };
 
 /** Most bots a local race takes (as LocalSession). */
@@ -115,6 +118,13 @@ export function parseClientParams(search: string): ParamsResult {
     if (paused === '1' || paused === 'true') params.paused = true;
     else if (paused === '0' || paused === 'false') params.paused = false;
     else errors.push(`url: ?paused=${JSON.stringify(paused)} is not one of 1, 0, true, false`);
+  }
+
+  const autopilot = query.get('autopilot');
+  if (autopilot !== null) {
+    if (autopilot === '1' || autopilot === 'true') params.autopilot = true;
+    else if (autopilot === '0' || autopilot === 'false') params.autopilot = false;
+    else errors.push(`url: ?autopilot=${JSON.stringify(autopilot)} is not one of 1, 0, true, false`);
   }
 
   const model = query.get('model');

@@ -10,7 +10,7 @@
 export interface GoldenView {
   /** The golden is `tests/e2e/goldens/<name>.png`. */
   name: string;
-  /** The page's size; the log panel takes the 120 pixels below the canvas. */
+  /** The page's size; where the preset shows the log panel, it takes the 120 pixels below the canvas. */
   width: number;
   height: number;
   query: Record<string, string | number>;
@@ -32,9 +32,10 @@ export const chapterViews: readonly GoldenView[] = [
     query: { chapter: '6', timeOfDay: 21, ...chapterFrame },
   },
   {
+    // The full preset opens without the log panel: the whole page is the 640×360 canvas.
     name: 'chapter-full',
     width: 640,
-    height: 480,
+    height: 360,
     query: { chapter: 'full', camera: 'front', inspector: 'color', ...chapterFrame },
   },
 ];

@@ -5,6 +5,7 @@ import { parseArgs } from 'node:util';
 import {
   closeOnSignals,
   createGameServer,
+  createLogger,
   defaultWorkerCount,
   ensureClientBuilt,
   type LoadedRace,
@@ -121,7 +122,8 @@ export async function run(args: string[]): Promise<number> {
       `--workers ${workers} with --tls-cert: the primary process routes connections by their request line, which TLS hides; put a TLS proxy in front (README "Deploying behind TLS") or run --workers 1`,
     );
   }
-  const clientDir = await ensureClientBuilt({ force: values.rebuild, log: (line) => console.log(line) });
+  // The build's notice goes to stderr: stdout is the one line with the address.
+  const clientDir = await ensureClientBuilt({ force: values.rebuild, log: (line) => console.error(line) });
   if (workers > 1) {
     return startWorkers(workers, {
       port,
@@ -169,6 +171,8 @@ export async function run(args: string[]): Promise<number> {
         directory,
         roomIds: directory?.ids,
         playerIds: directory?.ids,
+        // The rooms' structured log (JSON lines) goes to stderr: stdout is the one line with the address.
+        log: createLogger({ sink: (line) => process.stderr.write(`${line}\n`) }),
       },
     });
   } catch (error) {
