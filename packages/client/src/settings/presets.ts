@@ -157,7 +157,7 @@ export const presets: Readonly<Record<Chapter, Preset>> = {
       '6.0 the sun; 6.1 the street lamps (all of them); 6.2 headlights and tunnel lights; 6.3 Phong ' +
       'lighting; the Cook-Torrance client',
     ...chapter6,
-    values: { wireframe: false },
+    values: { wireframe: false, logPanel: true },
   },
   full: {
     title: 'Everything built so far',
