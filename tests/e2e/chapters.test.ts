@@ -105,7 +105,7 @@ describe("the book's clients, one chapter preset each", () => {
     const page = await open({});
     const game = await clientState(page);
     expect(game.settings).toMatchObject({ chapter: 'full', wireframe: false, logPanel: false });
-    expect(scenePasses(game.render.passes)).toEqual(['flat']);
+    expect(scenePasses(game.render.passes)).toEqual(['lit', 'tone-map']);
     expect(await page.locator('#nvmc-log').isVisible()).toBe(false);
     expect(game.canvas).toEqual({ width: 640, height: 480 });
     const frames = await page.evaluate(() => window.nvmc!.frames());

@@ -47,7 +47,12 @@ describe("the player's race screens", () => {
     expect(row).toContain(formatRaceTime(mine.bestLapTicks));
     // Race again: a new race from the grid, the results gone.
     await screen.locator('button[data-action=race-again]').click();
-    await page.waitForFunction(() => window.nvmc!.state().session.results === null, undefined, waits);
+    // The screens follow the session on the next animation frame after it changed.
+    await page.waitForFunction(
+      () => window.nvmc!.state().session.results === null && window.nvmc!.state().ui?.screen === 'race',
+      undefined,
+      waits,
+    );
     const again = await clientState(page);
     expect(again.ui!.screen).toBe('race');
     expect(again.tick).toBeLessThan(state.tick);

@@ -50,7 +50,8 @@ describe('chapter presets', () => {
     // The game is presentable: no triangle edges, no log panel; the chapters that teach with them keep them.
     expect(full).toMatchObject({ wireframe: false, logPanel: false });
     for (const chapter of ['3', '4', '5'] as const) expect(presetSettings(chapter).wireframe).toBe(true);
-    for (const chapter of ['2', '3', '4', '5', '6'] as const) expect(presetSettings(chapter).logPanel).toBe(true);
+    for (const chapter of ['2', '3', '4', '5', '6'] as const)
+      expect(presetSettings(chapter).logPanel).toBe(true);
     for (const name of settingNames) {
       if (name !== 'chapter') expect(full[name]).toBe(settingsSpec[name].default);
     }
