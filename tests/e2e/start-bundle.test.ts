@@ -11,7 +11,7 @@ const budgetGzipBytes = 150 * 1024;
 const browser = useBrowser({ timeoutMs: 30_000 });
 
 describe('the start bundle', () => {
-  it('of ?chapter=full is at most 150 KB gzip; the settings panel (lil-gui) loads after the first frame', async () => {
+  it('of ?chapter=full is at most 150 KB gzip; the settings panel (lil-gui) and the physics (planck.js) load after the first frame', async () => {
     const { page } = await browser.open({ width: 640, height: 360, query: { chapter: 'full' } });
     const start = bundleSize(testClientDir, await filesBeforeFirstFrame(page));
     expect(start.files.some((file) => file.endsWith('.css'))).toBe(true);
@@ -24,6 +24,17 @@ describe('the start bundle', () => {
     const panelChunk = requested.find((path) => /\/assets\/settings-panel-[^/]+\.js$/.test(path));
     expect(panelChunk).toBeDefined();
     expect(start.files.some((file) => panelChunk!.endsWith(file))).toBe(false);
+    // planck.js (a third of the start before) is its own chunk, fetched after the grid is drawn; once
+    // window.nvmc.ready has resolved it is there and the race runs.
+    await page.evaluate(() => window.nvmc!.ready);
+    const afterReady = await page.evaluate(() =>
+      performance.getEntriesByType('resource').map((entry) => new URL(entry.name).pathname),
+    );
+    const physicsChunk = afterReady.find((path) => /\/assets\/planck-[^/]+\.js$/.test(path));
+    expect(physicsChunk, afterReady.join(', ')).toBeDefined();
+    expect(start.files.some((file) => physicsChunk!.endsWith(file))).toBe(false);
+    const tickBefore = await page.evaluate(() => window.nvmc!.state().tick);
+    await page.waitForFunction((before) => window.nvmc!.state().tick > before, tickBefore);
   });
 
   it("of ?chapter=2 holds the triangle's pass and none of the passes of chapters 3–5", async () => {

@@ -2,6 +2,7 @@ import {
   Autopilot,
   type CarInput,
   type DrivingKeys,
+  loadPhysics,
   neutralInput,
   type Race,
   RaceError,
@@ -174,6 +175,8 @@ async function start(log: LogPanel): Promise<TestHookSource> {
   } else {
     const local = new LocalSession(localOptions());
     log.log(`local race: ${params.model} cars, ${params.bots} bots, ${params.laps} laps`);
+    // A start later than 0 is simulated now, so the physics library is needed before the first frame.
+    if (params.time > 0) await loadPhysics();
     local.seek(params.time);
     if (params.time > 0)
       log.log(`simulated to t = ${local.time.toFixed(3)} s (${local.tick} ticks, no input)`);
@@ -456,8 +459,12 @@ async function start(log: LogPanel): Promise<TestHookSource> {
   // What the page requested before this mark is the start bundle (bench/bundle.bench.ts measures it).
   performance.mark(firstFrameMark);
   log.log('first frame drawn; drive with W/A/S/D or the arrow keys');
+  // The physics library is not needed to draw the grid: it loads now, and the race runs once it is
+  // here (window.nvmc.ready waits for it, so tests can step the world).
+  const physics = loadPhysics();
   const { SettingsPanel: Panel } = await import('./settings/settings-panel');
   panel = new Panel(app.settings, { closed: true, onChange: (next) => applySettings(next) });
+  await physics;
   element<HTMLCanvasElement>('nvmc-canvas').focus();
   return app;
 }

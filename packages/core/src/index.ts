@@ -1,5 +1,6 @@
 // @nvmc/core: race world, simulation, netcode. Pure TypeScript: no DOM, no Node APIs, no GL.
 
+export { loadPhysics } from '#physics-loader';
 export * from './net/car-state-codec';
 export * from './net/clock-sync';
 export * from './net/messages';
@@ -27,6 +28,7 @@ export type { CarModelName } from './sim/car-models/car-model';
 export * from './sim/car-models/classic-physics';
 export * from './sim/car-spec';
 export * from './sim/inputs';
+export { physicsReady } from './sim/physics/engine/physics-engine';
 export * from './sim/rules/race-figures';
 export * from './sim/world';
 export { type BotState, copyCar } from './sim/world-state';

@@ -3,6 +3,7 @@ import {
   type CarModelName,
   type CarState,
   neutralInput,
+  physicsReady,
   type Race,
   type RaceStatus,
   World,
@@ -144,7 +145,9 @@ export class LocalSession implements Session {
   }
 
   advance(dtSeconds: number): number {
-    if (this.isPaused || !(dtSeconds > 0)) return 0;
+    // Until planck.js has arrived (a chunk after the first frame, @nvmc/core's physics engine) the
+    // race holds at its start, as a paused one does; the countdown has not begun by then.
+    if (this.isPaused || !(dtSeconds > 0) || !physicsReady()) return 0;
     this.pendingSeconds += Math.min(dtSeconds, maxCatchUpSeconds);
     const tickSeconds = 1 / ticksPerSecond;
     let ticks = 0;

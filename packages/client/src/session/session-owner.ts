@@ -1,4 +1,4 @@
-import type { Race } from '@nvmc/core';
+import { loadPhysics, type Race } from '@nvmc/core';
 import { LocalSession, type LocalSessionOptions } from './local-session';
 import type { RemoteSession, RemoteSessionOptions } from './remote-session';
 import type { Session } from './session';
@@ -14,7 +14,8 @@ export function serverAddress(server: string, page: { protocol: string; host: st
  * of its own, loaded the first time a page connects, so local play does not download it.
  */
 export async function connectRemote(options: RemoteSessionOptions): Promise<RemoteSession> {
-  const { RemoteSession } = await import('./remote-session');
+  // Prediction steps a world from the first snapshot: the physics library comes with the network client.
+  const [{ RemoteSession }] = await Promise.all([import('./remote-session'), loadPhysics()]);
   return RemoteSession.connect(options);
 }
 

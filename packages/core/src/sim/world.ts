@@ -82,7 +82,8 @@ export class World {
 
   private readonly model: CarModel;
   private readonly rules: RaceRules;
-  private readonly solver: ContactSolver;
+  /** Made on the first step, so a world can be built and drawn before planck.js loads in the browser. */
+  private solver: ContactSolver | null = null;
   private readonly startSegment: number;
   private currentTick = 0;
   private firstFinishTick = -1;
@@ -124,7 +125,6 @@ export class World {
     this.gates = derived.gates;
     this.racingLine = derived.racingLine;
     this.statics = derived.statics;
-    this.solver = new ContactSolver(this.statics);
     this.rules = new RaceRules(this.gates, this.track, { laps, countdownTicks, dnfTimeoutTicks });
     this.startSegment = this.track.locate(
       race.startPosition[0],
@@ -275,6 +275,7 @@ export class World {
       this.model.drive(car, car.input, front, rear, dt);
     });
     if (this.contacts) {
+      this.solver ??= new ContactSolver(this.statics);
       const report = this.solver.step(cars, dt);
       cars.forEach((car, k) => {
         car.touchingWall = report.touchedStatic[k];

@@ -1,14 +1,9 @@
-import {
-  BoxShape,
-  CircleShape,
-  EdgeShape,
-  type Body as PlanckBody,
-  World as PlanckWorld,
-  type Shape,
-  Vec2,
-} from 'planck';
+import type { BoxShape, Body as PlanckBody, World as PlanckWorld, Shape } from 'planck';
 import type { Vec3 } from '../../race/model';
 import { type CarSpec, yawInertia } from '../car-spec';
+// Installs planck.js at once in Node; in the browser it waits for loadPhysics() (engine/).
+import '#physics-loader';
+import { type PlanckModule, physicsEngine } from './engine/physics-engine';
 import type { StaticFixtures } from './static-fixtures';
 
 /**
@@ -84,6 +79,8 @@ export class ContactSolver {
   private readonly boxes = new Map<string, BoxShape>();
   /** The one planck world, empty between clusters; `post-solve` reports into `solving`. */
   private readonly world: PlanckWorld;
+  /** planck.js itself (a chunk of its own in the browser: engine/physics-engine.ts). */
+  private readonly planck: PlanckModule;
   private solving: ContactReport | null = null;
 
   constructor(
@@ -94,7 +91,9 @@ export class ContactSolver {
     this.velocityIterations = velocityIterations;
     this.positionIterations = positionIterations;
     this.staticShapes = new Array(statics.shapes.length);
-    this.world = new PlanckWorld({ gravity: Vec2(0, 0), allowSleep: false });
+    this.planck = physicsEngine();
+    const planck = this.planck;
+    this.world = new planck.World({ gravity: planck.Vec2(0, 0), allowSleep: false });
     this.world.on('post-solve', (contact, impulse) => {
       const report = this.solving;
       if (!report) return;
@@ -108,15 +107,16 @@ export class ContactSolver {
   }
 
   private staticShape(index: number): Shape {
+    const planck = this.planck;
     let shape = this.staticShapes[index];
     if (!shape) {
       const s = this.statics.shapes[index];
       if (s.kind === 'circle') {
-        shape = new CircleShape(Vec2(s.x, s.z), s.radius);
+        shape = new planck.CircleShape(planck.Vec2(s.x, s.z), s.radius);
       } else {
-        const edge = new EdgeShape(Vec2(s.x1, s.z1), Vec2(s.x2, s.z2));
-        if (s.previous) edge.setPrevVertex(Vec2(s.previous[0], s.previous[1]));
-        if (s.next) edge.setNextVertex(Vec2(s.next[0], s.next[1]));
+        const edge = new planck.EdgeShape(planck.Vec2(s.x1, s.z1), planck.Vec2(s.x2, s.z2));
+        if (s.previous) edge.setPrevVertex(planck.Vec2(s.previous[0], s.previous[1]));
+        if (s.next) edge.setNextVertex(planck.Vec2(s.next[0], s.next[1]));
         shape = edge;
       }
       this.staticShapes[index] = shape;
@@ -125,10 +125,11 @@ export class ContactSolver {
   }
 
   private box(spec: CarSpec): BoxShape {
+    const planck = this.planck;
     const key = `${spec.width}x${spec.length}`;
     let box = this.boxes.get(key);
     if (!box) {
-      box = new BoxShape(spec.width / 2, spec.length / 2);
+      box = new planck.BoxShape(spec.width / 2, spec.length / 2);
       this.boxes.set(key, box);
     }
     return box;
@@ -315,6 +316,7 @@ export class ContactSolver {
         dt;
       if (bullet[i] === 1 || travel > MIN_CONTINUOUS_TRAVEL) continuous = true;
     }
+    const planck = this.planck;
     const world = this.world;
     world.setContinuousPhysics(continuous);
     const shapeSet = new Set<number>();
@@ -336,9 +338,9 @@ export class ContactSolver {
       const c = cars[i];
       const body = world.createBody({
         type: 'dynamic',
-        position: Vec2(c.position[0], c.position[2]),
+        position: planck.Vec2(c.position[0], c.position[2]),
         angle: -c.orientation,
-        linearVelocity: Vec2(c.linearVelocity[0], c.linearVelocity[2]),
+        linearVelocity: planck.Vec2(c.linearVelocity[0], c.linearVelocity[2]),
         angularVelocity: -c.angularVelocity,
         // Against walls planck's continuous collision works for every dynamic body.
         bullet: bullet[i] === 1,
@@ -352,7 +354,7 @@ export class ContactSolver {
         userData: { car: i, shape: -1 } satisfies BodyTag,
       });
       // Exact centre at the origin and the model's inertia, so free motion matches integrateFreely.
-      body.setMassData({ mass: c.spec.mass, center: Vec2(0, 0), I: yawInertia(c.spec) });
+      body.setMassData({ mass: c.spec.mass, center: planck.Vec2(0, 0), I: yawInertia(c.spec) });
       bodies.push(body);
     }
     this.solving = report;
