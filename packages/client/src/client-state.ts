@@ -1,6 +1,7 @@
 // What the client reports of itself (`window.nvmc.state()`), apart from the test hook that serves it.
 import type { BBox, CarInput, NetStatsFigures, RaceStatus, Standing, Vec3 } from '@nvmc/core';
 import type { AreaLight, DirectionalLight, PointLight, SpotLight } from '@nvmc/scene';
+import type { PhotoState } from './photo/photo-mode';
 import type { TargetFigures } from './render/frame-resources';
 import type { ViewFigures } from './render/views';
 import type { Session, SessionKind } from './session/session';
@@ -82,6 +83,8 @@ export interface UiState {
   minimap: boolean;
   /** True while the core's bot drives the player's car. */
   autopilot: boolean;
+  /** The photo mode (G): null while closed (photo/photo-mode.ts). */
+  photo: PhotoState | null;
 }
 
 /** The part of `state()` that comes from the session alone (the app and the book clients both report it). */

@@ -18,6 +18,7 @@ import { readGamepad } from './input/gamepad';
 import { drivingKeysFrom, drivingKeysOfControls, Keyboard } from './input/keyboard';
 import { PlayerInput } from './input/player-input';
 import { hasTouchScreen, TouchControls } from './input/touch-controls';
+import type { PhotoMode } from './photo/photo-mode';
 import { readRaceFile } from './race/read-race-file';
 import { CarDrawItems } from './render/car-hierarchy';
 import { PassRegistry } from './render/frame-plan';
@@ -36,13 +37,14 @@ import { showCarWarning } from './ui/car-warning';
 import { ChapterCard } from './ui/chapter-card';
 import { ClientTools } from './ui/client-tools';
 import { type ClientErrorKind, showErrorOverlay } from './ui/error-overlay';
-import { autopilotKey, isClientKey, logPanelKey } from './ui/hotkeys';
+import { autopilotKey, isClientKey, logPanelKey, photoKey } from './ui/hotkeys';
 import { fillHudFigures } from './ui/hud-figures';
 import { InspectorCaption } from './ui/inspector-caption';
 import { LogPanel } from './ui/log-panel';
 import { readProfile, rememberProfile } from './ui/player-profile';
 import { RaceHud } from './ui/race-hud';
 import { ResultsScreen } from './ui/results-screen';
+import { screenshotFileName } from './ui/screenshot';
 import { StartScreen } from './ui/start-screen';
 import { parseClientParams } from './url-params';
 
@@ -255,6 +257,7 @@ async function start(log: LogPanel): Promise<TestHookSource> {
   let started: ClientApp | undefined;
   // The settings panel (lil-gui) is made after the first frame (below): the start bundle does not hold it.
   let panel: SettingsPanel | null = null;
+  let photo: PhotoMode | null = null;
   // The chapter card (C): what this preset is, its book sections, keys, switches and source files.
   const card = new ChapterCard(document, {
     sourceBaseUrl: typeof __NVMC_SOURCE_URL__ === 'string' ? __NVMC_SOURCE_URL__ : '',
@@ -380,6 +383,7 @@ async function start(log: LogPanel): Promise<TestHookSource> {
       countdown: raceHud.visible ? raceHud.state.countdown : null,
       minimap: raceHud.state.minimap,
       autopilot: autopilot.on,
+      photo: photo?.state ?? null,
     }),
   };
   const app: ClientApp = new ClientApp({
@@ -455,6 +459,56 @@ async function start(log: LogPanel): Promise<TestHookSource> {
     if (event.code !== logPanelKey || !isClientKey(event)) return;
     applySettings({ ...app.settings, logPanel: !app.settings.logPanel });
   });
+  // G or the button: the photo mode (issue 17, item 9) freezes the frame and path-traces it in Web
+  // Workers over the raster frame; closing it lets the race run on (unless it was paused before).
+  let photoOpening = false;
+  async function togglePhoto(): Promise<void> {
+    if (photo) {
+      photo.close();
+      return;
+    }
+    if (photoOpening) return;
+    photoOpening = true;
+    const wasPaused = session.paused;
+    session.setPaused(true);
+    try {
+      const { openPhotoMode } = await import('./photo/open-photo');
+      const shown = app.state();
+      photo = openPhotoMode({
+        canvas,
+        race: session.race,
+        carModel: car.model,
+        cars: session.cars(),
+        camera: shown.camera,
+        settings: app.settings,
+        fileName: screenshotFileName(session.race.id, session.time).replace(/\.png$/, '-photo.png'),
+        onClose: () => {
+          photo = null;
+          if (!wasPaused) session.setPaused(false);
+          log.log('photo mode closed');
+        },
+      });
+      log.log(
+        `photo mode: path tracing ${photo.state.width}×${photo.state.height} in ${photo.state.workers} workers`,
+      );
+    } catch (error) {
+      session.setPaused(wasPaused);
+      log.log((error as Error).message, 'error');
+    } finally {
+      photoOpening = false;
+    }
+  }
+  window.addEventListener('keydown', (event) => {
+    if (event.code !== photoKey || !isClientKey(event)) return;
+    void togglePhoto();
+  });
+  const photoButton = document.createElement('button');
+  photoButton.type = 'button';
+  photoButton.className = 'nvmc-photo-button';
+  photoButton.textContent = 'Photo (G)';
+  photoButton.title = 'Path-trace this frame (book chapter 11)';
+  photoButton.addEventListener('click', () => void togglePhoto());
+  document.body.append(photoButton);
   await app.start();
   // What the page requested before this mark is the start bundle (bench/bundle.bench.ts measures it).
   performance.mark(firstFrameMark);

@@ -87,3 +87,42 @@ describe('race scene with the built-in glTF car', () => {
     expect(kinds).toEqual(new Set(['diffuse', 'conductor', 'dielectric']));
   });
 });
+
+describe('race scene with the cars where the game shows them', () => {
+  it('places one car per frame given, in its own paint, and takes the sun and sky it is given', () => {
+    const without = raceScene(race, { car: false });
+    const triangles = (d: SceneDescription) => d.objects.reduce((n, o) => n + o.mesh.indices.length / 3, 0);
+    const one = triangles(raceScene(race)) - triangles(without);
+    const frames = [
+      { frame: [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 10, 0, 20, 1] },
+      {
+        frame: [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, -30, 0, 5, 1],
+        paint: [0.1, 0.3, 0.9] as [number, number, number],
+      },
+    ];
+    const sun = {
+      direction: [0, 1, 0] as [number, number, number],
+      irradiance: [1, 1, 1] as [number, number, number],
+      angularRadius: 0.01,
+    };
+    const sky = { kind: 'uniform' as const, radiance: [0.2, 0.3, 0.4] as [number, number, number] };
+    const placed = raceScene(race, { cars: frames, sun, sky });
+    expect(triangles(placed)).toBe(triangles(without) + 2 * one);
+    const cars = placed.objects.slice(without.objects.length);
+    // The first car's pieces stand round (10, 20), the second's round (−30, 5).
+    const centre = (objects: typeof cars) => {
+      const box = mergeAabbs(objects.map((o) => aabb(o.mesh.positions)));
+      return [(box.min[0] + box.max[0]) / 2, (box.min[2] + box.max[2]) / 2];
+    };
+    const half = cars.length / 2;
+    const [x0, z0] = centre(cars.slice(0, half));
+    const [x1, z1] = centre(cars.slice(half));
+    expect(Math.hypot(x0 - 10, z0 - 20)).toBeLessThan(1);
+    expect(Math.hypot(x1 + 30, z1 - 5)).toBeLessThan(1);
+    // The second wears its paint; the first the shared car body's.
+    expect(placed.materials[cars[half].material]).toMatchObject({ kind: 'diffuse', albedo: [0.1, 0.3, 0.9] });
+    expect(placed.materials[cars[0].material]).toEqual(traceMaterial(carMaterials().body));
+    expect(placed.sun).toEqual(sun);
+    expect(placed.sky).toEqual(sky);
+  });
+});

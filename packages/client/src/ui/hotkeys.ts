@@ -11,6 +11,9 @@ export const logPanelKey = 'Backquote';
 /** Turns the autopilot (the core's bot at the wheel of the player's car) on and off; main.ts handles it. */
 export const autopilotKey = 'KeyO';
 
+/** Opens and closes the photo mode (the frozen frame path-traced, photo/photo-mode.ts); main.ts handles it. */
+export const photoKey = 'KeyG';
+
 /** `KeyboardEvent.code` per action: physical keys, the same place on every layout. */
 export const hotkeyBindings: Readonly<Record<string, HotkeyAction>> = {
   KeyH: 'toggleHud',

@@ -26,6 +26,11 @@ export interface RenderOptions {
   caustics?: CausticGather;
   /** `radiosity`: the solution to show (`computeRadiosity(...).map`). */
   radiosity?: RadiosityMap;
+  /**
+   * Jitter each sample's ray inside its pixel (antialiasing). Default: when there is more than one
+   * sample a pixel; a progressive renderer that adds one-sample passes (the game's photo mode) sets it.
+   */
+  jitter?: boolean;
   /** Called after each finished row with (rows done, rows). */
   onProgress?: (done: number, total: number) => void;
 }
@@ -85,6 +90,7 @@ export class RegionRenderer {
   private readonly width: number;
   private readonly samplesPerPixel: number;
   private readonly seed: number;
+  private readonly jitter: boolean;
   private readonly camera: PinholeCamera;
   private readonly integrator: Integrator;
   private readonly ray = new Ray();
@@ -96,6 +102,7 @@ export class RegionRenderer {
     this.width = width;
     this.samplesPerPixel = samplesPerPixel;
     this.seed = seed;
+    this.jitter = options.jitter ?? samplesPerPixel > 1;
     this.camera = new PinholeCamera(pose, width, height);
     this.integrator = createIntegrator(
       scene,
@@ -107,7 +114,7 @@ export class RegionRenderer {
 
   /** The w × h pixels from (x0, y0) into `out` (3 floats a pixel, rows of w from the top). */
   render(x0: number, y0: number, w: number, h: number, out: Float32Array): void {
-    const { samplesPerPixel, seed, camera, integrator, ray, random, estimate } = this;
+    const { samplesPerPixel, seed, jitter, camera, integrator, ray, random, estimate } = this;
     for (let y = y0; y < y0 + h; y++) {
       for (let x = x0; x < x0 + w; x++) {
         const pixel = y * this.width + x;
@@ -117,8 +124,8 @@ export class RegionRenderer {
         for (let s = 0; s < samplesPerPixel; s++) {
           random.reset(seed, pixel, s);
           // Whitted: one ray through the pixel centre for a single sample, jittered for more (antialiasing).
-          const u = samplesPerPixel === 1 ? 0.5 : random.float();
-          const v = samplesPerPixel === 1 ? 0.5 : random.float();
+          const u = jitter ? random.float() : 0.5;
+          const v = jitter ? random.float() : 0.5;
           camera.primaryRay(x, y, u, v, ray);
           integrator.radiance(ray, random, estimate);
           r += estimate[0];

@@ -70,10 +70,26 @@ export interface RaceSceneOptions {
    * glass, the chrome a mirror-like conductor — instead of `@nvmc/scene`'s box car.
    */
   carModel?: CarModel;
+  /**
+   * Where the cars stand (each car's frame, column-major, as `CarState.frame`) and, where given, its
+   * paint (linear RGB, for the model's paint materials): the game's photo mode puts every car where the
+   * frame shows it. Without it one car stands on the start line.
+   */
+  cars?: readonly PlacedCar[];
+  /** The sun and sky to light with, replacing the race's own (the game's time of day); null: no sun. */
+  sun?: SunLight | null;
+  sky?: Sky;
+}
+
+/** A car of the scene: where it stands and, optionally, its own paint. */
+export interface PlacedCar {
+  frame: ArrayLike<number>;
+  paint?: Rgb;
 }
 
 /** The race as a scene: `@nvmc/scene` meshes, materials and lights. */
-export function raceScene(race: Race, { car = true, carModel }: RaceSceneOptions = {}): SceneDescription {
+export function raceScene(race: Race, options: RaceSceneOptions = {}): SceneDescription {
+  const { car = true, carModel } = options;
   const materials: Material[] = [];
   const byName = new Map<string, number>();
   const material = (name: string, m: Material) => {
@@ -102,20 +118,37 @@ export function raceScene(race: Race, { car = true, carModel }: RaceSceneOptions
       material: material(light.name, { kind: 'diffuse', albedo: [0.8, 0.8, 0.8], emission: radiance }),
     });
   }
-  if (car && carModel) {
-    objects.push(
-      ...modelCarObjects(race, carModel, (m) => material(`car model.${m.name}`, gltfTraceMaterial(m))),
-    );
-  } else if (car) {
-    const paint = carMaterials();
-    objects.push(...carObjects(race, shared(paint.body), shared(paint.wheel)));
+  const placements: { place: mat4; paint?: Rgb }[] = !car
+    ? []
+    : options.cars
+      ? options.cars.map((c) => ({ place: mat4.clone(c.frame as unknown as mat4), paint: c.paint }))
+      : [{ place: startPlacement(race) }];
+  for (const { place, paint } of placements) {
+    if (carModel) {
+      objects.push(
+        ...modelCarObjects(carModel, place, (m) => {
+          const own = paint && isPaintMaterial(m.name);
+          const key = own ? `car model.${m.name}.${paint.join(',')}` : `car model.${m.name}`;
+          return material(key, gltfTraceMaterial(own ? { ...m, baseColor: [...paint] } : m));
+        }),
+      );
+    } else {
+      const box = carMaterials();
+      const body = paint
+        ? material(
+            `${box.body.name}.${paint.join(',')}`,
+            traceMaterial({ ...box.body, baseColor: [...paint] }),
+          )
+        : shared(box.body);
+      objects.push(...carObjects(place, body, shared(box.wheel)));
+    }
   }
   const sun = lights.find((l): l is DirectionalLight => l.kind === 'directional');
   return {
     objects,
     materials,
-    sun: sun ? traceSun(sun) : null,
-    sky: raceSky(race),
+    sun: options.sun !== undefined ? options.sun : sun ? traceSun(sun) : null,
+    sky: options.sky ?? raceSky(race),
     lamps: lights
       .filter((l): l is ScenePointLight => l.kind === 'point')
       .map(
@@ -163,10 +196,14 @@ function raceSky(race: Race): Sky {
   };
 }
 
-/** The car at the start position, facing the start heading (book frame: forward [sin θ, 0, cos θ]). */
-function carObjects(race: Race, body: number, wheel: number): SceneObject[] {
+/** A material of a car model is its paint (what each car wears in its own colour) when its name says so. */
+function isPaintMaterial(name: string): boolean {
+  return /paint|body/i.test(name);
+}
+
+/** The box car placed by `place` (book frame: forward [sin θ, 0, cos θ]). */
+function carObjects(place: mat4, body: number, wheel: number): SceneObject[] {
   const parts = carParts();
-  const place = startPlacement(race);
   const wheels: Mesh[] = parts.wheelOffsets.map((offset) =>
     transformMesh(parts.wheel, mat4.fromTranslation(mat4.create(), offset)),
   );
@@ -178,7 +215,11 @@ function carObjects(race: Race, body: number, wheel: number): SceneObject[] {
 
 /** The fitted model car's pieces in world space at the start, the wheels moved onto their hubs. */
 export function placedCarPieces(race: Race, model: CarModel): { mesh: Mesh; material: SceneMaterial }[] {
-  const place = startPlacement(race);
+  return carPiecesAt(model, startPlacement(race));
+}
+
+/** The fitted model car's pieces in world space where `place` (its frame) puts it, wheels on their hubs. */
+export function carPiecesAt(model: CarModel, place: mat4): { mesh: Mesh; material: SceneMaterial }[] {
   const pieces = model.body.map((piece) => ({
     mesh: transformMesh(piece.mesh, place),
     material: piece.material,
@@ -192,11 +233,14 @@ export function placedCarPieces(race: Race, model: CarModel): { mesh: Mesh; mate
 }
 
 function modelCarObjects(
-  race: Race,
   model: CarModel,
+  place: mat4,
   materialIndex: (m: SceneMaterial) => number,
 ): SceneObject[] {
-  return placedCarPieces(race, model).map((p) => ({ mesh: p.mesh, material: materialIndex(p.material) }));
+  return carPiecesAt(model, place).map((p) => ({
+    mesh: p.mesh,
+    material: materialIndex(p.material),
+  }));
 }
 
 /** From the car frame to the world at the start position and heading. */
