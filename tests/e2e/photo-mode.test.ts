@@ -1,0 +1,78 @@
+import { describe, expect, it } from 'vitest';
+import { useBrowser } from './helpers/browser-session';
+
+// The photo mode (issue 17, item 9): the frozen frame path-traced in Web Workers over the raster frame.
+// Its truth is the raster frame itself: the same camera, cars and sun, so the two pictures' brightness
+// must follow each other pixel by pixel (a wrong pose, field of view or placement breaks that).
+
+const browser = useBrowser({ timeoutMs: 120_000 });
+
+/** Pearson's correlation of two equally long series. */
+function correlation(a: number[], b: number[]): number {
+  const mean = (v: number[]) => v.reduce((s, x) => s + x, 0) / v.length;
+  const ma = mean(a);
+  const mb = mean(b);
+  let ab = 0;
+  let aa = 0;
+  let bb = 0;
+  a.forEach((x, i) => {
+    ab += (x - ma) * (b[i] - mb);
+    aa += (x - ma) ** 2;
+    bb += (b[i] - mb) ** 2;
+  });
+  return ab / Math.sqrt(aa * bb);
+}
+
+describe('the photo mode', () => {
+  it('path-traces the frame on screen: its picture follows the raster frame, and closing leaves the race as it was', async () => {
+    const { page } = await browser.open({
+      width: 320,
+      height: 180,
+      query: { chapter: 'full', t: 6, paused: 1, logPanel: 0 },
+    });
+    // The raster frame, brought down to the photo's size (half the canvas a side) as luminance.
+    const lumaOf = (source: string) =>
+      page.evaluate((selector) => {
+        const from = document.querySelector(selector) as HTMLCanvasElement;
+        const small = document.createElement('canvas');
+        small.width = 160;
+        small.height = 90;
+        const context = small.getContext('2d')!;
+        context.drawImage(from, 0, 0, 160, 90);
+        const { data } = context.getImageData(0, 0, 160, 90);
+        const out: number[] = [];
+        for (let i = 0; i < data.length; i += 4)
+          out.push(0.2126 * data[i] + 0.7152 * data[i + 1] + 0.0722 * data[i + 2]);
+        return out;
+      }, source);
+    const raster = await lumaOf('#nvmc-canvas');
+    expect(await page.evaluate(() => window.nvmc!.state().ui?.photo)).toBeNull();
+    await page.keyboard.press('KeyG');
+    await page.waitForFunction(
+      () => {
+        const photo = window.nvmc!.state().ui?.photo;
+        return photo && (photo.samplesPerPixel >= 2 || photo.error !== null);
+      },
+      undefined,
+      { timeout: 120_000 },
+    );
+    const photo = await page.evaluate(() => window.nvmc!.state().ui!.photo!);
+    expect(photo.error).toBeNull();
+    expect(photo).toMatchObject({ open: true, width: 160, height: 90 });
+    expect(photo.triangles).toBeGreaterThan(10_000);
+    // Let the overlay draw the latest pass, then compare.
+    await page.evaluate(
+      () => new Promise((done) => requestAnimationFrame(() => requestAnimationFrame(done))),
+    );
+    const traced = await lumaOf('.nvmc-photo-picture');
+    const r = correlation(raster, traced);
+    expect(r, `correlation of the photo's and the raster frame's luminance: ${r.toFixed(3)}`).toBeGreaterThan(
+      0.6,
+    );
+    // G again closes it; the race was paused before and stays paused, the overlay is gone.
+    await page.keyboard.press('KeyG');
+    await page.waitForFunction(() => window.nvmc!.state().ui?.photo === null);
+    expect(await page.evaluate(() => window.nvmc!.state().paused)).toBe(true);
+    expect(await page.locator('.nvmc-photo-picture').count()).toBe(0);
+  });
+});
