@@ -47,7 +47,7 @@ describe('the photo mode', () => {
       }, source);
     const raster = await lumaOf('#nvmc-canvas');
     expect(await page.evaluate(() => window.nvmc!.state().ui?.photo)).toBeNull();
-    await page.keyboard.press('KeyG');
+    await page.keyboard.press('KeyK');
     await page.waitForFunction(
       () => {
         const photo = window.nvmc!.state().ui?.photo;
@@ -69,8 +69,8 @@ describe('the photo mode', () => {
     expect(r, `correlation of the photo's and the raster frame's luminance: ${r.toFixed(3)}`).toBeGreaterThan(
       0.6,
     );
-    // G again closes it; the race was paused before and stays paused, the overlay is gone.
-    await page.keyboard.press('KeyG');
+    // K again closes it; the race was paused before and stays paused, the overlay is gone.
+    await page.keyboard.press('KeyK');
     await page.waitForFunction(() => window.nvmc!.state().ui?.photo === null);
     expect(await page.evaluate(() => window.nvmc!.state().paused)).toBe(true);
     expect(await page.locator('.nvmc-photo-picture').count()).toBe(0);

@@ -83,7 +83,7 @@ export interface UiState {
   minimap: boolean;
   /** True while the core's bot drives the player's car. */
   autopilot: boolean;
-  /** The photo mode (G): null while closed (photo/photo-mode.ts). */
+  /** The photo mode (K): null while closed (photo/photo-mode.ts). */
   photo: PhotoState | null;
 }
 

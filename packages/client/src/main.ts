@@ -459,7 +459,7 @@ async function start(log: LogPanel): Promise<TestHookSource> {
     if (event.code !== logPanelKey || !isClientKey(event)) return;
     applySettings({ ...app.settings, logPanel: !app.settings.logPanel });
   });
-  // G or the button: the photo mode (issue 17, item 9) freezes the frame and path-traces it in Web
+  // K or the button: the photo mode (issue 17, item 9) freezes the frame and path-traces it in Web
   // Workers over the raster frame; closing it lets the race run on (unless it was paused before).
   let photoOpening = false;
   async function togglePhoto(): Promise<void> {
@@ -505,7 +505,7 @@ async function start(log: LogPanel): Promise<TestHookSource> {
   const photoButton = document.createElement('button');
   photoButton.type = 'button';
   photoButton.className = 'nvmc-photo-button';
-  photoButton.textContent = 'Photo (G)';
+  photoButton.textContent = 'Photo (K)';
   photoButton.title = 'Path-trace this frame (book chapter 11)';
   photoButton.addEventListener('click', () => void togglePhoto());
   document.body.append(photoButton);

@@ -77,7 +77,7 @@ export class PhotoMode {
       this.status,
       split,
       button('Save PNG', () => void this.save()),
-      button('Close (G)', () => this.close()),
+      button('Close (K)', () => this.close()),
     );
     this.element.append(this.picture, bar);
     doc.body.append(this.element);

@@ -12,7 +12,7 @@ export const logPanelKey = 'Backquote';
 export const autopilotKey = 'KeyO';
 
 /** Opens and closes the photo mode (the frozen frame path-traced, photo/photo-mode.ts); main.ts handles it. */
-export const photoKey = 'KeyG';
+export const photoKey = 'KeyK';
 
 /** `KeyboardEvent.code` per action: physical keys, the same place on every layout. */
 export const hotkeyBindings: Readonly<Record<string, HotkeyAction>> = {
