@@ -385,6 +385,7 @@ export class ClientApp implements TestHookSource {
         settings,
         clearColor: this.options.clearColor,
         lights,
+        focusDistance: this.options.cameras.current.focusDistance?.() ?? undefined,
         views: frameViews(settings, cameraName, camera),
         culler: settings.scene === 'race' ? this.culler : null,
       },

@@ -40,6 +40,9 @@ export interface Camera {
   onMouseDrag(dx: number, dy: number, x: number, y: number, width: number, height: number): void;
   /** Forgets held keys (the window lost focus, or the camera stopped being the current one). */
   releaseKeys(): void;
+  /** The distance to focus on, metres, when the camera follows something (the photographer locked on the
+   * car: book 10.1.2); null or absent otherwise. */
+  focusDistance?(): number | null;
 }
 
 export interface PerspectiveOptions {

@@ -107,6 +107,11 @@ export class PhotographerCamera extends PerspectiveCamera {
     return mat4.lookAt(out, this.eye, centre, [0, 1, 0]);
   }
 
+  /** Locked on the car, the distance from the eye to it (depth of field focuses there, book 10.1.2). */
+  focusDistance(): number | null {
+    return this.locked && this.hasCar ? vec3.distance(this.eye, this.car) : null;
+  }
+
   private lookTowards(point: ArrayLike<number>): void {
     const direction = vec3.subtract(vec3.create(), [point[0], point[1], point[2]], this.eye);
     if (vec3.length(direction) === 0) return;

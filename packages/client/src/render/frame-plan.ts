@@ -37,6 +37,35 @@ const passModules = {
     const { CockpitPass } = await import('./passes/cockpit-pass');
     return (context: GLContext) => new CockpitPass(context);
   },
+  // Chapter 10's post-processing steps, between the lit scene and tone mapping (render/post/post-chain.ts).
+  depthOfFieldX: async () => {
+    const { DepthOfFieldPass } = await import('./passes/depth-of-field-pass');
+    return () => new DepthOfFieldPass('x');
+  },
+  depthOfFieldY: async () => {
+    const { DepthOfFieldPass } = await import('./passes/depth-of-field-pass');
+    return () => new DepthOfFieldPass('y');
+  },
+  blurX: async () => {
+    const { BlurPass } = await import('./passes/blur-pass');
+    return () => new BlurPass('blur', 'x');
+  },
+  blurY: async () => {
+    const { BlurPass } = await import('./passes/blur-pass');
+    return () => new BlurPass('blur', 'y');
+  },
+  unsharpX: async () => {
+    const { BlurPass } = await import('./passes/blur-pass');
+    return () => new BlurPass('unsharp', 'x');
+  },
+  unsharpY: async () => {
+    const { BlurPass } = await import('./passes/blur-pass');
+    return () => new BlurPass('unsharp', 'y');
+  },
+  unsharp: async () => {
+    const { UnsharpPass } = await import('./passes/unsharp-pass');
+    return () => new UnsharpPass();
+  },
 } satisfies Record<string, () => Promise<(context: GLContext) => Pass>>;
 
 export type PassName = keyof typeof passModules;
@@ -112,6 +141,8 @@ export function showsCockpit(settings: Settings, cameraName: string): boolean {
  *   chapter 6          the lit scene into a half-float target, tone mapped onto the screen (its depth
  *                      copied along), then the wireframe and the cockpit (its mask after the scene:
  *                      the lit scene has its own depth and stencil);
+ *   chapter 10         between the lit scene and tone mapping, the post-processing steps
+ *                      (`postPassNames`), each reading the picture the step before made;
  *
  * then the renderer presents the screen on the canvas. Later chapters add lines here: shadow maps
  * before the scene (§8.2 "Shadow Mapping"), the sky (§7.7.3), the rear mirror (§7.6), reflections
@@ -127,7 +158,7 @@ export function framePassNames(settings: Settings, cameraName: string): PassName
   const cockpit = showsCockpit(settings, cameraName);
   const list: PassName[] = [];
   if (settings.lighting) {
-    list.push('lit', 'toneMap');
+    list.push('lit', ...postPassNames(settings), 'toneMap');
     if (cockpit) list.push('cockpitMask');
     if (settings.wireframe) list.push('wireframe');
     if (cockpit) list.push('cockpit');
@@ -137,6 +168,18 @@ export function framePassNames(settings: Settings, cameraName: string): PassName
   list.push('flat');
   if (settings.wireframe) list.push('wireframe');
   if (cockpit) list.push('cockpit');
+  return list;
+}
+
+/**
+ * Chapter 10's steps on the lit scene's linear picture, in order: the photographer's depth of field
+ * (10.1.2, client 10.0), the blur (10.1.1), unsharp masking (its own Gaussian, then the sum).
+ */
+export function postPassNames(settings: Settings): PassName[] {
+  const list: PassName[] = [];
+  if (settings.depthOfField) list.push('depthOfFieldX', 'depthOfFieldY');
+  if (settings.blur !== 'off') list.push('blurX', 'blurY');
+  if (settings.unsharp > 0) list.push('unsharpX', 'unsharpY', 'unsharp');
   return list;
 }
 

@@ -70,6 +70,9 @@ export interface FrameSetup {
   viewNames: readonly string[];
   /** The frame's lights in view space (chapter 6); null when the frame is not lit. */
   lights: FrameLights | null;
+  /** Depth of field's focus distance, metres, when something sets it (the photographer locked on the
+   * car, book 10.1.2); absent, the `focusDistance` setting. */
+  focusDistance?: number;
 }
 
 /** What every pass's execute is given: the setup's figures plus the GL context, programs and helpers. */

@@ -86,6 +86,7 @@ export class Renderer {
       clearColor: input.clearColor,
       viewNames: input.views.map((v) => v.name),
       lights: input.lights ?? null,
+      focusDistance: input.focusDistance,
     };
     state.resetCounters();
     this.views.begin(input.culler, input.views);

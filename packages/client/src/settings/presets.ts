@@ -124,6 +124,24 @@ const chapter6: Omit<Preset, 'title' | 'bookClients' | 'values'> = {
   ],
 };
 
+const chapter10: Omit<Preset, 'title' | 'bookClients' | 'values'> = {
+  sections: [
+    'chapter 10: the fullscreen quad over the rendered scene (post-processing)',
+    '10.1.1 Blurring: box and Gaussian filters, separable in two passes',
+    '10.1.2 Upgrade Your Client: A Better Photographer with Depth of Field (client 10.0)',
+    'chapter 10, sharpen: unsharp masking',
+  ],
+  sources: [
+    `${client}/render/post/`,
+    `${client}/render/passes/blur-pass.ts`,
+    `${client}/render/passes/depth-of-field-pass.ts`,
+    `${client}/render/passes/unsharp-pass.ts`,
+    `${client}/render/shaders/blur.frag.glsl`,
+    `${client}/render/shaders/depth-of-field.frag.glsl`,
+    `${client}/render/shaders/unsharp.frag.glsl`,
+  ],
+};
+
 export const presets: Readonly<Record<Chapter, Preset>> = {
   '2': {
     title: 'The first client: a triangle',
@@ -158,6 +176,14 @@ export const presets: Readonly<Record<Chapter, Preset>> = {
       'lighting; the Cook-Torrance client',
     ...chapter6,
     values: { wireframe: false, logPanel: true },
+  },
+  '10': {
+    title: 'Screen-space effects: depth of field for the photographer, blur, sharpening',
+    bookClients:
+      '10.0 the photographer with depth of field (L locks onto the car and focuses on it); blur and ' +
+      'unsharp masking of the picture',
+    ...chapter10,
+    values: { camera: 'photographer', depthOfField: true, unsharp: 0.6, logPanel: true },
   },
   full: {
     title: 'Everything built so far',

@@ -20,7 +20,7 @@ import { cameraNames } from '../cameras/book-cameras';
  */
 
 /** The book's chapters that have a client, in order; 'full' is everything built so far. */
-export const chapters = ['2', '3', '4', '5', '6', 'full'] as const;
+export const chapters = ['2', '3', '4', '5', '6', '10', 'full'] as const;
 export type Chapter = (typeof chapters)[number];
 
 interface SettingCommon {
@@ -309,6 +309,55 @@ export const settingsSpec = {
     introducedIn: '2',
     // The game (full) opens without it; the chapter presets, which teach with it, show it.
     default: false,
+  }),
+  // Chapter 10, screen-space effects: each off by default (the full preset is unchanged), on in ?chapter=10.
+  depthOfField: toggle({
+    label: 'Depth of field',
+    help: "The photographer's lens: a thin-lens circle of confusion from each pixel's depth, gathered so a sharp object does not bleed (book 10.1.2, client 10.0).",
+    introducedIn: '10',
+    default: false,
+  }),
+  focusDistance: range({
+    label: 'Focus distance (m)',
+    help: 'Where the lens is sharp; the photographer locked on the car (L) focuses on it.',
+    introducedIn: '10',
+    default: 20,
+    min: 1,
+    max: 500,
+    step: 0.5,
+  }),
+  aperture: range({
+    label: 'Aperture (px)',
+    help: 'The circle of confusion, in pixels, of a point at infinity (capped at 8 px).',
+    introducedIn: '10',
+    default: 6,
+    min: 0,
+    max: 40,
+    step: 0.5,
+  }),
+  blur: choice(['off', 'box', 'gaussian'] as const, {
+    label: 'Blur',
+    help: 'Box or Gaussian blur of the picture, separable in two passes (book 10.1.1 Blurring).',
+    introducedIn: '10',
+    default: 'off',
+  }),
+  blurSigma: range({
+    label: 'Blur σ (px)',
+    help: 'The Gaussian’s σ (radius ⌈3σ⌉), also the box’s, and the smoothing of unsharp masking.',
+    introducedIn: '10',
+    default: 2,
+    min: 0.5,
+    max: 8,
+    step: 0.1,
+  }),
+  unsharp: range({
+    label: 'Unsharp amount',
+    help: 'Sharpening: I + λ(I − I_smooth) with the Gaussian of σ (book chapter 10, unsharp masking; 0 off).',
+    introducedIn: '10',
+    default: 0,
+    min: 0,
+    max: 3,
+    step: 0.05,
   }),
   frameGraph: toggle({
     label: 'Frame graph',

@@ -55,6 +55,22 @@ describe('PhotographerCamera', () => {
     expect(maxDifference(view(camera), locked)).toBeLessThan(1e-5);
   });
 
+  it('locked on the car, focuses at its distance (depth of field, book 10.1.2); unlocked, not at all', () => {
+    const camera = photographer();
+    camera.update(1 / 60, carAt(0, 20, 0));
+    expect(camera.focusDistance()).toBeNull();
+    camera.onKeyDown('KeyL');
+    for (const [x, z] of [
+      [0, 20],
+      [-15, -5],
+    ]) {
+      camera.update(1 / 60, carAt(x, z, 0));
+      expect(camera.focusDistance()).toBeCloseTo(vec3.distance(camera.eye, [x, 0, z]), 9);
+    }
+    camera.onKeyDown('KeyU');
+    expect(camera.focusDistance()).toBeNull();
+  });
+
   it('dragging looks around when unlocked and does nothing when locked', () => {
     const camera = photographer();
     camera.update(0, carAt(0, 0, 0));

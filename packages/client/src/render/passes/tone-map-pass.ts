@@ -2,6 +2,7 @@ import type { Frame, Pass, PassBuilder } from '../frame';
 import type { TargetRef } from '../frame-graph';
 import { FullScreenTriangle } from '../full-screen-triangle';
 import { toneMappingDefine } from '../lighting/brdf-models';
+import { latestImage } from '../post/post-chain';
 import toneMapFragment from '../shaders/tone-map.frag.glsl?raw';
 
 /**
@@ -9,18 +10,22 @@ import toneMapFragment from '../shaders/tone-map.frag.glsl?raw';
  * space): exposure, the `toneMapping` curve and the sRGB encoding, one full-screen triangle; then the
  * scene's depth is copied to the screen's so the passes after it (the wireframe) test against it.
  */
-export class ToneMapPass implements Pass<{ scene: TargetRef; screen: TargetRef }> {
+export class ToneMapPass implements Pass<{ scene: TargetRef; depth: TargetRef; screen: TargetRef }> {
   readonly name = 'tone-map';
 
   setup(b: PassBuilder) {
-    const scene = b.read('scene.color');
-    b.read('scene.depth');
+    // The lit scene, or the last post-processing step's picture (chapter 10; render/post/post-chain.ts).
+    const scene = b.read(`${latestImage(b)}.color`);
+    const depth = b.read('scene.depth');
     const screen = b.write('screen.color');
     b.write('screen.depth');
-    return { scene, screen };
+    return { scene, depth, screen };
   }
 
-  execute(frame: Frame, { scene, screen }: { scene: TargetRef; screen: TargetRef }): void {
+  execute(
+    frame: Frame,
+    { scene, depth, screen }: { scene: TargetRef; depth: TargetRef; screen: TargetRef },
+  ): void {
     const { state } = frame.context;
     const { settings } = frame;
     state.applyPipeline({ depthTest: false, depthWrite: false, cullFace: 'none', stencil: null });
@@ -39,7 +44,7 @@ export class ToneMapPass implements Pass<{ scene: TargetRef; screen: TargetRef }
     program.setFloat('uExposure', settings.exposure);
     frame.fullScreen.draw();
     state.blitDepth(
-      scene.target.framebuffer().framebuffer,
+      depth.target.framebuffer().framebuffer,
       screen.target.framebuffer().framebuffer,
       frame.width,
       frame.height,

@@ -38,6 +38,21 @@ export function gaussianRadius(sigma: number): number {
   return Math.min(maxBlurRadius, Math.max(1, Math.ceil(3 * sigma)));
 }
 
+/**
+ * The box radius whose filter has standard deviation σ: a box of 2N + 1 texels has variance N(N + 1)/3,
+ * so N is the nearest integer to (√(1 + 12σ²) − 1)/2 (at least 1), and `blur=box` and `blur=gaussian`
+ * with one σ blur by about as much.
+ */
+export function boxRadiusForSigma(sigma: number): number {
+  if (!(sigma > 0)) throw new Error(`blur: sigma ${sigma} must be > 0`);
+  return Math.min(maxBlurRadius, Math.max(1, Math.round((Math.sqrt(1 + 12 * sigma * sigma) - 1) / 2)));
+}
+
+/** The 1D weights of the `blur` setting's filter for this σ. */
+export function blurWeights(kind: 'box' | 'gaussian', sigma: number): Float32Array {
+  return kind === 'box' ? boxWeights(boxRadiusForSigma(sigma)) : gaussianWeights(sigma);
+}
+
 /** Taps per pixel of a blur of radius N: separable, two passes of 2N + 1; in 2D, (2N + 1)². */
 export function tapsPerPixel(radius: number, separable: boolean): number {
   const side = 2 * radius + 1;

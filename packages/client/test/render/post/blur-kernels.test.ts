@@ -3,9 +3,9 @@ import {
   blur2D,
   blurPass,
   boxWeights,
+  type GreyImage,
   gaussianRadius,
   gaussianWeights,
-  type GreyImage,
   tapsPerPixel,
   unsharpMask,
 } from '../../../src/render/post/blur-kernels';

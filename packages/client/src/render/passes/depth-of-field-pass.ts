@@ -1,0 +1,68 @@
+import { mat4 } from 'gl-matrix';
+import type { Frame, Pass, PassBuilder } from '../frame';
+import type { TargetRef, ViewRef } from '../frame-graph';
+import { FullScreenTriangle } from '../full-screen-triangle';
+import { latestImage, postTarget } from '../post/post-chain';
+import depthOfFieldFragment from '../shaders/depth-of-field.frag.glsl?raw';
+
+/** The largest circle of confusion, pixels (the book's R_max is 7; the shader's constant loop bound). */
+export const maxCircleOfConfusion = 8;
+
+interface Resources {
+  source: TargetRef;
+  scene: TargetRef;
+  camera: ViewRef;
+}
+
+/**
+ * One axis of the photographer's depth of field (book 10.1.2, client 10.0): the book renders depth and
+ * colour in two passes of the scene and blurs with a 15×15 box in one; we read the lit scene's own depth
+ * (WebGL2 depth textures) and gather separably, x then y, with the depth-aware rule of
+ * `post/circle-of-confusion.ts`. The focus distance is the setting's, or the locked photographer's
+ * distance to the car (`FrameSetup.focusDistance`).
+ */
+export class DepthOfFieldPass implements Pass<Resources> {
+  readonly name: string;
+  private readonly axis: 'x' | 'y';
+  private readonly inverse = mat4.create();
+
+  constructor(axis: 'x' | 'y') {
+    this.axis = axis;
+    this.name = `depth-of-field-${axis}`;
+  }
+
+  setup(b: PassBuilder): Resources {
+    const source = b.read(`${latestImage(b)}.color`);
+    const scene = b.read('scene.depth');
+    b.create(`post-${this.name}`, postTarget);
+    return { source, scene, camera: b.view('camera') };
+  }
+
+  execute(frame: Frame, { source, scene, camera }: Resources): void {
+    const { settings } = frame;
+    frame.context.state.applyPipeline({
+      depthTest: false,
+      depthWrite: false,
+      cullFace: 'none',
+      stencil: null,
+    });
+    const program = frame.programs.get({
+      name: 'depth-of-field',
+      vertex: FullScreenTriangle.vertexShader,
+      fragment: depthOfFieldFragment,
+      defines: { MAX_COC: maxCircleOfConfusion, AXIS_Y: this.axis === 'y' },
+    });
+    program.use();
+    source.target.colors[0].bind(0);
+    program.setInt('uSource', 0);
+    const depth = scene.target.depth;
+    if (!depth) throw new Error('render: pass "depth-of-field" needs the scene\'s depth texture');
+    depth.bind(1);
+    program.setInt('uDepth', 1);
+    mat4.invert(this.inverse, camera.view.camera.projection);
+    program.setMat4('uInverseProjection', this.inverse as Float32Array);
+    program.setFloat('uFocusDistance', frame.focusDistance ?? settings.focusDistance);
+    program.setFloat('uAperture', settings.aperture);
+    frame.fullScreen.draw();
+  }
+}

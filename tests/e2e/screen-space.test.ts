@@ -1,0 +1,86 @@
+import { writeFileSync } from 'node:fs';
+import type { Page } from 'playwright-core';
+import { describe, expect, it } from 'vitest';
+import type { ClientState } from '../../packages/client/src/test-hook';
+import { canvasPng, clientState } from './helpers/browser';
+import { useBrowser } from './helpers/browser-session';
+import { type RgbaImage, readPng } from './helpers/golden';
+
+// Chapter 10's screen-space effects on the live race, judged by the picture's gradient energy (the sum of
+// squared luminance differences between neighbouring pixels): a blur takes it away where it acts and
+// leaves it where it does not.
+
+const browser = useBrowser({ timeoutMs: 60_000 });
+const size = { width: 320, height: 180 };
+const shots = process.env.NVMC_SHOTS;
+
+async function open(
+  query: Record<string, string | number>,
+): Promise<{ page: Page; state: ClientState; image: RgbaImage }> {
+  const { page } = await browser.open({
+    ...size,
+    query: { chapter: 10, logPanel: 0, t: 5, paused: 1, unsharp: 0, ...query },
+  });
+  const state = await clientState(page);
+  const png = await canvasPng(page);
+  if (shots)
+    writeFileSync(
+      `${shots}/${Object.entries(query)
+        .map(([k, v]) => `${k}-${v}`)
+        .join('_')}.png`,
+      png,
+    );
+  return { page, state, image: readPng(png) };
+}
+
+/** Gradient energy of the luminance inside [x0, x1) × [y0, y1) (canvas pixels, y down). */
+function gradientEnergy(image: RgbaImage, x0: number, y0: number, x1: number, y1: number): number {
+  const lum = (x: number, y: number) => {
+    const i = (y * image.width + x) * 4;
+    return 0.2126 * image.data[i] + 0.7152 * image.data[i + 1] + 0.0722 * image.data[i + 2];
+  };
+  let energy = 0;
+  for (let y = Math.max(0, y0); y < Math.min(image.height - 1, y1); y++)
+    for (let x = Math.max(0, x0); x < Math.min(image.width - 1, x1); x++)
+      energy += (lum(x + 1, y) - lum(x, y)) ** 2 + (lum(x, y + 1) - lum(x, y)) ** 2;
+  return energy;
+}
+
+/** The canvas pixel of a world point and its view-space depth (metres in front of the eye). */
+function project(state: ClientState, p: readonly number[]): { x: number; y: number; depth: number } {
+  const m = state.camera.viewProjection;
+  const v = state.camera.view;
+  const cx = m[0] * p[0] + m[4] * p[1] + m[8] * p[2] + m[12];
+  const cy = m[1] * p[0] + m[5] * p[1] + m[9] * p[2] + m[13];
+  const cw = m[3] * p[0] + m[7] * p[1] + m[11] * p[2] + m[15];
+  const vz = v[2] * p[0] + v[6] * p[1] + v[10] * p[2] + v[14];
+  return {
+    x: Math.round(((cx / cw + 1) / 2) * state.canvas.width),
+    y: Math.round(((1 - cy / cw) / 2) * state.canvas.height),
+    depth: -vz,
+  };
+}
+
+describe('chapter 10: screen-space effects', () => {
+  it('depth of field focused on the car keeps its edges and takes the far background’s away', async () => {
+    const sharp = await open({ camera: 'chase', depthOfField: 0 });
+    const car = project(sharp.state, [sharp.state.car.position[0], 0.6, sharp.state.car.position[2]]);
+    expect(car.depth).toBeGreaterThan(2);
+    const focused = await open({
+      camera: 'chase',
+      depthOfField: 1,
+      focusDistance: Math.round(car.depth * 2) / 2,
+    });
+    expect(focused.state.render.passes).toContain('depth-of-field-x');
+    const around = [car.x - 30, car.y - 18, car.x + 30, car.y + 14] as const;
+    const far = [0, Math.round(size.height * 0.2), size.width, Math.round(size.height * 0.45)] as const;
+    const carBefore = gradientEnergy(sharp.image, ...around);
+    const carAfter = gradientEnergy(focused.image, ...around);
+    const farBefore = gradientEnergy(sharp.image, ...far);
+    const farAfter = gradientEnergy(focused.image, ...far);
+    console.log({ car, carBefore, carAfter, farBefore, farAfter });
+    expect(carBefore).toBeGreaterThan(0);
+    expect(carAfter).toBeGreaterThan(0.8 * carBefore);
+    expect(farAfter).toBeLessThan(0.5 * farBefore);
+  });
+});
