@@ -87,6 +87,7 @@ export class ClientApp implements TestHookSource {
     programs: [],
     inspectorDrawCalls: 0,
     inspectorCaption: null,
+    postTapsPerPixel: 0,
     lights: { directional: [], point: [], spot: [], area: [] },
   };
   /** The frame graph last described by `onFrameGraph` (its lines); null while the frame graph is off. */
@@ -406,6 +407,7 @@ export class ClientApp implements TestHookSource {
       programs: figures.programs,
       inspectorDrawCalls: figures.toolDrawCalls,
       inspectorCaption: this.options.tools?.inspector.caption ?? null,
+      postTapsPerPixel: passes.reduce((sum, pass) => sum + (pass.tapsPerPixel ?? 0), 0),
       lights: lights ? lights.list : { directional: [], point: [], spot: [], area: [] },
     });
     this.lastCamera = camera;

@@ -153,6 +153,9 @@ export interface RenderFigures {
   programs: string[];
   /** Draw calls of the inspector, counted apart from `drawCalls`. */
   inspectorDrawCalls: number;
+  /** Texture reads per pixel of the post-processing passes (chapter 10), 0 without any (the
+   * app's frames; a book client's have none). */
+  postTapsPerPixel?: number;
   /** What the inspector's caption says (the buffer shown, its format, what the colours mean), or null. */
   inspectorCaption: string | null;
 }

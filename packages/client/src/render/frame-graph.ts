@@ -257,3 +257,13 @@ export class PingPong {
     return { source, destination: this.names[this.index] };
   }
 }
+
+/**
+ * The picture so far of chapter 10's post-processing chain (render/post/post-chain.ts): the last
+ * `post-` target a pass created this frame, or the lit `scene` when none did. Tone mapping reads it.
+ */
+export function latestImage(b: PassBuilder): string {
+  let latest = 'scene';
+  for (const name of b.targets().keys()) if (name.startsWith('post-')) latest = name;
+  return latest;
+}

@@ -118,6 +118,8 @@ export interface Pass<R = unknown> {
   readonly name: string;
   /** A learner's tool (the inspector): its draws are counted apart from the frame's. */
   readonly tool?: boolean;
+  /** Texture reads per pixel of its last execute (chapter 10's post-processing; the HUD sums them). */
+  readonly tapsPerPixel?: number;
   setup(builder: PassBuilder, frame: FrameSetup): R;
   execute(frame: Frame, resources: R): void;
 }

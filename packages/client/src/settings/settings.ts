@@ -310,16 +310,16 @@ export const settingsSpec = {
     // The game (full) opens without it; the chapter presets, which teach with it, show it.
     default: false,
   }),
-  // Chapter 10, screen-space effects: each off by default (the full preset is unchanged), on in ?chapter=10.
+  // Chapter 10, screen-space effects: off by default (the full preset is unchanged), on in ?chapter=10.
   depthOfField: toggle({
     label: 'Depth of field',
-    help: "The photographer's lens: a thin-lens circle of confusion from each pixel's depth, gathered so a sharp object does not bleed (book 10.1.2, client 10.0).",
+    help: "The photographer's thin lens, blur from each pixel's depth (book 10.1.2, client 10.0).",
     introducedIn: '10',
     default: false,
   }),
   focusDistance: range({
     label: 'Focus distance (m)',
-    help: 'Where the lens is sharp; the photographer locked on the car (L) focuses on it.',
+    help: 'Where the lens is sharp; locked on the car (L), the photographer focuses on it.',
     introducedIn: '10',
     default: 20,
     min: 1,
@@ -328,7 +328,7 @@ export const settingsSpec = {
   }),
   aperture: range({
     label: 'Aperture (px)',
-    help: 'The circle of confusion, in pixels, of a point at infinity (capped at 8 px).',
+    help: 'Blur circle of a point at infinity, pixels (at most 8).',
     introducedIn: '10',
     default: 6,
     min: 0,
@@ -337,13 +337,13 @@ export const settingsSpec = {
   }),
   blur: choice(['off', 'box', 'gaussian'] as const, {
     label: 'Blur',
-    help: 'Box or Gaussian blur of the picture, separable in two passes (book 10.1.1 Blurring).',
+    help: 'Box or Gaussian, separable in two passes (book 10.1.1 Blurring).',
     introducedIn: '10',
     default: 'off',
   }),
   blurSigma: range({
     label: 'Blur σ (px)',
-    help: 'The Gaussian’s σ (radius ⌈3σ⌉), also the box’s, and the smoothing of unsharp masking.',
+    help: 'σ of the blur and of unsharp masking.',
     introducedIn: '10',
     default: 2,
     min: 0.5,
@@ -352,7 +352,7 @@ export const settingsSpec = {
   }),
   unsharp: range({
     label: 'Unsharp amount',
-    help: 'Sharpening: I + λ(I − I_smooth) with the Gaussian of σ (book chapter 10, unsharp masking; 0 off).',
+    help: 'Unsharp masking, I + λ(I − blurred I); 0 off (book chapter 10, sharpen).',
     introducedIn: '10',
     default: 0,
     min: 0,

@@ -17,6 +17,7 @@ export interface HudRenderSource {
   objectsDrawn: number;
   objectsCulled: number;
   camera: string;
+  postTapsPerPixel?: number;
 }
 
 /**
@@ -33,6 +34,7 @@ export function fillHudFigures(
   figures.objectsDrawn = render.objectsDrawn;
   figures.objectsCulled = render.objectsCulled;
   figures.camera = render.camera;
+  figures.postTaps = render.postTapsPerPixel ?? 0;
   figures.speedKmh = session.playerCar.speed * 3.6;
   const status = session.raceStatus();
   const own = status.standings.find((standing) => standing.carId === session.playerCarId);

@@ -25,6 +25,8 @@ export interface HudFigures {
   /** Netcode figures when the session talks to a server. */
   net: NetStatsFigures | null;
   paused: boolean;
+  /** Texture reads per pixel of the post-processing (chapter 10), 0 without. */
+  postTaps: number;
 }
 
 /** Figures before the first frame. */
@@ -42,6 +44,7 @@ export function emptyHudFigures(camera = ''): HudFigures {
     cars: null,
     net: null,
     paused: false,
+    postTaps: 0,
   };
 }
 
@@ -198,7 +201,8 @@ export class Hud {
         ? ` · GPU ${fixed(stats.recentPercentile('gpuMs', 0.5, recentFrames), 2)} ms`
         : '';
     this.set('frame', `CPU ${fixed(cpu, 2)} ms${gpu} · ${fixed(frame > 0 ? 1000 / frame : 0, 0)} fps`);
-    this.set('draws', `${count(figures.drawCalls)} calls · ${count(figures.triangles)} triangles`);
+    const taps = figures.postTaps > 0 ? ` · post ${figures.postTaps} taps/px` : '';
+    this.set('draws', `${count(figures.drawCalls)} calls · ${count(figures.triangles)} triangles${taps}`);
     this.set(
       'objects',
       figures.objectsDrawn === null

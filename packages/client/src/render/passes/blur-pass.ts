@@ -1,8 +1,8 @@
 import type { Frame, Pass, PassBuilder } from '../frame';
-import type { TargetRef } from '../frame-graph';
+import { latestImage, type TargetRef } from '../frame-graph';
 import { FullScreenTriangle } from '../full-screen-triangle';
 import { blurWeights, maxBlurRadius } from '../post/blur-kernels';
-import { latestImage, postTarget } from '../post/post-chain';
+import { postTarget } from '../post/post-chain';
 import blurFragment from '../shaders/blur.frag.glsl?raw';
 
 /** What a blur is for: the `blur` setting's own blur, or the smoothing of unsharp masking. */
@@ -15,6 +15,7 @@ export type BlurUse = 'blur' | 'unsharp';
  */
 export class BlurPass implements Pass<{ source: TargetRef }> {
   readonly name: string;
+  tapsPerPixel = 0;
   private readonly axis: 'x' | 'y';
   private readonly use: BlurUse;
   private weights: Float32Array | null = null;
@@ -53,6 +54,7 @@ export class BlurPass implements Pass<{ source: TargetRef }> {
     program.setInt('uSource', 0);
     program.setInt('uRadius', (weights.length - 1) / 2);
     program.setFloatArray('uWeights', weights);
+    this.tapsPerPixel = weights.length;
     frame.fullScreen.draw();
   }
 

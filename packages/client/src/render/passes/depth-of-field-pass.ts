@@ -1,8 +1,8 @@
 import { mat4 } from 'gl-matrix';
 import type { Frame, Pass, PassBuilder } from '../frame';
-import type { TargetRef, ViewRef } from '../frame-graph';
+import { latestImage, type TargetRef, type ViewRef } from '../frame-graph';
 import { FullScreenTriangle } from '../full-screen-triangle';
-import { latestImage, postTarget } from '../post/post-chain';
+import { postTarget } from '../post/post-chain';
 import depthOfFieldFragment from '../shaders/depth-of-field.frag.glsl?raw';
 
 /** The largest circle of confusion, pixels (the book's R_max is 7; the shader's constant loop bound). */
@@ -23,6 +23,8 @@ interface Resources {
  */
 export class DepthOfFieldPass implements Pass<Resources> {
   readonly name: string;
+  /** Every pixel reads 2·MAX_COC + 1 colours and as many depths along its axis. */
+  readonly tapsPerPixel = 2 * (2 * maxCircleOfConfusion + 1);
   private readonly axis: 'x' | 'y';
   private readonly inverse = mat4.create();
 

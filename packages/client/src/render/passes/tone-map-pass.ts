@@ -1,8 +1,7 @@
 import type { Frame, Pass, PassBuilder } from '../frame';
-import type { TargetRef } from '../frame-graph';
+import { latestImage, type TargetRef } from '../frame-graph';
 import { FullScreenTriangle } from '../full-screen-triangle';
 import { toneMappingDefine } from '../lighting/brdf-models';
-import { latestImage } from '../post/post-chain';
 import toneMapFragment from '../shaders/tone-map.frag.glsl?raw';
 
 /**

@@ -1,7 +1,7 @@
 import type { Frame, Pass, PassBuilder } from '../frame';
-import type { TargetRef } from '../frame-graph';
+import { latestImage, type TargetRef } from '../frame-graph';
 import { FullScreenTriangle } from '../full-screen-triangle';
-import { imageBefore, latestImage, postTarget } from '../post/post-chain';
+import { imageBefore, postTarget } from '../post/post-chain';
 import unsharpFragment from '../shaders/unsharp.frag.glsl?raw';
 
 /**
@@ -11,6 +11,7 @@ import unsharpFragment from '../shaders/unsharp.frag.glsl?raw';
  */
 export class UnsharpPass implements Pass<{ image: TargetRef; smooth: TargetRef }> {
   readonly name = 'unsharp';
+  readonly tapsPerPixel = 2;
 
   setup(b: PassBuilder) {
     const image = b.read(`${imageBefore(b, 'post-unsharp-x')}.color`);
