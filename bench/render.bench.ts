@@ -14,6 +14,10 @@
  * light sweep `6-lights16`, `6-lights64`, `6-lights256` (that many point lights at night over the same view,
  * binned per screen tile).
  *
+ * Chapter 10 runs as `10` (depth of field and unsharp masking) and each effect alone after `~`, e.g.
+ * `10~depthOfField=0~unsharp=0` (no post-processing), `10~unsharp=0` (depth of field alone),
+ * `10~depthOfField=0~unsharp=0~blur=gaussian`.
+ *
  * Options: --seconds=N (default 10), --presets=2,3,4,5,6,6-night,full, --width=1280 --height=720.
  */
 import { mkdtempSync, readFileSync, rmSync } from 'node:fs';

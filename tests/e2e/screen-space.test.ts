@@ -46,6 +46,31 @@ function gradientEnergy(image: RgbaImage, x0: number, y0: number, x1: number, y1
   return energy;
 }
 
+/**
+ * How much the car's own paint (red pixels of the sharp picture inside the box) changed in the other
+ * picture: the mean absolute difference, grey levels, over those pixels, and how many there were.
+ */
+function paintChange(
+  sharp: RgbaImage,
+  other: RgbaImage,
+  x0: number,
+  y0: number,
+  x1: number,
+  y1: number,
+): { pixels: number; meanChange: number } {
+  let pixels = 0;
+  let change = 0;
+  for (let y = Math.max(0, y0); y < Math.min(sharp.height, y1); y++)
+    for (let x = Math.max(0, x0); x < Math.min(sharp.width, x1); x++) {
+      const i = (y * sharp.width + x) * 4;
+      const [r, g, b] = [sharp.data[i], sharp.data[i + 1], sharp.data[i + 2]];
+      if (!(r > 120 && g < 90 && b < 90)) continue;
+      pixels++;
+      for (let c = 0; c < 3; c++) change += Math.abs(sharp.data[i + c] - other.data[i + c]) / 3;
+    }
+  return { pixels, meanChange: pixels > 0 ? change / pixels : 0 };
+}
+
 /** The canvas pixel of a world point and its view-space depth (metres in front of the eye). */
 function project(state: ClientState, p: readonly number[]): { x: number; y: number; depth: number } {
   const m = state.camera.viewProjection;
@@ -78,6 +103,11 @@ describe('chapter 10: screen-space effects', () => {
     const carAfter = gradientEnergy(focused.image, ...around);
     const farBefore = gradientEnergy(sharp.image, ...far);
     const farAfter = gradientEnergy(focused.image, ...far);
+    // The car's paint barely changes (its circle is about a pixel): the blurred road and background
+    // behind it do not wash over it (2.0 grey levels here; 4.4 when samples behind reach it freely).
+    const carChange = paintChange(sharp.image, focused.image, ...around);
+    expect(carChange.pixels).toBeGreaterThan(300);
+    expect(carChange.meanChange).toBeLessThan(3);
     expect(carBefore).toBeGreaterThan(0);
     expect(carAfter).toBeGreaterThan(0.8 * carBefore);
     expect(farAfter).toBeLessThan(0.5 * farBefore);
