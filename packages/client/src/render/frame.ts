@@ -70,6 +70,9 @@ export interface FrameSetup {
   viewNames: readonly string[];
   /** The frame's lights in view space (chapter 6); null when the frame is not lit. */
   lights: FrameLights | null;
+  /** Depth of field's focus distance, metres, when something sets it (the photographer locked on the
+   * car, book 10.1.2); absent, the `focusDistance` setting. */
+  focusDistance?: number;
 }
 
 /** What every pass's execute is given: the setup's figures plus the GL context, programs and helpers. */
@@ -115,6 +118,8 @@ export interface Pass<R = unknown> {
   readonly name: string;
   /** A learner's tool (the inspector): its draws are counted apart from the frame's. */
   readonly tool?: boolean;
+  /** Texture reads per pixel of its last execute (chapter 10's post-processing; the HUD sums them). */
+  readonly tapsPerPixel?: number;
   setup(builder: PassBuilder, frame: FrameSetup): R;
   execute(frame: Frame, resources: R): void;
 }

@@ -20,7 +20,7 @@ import { cameraNames } from '../cameras/book-cameras';
  */
 
 /** The book's chapters that have a client, in order; 'full' is everything built so far. */
-export const chapters = ['2', '3', '4', '5', '6', 'full'] as const;
+export const chapters = ['2', '3', '4', '5', '6', '10', 'full'] as const;
 export type Chapter = (typeof chapters)[number];
 
 interface SettingCommon {
@@ -309,6 +309,55 @@ export const settingsSpec = {
     introducedIn: '2',
     // The game (full) opens without it; the chapter presets, which teach with it, show it.
     default: false,
+  }),
+  // Chapter 10, screen-space effects: off by default (the full preset is unchanged), on in ?chapter=10.
+  depthOfField: toggle({
+    label: 'Depth of field',
+    help: "The photographer's thin lens, blur from each pixel's depth (book 10.1.2, client 10.0).",
+    introducedIn: '10',
+    default: false,
+  }),
+  focusDistance: range({
+    label: 'Focus distance (m)',
+    help: 'Where the lens is sharp; locked on the car (L), the photographer focuses on it.',
+    introducedIn: '10',
+    default: 20,
+    min: 1,
+    max: 500,
+    step: 0.5,
+  }),
+  aperture: range({
+    label: 'Aperture (px)',
+    help: 'Blur circle of a point at infinity, pixels (at most 8).',
+    introducedIn: '10',
+    default: 6,
+    min: 0,
+    max: 40,
+    step: 0.5,
+  }),
+  blur: choice(['off', 'box', 'gaussian'] as const, {
+    label: 'Blur',
+    help: 'Box or Gaussian, separable in two passes (book 10.1.1 Blurring).',
+    introducedIn: '10',
+    default: 'off',
+  }),
+  blurSigma: range({
+    label: 'Blur σ (px)',
+    help: 'σ of the blur and of unsharp masking.',
+    introducedIn: '10',
+    default: 2,
+    min: 0.5,
+    max: 8,
+    step: 0.1,
+  }),
+  unsharp: range({
+    label: 'Unsharp amount',
+    help: 'Unsharp masking, I + λ(I − blurred I); 0 off (book chapter 10, sharpen).',
+    introducedIn: '10',
+    default: 0,
+    min: 0,
+    max: 3,
+    step: 0.05,
   }),
   frameGraph: toggle({
     label: 'Frame graph',
