@@ -31,7 +31,8 @@ const looks: Record<string, MaterialLook> = {
     baseColor: [0.95, 0.1, 0.06, 1],
     roughness: 0.2,
     metalness: 0,
-    emissive: [1, 0.05, 0.03],
+    // Almost no green or blue: a bright red with 5 % green tone-maps to pink at night.
+    emissive: [1, 0.006, 0.003],
     emissiveStrength: 2,
   },
   tyre: { baseColor: [0.035, 0.035, 0.035, 1], roughness: 0.9, metalness: 0 },

@@ -46,8 +46,13 @@ export interface FrameLights {
   };
   /** Up to two directional lights (the sun, the moon) in view space: towards the light, irradiance. */
   directional: { direction: Vec3; irradiance: Vec3 }[];
+  /** The hemisphere light: from the sky above (`ambient`) and from the ground below, and up in view space. */
   ambient: Vec3;
+  ambientGround: Vec3;
+  up: Vec3;
   sky: Vec3;
+  /** The hour's automatic exposure (1 by day, more at night; 1 in the book's look), times `exposure`. */
+  exposure: number;
   night: number;
   /** View-space point lights (lamps, area-light samples), `floatsPerPointLight` floats each. */
   points: Float32Array;
@@ -274,7 +279,10 @@ export class FrameLightBuilder {
       list: { directional: listDirectional, point: listPoints, spot: listSpots, area: [...areas] },
       directional,
       ambient: bookLook ? [0, 0, 0] : sky.ambientIrradiance,
+      ambientGround: bookLook ? [0, 0, 0] : sky.groundIrradiance,
+      up: transformDirection(view, [0, 1, 0]),
       sky: sky.skyRadiance,
+      exposure: bookLook ? 1 : sky.exposure,
       night: sky.night,
       points: this.points,
       pointCount: n,

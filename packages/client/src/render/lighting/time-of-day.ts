@@ -11,8 +11,18 @@ export interface SkyAtHour {
   moonIrradiance: Vec3;
   /** The sky's radiance behind the scene (the clear colour), linear RGB. */
   skyRadiance: Vec3;
-  /** Irradiance the sky gives every surface from above (the ambient term), linear RGB. */
+  /**
+   * The hemisphere light (the ambient term): irradiance a surface facing straight up gets from the sky,
+   * linear RGB; `groundIrradiance` is what one facing straight down gets from the lit ground, and a
+   * surface in between gets a mix by how much of each half it faces.
+   */
   ambientIrradiance: Vec3;
+  groundIrradiance: Vec3;
+  /**
+   * The camera's automatic exposure for the hour (1 by day): at night an eye or a camera opens up, so
+   * the moonlit scene and the lamps' pools read instead of going black.
+   */
+  exposure: number;
   /** 0 by day … 1 at night (the lamps' and headlights' cue). */
   night: number;
 }
@@ -36,7 +46,12 @@ const smoothstep = (e0: number, e1: number, x: number) => {
 
 const dayZenith: Vec3 = [0.2, 0.42, 0.85];
 const duskSky: Vec3 = [0.55, 0.3, 0.22];
-const nightSky: Vec3 = [0.004, 0.007, 0.018];
+// A clear night under the moon: a deep blue (the colour the eye gives moonlight), not black.
+const nightSky: Vec3 = [0.005, 0.009, 0.024];
+/** The ground's albedo for the light it bounces up (the lower half of the hemisphere light). */
+const groundAlbedo = 0.18;
+/** How far the camera opens up at night (exposure ×4 = two stops). */
+const nightExposure = 4;
 const noonSun: Vec3 = [1, 0.96, 0.9];
 const lowSun: Vec3 = [1, 0.5, 0.22];
 
@@ -72,13 +87,24 @@ export function skyAtHour(hours: number, raceSunDirection: Vec3, cloudDensity = 
   const daySky = mix(dayZenith, duskSky, dusk);
   const skyRadiance = mix(scale(daySky, day + (1 - day) * dusk * 0.6), nightSky, night);
   const ambientIrradiance = scale(skyRadiance, 1.1 * Math.PI * 0.35);
+  const moonDirection: Vec3 = [-sunDirection[0], Math.abs(sunDirection[1]), -sunDirection[2]];
+  const moonIrradiance = scale([0.55, 0.65, 1], 0.08 * night * clear);
+  // The ground bounces what falls on it (sun, moon, sky) back up, evenly (a Lambertian ground).
+  const onGround = [0, 1, 2].map(
+    (c) =>
+      sunIrradiance[c] * Math.max(0, sunDirection[1]) +
+      moonIrradiance[c] * Math.max(0, moonDirection[1]) +
+      ambientIrradiance[c],
+  ) as Vec3;
   return {
     sunDirection,
     sunIrradiance,
-    moonDirection: [-sunDirection[0], Math.abs(sunDirection[1]), -sunDirection[2]],
-    moonIrradiance: scale([0.55, 0.65, 1], 0.06 * night * clear),
+    moonDirection,
+    moonIrradiance,
     skyRadiance,
     ambientIrradiance,
+    groundIrradiance: scale(onGround, groundAlbedo),
+    exposure: 1 + (nightExposure - 1) * night,
     night,
   };
 }

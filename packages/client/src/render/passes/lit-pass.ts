@@ -112,6 +112,8 @@ export class LitPass implements Pass<{ camera: ViewRef }> {
     program.setFloatArray('uDirectionalIrradiance', irradiances, 3);
     program.setInt('uDirectionalCount', lights.directional.length);
     program.setVec3('uAmbient', lights.ambient);
+    program.setVec3('uAmbientGround', lights.ambientGround);
+    program.setVec3('uUp', lights.up);
     program.setFloatArray('uSpotPosition', lights.spots.position, 4);
     program.setFloatArray('uSpotAxis', lights.spots.axis, 4);
     program.setFloatArray('uSpotColor', lights.spots.color, 4);
@@ -119,8 +121,9 @@ export class LitPass implements Pass<{ camera: ViewRef }> {
     program.setMat4('uViewMatrix', view.camera.view as Float32Array);
     program.setMat4('uProjectionMatrix', view.camera.projection as Float32Array);
 
-    // The lamps' heads glow brighter at night, when nothing outshines them.
-    const glow = settings.displaySpace ? 1 : 1 + 7 * lights.night;
+    // The lamps' heads glow brighter at night, when they are on (the cars' lamps keep the emission their
+    // model gives them: a tail light's red would wash out to pink).
+    const glow = settings.displaySpace ? 1 : 1 + 3 * lights.night;
     for (const batch of view.batches) {
       if (batch.count === 0) continue;
       const bias = batch.item.depthBias ?? 1;
@@ -137,7 +140,8 @@ export class LitPass implements Pass<{ camera: ViewRef }> {
       program.setFloat('uRoughness', m.roughness);
       program.setFloat('uMetalness', m.metalness);
       program.setFloat('uSpecular', m.specular);
-      program.setVec3('uEmission', [m.emission[0] * glow, m.emission[1] * glow, m.emission[2] * glow]);
+      const k = batch.item.group === 'treesAndLamps' ? glow : 1;
+      program.setVec3('uEmission', [m.emission[0] * k, m.emission[1] * k, m.emission[2] * k]);
       drawBatch(program, batch, 'triangles', settings.instancing);
     }
   }

@@ -36,7 +36,8 @@ export class ToneMapPass implements Pass<{ scene: TargetRef; screen: TargetRef }
     program.use();
     scene.target.colors[0].bind(0);
     program.setInt('uScene', 0);
-    program.setFloat('uExposure', settings.exposure);
+    // The setting's exposure times the hour's automatic one (night opens the camera up).
+    program.setFloat('uExposure', settings.exposure * (frame.lights?.exposure ?? 1));
     frame.fullScreen.draw();
     state.blitDepth(
       scene.target.framebuffer().framebuffer,

@@ -8,6 +8,8 @@ uniform vec3 uDirectionalDirection[2];
 uniform vec3 uDirectionalIrradiance[2];
 uniform int uDirectionalCount;
 uniform vec3 uAmbient;
+uniform vec3 uAmbientGround;
+uniform vec3 uUp;
 uniform highp sampler2D uPointLights;
 uniform int uPointCount;
 #if defined(TILED) && !defined(VERTEX_LIGHTING)
@@ -65,10 +67,13 @@ vec3 spotLight(int i, vec3 P, vec3 N, vec3 V, Surface s) {
     reflectedTimesCosine(N, V, L, s);
 }
 
-// The radiance a point reflects towards the eye: the sky's ambient, the sun (and moon), every point
-// light that may reach it, every spotlight. `pixel` is gl_FragCoord.xy (the tile it falls in).
+// The radiance a point reflects towards the eye: the hemisphere light (the sky's colour from above, the
+// ground's bounce from below, mixed by how far N faces up: the car's flanks and the walls are not black
+// at night), the sun (and moon), every point light that may reach it, every spotlight. `pixel` is
+// gl_FragCoord.xy (the tile it falls in).
 vec3 reflectedRadiance(vec3 P, vec3 N, vec3 V, Surface s, vec2 pixel) {
-  vec3 sum = uAmbient * (diffuseColor(s) + 0.5 * specularColor(s)) / PI;
+  vec3 ambient = mix(uAmbientGround, uAmbient, 0.5 + 0.5 * dot(N, uUp));
+  vec3 sum = ambient * (diffuseColor(s) + 0.5 * specularColor(s)) / PI;
   for (int i = 0; i < uDirectionalCount; i++)
     sum += uDirectionalIrradiance[i] * reflectedTimesCosine(N, V, uDirectionalDirection[i], s);
 #if defined(TILED) && !defined(VERTEX_LIGHTING)

@@ -35,6 +35,21 @@ describe('timeOfDay: the sun on its arc over the race', () => {
     expect(skyAtHour(12, raceSun, 1).sunIrradiance[0]).toBeCloseTo(0.3 * nr, 12);
   });
 
+  it('opens the camera up at night and lights from below with the ground’s bounce (hemisphere light)', () => {
+    const day = skyAtHour(15, raceSun);
+    const night = skyAtHour(21, raceSun);
+    expect(day.exposure).toBe(1);
+    expect(night.exposure).toBe(4);
+    // The ground bounces 18 % of what falls on it: the sun, the moon, the sky.
+    const onGround = (s: typeof day, c: number) =>
+      s.sunIrradiance[c] * Math.max(0, s.sunDirection[1]) +
+      s.moonIrradiance[c] * Math.max(0, s.moonDirection[1]) +
+      s.ambientIrradiance[c];
+    for (const s of [day, night])
+      for (let c = 0; c < 3; c++) expect(s.groundIrradiance[c]).toBeCloseTo(0.18 * onGround(s, c), 12);
+    expect(Math.max(...night.groundIrradiance)).toBeGreaterThan(0);
+  });
+
   it('rejects an hour outside [0, 24], naming it', () => {
     expect(() => skyAtHour(25, raceSun)).toThrow('lighting: timeOfDay 25 is not an hour in [0, 24]');
   });
