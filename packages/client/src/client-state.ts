@@ -1,6 +1,6 @@
 // What the client reports of itself (`window.nvmc.state()`), apart from the test hook that serves it.
 import type { BBox, CarInput, NetStatsFigures, RaceStatus, Standing, Vec3 } from '@nvmc/core';
-import type { AreaLight, DirectionalLight, PointLight, SpotLight } from '@nvmc/scene';
+import type { AreaLight, DirectionalLight, Material, PointLight, SpotLight } from '@nvmc/scene';
 import type { TargetFigures } from './render/frame-resources';
 import type { ViewFigures } from './render/views';
 import type { Session, SessionKind } from './session/session';
@@ -64,6 +64,18 @@ export interface ClientState {
    * The car model drawn for every car (the app only): where it came from, the `?car=` address asked for
    * and why it did not load (null when it did, or none was asked for), its pieces.
    */
+  /** The material lab (`?scene=lab`) only: what it shows. */
+  lab?: {
+    mode: 'samples' | 'patch';
+    /** The patch's material (patch mode), else null. */
+    patch: Material | null;
+    /** The split screen's models, left and right, or null. */
+    split: string[] | null;
+    /** The car's turntable, radians. */
+    turntableAngle: number;
+    /** Every item's material name. */
+    items: string[];
+  };
   carModel?: {
     source: string;
     requested: string | null;

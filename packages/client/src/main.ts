@@ -210,6 +210,27 @@ async function start(log: LogPanel): Promise<TestHookSource> {
     if (car.requested !== null) showCarWarning(document, car.error);
   }
   log.log(`car: ${car.model.source}`);
+  if (settings.scene === 'lab') {
+    // ?scene=lab: the material lab (chapter 6) draws instead of the race (a chunk of its own).
+    const { runLab } = await import('./lab/run-lab');
+    return await runLab({
+      canvas: element<HTMLCanvasElement>('nvmc-canvas'),
+      context,
+      renderer,
+      passes,
+      session,
+      carModel: car.model,
+      settings,
+      paused: params.paused,
+      log: (message) => log.log(message),
+      onSettings: (next) => {
+        const query = writeSettingsTo(new URLSearchParams(window.location.search), next);
+        // Leaving the lab for the race (or the triangle) is a page of its own.
+        if (next.scene !== 'lab') window.location.assign(`?${query}`);
+        else history.replaceState(null, '', `?${query}`);
+      },
+    });
+  }
 
   const keyboard = new Keyboard(window, {
     onKey: (code, down, control) => log.log(`key ${down ? 'down' : 'up'}: ${code} (${control})`),
@@ -430,6 +451,11 @@ async function start(log: LogPanel): Promise<TestHookSource> {
     if (next.inspector !== app.settings.inspector)
       tools.inspector.select(next.inspector === 'none' ? null : next.inspector);
     const before = app.settings;
+    if (next.scene === 'lab' && before.scene !== 'lab') {
+      // The material lab is a page of its own.
+      window.location.assign(`?${writeSettingsTo(new URLSearchParams(window.location.search), next)}`);
+      return;
+    }
     if (before.normals !== next.normals || before.creaseAngle !== next.creaseAngle)
       app.replaceRaceItems(raceDrawItems(context, session.race, raceNormals(next)));
     app.setSettings(next);

@@ -1,4 +1,5 @@
 import type { Race } from '@nvmc/core';
+import type { BrdfName } from './brdf';
 
 type Rgb = readonly [number, number, number];
 
@@ -28,6 +29,13 @@ export interface Material {
   textures: Readonly<Record<string, string>>;
   /** `opaque`; `mask` (cut out where alpha < 0.5, tree leaves); `blend` (glass, drawn back to front). */
   alphaMode: 'opaque' | 'mask' | 'blend';
+  /** How much of what is behind a `blend` surface it hides, 0 … 1 (glTF's base colour alpha); 1 if absent. */
+  opacity?: number;
+  /**
+   * The reflection model this material is always lit with, whatever the `brdf` setting says (the
+   * material lab's samples; book chapter 6 lets each material have its own model); absent: the setting's.
+   */
+  brdf?: BrdfName;
 }
 
 function material(

@@ -1,4 +1,4 @@
-import type { Material } from '@nvmc/scene';
+import type { BrdfName, Material } from '@nvmc/scene';
 import type { mat4 } from 'gl-matrix';
 import type { GLContext } from '../gl/context';
 import type { Settings } from '../settings/settings';
@@ -70,6 +70,8 @@ export interface FrameSetup {
   viewNames: readonly string[];
   /** The frame's lights in view space (chapter 6); null when the frame is not lit. */
   lights: FrameLights | null;
+  /** The material lab's split screen: the left half lit with the first model, the right with the second. */
+  split?: readonly [BrdfName, BrdfName] | null;
 }
 
 /** What every pass's execute is given: the setup's figures plus the GL context, programs and helpers. */

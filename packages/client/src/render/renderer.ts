@@ -86,6 +86,7 @@ export class Renderer {
       clearColor: input.clearColor,
       viewNames: input.views.map((v) => v.name),
       lights: input.lights ?? null,
+      split: input.split ?? null,
     };
     state.resetCounters();
     this.views.begin(input.culler, input.views);

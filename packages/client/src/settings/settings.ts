@@ -91,9 +91,9 @@ export const settingsSpec = {
     max: 4,
     step: 0.25,
   }),
-  scene: choice(['triangle', 'race'] as const, {
+  scene: choice(['triangle', 'race', 'lab'] as const, {
     label: 'Scene',
-    help: 'Chapter 2 draws one triangle, the first WebGL program (book chapter 2); from chapter 3 on, the race.',
+    help: 'Chapter 2 draws one triangle, the first WebGL program (book chapter 2); from chapter 3 on, the race; lab: the material lab (chapter 6).',
     introducedIn: '3',
     default: 'race',
     before: 'triangle',

@@ -156,7 +156,7 @@ export function modelFromDocument(document: Document, source: string): Model {
 }
 
 function readMaterial(m: GltfMaterial, i: number): Material {
-  const [r, g, b] = m.getBaseColorFactor();
+  const [r, g, b, a] = m.getBaseColorFactor();
   const strength =
     m.getExtension<EmissiveStrength>('KHR_materials_emissive_strength')?.getEmissiveStrength() ?? 1;
   const [er, eg, eb] = m.getEmissiveFactor();
@@ -178,9 +178,9 @@ function readMaterial(m: GltfMaterial, i: number): Material {
     specular: 0.5,
     emission: [er * strength, eg * strength, eb * strength],
     textures,
-    // Glass keeps its opacity in the base colour's alpha: BLEND draws it back to front.
-    // The opacity itself (the base colour's alpha) is not part of `Material` yet.
+    // Glass keeps its opacity in the base colour's alpha: BLEND draws it back to front, blended.
     alphaMode: alpha === 'BLEND' ? 'blend' : alpha === 'MASK' ? 'mask' : 'opaque',
+    opacity: a,
   };
 }
 

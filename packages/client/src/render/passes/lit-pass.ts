@@ -1,12 +1,16 @@
+import type { Material } from '@nvmc/scene';
 import type { GLContext } from '../../gl/context';
 import { DataTexture } from '../../gl/data-texture';
+import { blendModes } from '../../gl/gl-state';
+import type { Program } from '../../gl/program';
+import type { Settings } from '../../settings/settings';
 import { drawBatch } from '../draw-batch';
-import type { Frame, FrameSetup, Pass, PassBuilder } from '../frame';
+import type { CameraMatrices, DrawBatch, Frame, FrameSetup, Pass, PassBuilder } from '../frame';
 import type { ViewRef } from '../frame-graph';
 import type { TargetDescription } from '../frame-resources';
 import { brdfDefine } from '../lighting/brdf-models';
 import { litBaseColor } from '../lighting/colour-space';
-import { floatsPerPointLight, maxSpotLights } from '../lighting/frame-lights';
+import { type FrameLights, floatsPerPointLight, maxSpotLights } from '../lighting/frame-lights';
 import { binLights, type LightTiles, tileTextureWidth } from '../lighting/light-tiles';
 import litFragmentShader from '../shaders/lit.frag.glsl?raw';
 import litVertexShader from '../shaders/lit.vert.glsl?raw';
@@ -58,33 +62,10 @@ export class LitPass implements Pass<{ camera: ViewRef }> {
   execute(frame: Frame, { camera }: { camera: ViewRef }): void {
     const lights = frame.lights;
     if (!lights) throw new Error('render: pass "lit" needs the frame\'s lights (FrameInput.lights)');
-    const { state } = frame.context;
     const { settings } = frame;
     const view = camera.view;
-    const tiled = settings.lightCulling === 'tiles';
-    const gouraud = settings.shading === 'gouraud';
-    const program = frame.programs.get({
-      name: 'lit',
-      vertex: litVertexShader,
-      fragment: litFragmentShader,
-      defines: {
-        INSTANCED: settings.instancing,
-        BRDF: brdfDefine[settings.brdf],
-        FLAT: settings.shading === 'flat',
-        GOURAUD: gouraud,
-        TILED: tiled && !gouraud,
-        BOOK_ATTENUATION: lights.bookAttenuation,
-        MAX_SPOTS: maxSpotLights,
-      },
-    });
-    program.use();
-
-    // THE LIGHTS, in view space: the point lights' texture and, tiled, each tile's list.
-    this.lightTexture.upload(lights.points, Math.max(1, lights.pointCount) * floatsPerPointLight);
-    this.lightTexture.bind(0);
-    program.setInt('uPointLights', 0);
-    program.setInt('uPointCount', lights.pointCount);
-    if (tiled && !gouraud) {
+    const tiled = settings.lightCulling === 'tiles' && settings.shading !== 'gouraud';
+    if (tiled) {
       this.tiles = binLights(
         lights.spheres,
         lights.pointCount,
@@ -95,13 +76,111 @@ export class LitPass implements Pass<{ camera: ViewRef }> {
         this.tiles?.data ?? null,
       );
       this.tileTexture.upload(this.tiles.data, this.tiles.length);
-      // Uploading binds unit 0: each texture is bound to its unit after both uploads.
-      this.lightTexture.bind(0);
+    } else this.tiles = null;
+    this.lightTexture.upload(lights.points, Math.max(1, lights.pointCount) * floatsPerPointLight);
+
+    // Opaque first, then what is see-through (glass) back to front over it, without writing depth.
+    const opaque = view.batches.filter((b) => b.count > 0 && !isBlended(b.item.material));
+    const blended = view.batches
+      .filter((b) => b.count > 0 && isBlended(b.item.material))
+      .map((b) => ({ batch: b, depth: viewDepth(view.camera.view, b.matrices) }))
+      .sort((a, b) => a.depth - b.depth)
+      .map((b) => b.batch);
+    // The lab's split screen (`labSplit`): the left half with one model, the right with another.
+    const halves: { brdf: Settings['brdf'] | null; scissor: [number, number, number, number] | null }[] =
+      frame.split
+        ? [
+            { brdf: frame.split[0], scissor: [0, 0, Math.floor(frame.width / 2), frame.height] },
+            {
+              brdf: frame.split[1],
+              scissor: [
+                Math.floor(frame.width / 2),
+                0,
+                frame.width - Math.floor(frame.width / 2),
+                frame.height,
+              ],
+            },
+          ]
+        : [{ brdf: null, scissor: null }];
+    const gl = frame.context.gl;
+    for (const half of halves) {
+      if (half.scissor) {
+        gl.enable(gl.SCISSOR_TEST);
+        gl.scissor(...half.scissor);
+      }
+      for (const batch of opaque) this.drawBatch(frame, view.camera, batch, half.brdf, tiled, false);
+      for (const batch of blended) this.drawBatch(frame, view.camera, batch, half.brdf, tiled, true);
+      if (half.scissor) gl.disable(gl.SCISSOR_TEST);
+    }
+  }
+
+  /**
+   * One batch with its material's reflection model (the material's own `brdf`, else the setting's;
+   * the split screen's half overrides both), the program's lights set the first time it is used.
+   */
+  private drawBatch(
+    frame: Frame,
+    camera: CameraMatrices,
+    batch: DrawBatch,
+    splitBrdf: Settings['brdf'] | null,
+    tiled: boolean,
+    blended: boolean,
+  ): void {
+    const { settings } = frame;
+    const lights = frame.lights!;
+    const m = batch.item.material;
+    const brdf = splitBrdf ?? m.brdf ?? settings.brdf;
+    const program = frame.programs.get({
+      name: 'lit',
+      vertex: litVertexShader,
+      fragment: litFragmentShader,
+      defines: {
+        INSTANCED: settings.instancing,
+        BRDF: brdfDefine[brdf],
+        FLAT: settings.shading === 'flat',
+        GOURAUD: settings.shading === 'gouraud',
+        TILED: tiled,
+        BOOK_ATTENUATION: lights.bookAttenuation,
+        MAX_SPOTS: maxSpotLights,
+      },
+    });
+    program.use();
+    this.setLights(program, camera, lights, tiled);
+    const bias = batch.item.depthBias ?? 1;
+    frame.context.state.applyPipeline({
+      depthTest: settings.depthTest,
+      depthWrite: !blended,
+      depthFunc: 'less',
+      cullFace: settings.backFaceCulling && !blended ? 'back' : 'none',
+      polygonOffset: [this.polygonOffset[0] * bias, this.polygonOffset[1] * bias],
+      blend: blended ? blendModes.over : null,
+      stencil: null,
+    });
+    // The lamps' heads glow brighter at night, when they are on (the cars' lamps keep the emission their
+    // model gives them: a tail light's red would wash out to pink).
+    const glow = settings.displaySpace ? 1 : 1 + 3 * lights.night;
+    const k = batch.item.group === 'treesAndLamps' ? glow : 1;
+    program.setVec3('uBaseColor', litBaseColor(m, settings.displaySpace));
+    program.setFloat('uOpacity', blended ? (m.opacity ?? 1) : 1);
+    program.setFloat('uRoughness', m.roughness);
+    program.setFloat('uMetalness', m.metalness);
+    program.setFloat('uSpecular', m.specular);
+    program.setVec3('uEmission', [m.emission[0] * k, m.emission[1] * k, m.emission[2] * k]);
+    drawBatch(program, batch, 'triangles', settings.instancing);
+  }
+
+  /** The frame's lights on a program (uniforms are per program: each variant gets them). */
+  private setLights(program: Program, camera: CameraMatrices, lights: FrameLights, tiled: boolean): void {
+    // Uploading binds unit 0: each texture is bound to its unit here, after both uploads.
+    this.lightTexture.bind(0);
+    program.setInt('uPointLights', 0);
+    program.setInt('uPointCount', lights.pointCount);
+    if (tiled && this.tiles) {
       this.tileTexture.bind(1);
       program.setInt('uLightTiles', 1);
       program.setInt('uTileSize', lightTileSize);
       program.setInt('uTileColumns', this.tiles.columns);
-    } else this.tiles = null;
+    }
     const directions = new Float32Array(6);
     const irradiances = new Float32Array(6);
     lights.directional.forEach((light, i) => {
@@ -118,31 +197,18 @@ export class LitPass implements Pass<{ camera: ViewRef }> {
     program.setFloatArray('uSpotAxis', lights.spots.axis, 4);
     program.setFloatArray('uSpotColor', lights.spots.color, 4);
     program.setInt('uSpotCount', lights.spots.count);
-    program.setMat4('uViewMatrix', view.camera.view as Float32Array);
-    program.setMat4('uProjectionMatrix', view.camera.projection as Float32Array);
-
-    // The lamps' heads glow brighter at night, when they are on (the cars' lamps keep the emission their
-    // model gives them: a tail light's red would wash out to pink).
-    const glow = settings.displaySpace ? 1 : 1 + 3 * lights.night;
-    for (const batch of view.batches) {
-      if (batch.count === 0) continue;
-      const bias = batch.item.depthBias ?? 1;
-      state.applyPipeline({
-        depthTest: settings.depthTest,
-        depthWrite: true,
-        depthFunc: 'less',
-        cullFace: settings.backFaceCulling ? 'back' : 'none',
-        polygonOffset: [this.polygonOffset[0] * bias, this.polygonOffset[1] * bias],
-        stencil: null,
-      });
-      const m = batch.item.material;
-      program.setVec3('uBaseColor', litBaseColor(m, settings.displaySpace));
-      program.setFloat('uRoughness', m.roughness);
-      program.setFloat('uMetalness', m.metalness);
-      program.setFloat('uSpecular', m.specular);
-      const k = batch.item.group === 'treesAndLamps' ? glow : 1;
-      program.setVec3('uEmission', [m.emission[0] * k, m.emission[1] * k, m.emission[2] * k]);
-      drawBatch(program, batch, 'triangles', settings.instancing);
-    }
+    program.setMat4('uViewMatrix', camera.view as Float32Array);
+    program.setMat4('uProjectionMatrix', camera.projection as Float32Array);
   }
+}
+
+/** Glass and whatever else the model says is see-through: blended over the opaque scene. */
+function isBlended(material: Material): boolean {
+  return material.alphaMode === 'blend' && (material.opacity ?? 1) < 1;
+}
+
+/** The eye's distance to a batch (its first instance's origin), for drawing see-through ones back to front. */
+function viewDepth(view: ArrayLike<number>, matrices: Float32Array): number {
+  const [x, y, z] = [matrices[12], matrices[13], matrices[14]];
+  return view[2] * x + view[6] * y + view[10] * z + view[14];
 }

@@ -9,6 +9,8 @@ uniform float uRoughness;
 uniform float uMetalness;
 uniform float uSpecular;
 uniform vec3 uEmission;
+// 1 for opaque surfaces; glass's opacity, blended over what is behind it.
+uniform float uOpacity;
 in vec3 vViewPosition;
 in vec3 vViewNormal;
 #ifdef GOURAUD
@@ -35,5 +37,5 @@ void main() {
   Surface s = Surface(uBaseColor, uRoughness, uMetalness, uSpecular);
   vec3 radiance = reflectedRadiance(vViewPosition, N, V, s, gl_FragCoord.xy);
 #endif
-  oColor = vec4(radiance + uEmission, 1.0);
+  oColor = vec4(radiance + uEmission, uOpacity);
 }

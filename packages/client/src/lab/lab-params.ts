@@ -1,0 +1,71 @@
+import type { Vec3 } from '@nvmc/core';
+import type { BrdfName } from '@nvmc/scene';
+import { settingsSpec } from '../settings/settings';
+
+/**
+ * The material lab's own URL parameters (`?scene=lab&…`), read by the lab's chunk alone (the start
+ * bundle does not carry them):
+ *
+ *   labSplit=A,B          a split screen, the left half lit with model A, the right with model B;
+ *   labPatch=r,g,b,ρ,μ    a flat square patch instead of the samples (linear base colour, roughness,
+ *                         metalness; `labPatch=1` is a mid grey of roughness 0.5), lit by the light
+ *                         alone: no ambient (the analytic read-back tests);
+ *   labLight=x,y,z[,I]    where the lab's point light starts (world metres) and its intensity.
+ */
+export interface LabParams {
+  split: [BrdfName, BrdfName] | null;
+  patch: { baseColor: Vec3; roughness: number; metalness: number } | null;
+  light: { position: Vec3; intensity: number } | null;
+}
+
+export type LabParamsResult = { ok: true; params: LabParams } | { ok: false; errors: string[] };
+
+const brdfNames = settingsSpec.brdf.values as readonly BrdfName[];
+
+function numbers(name: string, text: string, counts: readonly number[], errors: string[]): number[] | null {
+  const values = text.split(',').map((part) => Number(part));
+  if (!counts.includes(values.length) || values.some((v) => !Number.isFinite(v) || text.trim() === '')) {
+    errors.push(
+      `lab: ?${name}=${JSON.stringify(text)} is not ${counts.join(' or ')} comma-separated numbers`,
+    );
+    return null;
+  }
+  return values;
+}
+
+/** The lab's parameters from a query string; every problem named (nothing is half-applied). */
+export function readLabParams(query: URLSearchParams): LabParamsResult {
+  const errors: string[] = [];
+  let split: LabParams['split'] = null;
+  const splitText = query.get('labSplit');
+  if (splitText !== null) {
+    const names = splitText.split(',');
+    const unknown = names.filter((n) => !brdfNames.includes(n as BrdfName));
+    if (names.length !== 2 || unknown.length > 0)
+      errors.push(
+        `lab: ?labSplit=${JSON.stringify(splitText)} is not two of ${brdfNames.join(', ')} (e.g. labSplit=phong,cook-torrance)`,
+      );
+    else split = [names[0] as BrdfName, names[1] as BrdfName];
+  }
+  let patch: LabParams['patch'] = null;
+  const patchText = query.get('labPatch');
+  if (patchText === '1') patch = { baseColor: [0.5, 0.5, 0.5], roughness: 0.5, metalness: 0 };
+  else if (patchText !== null) {
+    const v = numbers('labPatch', patchText, [5], errors);
+    if (v && v.some((x) => x < 0 || x > 1))
+      errors.push(`lab: ?labPatch=${JSON.stringify(patchText)}: every value must be in [0, 1]`);
+    else if (v) patch = { baseColor: [v[0], v[1], v[2]], roughness: v[3], metalness: v[4] };
+  }
+  let light: LabParams['light'] = null;
+  const lightText = query.get('labLight');
+  if (lightText !== null) {
+    const v = numbers('labLight', lightText, [3, 4], errors);
+    if (v && v.length === 4 && v[3] <= 0)
+      errors.push(`lab: ?labLight=${JSON.stringify(lightText)}: the intensity must be > 0`);
+    else if (v) light = { position: [v[0], v[1], v[2]], intensity: v[3] ?? labLightIntensity };
+  }
+  return errors.length > 0 ? { ok: false, errors } : { ok: true, params: { split, patch, light } };
+}
+
+/** The lab light's intensity unless `labLight` gives one (its irradiance 1 m away). */
+export const labLightIntensity = 40;
