@@ -38,6 +38,13 @@ export const chapterViews: readonly GoldenView[] = [
     height: 360,
     query: { chapter: 'full', camera: 'front', inspector: 'color', ...chapterFrame },
   },
+  {
+    // The material lab (chapter 6): the samples and the car, Phong on the left, Cook–Torrance on the right.
+    name: 'lab-split',
+    width: 320,
+    height: 180,
+    query: { scene: 'lab', labSplit: 'phong,cook-torrance', paused: 1 },
+  },
 ];
 
 /** Book client 4.0: the race from above at t = 1.5 s (tests/e2e/client.test.ts). */

@@ -41,6 +41,8 @@ export class LitPass implements Pass<{ camera: ViewRef }> {
   private readonly lightTexture: DataTexture;
   private readonly tileTexture: DataTexture;
   private tiles: LightTiles | null = null;
+  /** The programs given this frame's lights so far. */
+  private readonly lit = new Set<Program>();
   private readonly polygonOffset: [number, number] = [1, 1];
 
   constructor(context: GLContext) {
@@ -103,6 +105,7 @@ export class LitPass implements Pass<{ camera: ViewRef }> {
           ]
         : [{ brdf: null, scissor: null }];
     const gl = frame.context.gl;
+    this.lit.clear();
     for (const half of halves) {
       if (half.scissor) {
         gl.enable(gl.SCISSOR_TEST);
@@ -145,7 +148,11 @@ export class LitPass implements Pass<{ camera: ViewRef }> {
       },
     });
     program.use();
-    this.setLights(program, camera, lights, tiled);
+    // Uniforms belong to a program: each variant used this frame gets the lights once.
+    if (!this.lit.has(program)) {
+      this.setLights(program, camera, lights, tiled);
+      this.lit.add(program);
+    }
     const bias = batch.item.depthBias ?? 1;
     frame.context.state.applyPipeline({
       depthTest: settings.depthTest,
@@ -171,7 +178,8 @@ export class LitPass implements Pass<{ camera: ViewRef }> {
 
   /** The frame's lights on a program (uniforms are per program: each variant gets them). */
   private setLights(program: Program, camera: CameraMatrices, lights: FrameLights, tiled: boolean): void {
-    // Uploading binds unit 0: each texture is bound to its unit here, after both uploads.
+    // Uploading binds unit 0: each texture is bound to its unit here, after both uploads (both stay
+    // bound for the rest of the pass: nothing else binds a texture).
     this.lightTexture.bind(0);
     program.setInt('uPointLights', 0);
     program.setInt('uPointCount', lights.pointCount);
