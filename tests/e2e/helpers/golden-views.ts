@@ -41,9 +41,9 @@ export const chapterViews: readonly GoldenView[] = [
   {
     // The material lab (chapter 6): the samples and the car, Phong on the left, Cook–Torrance on the right.
     name: 'lab-split',
-    width: 320,
-    height: 180,
-    query: { scene: 'lab', labSplit: 'phong,cook-torrance', paused: 1 },
+    width: 640,
+    height: 480,
+    query: { chapter: '6', scene: 'lab', labSplit: 'phong,cook-torrance', paused: 1 },
   },
 ];
 
