@@ -1,4 +1,4 @@
-import type { Material } from '@nvmc/scene';
+import type { BrdfName, Material } from '@nvmc/scene';
 import type { mat4 } from 'gl-matrix';
 import type { GLContext } from '../gl/context';
 import type { Settings } from '../settings/settings';
@@ -73,6 +73,8 @@ export interface FrameSetup {
   /** Depth of field's focus distance, metres, when something sets it (the photographer locked on the
    * car, book 10.1.2); absent, the `focusDistance` setting. */
   focusDistance?: number;
+  /** The material lab's split screen: the left half lit with the first model, the right with the second. */
+  split?: readonly [BrdfName, BrdfName] | null;
 }
 
 /** What every pass's execute is given: the setup's figures plus the GL context, programs and helpers. */

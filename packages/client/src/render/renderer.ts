@@ -87,6 +87,7 @@ export class Renderer {
       viewNames: input.views.map((v) => v.name),
       lights: input.lights ?? null,
       focusDistance: input.focusDistance,
+      split: input.split ?? null,
     };
     state.resetCounters();
     this.views.begin(input.culler, input.views);
