@@ -7,7 +7,7 @@ import type { CarDrawItems } from './render/car-hierarchy';
 import { nearFarFromBoxes } from './render/culling/near-far';
 import type { CameraMatrices, DrawItem, Pass } from './render/frame';
 import { describeFrame } from './render/frame-description';
-import { framePasses, framePassNames, frameViews, type PassRegistry } from './render/frame-plan';
+import { framePasses, framePassNames, frameViews, type PassRegistry, shadowViews } from './render/frame-plan';
 import { FrameLightBuilder, type FrameLights, headlightsOn } from './render/lighting/frame-lights';
 import type { Renderer } from './render/renderer';
 import { SceneCuller } from './render/scene-culler';
@@ -385,7 +385,10 @@ export class ClientApp implements TestHookSource {
         settings,
         clearColor: this.options.clearColor,
         lights,
-        views: frameViews(settings, cameraName, camera),
+        views: [
+          ...frameViews(settings, cameraName, camera),
+          ...shadowViews(passes, settings, camera, lights, this.culler.sceneBounds),
+        ],
         culler: settings.scene === 'race' ? this.culler : null,
       },
       passes,

@@ -1,6 +1,9 @@
 import type { GLContext } from '../gl/context';
 import type { Settings } from '../settings/settings';
-import type { CameraMatrices, DrawItem, Pass } from './frame';
+import type { Box6, CameraMatrices, DrawItem, Pass } from './frame';
+import type { FrameLights } from './lighting/frame-lights';
+import type { LitPass } from './passes/lit-pass';
+import type { ShadowMapPass } from './shadows/shadow-map-pass';
 import type { ViewDefinition } from './views';
 
 /**
@@ -36,6 +39,10 @@ const passModules = {
   cockpit: async () => {
     const { CockpitPass } = await import('./passes/cockpit-pass');
     return (context: GLContext) => new CockpitPass(context);
+  },
+  shadowMap: async () => {
+    const { ShadowMapPass } = await import('./shadows/shadow-map-pass');
+    return () => new ShadowMapPass();
   },
 } satisfies Record<string, () => Promise<(context: GLContext) => Pass>>;
 
@@ -118,7 +125,12 @@ export function showsCockpit(settings: Settings, cameraName: string): boolean {
  * (§7.7.4), billboards (chapter 9), particles, post-processing (§10.1).
  */
 export function framePasses(passes: PassLookup, settings: Settings, cameraName: string): Pass[] {
-  return framePassNames(settings, cameraName).map(passes);
+  const list = framePassNames(settings, cameraName).map(passes);
+  // The lit pass samples the maps the shadow pass drew (chapter 8): it is handed the pass, or none.
+  const lit = list.find((pass) => pass.name === 'lit') as LitPass | undefined;
+  if (lit)
+    lit.shadows = (list.find((pass) => pass.name === 'shadowMap') as ShadowMapPass | undefined) ?? null;
+  return list;
 }
 
 /** The names of `framePasses`, in order (what the registry must have loaded before the frame draws). */
@@ -127,6 +139,7 @@ export function framePassNames(settings: Settings, cameraName: string): PassName
   const cockpit = showsCockpit(settings, cameraName);
   const list: PassName[] = [];
   if (settings.lighting) {
+    if (settings.shadows !== 'off') list.push('shadowMap');
     list.push('lit', 'toneMap');
     if (cockpit) list.push('cockpitMask');
     if (settings.wireframe) list.push('wireframe');
@@ -171,4 +184,17 @@ export function frameViews(settings: Settings, cameraName: string, camera: Camer
       options: { cockpitMask: showsCockpit(settings, cameraName) },
     },
   ];
+}
+
+/** The light views of the frame's shadow pass (the sun's cascades, chapter 8), or none without it. */
+export function shadowViews(
+  passes: readonly Pass[],
+  settings: Settings,
+  camera: CameraMatrices,
+  lights: FrameLights | null,
+  sceneBox: Box6,
+): ViewDefinition[] {
+  const shadowMap = passes.find((pass) => pass.name === 'shadowMap') as ShadowMapPass | undefined;
+  const sun = lights?.list.directional[0];
+  return shadowMap ? shadowMap.views(settings, camera, sun ? sun.direction : null, sceneBox) : [];
 }

@@ -124,6 +124,23 @@ const chapter6: Omit<Preset, 'title' | 'bookClients' | 'values'> = {
   ],
 };
 
+const chapter8: Omit<Preset, 'title' | 'bookClients' | 'values'> = {
+  sections: [
+    "8.2 Shadow Mapping and 8.2.1.1 Directional Light: the sun's light camera, fitted to what the camera sees",
+    '8.3 Upgrade Your Client: Add Shadows and 8.3.1 Encoding the Depth Value in an RGBA Texture (client 8.0)',
+    '8.4.1 Limited Numerical Precision: Surface Acne (bias, slope bias, 8.4.1.1 front-face culling)',
+    '8.4.2 Limited Shadow Map Resolution: Aliasing and 8.4.2.1 Percentage Closer Filtering (client 8.1)',
+  ],
+  sources: [
+    `${client}/render/shadows/sun-cascades.ts`,
+    `${client}/render/shadows/depth-packing.ts`,
+    `${client}/render/shadows/shadow-map-pass.ts`,
+    `${client}/render/shadows/sun-shadows.ts`,
+    `${client}/render/shaders/shadow-map.frag.glsl`,
+    `${client}/render/shaders/shadow-receive.glsl`,
+  ],
+};
+
 export const presets: Readonly<Record<Chapter, Preset>> = {
   '2': {
     title: 'The first client: a triangle',
@@ -158,6 +175,14 @@ export const presets: Readonly<Record<Chapter, Preset>> = {
       'lighting; the Cook-Torrance client',
     ...chapter6,
     values: { wireframe: false, logPanel: true },
+  },
+  '8': {
+    title: 'Shadows: the sun casts soft shadows from cascaded shadow maps',
+    bookClients:
+      '8.0 shadow mapping with depth in RGBA8 (shadows=map&shadowPacking=rgba8-book&cascades=1); 8.1 PCF ' +
+      '(shadows=pcf&pcfTaps=2); beyond the book: PCSS, Poisson-disc PCF, cascades, depth textures',
+    ...chapter8,
+    values: { wireframe: false, logPanel: true, shadows: 'pcss' },
   },
   full: {
     title: 'Everything built so far',

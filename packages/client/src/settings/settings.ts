@@ -20,7 +20,7 @@ import { cameraNames } from '../cameras/book-cameras';
  */
 
 /** The book's chapters that have a client, in order; 'full' is everything built so far. */
-export const chapters = ['2', '3', '4', '5', '6', 'full'] as const;
+export const chapters = ['2', '3', '4', '5', '6', '8', 'full'] as const;
 export type Chapter = (typeof chapters)[number];
 
 interface SettingCommon {
@@ -302,6 +302,88 @@ export const settingsSpec = {
     help: "Lights and colours taken as display values with the book clients' light colours, no tone mapping and no sRGB encoding, as the book's clients draw.",
     introducedIn: '6',
     default: false,
+  }),
+  // Chapter 8, shadows (issue 14). Off by default, so the full client is unchanged until it is wired in.
+  shadows: choice(['off', 'map', 'pcf', 'pcss'] as const, {
+    label: 'Shadows',
+    help: "The sun's shadow map (8.2 Shadow Mapping, client 8.0): one test per pixel, PCF (8.4.2.1, client 8.1) or PCSS, whose penumbra grows with the blocker's distance (not in the book).",
+    introducedIn: '8',
+    default: 'off',
+  }),
+  shadowPacking: choice(['depth', 'rgba8', 'rgba8-book'] as const, {
+    label: 'Shadow depth',
+    help: "A depth texture compared in hardware (sampler2DShadow), or depth packed into RGBA8 (8.3.1) with base 255, or with the book's base 256 (about 9 bits survive).",
+    introducedIn: '8',
+    default: 'depth',
+  }),
+  shadowMapSize: choice(['256', '512', '1024', '2048', '4096'] as const, {
+    label: 'Shadow map size',
+    help: "Texels per side of each shadow map: aliasing at the map's resolution (8.4.2 Limited Shadow Map Resolution: Aliasing).",
+    introducedIn: '8',
+    default: '1024',
+  }),
+  shadowBias: range({
+    label: 'Shadow bias',
+    help: 'Constant depth bias, in texels of the map (8.4.1 Limited Numerical Precision: Surface Acne); too much detaches shadows (peter-panning).',
+    introducedIn: '8',
+    default: 0.5,
+    min: 0,
+    max: 20,
+    step: 0.05,
+  }),
+  slopeBias: range({
+    label: 'Slope bias',
+    help: 'Bias added per unit of tan θ (θ between normal and sun), in texels: surfaces grazed by the light need more (8.4.1).',
+    introducedIn: '8',
+    default: 1,
+    min: 0,
+    max: 20,
+    step: 0.05,
+  }),
+  normalOffset: range({
+    label: 'Normal offset',
+    help: 'The lookup point moved along the normal by this many texels before projecting it on the map (not in the book).',
+    introducedIn: '8',
+    default: 1,
+    min: 0,
+    max: 10,
+    step: 0.05,
+  }),
+  shadowCullFront: toggle({
+    label: 'Cull front faces',
+    help: 'The map stores back faces (8.4.1.1 Avoid Acne in Closed Objects); surfaces facing away from the sun count as unlit.',
+    introducedIn: '8',
+    default: false,
+  }),
+  pcfTaps: range({
+    label: 'PCF taps',
+    help: "N: PCF tests N×N texels (N=2: the book's four taps) and averages the results (8.4.2.1 Percentage Closer Filtering).",
+    introducedIn: '8',
+    default: 3,
+    min: 1,
+    max: 7,
+    step: 1,
+  }),
+  pcfPattern: choice(['grid', 'poisson'] as const, {
+    label: 'PCF pattern',
+    help: 'PCF taps on the N×N grid, or N² taps of a Poisson disc rotated per pixel (noise instead of banding; not in the book).',
+    introducedIn: '8',
+    default: 'grid',
+  }),
+  cascades: range({
+    label: 'Cascades',
+    help: "The sun's view split along the camera's depth, one map per slice, blended at the seams (cascaded shadow maps, not in the book).",
+    introducedIn: '8',
+    default: 3,
+    min: 1,
+    max: 4,
+    step: 1,
+  }),
+  shadowDebug: choice(['none', 'cascades', 'depthError'] as const, {
+    label: 'Shadow debug',
+    help: "Tint each cascade's pixels, or show the map's depth error (|stored − own light depth|, log scale 0.1 mm–1 m) as a heat map (8.3.1, 8.4.1).",
+    introducedIn: '8',
+    default: 'none',
   }),
   logPanel: toggle({
     label: 'Log panel',

@@ -10,6 +10,7 @@ import { floatsPerPointLight, maxSpotLights } from '../lighting/frame-lights';
 import { binLights, type LightTiles, tileTextureWidth } from '../lighting/light-tiles';
 import litFragmentShader from '../shaders/lit.frag.glsl?raw';
 import litVertexShader from '../shaders/lit.vert.glsl?raw';
+import type { ShadowSource } from '../shadows/shadow-source';
 
 /**
  * The scene's linear radiance before tone mapping (book chapter 6 lights in display space; we light in
@@ -32,12 +33,14 @@ export const lightTileSize = 16;
  * reflection model (`brdf`) and shading frequency (`shading`) of the settings, into the `scene` target,
  * which it creates and clears to the sky.
  */
-export class LitPass implements Pass<{ camera: ViewRef }> {
+export class LitPass implements Pass<{ camera: ViewRef; shadows: unknown }> {
   readonly name = 'lit';
   private readonly lightTexture: DataTexture;
   private readonly tileTexture: DataTexture;
   private tiles: LightTiles | null = null;
   private readonly polygonOffset: [number, number] = [1, 1];
+  /** The sun's shadow maps to sample (chapter 8), handed over by the frame plan; null: no shadows. */
+  shadows: ShadowSource | null = null;
 
   constructor(context: GLContext) {
     this.lightTexture = new DataTexture(context, { format: 'rgba32f', width: tileTextureWidth });
@@ -52,10 +55,11 @@ export class LitPass implements Pass<{ camera: ViewRef }> {
   setup(b: PassBuilder, frame: FrameSetup) {
     const sky = frame.lights?.sky ?? [0, 0, 0];
     b.create('scene', sceneTarget, { color: [sky[0], sky[1], sky[2], 1], depth: 1 });
-    return { camera: b.view('camera') };
+    const shadows = this.shadows?.active ? this.shadows.declareReads(b, frame) : null;
+    return { camera: b.view('camera'), shadows };
   }
 
-  execute(frame: Frame, { camera }: { camera: ViewRef }): void {
+  execute(frame: Frame, { camera, shadows }: { camera: ViewRef; shadows: unknown }): void {
     const lights = frame.lights;
     if (!lights) throw new Error('render: pass "lit" needs the frame\'s lights (FrameInput.lights)');
     const { state } = frame.context;
@@ -63,11 +67,14 @@ export class LitPass implements Pass<{ camera: ViewRef }> {
     const view = camera.view;
     const tiled = settings.lightCulling === 'tiles';
     const gouraud = settings.shading === 'gouraud';
+    // Shadows are looked up per pixel: Gouraud's lighting per vertex goes without.
+    const shadowing = shadows !== null && !gouraud ? this.shadows : null;
     const program = frame.programs.get({
       name: 'lit',
       vertex: litVertexShader,
-      fragment: litFragmentShader,
+      fragment: shadowing ? litFragmentShader + shadowing.receiverShader : litFragmentShader,
       defines: {
+        ...shadowing?.defines(frame),
         INSTANCED: settings.instancing,
         BRDF: brdfDefine[settings.brdf],
         FLAT: settings.shading === 'flat',
@@ -118,6 +125,7 @@ export class LitPass implements Pass<{ camera: ViewRef }> {
     program.setInt('uSpotCount', lights.spots.count);
     program.setMat4('uViewMatrix', view.camera.view as Float32Array);
     program.setMat4('uProjectionMatrix', view.camera.projection as Float32Array);
+    shadowing?.bind(program, frame, shadows);
 
     // The lamps' heads glow brighter at night, when nothing outshines them.
     const glow = settings.displaySpace ? 1 : 1 + 7 * lights.night;
@@ -140,5 +148,6 @@ export class LitPass implements Pass<{ camera: ViewRef }> {
       program.setVec3('uEmission', [m.emission[0] * glow, m.emission[1] * glow, m.emission[2] * glow]);
       drawBatch(program, batch, 'triangles', settings.instancing);
     }
+    shadowing?.release(frame, shadows);
   }
 }

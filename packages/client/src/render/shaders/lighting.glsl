@@ -19,6 +19,11 @@ uniform vec4 uSpotPosition[MAX_SPOTS];
 uniform vec4 uSpotAxis[MAX_SPOTS];
 uniform vec4 uSpotColor[MAX_SPOTS];
 uniform int uSpotCount;
+#if defined(SHADOWS) && !defined(VERTEX_LIGHTING)
+// The sun's shadow (chapter 8; shadow-receive.glsl, appended to the fragment shader).
+float sunVisibility(vec3 P, vec3 N);
+vec3 shadowDebug(vec3 P, vec3 N, vec3 radiance);
+#endif
 
 vec4 texelAt(highp sampler2D data, int i) {
   return texelFetch(data, ivec2(i % 1024, i / 1024), 0);
@@ -69,8 +74,13 @@ vec3 spotLight(int i, vec3 P, vec3 N, vec3 V, Surface s) {
 // light that may reach it, every spotlight. `pixel` is gl_FragCoord.xy (the tile it falls in).
 vec3 reflectedRadiance(vec3 P, vec3 N, vec3 V, Surface s, vec2 pixel) {
   vec3 sum = uAmbient * (diffuseColor(s) + 0.5 * specularColor(s)) / PI;
-  for (int i = 0; i < uDirectionalCount; i++)
-    sum += uDirectionalIrradiance[i] * reflectedTimesCosine(N, V, uDirectionalDirection[i], s);
+  for (int i = 0; i < uDirectionalCount; i++) {
+    vec3 e = uDirectionalIrradiance[i] * reflectedTimesCosine(N, V, uDirectionalDirection[i], s);
+#if defined(SHADOWS) && !defined(VERTEX_LIGHTING)
+    if (i == 0) e *= sunVisibility(P, N);
+#endif
+    sum += e;
+  }
 #if defined(TILED) && !defined(VERTEX_LIGHTING)
   ivec2 tile = ivec2(pixel) / uTileSize;
   int start = int(texelAt(uLightTiles, tile.y * uTileColumns + tile.x).r);

@@ -34,6 +34,9 @@ void main() {
 #endif
   Surface s = Surface(uBaseColor, uRoughness, uMetalness, uSpecular);
   vec3 radiance = reflectedRadiance(vViewPosition, N, V, s, gl_FragCoord.xy);
+#ifdef SHADOW_DEBUG
+  radiance = shadowDebug(vViewPosition, N, radiance);
+#endif
 #endif
   oColor = vec4(radiance + uEmission, 1.0);
 }

@@ -1,0 +1,231 @@
+import { mat4 } from 'gl-matrix';
+import type { Program } from '../../gl/program';
+import type { Settings } from '../../settings/settings';
+import { drawBatch, sceneProgram } from '../draw-batch';
+import type { Box6, CameraMatrices, DrawItem, Frame, FrameSetup, Pass, PassBuilder } from '../frame';
+import type { TargetRef, ViewRef } from '../frame-graph';
+import type { TargetDescription } from '../frame-resources';
+import shadowMapFragment from '../shaders/shadow-map.frag.glsl?raw';
+import shadowReceiveShader from '../shaders/shadow-receive.glsl?raw';
+import type { ViewDefinition } from '../views';
+import type { ShadowSource } from './shadow-source';
+import { type SunCascade, sunCascades } from './sun-cascades';
+
+/** Farthest the sun's shadows reach from the camera, metres: beyond it the maps' texels are too coarse. */
+export const sunShadowDistance = 240;
+
+/** Texture units of the maps in the lit pass (0 and 1 hold its light lists). */
+const firstShadowUnit = 2;
+
+/** Fraction of each slice, at its far end, blended into the next cascade. */
+const blendFraction = 0.15;
+
+/** The target of cascade i's map, as `state().render.targets` and the inspector name it. */
+export function sunShadowTargetName(cascade: number): string {
+  return `shadow.sun${cascade}`;
+}
+
+/** The view of cascade i's light camera, as `state().render.views` names it. */
+export function sunShadowViewName(cascade: number): string {
+  return `sun${cascade}`;
+}
+
+/** One cascade's map: depth packed into RGBA8 (8.3.1, read nearest: filtering packed bytes mixes digits)
+ * with a depth buffer for the test, or a depth texture alone. */
+export function shadowMapTarget(
+  settings: Pick<Settings, 'shadowPacking' | 'shadowMapSize'>,
+): TargetDescription {
+  const size = Number(settings.shadowMapSize);
+  return settings.shadowPacking === 'depth'
+    ? { size: [size, size], depth: 'depth24', filter: 'nearest' }
+    : { size: [size, size], colors: ['rgba8'], depth: 'depth24', filter: 'nearest' };
+}
+
+interface ShadowMapResources {
+  maps: TargetRef[];
+  views: ViewRef[];
+}
+
+interface ShadowReads {
+  maps: TargetRef[];
+}
+
+/**
+ * The sun's shadow maps (8.2 Shadow Mapping, 8.3 Upgrade Your Client: Add Shadows, client 8.0): one map
+ * per cascade, each the scene drawn from the sun's light camera fitted to a slice of the camera's view
+ * (`sun-cascades.ts`), culled per light view by the frame graph; and the lit pass's receiving half
+ * (`ShadowSource`): the maps bound, their matrices and biases set.
+ */
+export class ShadowMapPass implements Pass<ShadowMapResources>, ShadowSource {
+  readonly name = 'shadowMap';
+  readonly receiverShader = shadowReceiveShader;
+  private cascades: SunCascade[] = [];
+  private cameraView: mat4 = mat4.create();
+  private readonly inverseView = mat4.create();
+  private readonly matrices = new Float32Array(64);
+  private readonly cascadeFigures = new Float32Array(16);
+
+  get active(): boolean {
+    return this.cascades.length > 0;
+  }
+
+  /** The cascades of the last frame (their light cameras and slices). */
+  get lastCascades(): readonly SunCascade[] {
+    return this.cascades;
+  }
+
+  /**
+   * The light views of this frame, one per cascade: called before the frame with the camera and the
+   * direction towards the sun (null at night without a moon: no maps).
+   */
+  views(
+    settings: Settings,
+    camera: CameraMatrices,
+    towardsSun: readonly [number, number, number] | null,
+    sceneBox: Box6,
+  ): ViewDefinition[] {
+    if (!towardsSun) {
+      this.cascades = [];
+      return [];
+    }
+    this.cascades = sunCascades(
+      camera,
+      towardsSun,
+      sceneBox,
+      settings.cascades,
+      Number(settings.shadowMapSize),
+      sunShadowDistance,
+    );
+    this.cameraView = mat4.clone(camera.view as mat4);
+    // Every item casts, the player's own car too (its shadow shows in the driver's view); trees and lamps
+    // only when they are drawn.
+    const include = settings.treesAndLamps ? undefined : (item: DrawItem) => item.group !== 'treesAndLamps';
+    return this.cascades.map((cascade, i) => ({
+      name: sunShadowViewName(i),
+      camera: cascade.camera,
+      frustumCulling: settings.frustumCulling,
+      instancing: settings.instancing,
+      include,
+    }));
+  }
+
+  setup(b: PassBuilder, frame: FrameSetup): ShadowMapResources {
+    const description = shadowMapTarget(frame.settings);
+    const clear = description.colors ? { color: [1, 1, 1, 1], depth: 1 } : { depth: 1 };
+    const maps: TargetRef[] = [];
+    const views: ViewRef[] = [];
+    this.cascades.forEach((_, i) => {
+      maps.push(b.create(sunShadowTargetName(i), description, clear));
+      views.push(b.view(sunShadowViewName(i)));
+    });
+    return { maps, views };
+  }
+
+  execute(frame: Frame, { maps, views }: ShadowMapResources): void {
+    const { settings } = frame;
+    const { state } = frame.context;
+    const packing = settings.shadowPacking;
+    const program = frame.programs.get(
+      sceneProgram('shadowMap', shadowMapFragment, settings.instancing, {
+        PACKED: packing !== 'depth',
+        PACK_BASE: packing === 'rgba8-book' ? 256 : 255,
+      }),
+    );
+    program.use();
+    maps.forEach((map, i) => {
+      map.target.bind();
+      program.setMat4('uViewProjectionMatrix', views[i].view.camera.viewProjection as Float32Array);
+      for (const batch of views[i].view.batches) {
+        if (batch.count === 0) continue;
+        state.applyPipeline({
+          depthTest: true,
+          depthWrite: true,
+          depthFunc: 'less',
+          // Front faces culled: the map keeps the back faces (8.4.1.1 Avoid Acne in Closed Objects).
+          cullFace: settings.shadowCullFront ? 'front' : settings.backFaceCulling ? 'back' : 'none',
+          polygonOffset: null,
+          stencil: null,
+        });
+        drawBatch(program, batch, 'triangles', settings.instancing);
+      }
+    });
+  }
+
+  // THE RECEIVING HALF (ShadowSource), for the lit pass.
+
+  declareReads(b: PassBuilder, frame: FrameSetup): ShadowReads {
+    const attachment = frame.settings.shadowPacking === 'depth' ? 'depth' : 'color';
+    return { maps: this.cascades.map((_, i) => b.read(`${sunShadowTargetName(i)}.${attachment}`)) };
+  }
+
+  defines({ settings }: FrameSetup): Record<string, boolean | number> {
+    const filter = { off: 0, map: 0, pcf: 1, pcss: 2 }[settings.shadows];
+    const debug = { none: 0, cascades: 1, depthError: 2 }[settings.shadowDebug];
+    return {
+      SHADOWS: true,
+      CASCADES: this.cascades.length,
+      SHADOW_PACKED: settings.shadowPacking !== 'depth',
+      PACK_BASE: settings.shadowPacking === 'rgba8-book' ? 256 : 255,
+      SHADOW_COMPARE: usesHardwareCompare(settings),
+      SHADOW_FILTER: filter,
+      PCF_TAPS: settings.pcfTaps,
+      POISSON: settings.pcfPattern === 'poisson',
+      CULL_FRONT: settings.shadowCullFront,
+      SHADOW_DEBUG: debug === 0 ? false : debug,
+    };
+  }
+
+  bind(program: Program, frame: Frame, reads: unknown): void {
+    const { maps } = reads as ShadowReads;
+    const { gl } = frame.context;
+    const { settings } = frame;
+    const compare = usesHardwareCompare(settings);
+    // View space → world → the cascade's light clip space → [0, 1]³ (the book's shadowPos = ·0.5 + 0.5).
+    mat4.invert(this.inverseView, this.cameraView);
+    const toUnit = mat4.fromValues(0.5, 0, 0, 0, 0, 0.5, 0, 0, 0, 0, 0.5, 0, 0.5, 0.5, 0.5, 1);
+    const m = mat4.create();
+    this.cascades.forEach((cascade, i) => {
+      mat4.multiply(m, cascade.camera.viewProjection as mat4, this.inverseView);
+      mat4.multiply(m, toUnit, m);
+      this.matrices.set(m, i * 16);
+      const blendStart = cascade.sliceFar - blendFraction * (cascade.sliceFar - cascade.sliceNear);
+      this.cascadeFigures.set([cascade.sliceFar, cascade.texelWorld, cascade.depthRange, blendStart], i * 4);
+      const map = maps[i].target;
+      const texture = settings.shadowPacking === 'depth' ? map.depth! : map.colors[0];
+      texture.bind(firstShadowUnit + i);
+      if (compare) {
+        // sampler2DShadow: the hardware compares (and, linear, filters the four nearest results).
+        const linear = settings.shadows !== 'map';
+        gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_COMPARE_MODE, gl.COMPARE_REF_TO_TEXTURE);
+        gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_COMPARE_FUNC, gl.LEQUAL);
+        gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, linear ? gl.LINEAR : gl.NEAREST);
+        gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, linear ? gl.LINEAR : gl.NEAREST);
+      }
+      program.setInt(`uShadowMap${i}`, firstShadowUnit + i);
+    });
+    const count = this.cascades.length;
+    program.setMat4Array('uShadowMatrix', this.matrices.subarray(0, count * 16));
+    program.setFloatArray('uCascade', this.cascadeFigures.subarray(0, count * 4), 4);
+    program.setVec3('uShadowBias', [settings.shadowBias, settings.slopeBias, settings.normalOffset]);
+    program.setFloat('uShadowTexel', 1 / Number(settings.shadowMapSize));
+  }
+
+  release(frame: Frame, reads: unknown): void {
+    if (!usesHardwareCompare(frame.settings)) return;
+    const { gl } = frame.context;
+    (reads as ShadowReads).maps.forEach((map, i) => {
+      map.target.depth!.bind(firstShadowUnit + i);
+      gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_COMPARE_MODE, gl.NONE);
+      gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.NEAREST);
+      gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, gl.NEAREST);
+    });
+  }
+}
+
+/** A depth texture is compared in hardware unless the shader must read raw depths (PCSS's blocker search,
+ * the depth-error view). */
+function usesHardwareCompare(settings: Settings): boolean {
+  return (
+    settings.shadowPacking === 'depth' && settings.shadows !== 'pcss' && settings.shadowDebug !== 'depthError'
+  );
+}
