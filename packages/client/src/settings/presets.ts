@@ -135,7 +135,7 @@ const chapter8: Omit<Preset, 'title' | 'bookClients' | 'values'> = {
     `${client}/render/shadows/sun-cascades.ts`,
     `${client}/render/shadows/depth-packing.ts`,
     `${client}/render/shadows/shadow-map-pass.ts`,
-    `${client}/render/shadows/sun-shadows.ts`,
+    `${client}/render/shadows/shadow-source.ts`,
     `${client}/render/shaders/shadow-map.frag.glsl`,
     `${client}/render/shaders/shadow-receive.glsl`,
   ],

@@ -45,26 +45,48 @@ export function cascadeSplits(near: number, far: number, count: number, lambda =
   return splits;
 }
 
-/** The eight world-space corners of the camera's view between distances a and b (near quad first). */
-export function sliceCorners(camera: CameraMatrices, a: number, b: number): vec3[] {
-  const { near, far } = projectionNearFar(camera.projection);
-  const inverse = mat4.invert(mat4.create(), camera.viewProjection as mat4);
-  if (!inverse) throw new Error("shadows: the camera's view-projection matrix is not invertible");
+/**
+ * The eight corners of the camera's view between distances a and b along its view direction, in view
+ * space (near quad first), from the projection's own terms: at distance d a perspective camera sees
+ * x = d (x_ndc + P₈) / P₀, y = d (y_ndc + P₉) / P₅; an orthographic one x = (x_ndc − P₁₂) / P₀.
+ */
+export function sliceCornersInView(projection: ArrayLike<number>, a: number, b: number): vec3[] {
+  const perspective = projection[11] === -1 && projection[15] === 0;
   const corners: vec3[] = [];
-  for (const t of [(a - near) / (far - near), (b - near) / (far - near)])
+  for (const d of [a, b])
     for (const [x, y] of [
       [-1, -1],
       [1, -1],
       [1, 1],
       [-1, 1],
-    ]) {
-      // The frustum's edge from its near corner to its far corner, at the slice's depth (a straight line
-      // in world space for a perspective camera too: it runs along the ray through that corner).
-      const n = vec3.transformMat4(vec3.create(), [x, y, -1], inverse);
-      const f = vec3.transformMat4(vec3.create(), [x, y, 1], inverse);
-      corners.push(vec3.lerp(vec3.create(), n, f, t));
-    }
+    ])
+      corners.push(
+        perspective
+          ? vec3.fromValues(
+              (d * (x + projection[8])) / projection[0],
+              (d * (y + projection[9])) / projection[5],
+              -d,
+            )
+          : vec3.fromValues((x - projection[12]) / projection[0], (y - projection[13]) / projection[5], -d),
+      );
   return corners;
+}
+
+/** The same corners in world space. */
+export function sliceCorners(camera: CameraMatrices, a: number, b: number): vec3[] {
+  const inverseView = mat4.invert(mat4.create(), camera.view as mat4);
+  if (!inverseView) throw new Error("shadows: the camera's view matrix is not invertible");
+  return sliceCornersInView(camera.projection, a, b).map((c) => vec3.transformMat4(c, c, inverseView));
+}
+
+/** The centre and radius of a sphere round points (their mean, the farthest from it). */
+function boundingSphere(points: readonly vec3[]): { centre: vec3; radius: number } {
+  const centre = vec3.create();
+  for (const p of points) vec3.add(centre, centre, p);
+  vec3.scale(centre, centre, 1 / points.length);
+  let radius = 0;
+  for (const p of points) radius = Math.max(radius, vec3.distance(p, centre));
+  return { centre, radius };
 }
 
 function boxCorners(box: Box6): vec3[] {
@@ -88,14 +110,14 @@ export function fitSunCascade(
   sceneBox: Box6,
   mapSize: number,
 ): SunCascade {
-  const corners = sliceCorners(camera, sliceNear, sliceFar);
-  const centre = vec3.create();
-  for (const c of corners) vec3.add(centre, centre, c);
-  vec3.scale(centre, centre, 1 / corners.length);
-  let radius = 0;
-  for (const c of corners) radius = Math.max(radius, vec3.distance(c, centre));
-  // Rounded up to 1/16 m so the size, hence the texel, is the same from frame to frame.
-  radius = Math.ceil(radius * 16) / 16;
+  // The sphere is found in view space, where the slice's corners depend on the projection alone: its
+  // radius is the same however the camera turns.
+  const inView = boundingSphere(sliceCornersInView(camera.projection, sliceNear, sliceFar));
+  const inverseView = mat4.invert(mat4.create(), camera.view as mat4);
+  if (!inverseView) throw new Error("shadows: the camera's view matrix is not invertible");
+  const centre = vec3.transformMat4(vec3.create(), inView.centre, inverseView);
+  // Rounded up to 1/16 m so the size, hence the texel, stays put from frame to frame.
+  const radius = Math.ceil(inView.radius * 16) / 16;
   const l = vec3.normalize(vec3.create(), towardsSun as vec3);
   const up: vec3 = Math.abs(l[1]) > 0.99 ? [0, 0, 1] : [0, 1, 0];
   // The light's view: a rotation only, looking along −towardsSun (its z axis points at the sun).
