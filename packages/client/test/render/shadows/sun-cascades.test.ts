@@ -54,9 +54,9 @@ describe("the sun's light cameras fitted to the camera's frustum slices (8.2.1.1
               }
             }
             // A caster on the scene's box between the sun and the slice is not clipped by the near plane.
-            const centre = sliceCorners(camera, cascade.sliceNear, cascade.sliceFar)
-              .reduce((s, p) => vec3.add(s, s, p), vec3.create())
-              .map((v) => v / 8) as vec3;
+            const centre = vec3.create();
+            for (const p of sliceCorners(camera, cascade.sliceNear, cascade.sliceFar))
+              vec3.scaleAndAdd(centre, centre, p, 1 / 8);
             const up = (scene[4] - centre[1]) / sun[1];
             const caster = vec3.scaleAndAdd(vec3.create(), centre, sun, Math.min(up, 50));
             expect(clip(cascade.camera, caster)[2]).toBeGreaterThanOrEqual(-1);

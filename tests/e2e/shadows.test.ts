@@ -1,0 +1,233 @@
+import { vec4 } from 'gl-matrix';
+import type { Page } from 'playwright-core';
+import { beforeAll, describe, expect, it } from 'vitest';
+import type { ClientState } from '../../packages/client/src/test-hook';
+import { clientState } from './helpers/browser';
+import { useBrowser } from './helpers/browser-session';
+
+// Chapter 8's sun shadows, read back from the lit scene's half-float target: each frame is drawn with
+// shadows and compared, pixel by pixel, with the same frame drawn with shadows off (the ratio is 1 where
+// the sun reaches, the ambient's share where it does not). One race start, the chase camera behind the
+// player's car, no bots, a small canvas; the preset's three cascades of 1024².
+
+const browser = useBrowser({ timeoutMs: 60_000 });
+const size = { width: 320, height: 180 };
+// 15 h: the sun high in the south-west, the car's shadow on the ground to its right, where the chase
+// camera sees it (at 12 h the sun stands behind the car and its shadow falls under and ahead of it).
+const base = {
+  chapter: 8,
+  t: 5,
+  paused: 1,
+  bots: 0,
+  timeOfDay: 16,
+  logPanel: 0,
+  hud: 0,
+};
+
+type V3 = [number, number, number];
+type Pixel = { x: number; y: number };
+
+/** The canvas pixel a world point lands on (y down from the top). */
+function pixelOf(state: ClientState, p: readonly number[]): { x: number; y: number } {
+  const clip = vec4.transformMat4(vec4.create(), [p[0], p[1], p[2], 1], state.camera.viewProjection);
+  return {
+    x: Math.floor(((clip[0] / clip[3] + 1) / 2) * state.canvas.width),
+    y: Math.floor(((1 - clip[1] / clip[3]) / 2) * state.canvas.height),
+  };
+}
+
+/** Each pixel of the scene target: linear radiance before tone mapping. */
+async function radiances(page: Page, pixels: readonly { x: number; y: number }[]): Promise<V3[]> {
+  return page.evaluate(
+    (list) =>
+      list.map(({ x, y }) => {
+        const [r, g, b] = window.nvmc!.readScenePixel(x, y);
+        return [r, g, b] as V3;
+      }),
+    pixels as { x: number; y: number }[],
+  );
+}
+
+const luminance = ([r, g, b]: V3) => 0.2126 * r + 0.7152 * g + 0.0722 * b;
+
+/** Luminance of each pixel of the scene target. */
+async function luminances(page: Page, pixels: readonly { x: number; y: number }[]): Promise<number[]> {
+  return (await radiances(page, pixels)).map(luminance);
+}
+
+/** Grey ground (asphalt, concrete) rather than the car's paint or the red and white curbs. */
+const grey = ([r, g, b]: V3) => (Math.max(r, g, b) - Math.min(r, g, b)) / Math.max(r, g, b, 1e-6) < 0.5;
+
+async function open(query: Record<string, string | number>): Promise<{ page: Page; state: ClientState }> {
+  const { page } = await browser.open({ ...size, query: { ...base, ...query } });
+  return { page, state: await clientState(page) };
+}
+
+/** Ground points round the car at `radius` m, every 10°, with the horizontal unit vector out to each. */
+function ring(state: ClientState, radius: number) {
+  const [cx, , cz] = state.car.position;
+  const points: { world: V3; out: [number, number] }[] = [];
+  for (let a = 0; a < 360; a += 10) {
+    const out: [number, number] = [Math.cos((a * Math.PI) / 180), Math.sin((a * Math.PI) / 180)];
+    points.push({ world: [cx + radius * out[0], 0, cz + radius * out[1]], out });
+  }
+  return points;
+}
+
+/** The screen rectangle the car's box (generously sized) covers: pixels there may show the car itself. */
+function carRect(state: ClientState) {
+  const [cx, , cz] = state.car.position;
+  const [fx, , fz] = state.car.forward;
+  const xs: number[] = [];
+  const ys: number[] = [];
+  for (const along of [-2.4, 2.4])
+    for (const across of [-1.1, 1.1])
+      for (const y of [0, 1.4]) {
+        const p = pixelOf(state, [cx + fx * along - fz * across, y, cz + fz * along + fx * across]);
+        xs.push(p.x);
+        ys.push(p.y);
+      }
+  return {
+    x0: Math.min(...xs) - 1,
+    x1: Math.max(...xs) + 1,
+    y0: Math.min(...ys) - 1,
+    y1: Math.max(...ys) + 1,
+  };
+}
+
+/** A patch of ground on the sun's side of the car, 4–6.5 m from it: nothing stands between it and the sun. */
+function sunnyPatch(state: ClientState): { x: number; y: number }[] {
+  const sun = state.render.lights.directional[0];
+  const towards = [sun.direction[0], sun.direction[2]];
+  const l = Math.hypot(towards[0], towards[1]);
+  const [cx, , cz] = state.car.position;
+  const patch: { x: number; y: number }[] = [];
+  const seen = new Set<string>();
+  for (let d = 4; d <= 6.5; d += 0.2)
+    for (let s = -1; s <= 1; s += 0.2) {
+      const p = pixelOf(state, [
+        cx + (towards[0] / l) * d - (towards[1] / l) * s,
+        0,
+        cz + (towards[1] / l) * d + (towards[0] / l) * s,
+      ]);
+      const key = `${p.x},${p.y}`;
+      if (!seen.has(key) && p.x >= 0 && p.y >= 0 && p.x < state.canvas.width && p.y < state.canvas.height) {
+        seen.add(key);
+        patch.push(p);
+      }
+    }
+  return patch;
+}
+
+/** Pixels round the car shadow's edge: rings of ground round the car, five pixels wide. */
+function shadowBand(state: ClientState): { x: number; y: number }[] {
+  const rect = carRect(state);
+  const band: { x: number; y: number }[] = [];
+  for (const s of ring(state, 2.2).concat(ring(state, 2.8), ring(state, 3.4), ring(state, 4)))
+    for (let k = -2; k <= 2; k++) {
+      const p = pixelOf(state, s.world);
+      const q = { x: p.x + k, y: p.y };
+      if (q.x < 0 || q.y < 0 || q.x >= state.canvas.width || q.y >= state.canvas.height) continue;
+      if (q.x >= rect.x0 && q.x <= rect.x1 && q.y >= rect.y0 && q.y <= rect.y1) continue;
+      band.push(q);
+    }
+  return band;
+}
+
+describe("chapter 8: the sun's shadow map", () => {
+  // The frame without shadows: what every comparison divides by (its page is closed after the first test).
+  let off: { page: Page; state: ClientState };
+  let reference: { patch: Pixel[]; patchLit: number[]; band: Pixel[]; bandLit: number[] };
+  beforeAll(async () => {
+    off = await open({ shadows: 'off' });
+    const patch = sunnyPatch(off.state);
+    const band = shadowBand(off.state);
+    reference = {
+      patch,
+      patchLit: await luminances(off.page, patch),
+      band,
+      bandLit: await luminances(off.page, band),
+    };
+  });
+
+  it('a car on open ground in the afternoon darkens the ground on its far side from the sun, and nowhere else', async () => {
+    const on = await open({ shadows: 'map' });
+    const state = on.state;
+    expect(state.render.targets.map((t) => t.name)).toContain('shadow.sun0');
+    expect(state.render.views.map((v) => v.name)).toContain('sun0');
+    const sun = state.render.lights.directional[0];
+    expect(sun.name).toBe('sun');
+    const away = [-sun.direction[0], -sun.direction[2]];
+    const awayLength = Math.hypot(away[0], away[1]);
+    const rect = carRect(state);
+    const samples = [...ring(state, 2), ...ring(state, 2.3), ...ring(state, 2.6)]
+      .map((s) => ({ ...s, pixel: pixelOf(state, s.world) }))
+      .filter(
+        ({ pixel: p }) =>
+          p.x >= 0 &&
+          p.y >= 0 &&
+          p.x < state.canvas.width &&
+          p.y < state.canvas.height &&
+          !(p.x >= rect.x0 && p.x <= rect.x1 && p.y >= rect.y0 && p.y <= rect.y1),
+      );
+    const litColours = await radiances(
+      off.page,
+      samples.map((s) => s.pixel),
+    );
+    const lit = litColours.map(luminance);
+    const shadowed = await luminances(
+      on.page,
+      samples.map((s) => s.pixel),
+    );
+    let darkFarSide = 0;
+    let greySamples = 0;
+    samples.forEach((s, i) => {
+      const ratio = shadowed[i] / lit[i];
+      const side = (s.out[0] * away[0] + s.out[1] * away[1]) / awayLength;
+      if (!grey(litColours[i])) return;
+      greySamples++;
+      const where = `ground ${s.world.map((v) => v.toFixed(1)).join(' ')} (pixel ${s.pixel.x} ${s.pixel.y}, side ${side.toFixed(2)})`;
+      if (ratio < 0.8) {
+        expect(side, `${where} is in shadow: it should be on the far side from the sun`).toBeGreaterThan(0.3);
+        darkFarSide++;
+      }
+      // On the sun's side the ground is exactly as lit as without shadows.
+      if (side < 0) expect(ratio, where).toBeGreaterThan(0.99);
+    });
+    expect(greySamples).toBeGreaterThan(12);
+    expect(darkFarSide, 'ground samples in the car shadow').toBeGreaterThanOrEqual(2);
+  });
+
+  it('no acne on flat sunlit ground with the default bias; with no bias at all, acne', async () => {
+    const { patch, patchLit: lit } = reference;
+    expect(patch.length).toBeGreaterThan(40);
+    const ratios = async (query: Record<string, string | number>) => {
+      const { page } = await open({ shadows: 'map', ...query });
+      return (await luminances(page, patch)).map((v, i) => v / lit[i]);
+    };
+    const biased = await ratios({});
+    const mean = biased.reduce((a, b) => a + b, 0) / biased.length;
+    const variance = biased.reduce((a, b) => a + (b - mean) ** 2, 0) / biased.length;
+    expect(Math.min(...biased), 'darkest pixel of the lit patch, default bias').toBeGreaterThan(0.99);
+    expect(variance).toBeLessThan(1e-5);
+    const unbiased = await ratios({ shadowBias: 0, slopeBias: 0, normalOffset: 0 });
+    const acne = unbiased.filter((r) => r < 0.8).length;
+    expect(acne, 'pixels of the patch shadowing themselves without bias').toBeGreaterThan(patch.length / 10);
+  });
+
+  it("PCF widens the penumbra: more pixels between the car shadow's umbra and full light", async () => {
+    const { band, bandLit: lit } = reference;
+    const penumbra = async (query: Record<string, string | number>) => {
+      const { page } = await open(query);
+      const ratios = (await luminances(page, band)).map((v, i) => v / lit[i]);
+      const umbra = Math.min(...ratios);
+      return { umbra, count: ratios.filter((r) => r > umbra + 0.08 && r < 0.92).length };
+    };
+    const hard = await penumbra({ shadows: 'map' });
+    const soft = await penumbra({ shadows: 'pcf', pcfTaps: 7 });
+    expect(hard.umbra).toBeLessThan(0.8);
+    expect(soft.count, `penumbra pixels: PCF 7×7 ${soft.count}, one test ${hard.count}`).toBeGreaterThan(
+      hard.count + 5,
+    );
+  });
+});
