@@ -52,7 +52,7 @@ export function readLabParams(query: URLSearchParams): LabParamsResult {
   if (patchText === '1') patch = { baseColor: [0.5, 0.5, 0.5], roughness: 0.5, metalness: 0 };
   else if (patchText !== null) {
     const v = numbers('labPatch', patchText, [5], errors);
-    if (v && v.some((x) => x < 0 || x > 1))
+    if (v?.some((x) => x < 0 || x > 1))
       errors.push(`lab: ?labPatch=${JSON.stringify(patchText)}: every value must be in [0, 1]`);
     else if (v) patch = { baseColor: [v[0], v[1], v[2]], roughness: v[3], metalness: v[4] };
   }

@@ -12,11 +12,15 @@ describe('the photo mode camera', () => {
     const view = mat4.lookAt(mat4.create(), eye, target, [0, 1, 0]);
     const projection = mat4.perspective(mat4.create(), 0.9, 16 / 9, 0.1, 500);
     const pose = photoPose(view, projection);
-    pose.eye.forEach((v, i) => expect(v).toBeCloseTo(eye[i], 4));
+    pose.eye.forEach((v, i) => {
+      expect(v).toBeCloseTo(eye[i], 4);
+    });
     const look = target.map((t, i) => t - eye[i]);
     const length = Math.hypot(...look);
     const got = pose.target.map((t, i) => t - pose.eye[i]);
-    got.forEach((v, i) => expect(v).toBeCloseTo(look[i] / length, 5));
+    got.forEach((v, i) => {
+      expect(v).toBeCloseTo(look[i] / length, 5);
+    });
     // Up is perpendicular to the direction looked in and leans towards +y.
     expect(pose.up[0] * got[0] + pose.up[1] * got[1] + pose.up[2] * got[2]).toBeCloseTo(0, 6);
     expect(pose.up[1]).toBeGreaterThan(0.9);

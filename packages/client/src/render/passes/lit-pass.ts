@@ -14,6 +14,7 @@ import { type FrameLights, floatsPerPointLight, maxSpotLights } from '../lightin
 import { binLights, type LightTiles, tileTextureWidth } from '../lighting/light-tiles';
 import litFragmentShader from '../shaders/lit.frag.glsl?raw';
 import litVertexShader from '../shaders/lit.vert.glsl?raw';
+import type { ShadowSource } from '../shadows/shadow-source';
 
 /**
  * The scene's linear radiance before tone mapping (book chapter 6 lights in display space; we light in
@@ -36,7 +37,7 @@ export const lightTileSize = 16;
  * reflection model (`brdf`) and shading frequency (`shading`) of the settings, into the `scene` target,
  * which it creates and clears to the sky.
  */
-export class LitPass implements Pass<{ camera: ViewRef }> {
+export class LitPass implements Pass<{ camera: ViewRef; shadows: unknown }> {
   readonly name = 'lit';
   private readonly lightTexture: DataTexture;
   private readonly tileTexture: DataTexture;
@@ -44,6 +45,10 @@ export class LitPass implements Pass<{ camera: ViewRef }> {
   /** The programs given this frame's lights so far. */
   private readonly lit = new Set<Program>();
   private readonly polygonOffset: [number, number] = [1, 1];
+  /** The sun's shadow maps to sample (chapter 8), handed over by the frame plan; null: no shadows. */
+  shadows: ShadowSource | null = null;
+  /** This frame's shadow maps as the pass reads them, while it draws (null: drawn without shadows). */
+  private shadowing: { source: ShadowSource; reads: unknown } | null = null;
 
   constructor(context: GLContext) {
     this.lightTexture = new DataTexture(context, { format: 'rgba32f', width: tileTextureWidth });
@@ -58,15 +63,21 @@ export class LitPass implements Pass<{ camera: ViewRef }> {
   setup(b: PassBuilder, frame: FrameSetup) {
     const sky = frame.lights?.sky ?? [0, 0, 0];
     b.create('scene', sceneTarget, { color: [sky[0], sky[1], sky[2], 1], depth: 1 });
-    return { camera: b.view('camera') };
+    const shadows = this.shadows?.active ? this.shadows.declareReads(b, frame) : null;
+    return { camera: b.view('camera'), shadows };
   }
 
-  execute(frame: Frame, { camera }: { camera: ViewRef }): void {
+  execute(frame: Frame, { camera, shadows }: { camera: ViewRef; shadows: unknown }): void {
     const lights = frame.lights;
     if (!lights) throw new Error('render: pass "lit" needs the frame\'s lights (FrameInput.lights)');
     const { settings } = frame;
     const view = camera.view;
     const tiled = settings.lightCulling === 'tiles' && settings.shading !== 'gouraud';
+    // Shadows are looked up per pixel: Gouraud's lighting per vertex goes without.
+    this.shadowing =
+      shadows !== null && this.shadows && settings.shading !== 'gouraud'
+        ? { source: this.shadows, reads: shadows }
+        : null;
     if (tiled) {
       this.tiles = binLights(
         lights.spheres,
@@ -115,6 +126,8 @@ export class LitPass implements Pass<{ camera: ViewRef }> {
       for (const batch of blended) this.drawBatch(frame, view.camera, batch, half.brdf, tiled, true);
       if (half.scissor) gl.disable(gl.SCISSOR_TEST);
     }
+    this.shadowing?.source.release(frame, this.shadowing.reads);
+    this.shadowing = null;
   }
 
   /**
@@ -133,11 +146,13 @@ export class LitPass implements Pass<{ camera: ViewRef }> {
     const lights = frame.lights!;
     const m = batch.item.material;
     const brdf = splitBrdf ?? m.brdf ?? settings.brdf;
+    const shadowing = this.shadowing;
     const program = frame.programs.get({
       name: 'lit',
       vertex: litVertexShader,
-      fragment: litFragmentShader,
+      fragment: shadowing ? litFragmentShader + shadowing.source.receiverShader : litFragmentShader,
       defines: {
+        ...shadowing?.source.defines(frame),
         INSTANCED: settings.instancing,
         BRDF: brdfDefine[brdf],
         FLAT: settings.shading === 'flat',
@@ -151,6 +166,7 @@ export class LitPass implements Pass<{ camera: ViewRef }> {
     // Uniforms belong to a program: each variant used this frame gets the lights once.
     if (!this.lit.has(program)) {
       this.setLights(program, camera, lights, tiled);
+      shadowing?.source.bind(program, frame, shadowing.reads);
       this.lit.add(program);
     }
     const bias = batch.item.depthBias ?? 1;
