@@ -27,3 +27,4 @@ export * from './race/track';
 export * from './race/trees';
 export * from './race/tunnels';
 export * from './tangents';
+export * from './textures/mip-chain';

@@ -1,0 +1,113 @@
+import type { RgbaImage } from '@nvmc/scene';
+import { mixRgb, normalMapFromHeight, paintImage, type Rgb, scaleRgb } from './canvas';
+import { fractalNoise, hash2, valueNoise } from './noise';
+
+// The ground's, the road's, the kerbs', the roofs' and the tunnels' textures (book 7.4, client 7.0:
+// textures on ground, street and roofs), each a function of the seed. Sizes are powers of two, every
+// pattern wraps at the borders so the texture tiles with REPEAT.
+
+/** Aggregate: bright and dark stones on a cell grid, a few texels each (0 where there is none, else ±1). */
+function aggregate(seed: number, u: number, v: number, cells: number): number {
+  const x = u * cells;
+  const y = v * cells;
+  const cx = Math.floor(x);
+  const cy = Math.floor(y);
+  const pick = hash2(seed, cx % cells, cy % cells);
+  if (pick > 0.35) return 0;
+  const ox = 0.3 + 0.4 * hash2(seed + 1, cx % cells, cy % cells);
+  const oy = 0.3 + 0.4 * hash2(seed + 2, cx % cells, cy % cells);
+  const r = 0.18 + 0.22 * hash2(seed + 3, cx % cells, cy % cells);
+  const d = Math.hypot(x - cx - ox, y - cy - oy);
+  if (d > r) return 0;
+  return (pick < 0.12 ? -1 : 1) * (1 - d / r);
+}
+
+/** The road's tile: u across the road (0 left curb, 1 right), v one dash period along it (8 m, track.ts's v/8). */
+export const asphaltLayout = {
+  edgeLines: [
+    [0.035, 0.065],
+    [0.935, 0.965],
+  ],
+  centreLine: [0.49, 0.51],
+  /** The centre dash covers v ∈ [0, dash) of the tile. */
+  dash: 0.5,
+} as const;
+
+function paintMark(seed: number, u: number, v: number): number {
+  const inside = (a: number, b: number) => u >= a && u < b;
+  const { edgeLines, centreLine, dash } = asphaltLayout;
+  const on = edgeLines.some(([a, b]) => inside(a, b)) || (inside(centreLine[0], centreLine[1]) && v < dash);
+  if (!on) return 0;
+  // Worn paint: the asphalt shows through in patches.
+  return fractalNoise(seed + 40, u, v, 16, 3) > 0.32 ? 1 : 0.35;
+}
+
+function asphaltHeight(seed: number, u: number, v: number): number {
+  const stones = Math.max(0, aggregate(seed, u, v, 96));
+  return 0.5 * fractalNoise(seed, u, v, 32, 3) + stones + 0.6 * paintMark(seed, u, v);
+}
+
+export function asphaltAlbedo(seed: number, size: number): RgbaImage {
+  return paintImage(size, size, (u, v) => {
+    const base = 0.2 + 0.08 * fractalNoise(seed, u, v, 8, 5);
+    const stone = aggregate(seed, u, v, 96);
+    const grey = base * (1 + 0.45 * stone);
+    const asphalt: Rgb = [grey, grey * 0.99, grey * 0.97];
+    return mixRgb(asphalt, [0.86, 0.86, 0.82], 0.95 * paintMark(seed, u, v));
+  });
+}
+
+export function asphaltNormal(seed: number, size: number): RgbaImage {
+  return normalMapFromHeight(size, size, (u, v) => asphaltHeight(seed, u, v), 1.2);
+}
+
+/** Kerb stripes: v ∈ [0, 0.5) red, [0.5, 1) white (curbs.ts's v counts stripes, so the tile is two of them). */
+export function kerbAlbedo(seed: number, size: number): RgbaImage {
+  return paintImage(size, size, (u, v) => {
+    const grime = 0.85 + 0.15 * fractalNoise(seed, u, v, 4, 3);
+    const paint: Rgb = v < 0.5 ? [0.72, 0.1, 0.08] : [0.9, 0.9, 0.86];
+    return scaleRgb(paint, grime);
+  });
+}
+
+export function grassAlbedo(seed: number, size: number): RgbaImage {
+  return paintImage(size, size, (u, v) => {
+    const patches = fractalNoise(seed, u, v, 4, 4);
+    const blades = valueNoise(seed + 7, u, v * 0.25 + u * 0.1, size / 2);
+    const dry: Rgb = [0.36, 0.4, 0.16];
+    const lush: Rgb = [0.16, 0.36, 0.1];
+    return scaleRgb(mixRgb(lush, dry, patches * patches), 0.75 + 0.45 * blades);
+  });
+}
+
+export function soilAlbedo(seed: number, size: number): RgbaImage {
+  return paintImage(size, size, (u, v) => {
+    const clods = fractalNoise(seed, u, v, 8, 5);
+    const pebble = aggregate(seed + 9, u, v, 48);
+    const earth = mixRgb([0.3, 0.2, 0.12], [0.45, 0.33, 0.2], clods);
+    return pebble > 0 ? mixRgb(earth, [0.55, 0.52, 0.48], pebble) : earth;
+  });
+}
+
+/** Roofs: gravel over a flat concrete roof, its texels a few centimetres. */
+export function roofAlbedo(seed: number, size: number): RgbaImage {
+  return paintImage(size, size, (u, v) => {
+    const stains = fractalNoise(seed, u, v, 4, 4);
+    const gravel = valueNoise(seed + 3, u, v, size / 2);
+    const grey = 0.34 + 0.12 * stains + 0.1 * (gravel - 0.5);
+    return [grey, grey * 0.98, grey * 0.95];
+  });
+}
+
+/** The tunnels' walls: concrete panels (one tile of 4 m × 4 m, a joint every 2 m both ways). */
+export function tunnelAlbedo(seed: number, size: number): RgbaImage {
+  return paintImage(size, size, (u, v) => {
+    const joint = (t: number) => {
+      const f = (t * 2) % 1;
+      return f < 0.015 || f > 0.985;
+    };
+    const grey = 0.42 + 0.1 * fractalNoise(seed, u, v, 8, 4);
+    const concrete: Rgb = [grey, grey * 0.97, grey * 0.92];
+    return joint(u) || joint(v) ? scaleRgb(concrete, 0.55) : concrete;
+  });
+}
