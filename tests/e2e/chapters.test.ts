@@ -86,7 +86,7 @@ describe("the book's clients, one chapter preset each", () => {
   it('explains a bad chapter or setting in the URL on the page', async () => {
     const opened = await browser.open({
       ...size,
-      query: { chapter: 7, wireframe: 'maybe' },
+      query: { chapter: 99, wireframe: 'maybe' },
       waitReady: false,
     });
     const failure = await opened.page.evaluate(() =>
@@ -95,7 +95,7 @@ describe("the book's clients, one chapter preset each", () => {
         (e: Error) => e.message,
       ),
     );
-    expect(failure).toContain('settings: ?chapter="7" is not one of 2, 3, 4, 5, 6, full');
+    expect(failure).toContain('settings: ?chapter="99" is not one of 2, 3, 4, 5, 6, 7');
     expect(failure).toContain('settings: ?wireframe="maybe"');
     const overlay = opened.page.locator('#nvmc-error');
     await expect.poll(() => overlay.getAttribute('data-kind')).toBe('url');

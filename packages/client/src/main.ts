@@ -386,7 +386,7 @@ async function start(log: LogPanel): Promise<TestHookSource> {
     passes,
     session,
     input,
-    raceItems: raceDrawItems(context, session.race, raceNormals(settings)),
+    raceItems: raceDrawItems(context, session.race, raceNormals(settings), settings.textures),
     cars: new CarDrawItems(context, car.model),
     carRequest: { requested: car.requested, error: car.error },
     cameras,
@@ -411,7 +411,7 @@ async function start(log: LogPanel): Promise<TestHookSource> {
         sameRace
           ? undefined
           : {
-              raceItems: raceDrawItems(context, next.race, raceNormals(app.settings)),
+              raceItems: raceDrawItems(context, next.race, raceNormals(app.settings), app.settings.textures),
               cameras: cameraRig(next.race),
             },
       );
@@ -430,8 +430,12 @@ async function start(log: LogPanel): Promise<TestHookSource> {
     if (next.inspector !== app.settings.inspector)
       tools.inspector.select(next.inspector === 'none' ? null : next.inspector);
     const before = app.settings;
-    if (before.normals !== next.normals || before.creaseAngle !== next.creaseAngle)
-      app.replaceRaceItems(raceDrawItems(context, session.race, raceNormals(next)));
+    if (
+      before.normals !== next.normals ||
+      before.creaseAngle !== next.creaseAngle ||
+      before.textures !== next.textures
+    )
+      app.replaceRaceItems(raceDrawItems(context, session.race, raceNormals(next), next.textures));
     app.setSettings(next);
     tools.hud.visible = next.hud;
     log.element.hidden = !next.logPanel;

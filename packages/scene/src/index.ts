@@ -16,6 +16,7 @@ export * from './primitives/cube';
 export * from './primitives/cylinder';
 export * from './primitives/quad';
 export * from './primitives/sphere';
+export * from './race/building-surfaces';
 export * from './race/buildings';
 export * from './race/car';
 export * from './race/curbs';

@@ -31,6 +31,8 @@ export const chapterViews: readonly GoldenView[] = [
     height: 480,
     query: { chapter: '6', timeOfDay: 21, ...chapterFrame },
   },
+  // Chapter 7: the textured race from the chase camera (asphalt, kerbs, grass, façades, roofs).
+  { name: 'chapter-7', width: 640, height: 480, query: { chapter: '7', ...chapterFrame } },
   {
     // The full preset opens without the log panel: the whole page is the 640×360 canvas.
     name: 'chapter-full',

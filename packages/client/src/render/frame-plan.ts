@@ -25,6 +25,10 @@ const passModules = {
     const { LitPass } = await import('./passes/lit-pass');
     return (context: GLContext) => new LitPass(context);
   },
+  litTextured: async () => {
+    const { texturedLitPass } = await import('./texturing/textured-lit-pass');
+    return texturedLitPass();
+  },
   toneMap: async () => {
     const { ToneMapPass } = await import('./passes/tone-map-pass');
     return () => new ToneMapPass();
@@ -127,7 +131,7 @@ export function framePassNames(settings: Settings, cameraName: string): PassName
   const cockpit = showsCockpit(settings, cameraName);
   const list: PassName[] = [];
   if (settings.lighting) {
-    list.push('lit', 'toneMap');
+    list.push(settings.textures ? 'litTextured' : 'lit', 'toneMap');
     if (cockpit) list.push('cockpitMask');
     if (settings.wireframe) list.push('wireframe');
     if (cockpit) list.push('cockpit');

@@ -20,7 +20,7 @@ import { cameraNames } from '../cameras/book-cameras';
  */
 
 /** The book's chapters that have a client, in order; 'full' is everything built so far. */
-export const chapters = ['2', '3', '4', '5', '6', 'full'] as const;
+export const chapters = ['2', '3', '4', '5', '6', '7', 'full'] as const;
 export type Chapter = (typeof chapters)[number];
 
 interface SettingCommon {
@@ -302,6 +302,38 @@ export const settingsSpec = {
     help: "Lights and colours taken as display values with the book clients' light colours, no tone mapping and no sRGB encoding, as the book's clients draw.",
     introducedIn: '6',
     default: false,
+  }),
+  // Chapter 7 (texturing): off by default, so `full` stays as it is until the lead wires them in; the
+  // chapter 7 preset turns them on.
+  textures: toggle({
+    label: 'Textures',
+    help: 'Ground, road, kerbs, façades, roofs and tunnels textured (book 7.4, client 7.0).',
+    introducedIn: '7',
+    default: false,
+  }),
+  filtering: choice(['nearest', 'linear', 'mipmap', 'anisotropic'] as const, {
+    label: 'Filtering',
+    help: 'Texture filtering: nearest, linear, trilinear mipmaps, or mipmaps with 16× anisotropy (book chapter 7, filtering).',
+    introducedIn: '7',
+    default: 'mipmap',
+  }),
+  perspectiveCorrect: toggle({
+    label: 'Perspective-correct',
+    help: 'Off, texture coordinates are interpolated affinely on the screen (book 7.3).',
+    introducedIn: '7',
+    default: true,
+  }),
+  mipLevels: toggle({
+    label: 'Mip levels',
+    help: 'Colour each texel by the mip level it is read from (book Figure 7.9).',
+    introducedIn: '7',
+    default: false,
+  }),
+  normalMap: choice(['off', 'tangent'] as const, {
+    label: 'Normal maps',
+    help: 'Asphalt and façade relief from tangent-space normal maps (book 7.8).',
+    introducedIn: '7',
+    default: 'tangent',
   }),
   logPanel: toggle({
     label: 'Log panel',

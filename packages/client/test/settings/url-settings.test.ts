@@ -1,7 +1,7 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { presetSettings } from '../../src/settings/presets';
-import { type Settings, settingNames, settingsSpec, specOf } from '../../src/settings/settings';
+import { chapters, type Settings, settingNames, settingsSpec, specOf } from '../../src/settings/settings';
 import { readSettings, settingsQuery, writeSettingsTo } from '../../src/settings/url-settings';
 
 function read(query: string) {
@@ -62,9 +62,9 @@ describe('settings in the URL', () => {
   });
 
   it('a bad value names the parameter and the allowed values, and nothing is applied', () => {
-    expect(read('?chapter=7')).toEqual({
+    expect(read('?chapter=99')).toEqual({
       ok: false,
-      errors: ['settings: ?chapter="7" is not one of 2, 3, 4, 5, 6, full'],
+      errors: [`settings: ?chapter="99" is not one of ${chapters.join(', ')}`],
     });
     expect(read('?camera=observer&wireframe=maybe&fovDegrees=500&devicePixelRatioCap=1e3')).toEqual({
       ok: false,

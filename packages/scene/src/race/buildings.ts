@@ -30,22 +30,7 @@ export function buildingMesh(building: Building, name = 'building'): Mesh {
   const plan: Point2[] = corners.map((c) => [c.x, -c.z]);
   const counterClockwise = doubleSignedArea(plan) > 0;
   const builder = new MeshBuilder({ uvs: true });
-
-  let perimeter = 0;
-  for (let i = 0; i < n; i++) {
-    const a = corners[i];
-    const b = corners[(i + 1) % n];
-    const along = horizontalDirection([a.x, a.y, a.z], [b.x, b.y, b.z], [1, 0, 0]);
-    // Outward is to the right of the edge for a counter-clockwise footprint (seen from above).
-    const outward = scale(cross(along, up), counterClockwise ? 1 : -1);
-    const edgeLength = Math.hypot(b.x - a.x, b.z - a.z);
-    const a0 = builder.vertex([a.x, a.y, a.z], [perimeter, 0]);
-    const b0 = builder.vertex([b.x, b.y, b.z], [perimeter + edgeLength, 0]);
-    const b1 = builder.vertex([b.x, b.y + b.h, b.z], [perimeter + edgeLength, b.h]);
-    const a1 = builder.vertex([a.x, a.y + a.h, a.z], [perimeter, a.h]);
-    builder.orientedQuad(a0, b0, b1, a1, outward);
-    perimeter += edgeLength;
-  }
+  addWalls(builder, building, counterClockwise, (along, up) => [along, up]);
 
   const triangles = triangulatePolygon(plan);
   const roofBase = builder.vertexCount;
@@ -61,6 +46,35 @@ export function buildingMesh(building: Building, name = 'building'): Mesh {
     down,
   );
   return computeTangents(computeNormals(builder.build(name)));
+}
+
+/**
+ * Each wall of the footprint as a quad of its own four vertices, facing out; `uvOf` maps metres along the
+ * perimeter (from corner 0) and metres up to the wall's texture coordinates.
+ */
+export function addWalls(
+  builder: MeshBuilder,
+  building: Building,
+  counterClockwise: boolean,
+  uvOf: (along: number, up: number) => [number, number],
+): void {
+  const corners = building.outline;
+  const n = corners.length;
+  let perimeter = 0;
+  for (let i = 0; i < n; i++) {
+    const a = corners[i];
+    const b = corners[(i + 1) % n];
+    const along = horizontalDirection([a.x, a.y, a.z], [b.x, b.y, b.z], [1, 0, 0]);
+    // Outward is to the right of the edge for a counter-clockwise footprint (seen from above).
+    const outward = scale(cross(along, up), counterClockwise ? 1 : -1);
+    const edgeLength = Math.hypot(b.x - a.x, b.z - a.z);
+    const a0 = builder.vertex([a.x, a.y, a.z], uvOf(perimeter, 0));
+    const b0 = builder.vertex([b.x, b.y, b.z], uvOf(perimeter + edgeLength, 0));
+    const b1 = builder.vertex([b.x, b.y + b.h, b.z], uvOf(perimeter + edgeLength, b.h));
+    const a1 = builder.vertex([a.x, a.y + a.h, a.z], uvOf(perimeter, a.h));
+    builder.orientedQuad(a0, b0, b1, a1, outward);
+    perimeter += edgeLength;
+  }
 }
 
 /** Every building of the race in one mesh (each a closed solid of its own). */

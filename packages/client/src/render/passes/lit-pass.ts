@@ -10,6 +10,29 @@ import { floatsPerPointLight, maxSpotLights } from '../lighting/frame-lights';
 import { binLights, type LightTiles, tileTextureWidth } from '../lighting/light-tiles';
 import litFragmentShader from '../shaders/lit.frag.glsl?raw';
 import litVertexShader from '../shaders/lit.vert.glsl?raw';
+import type { SurfaceTextures } from '../texturing/surface-textures';
+
+/** What later chapters add to the lit shaders through their hooks (lit.vert, lit.frag). */
+export interface LitHooks {
+  vertex: string;
+  surface: string;
+}
+
+/** The hooks of chapter 6's lit scene: none. */
+const noHooks: LitHooks = {
+  vertex: 'void vertexHook(mat4 m) {}',
+  surface: 'void surfaceHook(inout vec3 c, inout vec3 n) {}\nvoid finishHook(inout vec3 r, inout vec3 e) {}',
+};
+
+/** Chapter 7's texturing for the lit pass: the textures and the hooks that sample them. */
+export interface LitTexturing {
+  textures: SurfaceTextures;
+  hooks: LitHooks;
+}
+
+function withHooks(source: string, hook: string, text: string): string {
+  return source.replace(`#include <${hook}>`, text);
+}
 
 /**
  * The scene's linear radiance before tone mapping (book chapter 6 lights in display space; we light in
@@ -39,7 +62,11 @@ export class LitPass implements Pass<{ camera: ViewRef }> {
   private tiles: LightTiles | null = null;
   private readonly polygonOffset: [number, number] = [1, 1];
 
-  constructor(context: GLContext) {
+  /** Chapter 7's textures, when this pass was made with them (the `textures` setting draws with them). */
+  private readonly texturing: LitTexturing | null;
+
+  constructor(context: GLContext, texturing: LitTexturing | null = null) {
+    this.texturing = texturing;
     this.lightTexture = new DataTexture(context, { format: 'rgba32f', width: tileTextureWidth });
     this.tileTexture = new DataTexture(context, { format: 'r32f', width: tileTextureWidth });
   }
@@ -63,11 +90,15 @@ export class LitPass implements Pass<{ camera: ViewRef }> {
     const view = camera.view;
     const tiled = settings.lightCulling === 'tiles';
     const gouraud = settings.shading === 'gouraud';
+    const texturing = settings.textures ? this.texturing : null;
+    const hooks = texturing?.hooks ?? noHooks;
     const program = frame.programs.get({
-      name: 'lit',
-      vertex: litVertexShader,
-      fragment: litFragmentShader,
+      name: texturing ? 'lit.textured' : 'lit',
+      vertex: withHooks(litVertexShader, 'vertex-hooks', hooks.vertex),
+      fragment: withHooks(litFragmentShader, 'surface-hooks', hooks.surface),
       defines: {
+        AFFINE: texturing !== null && !settings.perspectiveCorrect,
+        MIP_LEVELS: texturing !== null && settings.mipLevels,
         INSTANCED: settings.instancing,
         BRDF: brdfDefine[settings.brdf],
         FLAT: settings.shading === 'flat',
@@ -119,6 +150,10 @@ export class LitPass implements Pass<{ camera: ViewRef }> {
     program.setMat4('uViewMatrix', view.camera.view as Float32Array);
     program.setMat4('uProjectionMatrix', view.camera.projection as Float32Array);
 
+    const textures = texturing?.textures ?? null;
+    textures?.beginFrame(program, settings.filtering);
+    const normalMaps = settings.normalMap === 'tangent';
+
     // The lamps' heads glow brighter at night, when nothing outshines them.
     const glow = settings.displaySpace ? 1 : 1 + 7 * lights.night;
     for (const batch of view.batches) {
@@ -133,12 +168,15 @@ export class LitPass implements Pass<{ camera: ViewRef }> {
         stencil: null,
       });
       const m = batch.item.material;
-      program.setVec3('uBaseColor', litBaseColor(m, settings.displaySpace));
+      const textured = textures?.bindMaterial(program, m, lights.night, normalMaps) ?? false;
+      // Lit per vertex, a textured surface is lit white and the texture modulates the light.
+      program.setVec3('uBaseColor', textured && gouraud ? [1, 1, 1] : litBaseColor(m, settings.displaySpace));
       program.setFloat('uRoughness', m.roughness);
       program.setFloat('uMetalness', m.metalness);
       program.setFloat('uSpecular', m.specular);
       program.setVec3('uEmission', [m.emission[0] * glow, m.emission[1] * glow, m.emission[2] * glow]);
       drawBatch(program, batch, 'triangles', settings.instancing);
     }
+    textures?.endFrame();
   }
 }

@@ -16,6 +16,8 @@ in vec3 vRadiance;
 #else
 #include <lighting>
 #endif
+// Later chapters' surface additions (chapter 7's textures), empty without them.
+#include <surface-hooks>
 out vec4 oColor;
 void main() {
 #ifdef GOURAUD
@@ -32,8 +34,12 @@ void main() {
   // Seen from behind (a two-sided leaf, an open mesh), the surface turns its normal to the eye.
   if (!gl_FrontFacing) N = -N;
 #endif
-  Surface s = Surface(uBaseColor, uRoughness, uMetalness, uSpecular);
+  vec3 baseColor = uBaseColor;
+  surfaceHook(baseColor, N);
+  Surface s = Surface(baseColor, uRoughness, uMetalness, uSpecular);
   vec3 radiance = reflectedRadiance(vViewPosition, N, V, s, gl_FragCoord.xy);
 #endif
-  oColor = vec4(radiance + uEmission, 1.0);
+  vec3 emission = uEmission;
+  finishHook(radiance, emission);
+  oColor = vec4(radiance + emission, 1.0);
 }

@@ -13,6 +13,8 @@ uniform mat4 uViewMatrix;
 uniform mat4 uProjectionMatrix;
 out vec3 vViewPosition;
 out vec3 vViewNormal;
+// Later chapters' per-vertex additions (chapter 7's texture coordinates), empty without them.
+#include <vertex-hooks>
 #ifdef GOURAUD
 #define VERTEX_LIGHTING
 uniform vec3 uBaseColor;
@@ -33,6 +35,7 @@ void main() {
   vViewPosition = viewPosition.xyz;
   vViewNormal = transpose(inverse(mat3(modelView))) * aNormal;
   gl_Position = uProjectionMatrix * viewPosition;
+  vertexHook(modelView);
 #ifdef GOURAUD
   vec3 N = normalize(vViewNormal);
   Surface s = Surface(uBaseColor, uRoughness, uMetalness, uSpecular);

@@ -1,0 +1,84 @@
+// Chapter 7's surface hooks of the lit scene (lit.frag's <surface-hooks>, pasted in by the textured lit
+// pass, so none of it is in the start bundle). Every item of the textured frame runs them: uTextured is
+// off for those without textures (trees, lamps, cars).
+uniform bool uTextured;
+uniform bool uHasNormalMap;
+uniform bool uHasEmissiveMap;
+uniform sampler2D uAlbedoMap;
+uniform sampler2D uNormalMap;
+uniform sampler2D uEmissiveMap;
+// Texels of the albedo map's level 0, for the mip-level view.
+uniform vec2 uAlbedoSize;
+uniform vec3 uEmissiveStrength;
+#ifdef AFFINE
+in vec3 vUvW;
+#else
+in vec2 vUv;
+#endif
+in vec4 vViewTangent;
+
+// The texture coordinates at this fragment. AFFINE (book 7.3, perspective-correct interpolation, as a
+// switch): GLSL ES 3.00 has no `noperspective`, so the vertex shader wrote (uv·w, w) and the hardware's
+// hyperbolic interpolation of both, divided here, leaves uv interpolated linearly on the screen.
+vec2 surfaceUv() {
+#ifdef AFFINE
+  return vUvW.xy / vUvW.z;
+#else
+  return vUv;
+#endif
+}
+
+// The normal with the tangent-space normal map applied (book 7.8 normal mapping, tangents from
+// @nvmc/scene): the map's (r, g, b) mapped from [0, 1] to [-1, 1] in the frame (T, B, N), T made
+// perpendicular to the interpolated N (Gram-Schmidt) and B = N × T times the handedness.
+vec3 normalMapped(vec3 N, vec2 uv) {
+  vec3 T = vViewTangent.xyz - N * dot(N, vViewTangent.xyz);
+  float l = length(T);
+  if (l < 1e-6) return N;
+  T /= l;
+  vec3 B = cross(N, T) * (vViewTangent.w < 0.0 ? -1.0 : 1.0);
+  vec3 n = texture(uNormalMap, uv).xyz * 2.0 - 1.0;
+  return normalize(T * n.x + B * n.y + N * n.z);
+}
+
+// Book Figure 7.9's false-colour mip levels: the level L = log2 rho, rho the texels a pixel covers along
+// its longer screen axis (from the derivatives of uv), coloured 0 red, 1 yellow, 2 green, 3 cyan, 4 blue,
+// 5 magenta, and on; fractional levels blend between neighbours.
+vec3 mipLevelColour(vec2 uv) {
+  vec2 texels = uv * uAlbedoSize;
+  float rho = max(length(dFdx(texels)), length(dFdy(texels)));
+  float level = clamp(log2(max(rho, 1e-6)), 0.0, 8.0);
+  const vec3 colours[7] = vec3[7](
+    vec3(1, 0, 0), vec3(1, 1, 0), vec3(0, 1, 0), vec3(0, 1, 1), vec3(0, 0, 1), vec3(1, 0, 1), vec3(1, 1, 1));
+  int i = int(floor(level));
+  return mix(colours[min(i, 6)], colours[min(i + 1, 6)], fract(level));
+}
+
+// Before lighting: the albedo map's colour as the base colour (or the mip level's false colour), the
+// normal map applied.
+void surfaceHook(inout vec3 baseColor, inout vec3 N) {
+  if (!uTextured) return;
+  vec2 uv = surfaceUv();
+  baseColor = texture(uAlbedoMap, uv).rgb;
+#ifdef MIP_LEVELS
+  baseColor = mipLevelColour(uv) * (0.35 + 0.65 * dot(baseColor, vec3(0.3, 0.59, 0.11)));
+#endif
+#ifndef FLAT
+  if (uHasNormalMap) N = normalMapped(N, uv);
+#endif
+}
+
+// After lighting: a surface lit per vertex (GOURAUD, lit white) modulated by its albedo; the night map's
+// lit windows added to the emission.
+void finishHook(inout vec3 radiance, inout vec3 emission) {
+  if (!uTextured) return;
+  vec2 uv = surfaceUv();
+#ifdef GOURAUD
+  vec3 albedo = texture(uAlbedoMap, uv).rgb;
+#ifdef MIP_LEVELS
+  albedo = mipLevelColour(uv);
+#endif
+  radiance *= albedo;
+#endif
+  if (uHasEmissiveMap) emission += texture(uEmissiveMap, uv).rgb * uEmissiveStrength;
+}

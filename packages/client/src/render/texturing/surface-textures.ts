@@ -1,0 +1,104 @@
+import type { Material } from '@nvmc/scene';
+import type { GLContext } from '../../gl/context';
+import { MipChainTexture } from '../../gl/mip-chain-texture';
+import type { Program } from '../../gl/program';
+import { Sampler, type SamplerOptions } from '../../gl/sampler';
+import { type RaceTextureImages, type RaceTextureName, raceTextures } from './race-textures';
+
+/** How the textures are filtered (book chapter 7, filtering; the settings' `filtering`). */
+export type TextureFiltering = 'nearest' | 'linear' | 'mipmap' | 'anisotropic';
+
+/**
+ * The samplers of each filtering mode: magnification and minification both nearest or both linear
+ * without mip levels, then trilinear (LINEAR_MIPMAP_LINEAR, the book's client 7.0), then trilinear with
+ * 16× anisotropy (EXT_texture_filter_anisotropic, where the browser has it). All wrap with REPEAT.
+ */
+const samplings: Record<TextureFiltering, SamplerOptions> = {
+  nearest: { minFilter: 'nearest', magFilter: 'nearest' },
+  linear: { minFilter: 'linear', magFilter: 'linear' },
+  mipmap: { minFilter: 'linear-mipmap-linear', magFilter: 'linear' },
+  anisotropic: { minFilter: 'linear-mipmap-linear', magFilter: 'linear', anisotropy: 16 },
+};
+
+/** The texture units the lit pass's maps take (0 and 1 hold its light lists). */
+const units = { albedo: 2, normal: 3, emissive: 4 } as const;
+
+/** How bright a lit window is at full night, linear radiance (the façades' night maps scale it). */
+const windowGlow = 2.5;
+
+/**
+ * Chapter 7's race textures on the GPU, and what the lit pass does with them per item: a material names
+ * its maps in `textures` (`baseColor`, `normal`, `emissive`, @nvmc/scene's Material); the item is drawn
+ * with them bound, its uvs scaled to the colour map's tile, or untextured when it names none.
+ */
+export class SurfaceTextures {
+  private readonly textures = new Map<RaceTextureName, MipChainTexture>();
+  private readonly samplers = new Map<TextureFiltering, Sampler>();
+  private readonly context: GLContext;
+
+  constructor(context: GLContext, images: RaceTextureImages) {
+    this.context = context;
+    for (const name of Object.keys(raceTextures) as RaceTextureName[])
+      this.textures.set(
+        name,
+        new MipChainTexture(context, images[name], raceTextures[name].colorSpace, name),
+      );
+  }
+
+  /** Binds the filtering mode's sampler to the three map units and points the program's samplers at them. */
+  beginFrame(program: Program, filtering: TextureFiltering): void {
+    let sampler = this.samplers.get(filtering);
+    if (!sampler) {
+      sampler = new Sampler(this.context, samplings[filtering]);
+      this.samplers.set(filtering, sampler);
+    }
+    for (const unit of Object.values(units)) sampler.bind(unit);
+    program.setInt('uAlbedoMap', units.albedo);
+    program.setInt('uNormalMap', units.normal);
+    program.setInt('uEmissiveMap', units.emissive);
+  }
+
+  /** Gives the map units back to their textures' own parameters (other passes use those units too). */
+  endFrame(): void {
+    const sampler = this.samplers.values().next().value;
+    if (sampler) for (const unit of Object.values(units)) sampler.unbind(unit);
+  }
+
+  /**
+   * Sets the program up for one material: its maps bound, the uv scale of its colour map, the night
+   * maps' strength (`night` from 0 by day to 1 at night); false (and uTextured off) when it has none.
+   */
+  bindMaterial(program: Program, material: Material, night: number, normalMaps: boolean): boolean {
+    const albedo = this.texture(material, 'baseColor');
+    program.setInt('uTextured', albedo !== null ? 1 : 0);
+    if (!albedo) return false;
+    albedo.texture.bind(units.albedo);
+    program.setVec2('uUvScale', raceTextures[albedo.name].uvScale);
+    program.setVec2('uAlbedoSize', [albedo.texture.width, albedo.texture.height]);
+    const normal = normalMaps ? this.texture(material, 'normal') : null;
+    program.setInt('uHasNormalMap', normal !== null ? 1 : 0);
+    if (normal) normal.texture.bind(units.normal);
+    else albedo.texture.bind(units.normal);
+    const emissive = this.texture(material, 'emissive');
+    program.setInt('uHasEmissiveMap', emissive !== null ? 1 : 0);
+    if (emissive) emissive.texture.bind(units.emissive);
+    else albedo.texture.bind(units.emissive);
+    const glow = windowGlow * night;
+    program.setVec3('uEmissiveStrength', [glow, glow, glow]);
+    return true;
+  }
+
+  private texture(
+    material: Material,
+    role: string,
+  ): { name: RaceTextureName; texture: MipChainTexture } | null {
+    const name = material.textures[role];
+    if (name === undefined) return null;
+    const texture = this.textures.get(name as RaceTextureName);
+    if (!texture)
+      throw new Error(
+        `render: material "${material.name}" names ${role} texture "${name}", which is not one of ${[...this.textures.keys()].join(', ')}`,
+      );
+    return { name: name as RaceTextureName, texture };
+  }
+}
