@@ -38,11 +38,11 @@ import { type ClientErrorKind, showErrorOverlay } from './ui/error-overlay';
 import { autopilotKey, isClientKey, logPanelKey } from './ui/hotkeys';
 import { fillHudFigures } from './ui/hud-figures';
 import { InspectorCaption } from './ui/inspector-caption';
+import { LazyResultsScreen } from './ui/lazy-results-screen';
+import { LazyStartScreen } from './ui/lazy-start-screen';
 import { LogPanel } from './ui/log-panel';
 import { readProfile, rememberProfile } from './ui/player-profile';
 import { RaceHud } from './ui/race-hud';
-import { ResultsScreen } from './ui/results-screen';
-import { StartScreen } from './ui/start-screen';
 import { parseClientParams } from './url-params';
 
 /** A repository viewer's address for the chapter card's source files (vite.config.ts, NVMC_SOURCE_URL). */
@@ -301,14 +301,14 @@ async function start(log: LogPanel): Promise<TestHookSource> {
   // The player's screens over the race: the race HUD, and the results once the player has finished.
   const screensParent = element<HTMLElement>('nvmc-client');
   const raceHud = new RaceHud(screensParent);
-  const results = new ResultsScreen(screensParent, {
+  const results = new LazyResultsScreen(screensParent, {
     raceAgain: () => {
       void owner.playLocal().catch((error: Error) => log.log(error.message, 'error'));
     },
     // The page without its parameters: the start of the game, as a new player opens it.
     backToStart: () => window.location.assign(window.location.pathname),
   });
-  const startScreen = new StartScreen(screensParent, profile, {
+  const startScreen = new LazyStartScreen(screensParent, profile, {
     raceNow: (choice, chosen) => {
       rememberProfile(storage, chosen);
       const query = new URLSearchParams({
@@ -379,6 +379,19 @@ async function start(log: LogPanel): Promise<TestHookSource> {
       autopilot: autopilot.on,
     }),
   };
+  /**
+   * The race's draw items; with chapter 7's textures, the textured ones (their code is the textured lit
+   * pass's chunk, not the start bundle's) take their place as soon as it loads, before the pass draws.
+   */
+  function raceItemsFor(race: typeof session.race, s: Settings) {
+    const items = raceDrawItems(context, race, raceNormals(s));
+    if (s.textures)
+      void import('./render/texturing/textured-lit-pass').then(({ texturedRaceItems }) => {
+        if (session.race === race && app.settings.textures)
+          app.replaceRaceItems(texturedRaceItems(context, race, items));
+      });
+    return items;
+  }
   const app: ClientApp = new ClientApp({
     screens,
     context,
@@ -386,7 +399,7 @@ async function start(log: LogPanel): Promise<TestHookSource> {
     passes,
     session,
     input,
-    raceItems: raceDrawItems(context, session.race, raceNormals(settings), settings.textures),
+    raceItems: raceItemsFor(session.race, settings),
     cars: new CarDrawItems(context, car.model),
     carRequest: { requested: car.requested, error: car.error },
     cameras,
@@ -411,7 +424,7 @@ async function start(log: LogPanel): Promise<TestHookSource> {
         sameRace
           ? undefined
           : {
-              raceItems: raceDrawItems(context, next.race, raceNormals(app.settings), app.settings.textures),
+              raceItems: raceItemsFor(next.race, app.settings),
               cameras: cameraRig(next.race),
             },
       );
@@ -435,7 +448,7 @@ async function start(log: LogPanel): Promise<TestHookSource> {
       before.creaseAngle !== next.creaseAngle ||
       before.textures !== next.textures
     )
-      app.replaceRaceItems(raceDrawItems(context, session.race, raceNormals(next), next.textures));
+      app.replaceRaceItems(raceItemsFor(session.race, next));
     app.setSettings(next);
     tools.hud.visible = next.hud;
     log.element.hidden = !next.logPanel;

@@ -1,8 +1,6 @@
 import type { Race } from '@nvmc/core';
 import {
-  buildingSurfaces,
   computeNormals,
-  facadeCount,
   type Material,
   type Mesh,
   type NormalWeighting,
@@ -62,31 +60,14 @@ function withNormals(mesh: Mesh, { weighting, creaseAngle }: RaceNormals): Mesh 
     : { ...splitCreases(named, creaseAngle, { weighting }), name: mesh.name };
 }
 
-/** A material with texture names by role (book 7.4: the textured client's maps for each surface). */
-function textured(material: Material, textures: Record<string, string>, name = material.name): Material {
-  return { ...material, name, textures };
-}
-
-/**
- * The race's static scenery (from `@nvmc/scene`) uploaded as draw items with the top view's flat colours;
- * `textures` (chapter 7) names each surface's maps in its material and splits the buildings into their
- * walls by façade (building i takes façade i mod 3, as the book's client 7.0 does) and their roofs.
- */
+/** The race's static scenery (from `@nvmc/scene`) uploaded as draw items with the top view's flat colours. */
 export function raceDrawItems(
   context: GLContext,
   race: Race,
   normals: RaceNormals = { weighting: 'built', creaseAngle: 180 },
-  textures = false,
 ): DrawItem[] {
   const meshes = raceMeshes(race);
   const materials = raceMaterials(race);
-  if (textures) {
-    const ground = race.groundSurface === 'dirt' || race.groundSurface === 'sand' ? 'soil' : 'grass';
-    materials.ground = textured(materials.ground, { baseColor: ground });
-    materials.track = textured(materials.track, { baseColor: 'asphalt', normal: 'asphalt.normal' });
-    materials.curbs = textured(materials.curbs, { baseColor: 'kerb' });
-    materials.tunnels = textured(materials.tunnels, { baseColor: 'tunnel' });
-  }
   const item = (
     name: string,
     mesh: Mesh,
@@ -108,33 +89,13 @@ export function raceDrawItems(
       mat4.fromTranslation(mat4.create(), [0, roadLift, 0]) as Float32Array,
     ]),
     item('curbs', meshes.curbs, materials.curbs),
-    ...(textures ? texturedBuildings() : [item('buildings', meshes.buildings, materials.buildings)]),
+    item('buildings', meshes.buildings, materials.buildings),
     item('tunnels', meshes.tunnels, materials.tunnels),
     item('tree.trunk', meshes.tree.trunk, materials.treeTrunk, splitInstances(meshes.tree.instances)),
     item('tree.crown', meshes.tree.crown, materials.treeCrown, splitInstances(meshes.tree.instances)),
     item('lamp.pole', meshes.lamp.pole, materials.lampPole, splitInstances(meshes.lamp.instances)),
     item('lamp.head', meshes.lamp.head, materials.lampHead, splitInstances(meshes.lamp.instances)),
   ];
-  function texturedBuildings(): DrawItem[] {
-    const surfaces = buildingSurfaces(race);
-    const walls = Array.from({ length: facadeCount }, (_, k) =>
-      item(
-        `buildings.facade${k}`,
-        surfaces.facades[k],
-        textured(
-          materials.buildings,
-          { baseColor: `facade${k}`, normal: 'facade.normal', emissive: `facade${k}.night` },
-          `buildings.facade${k}`,
-        ),
-      ),
-    );
-    const roofs = item(
-      'buildings.roofs',
-      surfaces.roofs,
-      textured(materials.buildings, { baseColor: 'roof' }, 'buildings.roofs'),
-    );
-    return [...walls, roofs];
-  }
   // An empty mesh (a race with no tunnels) has nothing to draw.
   return items.filter((i) => i.mesh.triangleIndexCount > 0 && i.instances.length > 0);
 }

@@ -125,22 +125,8 @@ const chapter6: Omit<Preset, 'title' | 'bookClients' | 'values'> = {
 };
 
 const chapter7: Omit<Preset, 'title' | 'bookClients' | 'values'> = {
-  sections: [
-    'chapter 7: texture coordinates and wrapping; 7.4 textures on ground, street, buildings and roofs (client 7.0)',
-    'chapter 7, filtering: magnification, minification, mipmapping (pre-filtered chains), anisotropy',
-    '7.3 perspective-correct interpolation against affine',
-    '7.8 normal mapping: the asphalt and the façades (client 7.2)',
-  ],
-  sources: [
-    'scripts/assets/make-textures.ts',
-    'scripts/assets/textures/',
-    'packages/scene/src/textures/mip-chain.ts',
-    'packages/scene/src/race/building-surfaces.ts',
-    `${client}/gl/mip-chain-texture.ts`,
-    `${client}/render/texturing/`,
-    `${client}/render/shaders/texturing.vert.glsl`,
-    `${client}/render/shaders/texturing.frag.glsl`,
-  ],
+  sections: ['chapter 7: texture coordinates, filtering, mipmaps, 7.3, 7.4, 7.8 normal mapping'],
+  sources: [`${client}/render/texturing/`],
 };
 
 export const presets: Readonly<Record<Chapter, Preset>> = {
@@ -179,8 +165,8 @@ export const presets: Readonly<Record<Chapter, Preset>> = {
     values: { wireframe: false, logPanel: true },
   },
   '7': {
-    title: 'Texturing: a textured race, filtering and mipmaps, normal maps',
-    bookClients: '7.0 textures on ground, street, buildings and roofs; 7.2 the normal-mapped street',
+    title: 'Texturing: the textured race',
+    bookClients: '7.0, 7.2',
     ...chapter7,
     values: { wireframe: false, logPanel: true, textures: true },
   },

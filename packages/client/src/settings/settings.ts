@@ -307,31 +307,31 @@ export const settingsSpec = {
   // chapter 7 preset turns them on.
   textures: toggle({
     label: 'Textures',
-    help: 'Ground, road, kerbs, façades, roofs and tunnels textured (book 7.4, client 7.0).',
+    help: 'Book 7.4, client 7.0.',
     introducedIn: '7',
     default: false,
   }),
   filtering: choice(['nearest', 'linear', 'mipmap', 'anisotropic'] as const, {
     label: 'Filtering',
-    help: 'Texture filtering: nearest, linear, trilinear mipmaps, or mipmaps with 16× anisotropy (book chapter 7, filtering).',
+    help: 'Book chapter 7, filtering.',
     introducedIn: '7',
     default: 'mipmap',
   }),
   perspectiveCorrect: toggle({
     label: 'Perspective-correct',
-    help: 'Off, texture coordinates are interpolated affinely on the screen (book 7.3).',
+    help: 'Off: affine (book 7.3).',
     introducedIn: '7',
     default: true,
   }),
   mipLevels: toggle({
     label: 'Mip levels',
-    help: 'Colour each texel by the mip level it is read from (book Figure 7.9).',
+    help: 'In false colour (book Figure 7.9).',
     introducedIn: '7',
     default: false,
   }),
   normalMap: choice(['off', 'tangent'] as const, {
     label: 'Normal maps',
-    help: 'Asphalt and façade relief from tangent-space normal maps (book 7.8).',
+    help: 'Book 7.8.',
     introducedIn: '7',
     default: 'tangent',
   }),

@@ -12,26 +12,11 @@ import litFragmentShader from '../shaders/lit.frag.glsl?raw';
 import litVertexShader from '../shaders/lit.vert.glsl?raw';
 import type { SurfaceTextures } from '../texturing/surface-textures';
 
-/** What later chapters add to the lit shaders through their hooks (lit.vert, lit.frag). */
-export interface LitHooks {
-  vertex: string;
-  surface: string;
-}
-
-/** The hooks of chapter 6's lit scene: none. */
-const noHooks: LitHooks = {
-  vertex: 'void vertexHook(mat4 m) {}',
-  surface: 'void surfaceHook(inout vec3 c, inout vec3 n) {}\nvoid finishHook(inout vec3 r, inout vec3 e) {}',
-};
-
-/** Chapter 7's texturing for the lit pass: the textures and the hooks that sample them. */
+/** Chapter 7's texturing for the lit pass: the textures and the lit shaders with its hooks in. */
 export interface LitTexturing {
   textures: SurfaceTextures;
-  hooks: LitHooks;
-}
-
-function withHooks(source: string, hook: string, text: string): string {
-  return source.replace(`#include <${hook}>`, text);
+  vertex: string;
+  fragment: string;
 }
 
 /**
@@ -91,12 +76,12 @@ export class LitPass implements Pass<{ camera: ViewRef }> {
     const tiled = settings.lightCulling === 'tiles';
     const gouraud = settings.shading === 'gouraud';
     const texturing = settings.textures ? this.texturing : null;
-    const hooks = texturing?.hooks ?? noHooks;
     const program = frame.programs.get({
       name: texturing ? 'lit.textured' : 'lit',
-      vertex: withHooks(litVertexShader, 'vertex-hooks', hooks.vertex),
-      fragment: withHooks(litFragmentShader, 'surface-hooks', hooks.surface),
+      vertex: texturing?.vertex ?? litVertexShader,
+      fragment: texturing?.fragment ?? litFragmentShader,
       defines: {
+        TEXTURED: texturing !== null,
         AFFINE: texturing !== null && !settings.perspectiveCorrect,
         MIP_LEVELS: texturing !== null && settings.mipLevels,
         INSTANCED: settings.instancing,

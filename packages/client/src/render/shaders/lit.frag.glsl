@@ -16,8 +16,10 @@ in vec3 vRadiance;
 #else
 #include <lighting>
 #endif
-// Later chapters' surface additions (chapter 7's textures), empty without them.
-#include <surface-hooks>
+#ifndef TEXTURED
+void surfaceHook(inout vec3 c, inout vec3 n) {}
+void finishHook(inout vec3 r, inout vec3 e) {}
+#endif
 out vec4 oColor;
 void main() {
 #ifdef GOURAUD

@@ -13,8 +13,9 @@ uniform mat4 uViewMatrix;
 uniform mat4 uProjectionMatrix;
 out vec3 vViewPosition;
 out vec3 vViewNormal;
-// Later chapters' per-vertex additions (chapter 7's texture coordinates), empty without them.
-#include <vertex-hooks>
+#ifndef TEXTURED
+void vertexHook(mat4 m) {}
+#endif
 #ifdef GOURAUD
 #define VERTEX_LIGHTING
 uniform vec3 uBaseColor;

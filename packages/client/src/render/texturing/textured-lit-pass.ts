@@ -1,10 +1,26 @@
 import type { GLContext } from '../../gl/context';
 import type { Pass } from '../frame';
 import { LitPass } from '../passes/lit-pass';
+import litFragmentShader from '../shaders/lit.frag.glsl?raw';
+import litVertexShader from '../shaders/lit.vert.glsl?raw';
 import surfaceHooks from '../shaders/texturing.frag.glsl?raw';
 import vertexHooks from '../shaders/texturing.vert.glsl?raw';
 import { loadRaceTextureImages } from './race-textures';
 import { SurfaceTextures } from './surface-textures';
+
+// The app swaps the race's items for their textured ones from the same chunk: it loads before the pass's
+// textures, so the textured items are in place before the pass draws.
+export { texturedRaceItems } from './textured-race-items';
+
+/**
+ * `source` with `hooks` pasted in before `before`: the texturing hooks replace the lit shaders' empty ones
+ * (their `#ifndef TEXTURED` defaults) and come after the lit shaders' own declarations.
+ */
+function withHooks(source: string, before: string, hooks: string): string {
+  if (!source.includes(before))
+    throw new Error(`render: textured lit pass: the lit shader has no "${before}"`);
+  return source.replace(before, `${hooks}\n${before}`);
+}
 
 /**
  * The maker of chapter 7's textured lit pass (book 7.4, client 7.0): chapter 6's lit pass with the
@@ -16,6 +32,7 @@ export async function texturedLitPass(): Promise<(context: GLContext) => Pass> {
   return (context) =>
     new LitPass(context, {
       textures: new SurfaceTextures(context, images),
-      hooks: { vertex: vertexHooks, surface: surfaceHooks },
+      vertex: withHooks(litVertexShader, 'void main()', vertexHooks),
+      fragment: withHooks(litFragmentShader, 'out vec4 oColor;', surfaceHooks),
     });
 }
