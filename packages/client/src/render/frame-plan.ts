@@ -29,6 +29,10 @@ const passModules = {
     const { texturedLitPass } = await import('./texturing/textured-lit-pass');
     return texturedLitPass();
   },
+  sky: async () => {
+    const { SkyPass } = await import('./passes/sky-pass');
+    return (context: GLContext) => new SkyPass(context);
+  },
   toneMap: async () => {
     const { ToneMapPass } = await import('./passes/tone-map-pass');
     return () => new ToneMapPass();
@@ -116,6 +120,7 @@ export function showsCockpit(settings: Settings, cameraName: string): boolean {
  *   chapter 6          the lit scene into a half-float target, tone mapped onto the screen (its depth
  *                      copied along), then the wireframe and the cockpit (its mask after the scene:
  *                      the lit scene has its own depth and stencil);
+ *   chapter 7          the lit scene textured (litTextured), the sky where the scene left the far plane;
  *
  * then the renderer presents the screen on the canvas. Later chapters add lines here: shadow maps
  * before the scene (§8.2 "Shadow Mapping"), the sky (§7.7.3), the rear mirror (§7.6), reflections
@@ -131,7 +136,9 @@ export function framePassNames(settings: Settings, cameraName: string): PassName
   const cockpit = showsCockpit(settings, cameraName);
   const list: PassName[] = [];
   if (settings.lighting) {
-    list.push(settings.textures ? 'litTextured' : 'lit', 'toneMap');
+    list.push(settings.textures ? 'litTextured' : 'lit');
+    if (settings.skybox === 'procedural') list.push('sky');
+    list.push('toneMap');
     if (cockpit) list.push('cockpitMask');
     if (settings.wireframe) list.push('wireframe');
     if (cockpit) list.push('cockpit');

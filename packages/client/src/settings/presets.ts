@@ -168,7 +168,7 @@ export const presets: Readonly<Record<Chapter, Preset>> = {
     title: 'Texturing: the textured race',
     bookClients: '7.0, 7.2',
     ...chapter7,
-    values: { wireframe: false, logPanel: true, textures: true },
+    values: { wireframe: false, logPanel: true, textures: true, skybox: 'procedural' },
   },
   full: {
     title: 'Everything built so far',

@@ -335,6 +335,12 @@ export const settingsSpec = {
     introducedIn: '7',
     default: 'tangent',
   }),
+  skybox: choice(['off', 'procedural'] as const, {
+    label: 'Skybox',
+    help: "Preetham's sky for the sun (book 7.7.3).",
+    introducedIn: '7',
+    default: 'off',
+  }),
   logPanel: toggle({
     label: 'Log panel',
     help: "The book's NVMC.log under the canvas: what the client does, key by key (the ` key shows and hides it).",

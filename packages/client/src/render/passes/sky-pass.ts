@@ -1,0 +1,92 @@
+import { mat3, mat4 } from 'gl-matrix';
+import type { GLContext } from '../../gl/context';
+import type { Frame, Pass, PassBuilder } from '../frame';
+import type { ViewRef } from '../frame-graph';
+import skyFragment from '../shaders/sky.frag.glsl?raw';
+import skyVertex from '../shaders/sky.vert.glsl?raw';
+import { cubeFaces, preethamSky } from '../sky/preetham';
+import { SkyCube } from '../sky/sky-cube';
+
+/** Texels per side of each face of the sky's cube map (the sky is smooth: a few suffice). */
+export const skyCubeSize = 32;
+
+/** The air's turbidity for the sky model (2: very clear … 10: hazy); a clear day. */
+const turbidity = 2.5;
+
+const luminance = (c: readonly number[]) => 0.2126 * c[0] + 0.7152 * c[1] + 0.0722 * c[2];
+
+/**
+ * The procedural sky behind the scene (book 7.7.3, the skybox, client 7.3): Preetham's clear sky for the
+ * sun of chapter 6's time of day (sky/preetham.ts) into a cube map, rebuilt on the CPU only when the sun
+ * or the sky's colour changes, as bright as chapter 6's sky colour and fading to it at night;
+ * drawn into the scene target where the scene left the far plane.
+ */
+export class SkyPass implements Pass<{ camera: ViewRef }> {
+  readonly name = 'sky';
+  private readonly cube: SkyCube;
+  private key = '';
+  private readonly worldFromView = mat3.create();
+  private readonly inverseProjection = mat4.create();
+  /** How many times the cube map was rebuilt (the figures: once per change of the hour, not per frame). */
+  rebuilds = 0;
+
+  constructor(context: GLContext) {
+    this.cube = new SkyCube(context, skyCubeSize);
+  }
+
+  setup(b: PassBuilder) {
+    b.write('scene');
+    return { camera: b.view('camera') };
+  }
+
+  execute(frame: Frame, { camera }: { camera: ViewRef }): void {
+    const lights = frame.lights;
+    if (!lights) throw new Error('render: pass "sky" needs the frame\'s lights (FrameInput.lights)');
+    this.update(lights.sunWorld, lights.sky, lights.night);
+    const { state } = frame.context;
+    state.applyPipeline({
+      depthTest: true,
+      depthWrite: false,
+      depthFunc: 'lequal',
+      cullFace: 'none',
+      stencil: null,
+    });
+    const program = frame.programs.get({
+      name: 'sky',
+      vertex: skyVertex,
+      fragment: skyFragment,
+      defines: {},
+    });
+    program.use();
+    const view = camera.view.camera;
+    mat3.fromMat4(this.worldFromView, view.view as mat4);
+    mat3.transpose(this.worldFromView, this.worldFromView);
+    mat4.invert(this.inverseProjection, view.projection as mat4);
+    program.setMat3('uWorldFromView', this.worldFromView as Float32Array);
+    program.setMat4('uInverseProjection', this.inverseProjection as Float32Array);
+    this.cube.bind(0);
+    program.setInt('uSky', 0);
+    frame.fullScreen.draw();
+  }
+
+  /** Rebuilds the cube map when the sun, the sky's colour or the night changed. */
+  private update(sun: readonly number[], sky: readonly number[], night: number): void {
+    const key = [...sun, ...sky, night].map((v) => v.toFixed(4)).join();
+    if (key === this.key) return;
+    this.key = key;
+    const model = preethamSky([sun[0], sun[1], sun[2]], turbidity);
+    // Calibrated where the cameras mostly look: the sky 10° above the horizon, on the side away from the
+    // sun, is as bright as chapter 6's sky colour (the model's units are the paper's kcd/m²).
+    const away = Math.hypot(sun[0], sun[2]) > 1e-6 ? [-sun[0], 0, -sun[2]] : [1, 0, 0];
+    const h = Math.hypot(away[0], away[2]);
+    const reference = luminance(model([away[0] / h, Math.tan((10 * Math.PI) / 180), away[2] / h]));
+    const scale = reference > 0 ? luminance(sky) / reference : 0;
+    this.cube.fill(
+      cubeFaces(skyCubeSize, (d) => {
+        const c = model(d);
+        return [0, 1, 2].map((k) => c[k] * scale * (1 - night) + sky[k] * night);
+      }),
+    );
+    this.rebuilds++;
+  }
+}
