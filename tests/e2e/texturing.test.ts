@@ -6,8 +6,8 @@ import { decodePng } from './helpers/golden';
 
 // Chapter 7's filtering and interpolation on the textured road, one small page driven through the settings
 // panel: the chase camera sees the asphalt's markings and aggregate at a grazing angle in the upper part of
-// the road. Nearest sampling aliases there (texels skipped), mipmaps average them away (book chapter 7,
-// mipmapping), which a high-frequency energy measures; affine interpolation (book 7.3) bends the road's
+// the road. Nearest sampling aliases there (texels skipped), mipmaps average them away (book 7.3.2
+// Minification with Mipmapping), which a high-frequency energy measures; affine interpolation (book 7.4) bends the road's
 // texture under perspective but changes nothing under the orthographic top view.
 const size = { width: 320, height: 180 };
 const fixedTime = { t: 5, paused: 1 };
@@ -62,7 +62,7 @@ describe("chapter 7's texture filtering and interpolation", () => {
     await page.locator('.lil-gui.lil-root > .lil-title').click();
     const select = page.locator('.lil-controller', { hasText: 'Filtering' }).locator('select');
     const perspective = page
-      .locator('.lil-controller', { hasText: 'Perspective-correct' })
+      .locator('.lil-controller', { hasText: 'Perspective' })
       .locator('input[type=checkbox]');
     // The far road, between the horizon and the cars (the trees and kerbs are in both frames alike).
     const road: [number, number] = [Math.round(size.height * 0.3), Math.round(size.height * 0.5)];

@@ -15,7 +15,7 @@ function image(width: number, height: number, texel: (x: number, y: number) => n
   return { width, height, data };
 }
 
-describe('mip chains (book chapter 7, mipmapping)', () => {
+describe('mip chains (book 7.3.2 Minification with Mipmapping)', () => {
   it('halves each side down to 1×1: log2(max side) + 1 levels', () => {
     expect(mipLevelSizes(256, 64).map((s) => `${s.width}x${s.height}`)).toEqual([
       '256x64',

@@ -4,7 +4,7 @@ import { curbsMesh } from '../src/race/curbs';
 import { trackMesh } from '../src/race/track';
 import { bookExampleRace } from './helpers/races';
 
-// Book chapter 7 (texture coordinates; 7.4, textures on ground, street, buildings and roofs): what the
+// Book chapter 7 (texture coordinates; 7.5, textures on the terrain, street and buildings): what the
 // textured client's tiles rely on.
 describe('texture coordinates of the race (chapter 7)', () => {
   it('runs the road v along the centreline, continuous across every segment and across the loop seam', () => {

@@ -24,7 +24,7 @@ export function paintImage(width: number, height: number, paint: (u: number, v: 
 }
 
 /**
- * A tangent-space normal map from a height field (book 7.8, normal mapping): the normal of the surface
+ * A tangent-space normal map from a height field (book 7.8.4 Tangent Space Normal Mapping): the normal of the surface
  * z = strength · height(u, v), from central differences that wrap (so the map tiles like its albedo),
  * encoded as (n + 1) / 2 with +z (blue) out of the surface.
  */

@@ -2,7 +2,7 @@ import type { RgbaImage } from '@nvmc/scene';
 import { mixRgb, normalMapFromHeight, paintImage, type Rgb, scaleRgb } from './canvas';
 import { fractalNoise, hash2 } from './noise';
 
-// Building façades (book 7.4, client 7.0 uses three: building i takes façade i mod 3). One tile is one
+// Building façades (book 7.5, client 7.0 uses three: building i takes façade i mod 3). One tile is one
 // storey high and four window bays wide (buildings.ts's wall uvs are in storeys and bays), v climbing
 // the wall. The three share one window layout, so one normal map serves them all, and each has a night
 // map of the windows lit from inside (its emissive texture).

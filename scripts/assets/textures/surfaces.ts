@@ -2,7 +2,7 @@ import type { RgbaImage } from '@nvmc/scene';
 import { mixRgb, normalMapFromHeight, paintImage, type Rgb, scaleRgb } from './canvas';
 import { fractalNoise, hash2, valueNoise } from './noise';
 
-// The ground's, the road's, the kerbs', the roofs' and the tunnels' textures (book 7.4, client 7.0:
+// The ground's, the road's, the kerbs', the roofs' and the tunnels' textures (book 7.5, client 7.0:
 // textures on ground, street and roofs), each a function of the seed. Sizes are powers of two, every
 // pattern wraps at the borders so the texture tiles with REPEAT.
 

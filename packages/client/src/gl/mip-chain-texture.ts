@@ -4,7 +4,7 @@ import type { GLContext, Restorable } from './context';
 /**
  * A 2D texture whose whole mip chain comes from one packed image (`packMipChain` of @nvmc/scene, as the
  * asset script writes it): each level is uploaded from its rectangle of the image (UNPACK_ROW_LENGTH and
- * the skips), so the chain is the pre-filtered one, not generateMipmap's (book chapter 7, mipmapping).
+ * the skips), so the chain is the pre-filtered one, not generateMipmap's (book 7.3.2 Minification with Mipmapping).
  * Colour maps are `srgb` (SRGB8_ALPHA8: the sampler decodes to linear before filtering); normal maps and
  * other data are `linear`. Rebuilt from the packed image after context loss. Filtering and wrapping are
  * the sampler's (gl/sampler.ts).

@@ -25,10 +25,7 @@ const passModules = {
     const { LitPass } = await import('./passes/lit-pass');
     return (context: GLContext) => new LitPass(context);
   },
-  litTextured: async () => {
-    const { texturedLitPass } = await import('./texturing/textured-lit-pass');
-    return texturedLitPass();
-  },
+  litTextured: async () => (await import('./texturing/textured-lit-pass')).texturedLitPass(),
   sky: async () => {
     const { SkyPass } = await import('./passes/sky-pass');
     return (context: GLContext) => new SkyPass(context);

@@ -124,11 +124,6 @@ const chapter6: Omit<Preset, 'title' | 'bookClients' | 'values'> = {
   ],
 };
 
-const chapter7: Omit<Preset, 'title' | 'bookClients' | 'values'> = {
-  sections: ['chapter 7: texture coordinates, filtering, mipmaps, 7.3, 7.4, 7.8 normal mapping'],
-  sources: [`${client}/render/texturing/`],
-};
-
 export const presets: Readonly<Record<Chapter, Preset>> = {
   '2': {
     title: 'The first client: a triangle',
@@ -165,9 +160,10 @@ export const presets: Readonly<Record<Chapter, Preset>> = {
     values: { wireframe: false, logPanel: true },
   },
   '7': {
-    title: 'Texturing: the textured race',
+    title: 'Texturing',
     bookClients: '7.0, 7.2',
-    ...chapter7,
+    sections: ['7.3–7.8'],
+    sources: [],
     values: { wireframe: false, logPanel: true, textures: true, skybox: 'procedural' },
   },
   full: {

@@ -307,37 +307,26 @@ export const settingsSpec = {
   // chapter 7 preset turns them on.
   textures: toggle({
     label: 'Textures',
-    help: 'Book 7.4, client 7.0.',
+    help: 'Book 7.5.',
     introducedIn: '7',
     default: false,
   }),
-  filtering: choice(['nearest', 'linear', 'mipmap', 'anisotropic'] as const, {
+  // `levels`: trilinear, each pixel coloured by its mip level (book Figure 7.9).
+  filtering: choice(['nearest', 'linear', 'mipmap', 'anisotropic', 'levels'] as const, {
     label: 'Filtering',
-    help: 'Book chapter 7, filtering.',
+    help: 'Book 7.3.',
     introducedIn: '7',
     default: 'mipmap',
   }),
   perspectiveCorrect: toggle({
-    label: 'Perspective-correct',
-    help: 'Off: affine (book 7.3).',
+    label: 'Perspective',
+    help: 'Book 7.4.',
     introducedIn: '7',
     default: true,
   }),
-  mipLevels: toggle({
-    label: 'Mip levels',
-    help: 'In false colour (book Figure 7.9).',
-    introducedIn: '7',
-    default: false,
-  }),
-  normalMap: choice(['off', 'tangent'] as const, {
-    label: 'Normal maps',
-    help: 'Book 7.8.',
-    introducedIn: '7',
-    default: 'tangent',
-  }),
   skybox: choice(['off', 'procedural'] as const, {
     label: 'Skybox',
-    help: "Preetham's sky for the sun (book 7.7.3).",
+    help: 'Book 7.7.3.',
     introducedIn: '7',
     default: 'off',
   }),

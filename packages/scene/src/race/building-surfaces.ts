@@ -9,7 +9,7 @@ import { computeTangents } from '../tangents';
 import { addWalls } from './buildings';
 
 /**
- * One tile of a façade texture (book 7.4, client 7.0: textures on buildings): one storey high and four
+ * One tile of a façade texture (book 7.5, client 7.0: textures on buildings): one storey high and four
  * 4 m window bays wide, so every storey of every wall shows whole windows at the same height.
  */
 export const facadeTile = { width: 16, storeyHeight: 3 } as const;

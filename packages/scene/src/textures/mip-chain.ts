@@ -1,5 +1,5 @@
 /**
- * Mip chains of RGBA8 images, pre-filtered offline (book chapter 7, filtering: mipmapping, Figure 7.6 —
+ * Mip chains of RGBA8 images, pre-filtered offline (book 7.3.2 Minification with Mipmapping, Figure 7.6 —
  * each level the 2×2 box average of the one above), and their packing into one image so a texture's
  * whole chain is one file: level 0 on the left, every smaller level stacked in a column to its right.
  * Shared by the asset script (scripts/assets/make-textures.ts), which builds and packs, and the client,
@@ -76,8 +76,8 @@ export function downsample(image: RgbaImage, kind: TexelKind): RgbaImage {
       const n = sx * sy;
       const o = (y * width + x) * 4;
       if (kind === 'normal') {
-        // The average of unit normals is shorter than 1 where they disagree: renormalised (book 7.8
-        // notes mipmapped normal maps shorten the normals).
+        // The average of unit normals is shorter than 1 where they disagree: renormalised, so a
+        // minified normal map still holds unit normals.
         const length = Math.hypot(sum[0], sum[1], sum[2]) || 1;
         for (let c = 0; c < 3; c++) out[o + c] = encode(sum[c] / length, c, kind);
         out[o + 3] = Math.round(sum[3] / n);

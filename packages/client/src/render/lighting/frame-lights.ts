@@ -49,8 +49,6 @@ export interface FrameLights {
   ambient: Vec3;
   sky: Vec3;
   night: number;
-  /** World-space unit vector towards the sun, below the horizon at night (chapter 7's sky follows it). */
-  sunWorld: Vec3;
   /** View-space point lights (lamps, area-light samples), `floatsPerPointLight` floats each. */
   points: Float32Array;
   pointCount: number;
@@ -278,7 +276,6 @@ export class FrameLightBuilder {
       ambient: bookLook ? [0, 0, 0] : sky.ambientIrradiance,
       sky: sky.skyRadiance,
       night: sky.night,
-      sunWorld: sky.sunDirection,
       points: this.points,
       pointCount: n,
       spheres: this.spheres,

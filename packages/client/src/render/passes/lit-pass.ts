@@ -83,7 +83,7 @@ export class LitPass implements Pass<{ camera: ViewRef }> {
       defines: {
         TEXTURED: texturing !== null,
         AFFINE: texturing !== null && !settings.perspectiveCorrect,
-        MIP_LEVELS: texturing !== null && settings.mipLevels,
+        MIP_LEVELS: texturing !== null && settings.filtering === 'levels',
         INSTANCED: settings.instancing,
         BRDF: brdfDefine[settings.brdf],
         FLAT: settings.shading === 'flat',
@@ -137,7 +137,6 @@ export class LitPass implements Pass<{ camera: ViewRef }> {
 
     const textures = texturing?.textures ?? null;
     textures?.beginFrame(program, settings.filtering);
-    const normalMaps = settings.normalMap === 'tangent';
 
     // The lamps' heads glow brighter at night, when nothing outshines them.
     const glow = settings.displaySpace ? 1 : 1 + 7 * lights.night;
@@ -153,7 +152,7 @@ export class LitPass implements Pass<{ camera: ViewRef }> {
         stencil: null,
       });
       const m = batch.item.material;
-      const textured = textures?.bindMaterial(program, m, lights.night, normalMaps) ?? false;
+      const textured = textures?.bindMaterial(program, m, lights.night) ?? false;
       // Lit per vertex, a textured surface is lit white and the texture modulates the light.
       program.setVec3('uBaseColor', textured && gouraud ? [1, 1, 1] : litBaseColor(m, settings.displaySpace));
       program.setFloat('uRoughness', m.roughness);

@@ -42,7 +42,22 @@ export class SkyPass implements Pass<{ camera: ViewRef }> {
   execute(frame: Frame, { camera }: { camera: ViewRef }): void {
     const lights = frame.lights;
     if (!lights) throw new Error('render: pass "sky" needs the frame\'s lights (FrameInput.lights)');
-    this.update(lights.sunWorld, lights.sky, lights.night);
+    const view = camera.view.camera;
+    mat3.fromMat4(this.worldFromView, view.view as mat4);
+    mat3.transpose(this.worldFromView, this.worldFromView);
+    // The sun is the brighter of the frame's directional lights (the moon's is dim; at night, when only
+    // the moon is left, the sky is chapter 6's flat night sky anyway), turned back to world space.
+    let sun: number[] = [0, 1, 0];
+    let brightest = -1;
+    for (const light of lights.directional) {
+      const e = luminance(light.irradiance);
+      if (e <= brightest) continue;
+      brightest = e;
+      const d = light.direction;
+      const m = this.worldFromView;
+      sun = [0, 1, 2].map((r) => m[r] * d[0] + m[3 + r] * d[1] + m[6 + r] * d[2]);
+    }
+    this.update(sun, lights.sky, lights.night);
     const { state } = frame.context;
     state.applyPipeline({
       depthTest: true,
@@ -58,9 +73,6 @@ export class SkyPass implements Pass<{ camera: ViewRef }> {
       defines: {},
     });
     program.use();
-    const view = camera.view.camera;
-    mat3.fromMat4(this.worldFromView, view.view as mat4);
-    mat3.transpose(this.worldFromView, this.worldFromView);
     mat4.invert(this.inverseProjection, view.projection as mat4);
     program.setMat3('uWorldFromView', this.worldFromView as Float32Array);
     program.setMat4('uInverseProjection', this.inverseProjection as Float32Array);

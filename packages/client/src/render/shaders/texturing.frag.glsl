@@ -17,7 +17,7 @@ in vec2 vUv;
 #endif
 in vec4 vViewTangent;
 
-// The texture coordinates at this fragment. AFFINE (book 7.3, perspective-correct interpolation, as a
+// The texture coordinates at this fragment. AFFINE (book 7.4 Perspective Correct Interpolation, as a
 // switch): GLSL ES 3.00 has no `noperspective`, so the vertex shader wrote (uv·w, w) and the hardware's
 // hyperbolic interpolation of both, divided here, leaves uv interpolated linearly on the screen.
 vec2 surfaceUv() {
@@ -28,7 +28,7 @@ vec2 surfaceUv() {
 #endif
 }
 
-// The normal with the tangent-space normal map applied (book 7.8 normal mapping, tangents from
+// The normal with the tangent-space normal map applied (book 7.8.4 Tangent Space Normal Mapping, tangents from
 // @nvmc/scene): the map's (r, g, b) mapped from [0, 1] to [-1, 1] in the frame (T, B, N), T made
 // perpendicular to the interpolated N (Gram-Schmidt) and B = N × T times the handedness.
 vec3 normalMapped(vec3 N, vec2 uv) {

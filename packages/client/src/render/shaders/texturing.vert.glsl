@@ -13,7 +13,7 @@ out vec4 vViewTangent;
 void vertexHook(mat4 modelView) {
   vec2 uv = aUv * uUvScale;
 #ifdef AFFINE
-  // Book 7.3: GLSL ES 3.00 has no `noperspective`; (uv·w, w), both interpolated hyperbolically and
+  // Book 7.4: GLSL ES 3.00 has no `noperspective`; (uv·w, w), both interpolated hyperbolically and
   // divided in the fragment shader, leave uv interpolated linearly on the screen (affine).
   vUvW = vec3(uv * gl_Position.w, gl_Position.w);
 #else

@@ -5,8 +5,11 @@ import type { Program } from '../../gl/program';
 import { Sampler, type SamplerOptions } from '../../gl/sampler';
 import { type RaceTextureImages, type RaceTextureName, raceTextures } from './race-textures';
 
-/** How the textures are filtered (book chapter 7, filtering; the settings' `filtering`). */
-export type TextureFiltering = 'nearest' | 'linear' | 'mipmap' | 'anisotropic';
+/**
+ * How the textures are filtered (book 7.3 Texture Filtering; the settings' `filtering`); `levels` samples
+ * as `mipmap` and the shader colours each pixel by its mip level (book Figure 7.9).
+ */
+export type TextureFiltering = 'nearest' | 'linear' | 'mipmap' | 'anisotropic' | 'levels';
 
 /**
  * The samplers of each filtering mode: magnification and minification both nearest or both linear
@@ -18,6 +21,7 @@ const samplings: Record<TextureFiltering, SamplerOptions> = {
   linear: { minFilter: 'linear', magFilter: 'linear' },
   mipmap: { minFilter: 'linear-mipmap-linear', magFilter: 'linear' },
   anisotropic: { minFilter: 'linear-mipmap-linear', magFilter: 'linear', anisotropy: 16 },
+  levels: { minFilter: 'linear-mipmap-linear', magFilter: 'linear' },
 };
 
 /** The texture units the lit pass's maps take (0 and 1 hold its light lists). */
@@ -68,14 +72,14 @@ export class SurfaceTextures {
    * Sets the program up for one material: its maps bound, the uv scale of its colour map, the night
    * maps' strength (`night` from 0 by day to 1 at night); false (and uTextured off) when it has none.
    */
-  bindMaterial(program: Program, material: Material, night: number, normalMaps: boolean): boolean {
+  bindMaterial(program: Program, material: Material, night: number): boolean {
     const albedo = this.texture(material, 'baseColor');
     program.setInt('uTextured', albedo !== null ? 1 : 0);
     if (!albedo) return false;
     albedo.texture.bind(units.albedo);
     program.setVec2('uUvScale', raceTextures[albedo.name].uvScale);
     program.setVec2('uAlbedoSize', [albedo.texture.width, albedo.texture.height]);
-    const normal = normalMaps ? this.texture(material, 'normal') : null;
+    const normal = this.texture(material, 'normal');
     program.setInt('uHasNormalMap', normal !== null ? 1 : 0);
     if (normal) normal.texture.bind(units.normal);
     else albedo.texture.bind(units.normal);

@@ -23,7 +23,7 @@ function withHooks(source: string, before: string, hooks: string): string {
 }
 
 /**
- * The maker of chapter 7's textured lit pass (book 7.4, client 7.0): chapter 6's lit pass with the
+ * The maker of chapter 7's textured lit pass (book 7.5, client 7.0): chapter 6's lit pass with the
  * texturing hooks and the race's textures. Their files are fetched and decoded before the pass exists,
  * so no frame draws with a texture still missing (the book clients' loading barrier).
  */

@@ -5,13 +5,13 @@ import { meshBox } from '../car-hierarchy';
 import type { DrawItem } from '../frame';
 import { uploadMesh } from '../gpu-mesh';
 
-/** A material with texture names by role (book 7.4: the textured client's maps for each surface). */
+/** A material with texture names by role (book 7.5: the textured client's maps for each surface). */
 function textured(material: Material, textures: Record<string, string>, name = material.name): Material {
   return { ...material, name, textures };
 }
 
 /**
- * The race's draw items as chapter 7 draws them (book 7.4, client 7.0): each surface's material names its
+ * The race's draw items as chapter 7 draws them (book 7.5, client 7.0): each surface's material names its
  * maps (`baseColor`, `normal`, `emissive`), and the buildings are split into their walls by façade
  * (building i takes façade i mod 3, as the book's client does) and their roofs, @nvmc/scene's
  * `buildingSurfaces`. Lives with the textured lit pass, out of the start bundle.
