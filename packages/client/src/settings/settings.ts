@@ -314,7 +314,7 @@ export const settingsSpec = {
   // `levels`: trilinear, each pixel coloured by its mip level (book Figure 7.9).
   filtering: choice(['nearest', 'linear', 'mipmap', 'anisotropic', 'levels'] as const, {
     label: 'Filtering',
-    help: 'Book 7.3.',
+    help: '7.3',
     introducedIn: '7',
     default: 'mipmap',
   }),
@@ -326,7 +326,7 @@ export const settingsSpec = {
   }),
   skybox: choice(['off', 'procedural'] as const, {
     label: 'Skybox',
-    help: 'Book 7.7.3.',
+    help: '7.7.3',
     introducedIn: '7',
     default: 'off',
   }),
