@@ -28,6 +28,11 @@ const passModules = {
     const { LitPass } = await import('./passes/lit-pass');
     return (context: GLContext) => new LitPass(context);
   },
+  litTextured: async () => (await import('./texturing/textured-lit-pass')).texturedLitPass(),
+  sky: async () => {
+    const { SkyPass } = await import('./passes/sky-pass');
+    return (context: GLContext) => new SkyPass(context);
+  },
   toneMap: async () => {
     const { ToneMapPass } = await import('./passes/tone-map-pass');
     return () => new ToneMapPass();
@@ -150,6 +155,7 @@ export function showsCockpit(settings: Settings, cameraName: string): boolean {
  *                      the lit scene has its own depth and stencil);
  *   chapter 10         between the lit scene and tone mapping, the post-processing steps
  *                      (`postPassNames`), each reading the picture the step before made;
+ *   chapter 7          the lit scene textured (litTextured), the sky where the scene left the far plane;
  *
  * then the renderer presents the screen on the canvas. Later chapters add lines here: shadow maps
  * before the scene (§8.2 "Shadow Mapping"), the sky (§7.7.3), the rear mirror (§7.6), reflections
@@ -171,7 +177,9 @@ export function framePassNames(settings: Settings, cameraName: string): PassName
   const list: PassName[] = [];
   if (settings.lighting) {
     if (settings.shadows !== 'off') list.push('shadowMap');
-    list.push('lit', ...postPassNames(settings), 'toneMap');
+    list.push(settings.textures ? 'litTextured' : 'lit');
+    if (settings.skybox === 'procedural') list.push('sky');
+    list.push(...postPassNames(settings), 'toneMap');
     if (cockpit) list.push('cockpitMask');
     if (settings.wireframe) list.push('wireframe');
     if (cockpit) list.push('cockpit');

@@ -194,6 +194,27 @@ export const presets: Readonly<Record<Chapter, Preset>> = {
     ...chapter6,
     values: { wireframe: false, logPanel: true },
   },
+  '7': {
+    title: 'Texturing: a textured race under a procedural sky',
+    bookClients:
+      '7.0 textures and filtering (filtering=nearest|linear|mipmap|anisotropic|levels, perspectiveCorrect=0 for ' +
+      'the affine artefact); the skybox (a Preetham sky for the hour); normal maps on the road and façades',
+    sections: [
+      '7.3 Texture Filtering (7.3.1 Magnification, 7.3.2 Minification with Mipmapping)',
+      '7.4 Perspective Correct Interpolation',
+      '7.5 Upgrade Your Client: Add Textures to the Terrain, Street and Buildings (client 7.0)',
+      '7.7.3 Upgrade Your Client: Add a Skybox for the Horizon (client 7.3)',
+      '7.8.4 Tangent Space Normal Mapping',
+    ],
+    sources: [
+      'scripts/assets/make-textures.ts',
+      `${client}/render/texturing/`,
+      `${client}/render/sky/preetham.ts`,
+      `${client}/render/shaders/texturing.frag.glsl`,
+      `${client}/render/shaders/texturing.vert.glsl`,
+    ],
+    values: { wireframe: false, logPanel: true, textures: true, skybox: 'procedural' },
+  },
   '10': {
     title: 'Screen-space effects: depth of field for the photographer, blur, sharpening',
     bookClients:

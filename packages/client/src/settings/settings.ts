@@ -20,7 +20,7 @@ import { cameraNames } from '../cameras/book-cameras';
  */
 
 /** The book's chapters that have a client, in order; 'full' is everything built so far. */
-export const chapters = ['2', '3', '4', '5', '6', '8', '10', 'full'] as const;
+export const chapters = ['2', '3', '4', '5', '6', '7', '8', '10', 'full'] as const;
 export type Chapter = (typeof chapters)[number];
 
 interface SettingCommon {
@@ -384,6 +384,33 @@ export const settingsSpec = {
     help: "Tint each cascade's pixels, or show the map's depth error (|stored − own light depth|, log scale 0.1 mm–1 m) as a heat map (8.3.1, 8.4.1).",
     introducedIn: '8',
     default: 'none',
+  }),
+  // Chapter 7 (texturing): off by default, so `full` stays as it is until the lead wires them in; the
+  // chapter 7 preset turns them on.
+  textures: toggle({
+    label: 'Textures',
+    help: 'Book 7.5.',
+    introducedIn: '7',
+    default: false,
+  }),
+  // `levels`: trilinear, each pixel coloured by its mip level (book Figure 7.9).
+  filtering: choice(['nearest', 'linear', 'mipmap', 'anisotropic', 'levels'] as const, {
+    label: 'Filtering',
+    help: '7.3',
+    introducedIn: '7',
+    default: 'mipmap',
+  }),
+  perspectiveCorrect: toggle({
+    label: 'Perspective',
+    help: 'Book 7.4.',
+    introducedIn: '7',
+    default: true,
+  }),
+  skybox: choice(['off', 'procedural'] as const, {
+    label: 'Skybox',
+    help: '7.7.3',
+    introducedIn: '7',
+    default: 'off',
   }),
   logPanel: toggle({
     label: 'Log panel',

@@ -15,6 +15,14 @@ import { binLights, type LightTiles, tileTextureWidth } from '../lighting/light-
 import litFragmentShader from '../shaders/lit.frag.glsl?raw';
 import litVertexShader from '../shaders/lit.vert.glsl?raw';
 import type { ShadowSource } from '../shadows/shadow-source';
+import type { SurfaceTextures } from '../texturing/surface-textures';
+
+/** Chapter 7's texturing for the lit pass: the textures and the lit shaders with its hooks in. */
+export interface LitTexturing {
+  textures: SurfaceTextures;
+  vertex: string;
+  fragment: string;
+}
 
 /**
  * The scene's linear radiance before tone mapping (book chapter 6 lights in display space; we light in
@@ -50,7 +58,13 @@ export class LitPass implements Pass<{ camera: ViewRef; shadows: unknown }> {
   /** This frame's shadow maps as the pass reads them, while it draws (null: drawn without shadows). */
   private shadowing: { source: ShadowSource; reads: unknown } | null = null;
 
-  constructor(context: GLContext) {
+  /** Chapter 7's textures, when this pass was made with them (the `textures` setting draws with them). */
+  private readonly texturing: LitTexturing | null;
+  /** This frame's texturing while the pass draws (null: the `textures` setting is off). */
+  private frameTexturing: LitTexturing | null = null;
+
+  constructor(context: GLContext, texturing: LitTexturing | null = null) {
+    this.texturing = texturing;
     this.lightTexture = new DataTexture(context, { format: 'rgba32f', width: tileTextureWidth });
     this.tileTexture = new DataTexture(context, { format: 'r32f', width: tileTextureWidth });
   }
@@ -78,6 +92,7 @@ export class LitPass implements Pass<{ camera: ViewRef; shadows: unknown }> {
       shadows !== null && this.shadows && settings.shading !== 'gouraud'
         ? { source: this.shadows, reads: shadows }
         : null;
+    this.frameTexturing = settings.textures ? this.texturing : null;
     if (tiled) {
       this.tiles = binLights(
         lights.spheres,
@@ -128,6 +143,8 @@ export class LitPass implements Pass<{ camera: ViewRef; shadows: unknown }> {
     }
     this.shadowing?.source.release(frame, this.shadowing.reads);
     this.shadowing = null;
+    this.frameTexturing?.textures.endFrame();
+    this.frameTexturing = null;
   }
 
   /**
@@ -147,12 +164,17 @@ export class LitPass implements Pass<{ camera: ViewRef; shadows: unknown }> {
     const m = batch.item.material;
     const brdf = splitBrdf ?? m.brdf ?? settings.brdf;
     const shadowing = this.shadowing;
+    const texturing = this.frameTexturing;
+    const fragment = texturing?.fragment ?? litFragmentShader;
     const program = frame.programs.get({
-      name: 'lit',
-      vertex: litVertexShader,
-      fragment: shadowing ? litFragmentShader + shadowing.source.receiverShader : litFragmentShader,
+      name: texturing ? 'lit.textured' : 'lit',
+      vertex: texturing?.vertex ?? litVertexShader,
+      fragment: shadowing ? fragment + shadowing.source.receiverShader : fragment,
       defines: {
         ...shadowing?.source.defines(frame),
+        TEXTURED: texturing !== null,
+        AFFINE: texturing !== null && !settings.perspectiveCorrect,
+        MIP_LEVELS: texturing !== null && settings.filtering === 'levels',
         INSTANCED: settings.instancing,
         BRDF: brdfDefine[brdf],
         FLAT: settings.shading === 'flat',
@@ -167,6 +189,7 @@ export class LitPass implements Pass<{ camera: ViewRef; shadows: unknown }> {
     if (!this.lit.has(program)) {
       this.setLights(program, camera, lights, tiled);
       shadowing?.source.bind(program, frame, shadowing.reads);
+      texturing?.textures.beginFrame(program, settings.filtering);
       this.lit.add(program);
     }
     const bias = batch.item.depthBias ?? 1;
@@ -183,7 +206,10 @@ export class LitPass implements Pass<{ camera: ViewRef; shadows: unknown }> {
     // model gives them: a tail light's red would wash out to pink).
     const glow = settings.displaySpace ? 1 : 1 + 3 * lights.night;
     const k = batch.item.group === 'treesAndLamps' ? glow : 1;
-    program.setVec3('uBaseColor', litBaseColor(m, settings.displaySpace));
+    const textured = texturing?.textures.bindMaterial(program, m, lights.night) ?? false;
+    // Lit per vertex, a textured surface is lit white and the texture modulates the light.
+    const gouraud = settings.shading === 'gouraud';
+    program.setVec3('uBaseColor', textured && gouraud ? [1, 1, 1] : litBaseColor(m, settings.displaySpace));
     program.setFloat('uOpacity', blended ? (m.opacity ?? 1) : 1);
     program.setFloat('uRoughness', m.roughness);
     program.setFloat('uMetalness', m.metalness);

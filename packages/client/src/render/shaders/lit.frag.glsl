@@ -18,6 +18,10 @@ in vec3 vRadiance;
 #else
 #include <lighting>
 #endif
+#ifndef TEXTURED
+void surfaceHook(inout vec3 c, inout vec3 n) {}
+void finishHook(inout vec3 r, inout vec3 e) {}
+#endif
 out vec4 oColor;
 void main() {
 #ifdef GOURAUD
@@ -34,11 +38,15 @@ void main() {
   // Seen from behind (a two-sided leaf, an open mesh), the surface turns its normal to the eye.
   if (!gl_FrontFacing) N = -N;
 #endif
-  Surface s = Surface(uBaseColor, uRoughness, uMetalness, uSpecular);
+  vec3 baseColor = uBaseColor;
+  surfaceHook(baseColor, N);
+  Surface s = Surface(baseColor, uRoughness, uMetalness, uSpecular);
   vec3 radiance = reflectedRadiance(vViewPosition, N, V, s, gl_FragCoord.xy);
 #ifdef SHADOW_DEBUG
   radiance = shadowDebug(vViewPosition, N, radiance);
 #endif
 #endif
-  oColor = vec4(radiance + uEmission, uOpacity);
+  vec3 emission = uEmission;
+  finishHook(radiance, emission);
+  oColor = vec4(radiance + emission, uOpacity);
 }

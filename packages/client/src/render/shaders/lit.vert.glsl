@@ -13,6 +13,9 @@ uniform mat4 uViewMatrix;
 uniform mat4 uProjectionMatrix;
 out vec3 vViewPosition;
 out vec3 vViewNormal;
+#ifndef TEXTURED
+void vertexHook(mat4 m) {}
+#endif
 #ifdef GOURAUD
 #define VERTEX_LIGHTING
 uniform vec3 uBaseColor;
@@ -33,6 +36,7 @@ void main() {
   vViewPosition = viewPosition.xyz;
   vViewNormal = transpose(inverse(mat3(modelView))) * aNormal;
   gl_Position = uProjectionMatrix * viewPosition;
+  vertexHook(modelView);
 #ifdef GOURAUD
   vec3 N = normalize(vViewNormal);
   Surface s = Surface(uBaseColor, uRoughness, uMetalness, uSpecular);

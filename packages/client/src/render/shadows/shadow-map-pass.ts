@@ -15,7 +15,8 @@ import { type SunCascade, sunCascades } from './sun-cascades';
 export const sunShadowDistance = 240;
 
 /** Texture units of the maps in the lit pass (0 and 1 hold its light lists). */
-const firstShadowUnit = 2;
+// After the light lists (0, 1) and chapter 7's maps (2–4, texturing/surface-textures.ts).
+const firstShadowUnit = 5;
 
 /** Fraction of each slice, at its far end, blended into the next cascade. */
 const blendFraction = 0.15;
