@@ -95,7 +95,7 @@ describe("the book's clients, one chapter preset each", () => {
         (e: Error) => e.message,
       ),
     );
-    expect(failure).toContain('settings: ?chapter="7" is not one of 2, 3, 4, 5, 6, full');
+    expect(failure).toContain('settings: ?chapter="7" is not one of 2, 3, 4, 5, 6, 9, full');
     expect(failure).toContain('settings: ?wireframe="maybe"');
     const overlay = opened.page.locator('#nvmc-error');
     await expect.poll(() => overlay.getAttribute('data-kind')).toBe('url');

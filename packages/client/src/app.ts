@@ -385,6 +385,7 @@ export class ClientApp implements TestHookSource {
         settings,
         clearColor: this.options.clearColor,
         lights,
+        player: { speedKmh: Math.hypot(...this.session.playerCar.linearVelocity) * 3.6, cameraName },
         views: frameViews(settings, cameraName, camera),
         culler: settings.scene === 'race' ? this.culler : null,
       },

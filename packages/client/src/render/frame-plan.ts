@@ -37,6 +37,15 @@ const passModules = {
     const { CockpitPass } = await import('./passes/cockpit-pass');
     return (context: GLContext) => new CockpitPass(context);
   },
+  // Chapter 9, image-based impostors.
+  lensFlare: async () => {
+    const { LensFlarePass } = await import('./passes/lens-flare-pass');
+    return () => new LensFlarePass();
+  },
+  speedometer: async () => {
+    const { SpeedometerPass } = await import('./passes/speedometer-pass');
+    return (context: GLContext) => new SpeedometerPass(context);
+  },
 } satisfies Record<string, () => Promise<(context: GLContext) => Pass>>;
 
 export type PassName = keyof typeof passModules;
@@ -112,6 +121,8 @@ export function showsCockpit(settings: Settings, cameraName: string): boolean {
  *   chapter 6          the lit scene into a half-float target, tone mapped onto the screen (its depth
  *                      copied along), then the wireframe and the cockpit (its mask after the scene:
  *                      the lit scene has its own depth and stencil);
+ *   chapter 9          the sun's lens flares after the lit scene, reading its depth (client 9.1), and
+ *                      the speedometer over the finished frame (client 9.0);
  *
  * then the renderer presents the screen on the canvas. Later chapters add lines here: shadow maps
  * before the scene (§8.2 "Shadow Mapping"), the sky (§7.7.3), the rear mirror (§7.6), reflections
@@ -126,17 +137,23 @@ export function framePassNames(settings: Settings, cameraName: string): PassName
   if (settings.scene === 'triangle') return ['triangle'];
   const cockpit = showsCockpit(settings, cameraName);
   const list: PassName[] = [];
+  // Chapter 9's overlays come last: the sun's flares over the scene (under the cockpit, which is nearer
+  // than the lens sees past), the speedometer over everything.
+  const speedometer = settings.speedometer !== 'off';
   if (settings.lighting) {
     list.push('lit', 'toneMap');
     if (cockpit) list.push('cockpitMask');
     if (settings.wireframe) list.push('wireframe');
+    if (settings.lensFlares) list.push('lensFlare');
     if (cockpit) list.push('cockpit');
+    if (speedometer) list.push('speedometer');
     return list;
   }
   if (cockpit) list.push('cockpitMask');
   list.push('flat');
   if (settings.wireframe) list.push('wireframe');
   if (cockpit) list.push('cockpit');
+  if (speedometer) list.push('speedometer');
   return list;
 }
 

@@ -70,6 +70,8 @@ export interface FrameSetup {
   viewNames: readonly string[];
   /** The frame's lights in view space (chapter 6); null when the frame is not lit. */
   lights: FrameLights | null;
+  /** The player's car as the dashboard gadgets show it (chapter 9's speedometer); null without a race. */
+  player: { speedKmh: number; cameraName: string } | null;
 }
 
 /** What every pass's execute is given: the setup's figures plus the GL context, programs and helpers. */

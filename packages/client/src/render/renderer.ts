@@ -22,9 +22,11 @@ export const screenTarget: TargetDescription = {
 };
 
 /** What one frame is drawn from (the app builds it each frame from the settings). */
-export interface FrameInput extends Omit<FrameSetup, 'viewNames' | 'lights'> {
+export interface FrameInput extends Omit<FrameSetup, 'viewNames' | 'lights' | 'player'> {
   /** The frame's lights (chapter 6); none when the frame is not lit. */
   lights?: FrameSetup['lights'];
+  /** The player's speed and camera (chapter 9's speedometer); none without a race. */
+  player?: FrameSetup['player'];
   /** The views this frame may draw, each culled once if a pass asks for it. */
   views: readonly ViewDefinition[];
   /** The scene's items and their BVH; null when the frame draws no scene (chapter 2). */
@@ -86,6 +88,7 @@ export class Renderer {
       clearColor: input.clearColor,
       viewNames: input.views.map((v) => v.name),
       lights: input.lights ?? null,
+      player: input.player ?? null,
     };
     state.resetCounters();
     this.views.begin(input.culler, input.views);

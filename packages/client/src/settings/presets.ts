@@ -124,6 +124,23 @@ const chapter6: Omit<Preset, 'title' | 'bookClients' | 'values'> = {
   ],
 };
 
+const chapter9: Omit<Preset, 'title' | 'bookClients' | 'values'> = {
+  sections: [
+    '9.1 Sprites and 9.2 Billboarding: screen-aligned billboards, the speedometer (client 9.0)',
+    "chapter 9, the lens flare (9.2.4): sprites along the sun–centre line, hidden by the scene's depth (client 9.1)",
+  ],
+  sources: [
+    `${client}/render/impostors/speedometer-gauge.ts`,
+    `${client}/render/impostors/sprite-pictures.ts`,
+    `${client}/render/passes/speedometer-pass.ts`,
+    `${client}/render/shaders/screen-sprite.vert.glsl`,
+    `${client}/render/impostors/lens-flare-layout.ts`,
+    `${client}/render/passes/lens-flare-pass.ts`,
+    `${client}/render/shaders/lens-flare.vert.glsl`,
+    `${client}/render/shaders/lens-flare.frag.glsl`,
+  ],
+};
+
 export const presets: Readonly<Record<Chapter, Preset>> = {
   '2': {
     title: 'The first client: a triangle',
@@ -158,6 +175,13 @@ export const presets: Readonly<Record<Chapter, Preset>> = {
       'lighting; the Cook-Torrance client',
     ...chapter6,
     values: { wireframe: false, logPanel: true },
+  },
+  '9': {
+    title: 'Image-based impostors: the speedometer and the lens flares',
+    bookClients:
+      '9.0 the speedometer, analogue and digital; 9.1 lens flares hidden by the depth of the scene',
+    ...chapter9,
+    values: { speedometer: 'both', lensFlares: true, logPanel: true },
   },
   full: {
     title: 'Everything built so far',

@@ -20,7 +20,7 @@ import { cameraNames } from '../cameras/book-cameras';
  */
 
 /** The book's chapters that have a client, in order; 'full' is everything built so far. */
-export const chapters = ['2', '3', '4', '5', '6', 'full'] as const;
+export const chapters = ['2', '3', '4', '5', '6', '9', 'full'] as const;
 export type Chapter = (typeof chapters)[number];
 
 interface SettingCommon {
@@ -314,6 +314,19 @@ export const settingsSpec = {
     label: 'Frame graph',
     help: "List the frame's passes with what each reads and writes (not in the book).",
     introducedIn: 'full',
+    default: false,
+  }),
+  // Chapter 9, image-based impostors: every switch off by default (the full game is wired at merge).
+  speedometer: choice(['off', 'analog', 'digital', 'both'] as const, {
+    label: 'Speedometer',
+    help: "Dial and needle, or digits, as screen-aligned billboards over the frame; on the dashboard in the driver's view (9.2 Billboarding, client 9.0).",
+    introducedIn: '9',
+    default: 'off',
+  }),
+  lensFlares: toggle({
+    label: 'Lens flares',
+    help: "Sprites along the line from the sun through the screen's centre, fading as the scene's depth hides the sun (chapter 9, the lens flare; client 9.1).",
+    introducedIn: '9',
     default: false,
   }),
 } satisfies Record<string, SettingSpec>;

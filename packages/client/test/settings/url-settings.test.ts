@@ -64,7 +64,7 @@ describe('settings in the URL', () => {
   it('a bad value names the parameter and the allowed values, and nothing is applied', () => {
     expect(read('?chapter=7')).toEqual({
       ok: false,
-      errors: ['settings: ?chapter="7" is not one of 2, 3, 4, 5, 6, full'],
+      errors: ['settings: ?chapter="7" is not one of 2, 3, 4, 5, 6, 9, full'],
     });
     expect(read('?camera=observer&wireframe=maybe&fovDegrees=500&devicePixelRatioCap=1e3')).toEqual({
       ok: false,
