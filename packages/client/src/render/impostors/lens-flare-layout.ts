@@ -25,14 +25,14 @@ export interface Flare {
  * added together light the frame without washing it out.
  */
 export const bookFlares: readonly Flare[] = [
-  { along: 1, size: 0.4, kind: 'rainbow', tint: [0.9, 0.85, 0.7] },
-  { along: 0.5, size: 0.3, kind: 'glow', tint: [0.25, 0.18, 0.08] },
-  { along: 0.1, size: 0.2, kind: 'hexagon', tint: [0.1, 0.16, 0.22] },
-  { along: -0.35, size: 0.3, kind: 'hexagon', tint: [0.14, 0.1, 0.2] },
-  { along: 0.08, size: 0.8, kind: 'hexagon', tint: [0.04, 0.06, 0.05] },
-  { along: -0.04, size: 0.65, kind: 'hexagon', tint: [0.05, 0.04, 0.06] },
-  { along: -0.51, size: 0.4, kind: 'hexagon', tint: [0.12, 0.16, 0.1] },
-  { along: -0.51, size: 0.6, kind: 'glow', tint: [0.12, 0.07, 0.04] },
+  { along: 1, size: 0.4, kind: 'rainbow', tint: [0.55, 0.5, 0.42] },
+  { along: 0.5, size: 0.3, kind: 'glow', tint: [0.12, 0.09, 0.04] },
+  { along: 0.1, size: 0.2, kind: 'hexagon', tint: [0.06, 0.09, 0.12] },
+  { along: -0.35, size: 0.3, kind: 'hexagon', tint: [0.08, 0.06, 0.12] },
+  { along: 0.08, size: 0.8, kind: 'hexagon', tint: [0.02, 0.03, 0.025] },
+  { along: -0.04, size: 0.65, kind: 'hexagon', tint: [0.025, 0.02, 0.03] },
+  { along: -0.51, size: 0.4, kind: 'hexagon', tint: [0.07, 0.09, 0.06] },
+  { along: -0.51, size: 0.6, kind: 'glow', tint: [0.06, 0.035, 0.02] },
 ];
 
 /**

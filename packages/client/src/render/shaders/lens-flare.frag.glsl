@@ -21,9 +21,9 @@ void main() {
     luminance = vec3(g * g);
   } else if (vKind == 1) {
     // The sun's glow with its rainbow ring.
-    float core = exp(-r * r * 40.0) + 0.35 * max(0.0, 1.0 - r) * max(0.0, 1.0 - r);
+    float core = exp(-r * r * 60.0) + 0.15 * max(0.0, 1.0 - r) * max(0.0, 1.0 - r);
     float ringT = (r - 0.62) / 0.22;
-    float ring = ringT > 0.0 && ringT < 1.0 ? 0.5 * sin(ringT * 3.14159265) : 0.0;
+    float ring = ringT > 0.0 && ringT < 1.0 ? 0.35 * sin(ringT * 3.14159265) : 0.0;
     luminance = vec3(core) + ring * spectrum(1.0 - ringT);
   } else {
     // Hexagon: flat with a brighter rim, the aperture's shape.

@@ -1,6 +1,11 @@
 import { mat4 } from 'gl-matrix';
 import { describe, expect, it } from 'vitest';
-import { bookFlares, placeFlares, sunNdc, sunNearScreen } from '../../../src/render/impostors/lens-flare-layout';
+import {
+  bookFlares,
+  placeFlares,
+  sunNdc,
+  sunNearScreen,
+} from '../../../src/render/impostors/lens-flare-layout';
 
 const projection = mat4.perspective(mat4.create(), Math.PI / 3, 16 / 9, 0.5, 500);
 

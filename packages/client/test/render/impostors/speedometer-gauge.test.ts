@@ -1,4 +1,5 @@
 import { describe, expect, it } from 'vitest';
+import { dashboardTop } from '../../../src/render/cockpit-shape';
 import {
   dialMaxKmh,
   digitUvRect,
@@ -8,7 +9,6 @@ import {
   speedometerLayout,
 } from '../../../src/render/impostors/speedometer-gauge';
 import { dialPicture, digitStripPicture, needlePicture } from '../../../src/render/impostors/sprite-pictures';
-import { dashboardTop } from '../../../src/render/cockpit-shape';
 
 describe('the speedometer of client 9.0', () => {
   it('turns the needle 140° − 1°/km/h: 0, 50, 100 and 200 km/h', () => {
@@ -35,7 +35,7 @@ describe('the speedometer of client 9.0', () => {
     expect(end[1]).toBeCloseTo(rest[1], 12);
   });
 
-  it('shows three digits, blank leading zeros, no digit 10 above 99 km/h (the book client\'s bug)', () => {
+  it("shows three digits, blank leading zeros, no digit 10 above 99 km/h (the book client's bug)", () => {
     expect(speedDigits(0)).toEqual([null, null, 0]);
     expect(speedDigits(57.9)).toEqual([null, 5, 7]);
     expect(speedDigits(100)).toEqual([1, 0, 0]);
@@ -102,6 +102,7 @@ describe('the speedometer of client 9.0', () => {
     // Premultiplied: no channel above its alpha.
     for (const picture of [needle, strip, dial])
       for (let i = 0; i < picture.texels.length; i += 4)
-        for (let k = 0; k < 3; k++) expect(picture.texels[i + k]).toBeLessThanOrEqual(picture.texels[i + 3] + 1);
+        for (let k = 0; k < 3; k++)
+          expect(picture.texels[i + k]).toBeLessThanOrEqual(picture.texels[i + 3] + 1);
   });
 });

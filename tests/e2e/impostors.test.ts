@@ -1,0 +1,133 @@
+import { writeFileSync } from 'node:fs';
+import type { Page } from 'playwright-core';
+import { describe, expect, it } from 'vitest';
+import {
+  needleAngleDegrees,
+  needleDirection,
+  speedometerLayout,
+} from '../../packages/client/src/render/impostors/speedometer-gauge';
+import { canvasPng, setClientTime } from './helpers/browser';
+import { useBrowser } from './helpers/browser-session';
+import { decodePng } from './helpers/golden';
+
+// Chapter 9's impostors in the browser (clients 9.0 and 9.1), one page per preset variant, on small
+// canvases (SwiftShader draws on the CPU). NVMC_DUMP=<folder> writes the canvases looked at.
+const browser = useBrowser({ timeoutMs: 60_000 });
+const dump = process.env.NVMC_DUMP;
+const chapter9 = { chapter: 9, t: 0, paused: 1, logPanel: 0 };
+
+async function pixels(page: Page, name: string) {
+  const png = await canvasPng(page);
+  if (dump) writeFileSync(`${dump}/${name}.png`, png);
+  return decodePng(png);
+}
+
+type Image = Awaited<ReturnType<typeof pixels>>;
+
+/** The needle's red (sprite-pictures.ts's needleColour), not the dial's grey or white ticks. */
+const isNeedleRed = ([r, g, b]: number[]) => r > 150 && r - g > 80 && r - b > 80;
+
+/** How many of the points along the dial's radius at this angle (0.3–0.75 of it) are needle red. */
+function redAlong(image: Image, angleDegrees: number): { red: number; of: number } {
+  const { dial } = speedometerLayout(image.width, image.height, false);
+  const [dx, dy] = needleDirection(angleDegrees);
+  const radius = dial.halfSize[0];
+  let red = 0;
+  let of = 0;
+  for (let f = 0.3; f <= 0.75; f += 0.05) {
+    const x = Math.floor(dial.centre[0] + dx * f * radius);
+    const y = Math.floor(image.height - (dial.centre[1] + dy * f * radius));
+    of++;
+    if (isNeedleRed(image.pixel(x, y))) red++;
+  }
+  return { red, of };
+}
+
+describe('the speedometer of client 9.0', () => {
+  it("points its needle at the car's speed, at rest and racing, at pixel ratio 2", async () => {
+    // 320×180 CSS pixels at device pixel ratio 2: a 640×360 canvas, the gadget sized from it.
+    const { page } = await browser.open({
+      width: 320,
+      height: 180,
+      deviceScaleFactor: 2,
+      query: { ...chapter9, autopilot: 1, lensFlares: 0 },
+    });
+    const speeds: number[] = [];
+    for (const t of [0, 8]) {
+      const state = await setClientTime(page, t);
+      speeds.push(state.car.speedKmh);
+      const image = await pixels(page, `speedometer-${t}`);
+      expect(image.width).toBe(640);
+      const angle = needleAngleDegrees(state.car.speedKmh);
+      const on = redAlong(image, angle);
+      expect(
+        on.red,
+        `needle at ${angle.toFixed(1)}° for ${state.car.speedKmh.toFixed(1)} km/h`,
+      ).toBeGreaterThanOrEqual(on.of - 1);
+      for (const off of [angle - 35, angle + 35])
+        expect(redAlong(image, off).red, `no needle at ${off.toFixed(1)}°`).toBe(0);
+    }
+    // The two speeds are far enough apart for the needle to have moved by more than the 35° checked.
+    expect(speeds[0]).toBe(0);
+    expect(speeds[1]).toBeGreaterThan(40);
+  });
+});
+
+type V3 = [number, number, number];
+const along = (p: V3, d: readonly number[], t: number): V3 => [
+  p[0] + d[0] * t,
+  p[1] + d[1] * t,
+  p[2] + d[2] * t,
+];
+
+/** Flies the test's camera to a fixed view and draws it. */
+async function look(page: Page, eye: V3, target: V3) {
+  await page.evaluate(({ eye, target }) => window.nvmc!.setCameraPath({ keys: [{ t: 0, eye, target }] }), {
+    eye,
+    target,
+  });
+  return setClientTime(page, 5);
+}
+
+describe('the lens flares of client 9.1', () => {
+  it('appear with the sun in view and vanish, the frame unchanged, when a building hides it', async () => {
+    const views: Record<string, Image>[] = [];
+    for (const lensFlares of [1, 0]) {
+      const { page } = await browser.open({
+        width: 320,
+        height: 180,
+        query: { ...chapter9, t: 5, speedometer: 'off', lensFlares },
+      });
+      const state = await setClientTime(page, 5);
+      const sun = state.render.lights.directional.find((light) => light.name === 'sun')!.direction;
+      // Open sky: from above the city's south-east corner, the sun up and left of the centre.
+      const open: V3 = [60, 15, 60];
+      const openView = await look(page, open, along(along(open, sun, 50), [1, -1, 0], 14));
+      const openImage = await pixels(page, `flares-open-${lensFlares}`);
+      // Behind the city's tallest building (23.3 m, x −39.7…−20.3, z −96…−76.6): the eye 20 m from the
+      // middle of its height, away from the sun, the sun straight ahead through the building.
+      const hidden = along([-30, 15, -86], sun, -20);
+      await look(page, hidden, along(hidden, sun, 50));
+      const images = { open: openImage, hidden: await pixels(page, `flares-hidden-${lensFlares}`) };
+      expect(openView.render.passes.includes('lens-flare')).toBe(lensFlares === 1);
+      views.push(images);
+    }
+    const [withFlares, without] = views;
+    let brighter = 0;
+    let changed = 0;
+    const { width, height } = withFlares.open;
+    for (let y = 0; y < height; y++)
+      for (let x = 0; x < width; x++) {
+        const a = withFlares.open.pixel(x, y);
+        const b = without.open.pixel(x, y);
+        if (a[0] + a[1] + a[2] > b[0] + b[1] + b[2] + 12) brighter++;
+        const c = withFlares.hidden.pixel(x, y);
+        const d = without.hidden.pixel(x, y);
+        if (c[0] !== d[0] || c[1] !== d[1] || c[2] !== d[2]) changed++;
+      }
+    // Added light only (blending ONE, ONE): a good part of the open view is brighter with the flares…
+    expect(brighter / (width * height)).toBeGreaterThan(0.2);
+    // …and behind the building not one pixel differs.
+    expect(changed).toBe(0);
+  });
+});
