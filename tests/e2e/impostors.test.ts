@@ -131,3 +131,45 @@ describe('the lens flares of client 9.1', () => {
     expect(changed).toBe(0);
   });
 });
+
+describe('the tree billboards of client 9.2', () => {
+  it('stand in for every tree in view at a fraction of the triangles, the picture alike', async () => {
+    const frames: { state: Awaited<ReturnType<typeof setClientTime>>; image: Image }[] = [];
+    for (const treeImpostors of ['mesh', 'billboard']) {
+      const { page } = await browser.open({
+        width: 320,
+        height: 180,
+        query: { ...chapter9, race: 'countryside', t: 5, speedometer: 'off', lensFlares: 0, treeImpostors },
+      });
+      // Over the countryside's forest, looking down across it.
+      const state = await look(page, [-60, 30, -90], [20, 0, 10]);
+      frames.push({ state, image: await pixels(page, `trees-${treeImpostors}`) });
+    }
+    const [mesh, billboard] = frames;
+    const trees = billboard.state.render.views.find((view) => view.name === 'trees')!;
+    // The trees view holds each tree's trunk and crown (culled each by its own box): one billboard per
+    // crown kept.
+    expect(billboard.state.render.impostors.billboards).toBeGreaterThanOrEqual(trees.objectsDrawn / 2);
+    expect(billboard.state.render.impostors.billboards).toBeLessThanOrEqual(trees.objectsDrawn);
+    expect(billboard.state.render.impostors.billboards).toBeGreaterThan(50);
+    expect(mesh.state.render.impostors.billboards).toBe(0);
+    const saved = mesh.state.render.triangles - billboard.state.render.triangles;
+    console.log(
+      `trees: ${billboard.state.render.impostors.billboards} billboards; triangles ${mesh.state.render.triangles} → ${billboard.state.render.triangles}`,
+    );
+    expect(saved).toBeGreaterThan(40 * billboard.state.render.impostors.billboards);
+    let differing = 0;
+    const { width, height } = mesh.image;
+    for (let y = 0; y < height; y++)
+      for (let x = 0; x < width; x++) {
+        const a = mesh.image.pixel(x, y);
+        const b = billboard.image.pixel(x, y);
+        if (Math.abs(a[0] - b[0]) + Math.abs(a[1] - b[1]) + Math.abs(a[2] - b[2]) > 48) differing++;
+      }
+    console.log(
+      `trees: ${((100 * differing) / (width * height)).toFixed(2)} % of the pixels differ by > 48 levels`,
+    );
+    // Measured on SwiftShader: 13.6 % (the mesh's facets shade each side apart, the picture bakes one light).
+    expect(differing / (width * height)).toBeLessThan(0.2);
+  });
+});

@@ -57,6 +57,15 @@ export interface AppScreens {
   state(): UiState;
 }
 
+/** Chapter 9's impostors drawn by the frame's passes (a pass that draws them says how many it drew). */
+function impostorCounts(passes: readonly Pass[]): RenderFigures['impostors'] {
+  let billboards = 0;
+  for (const pass of passes)
+    if (pass.name === 'billboard-trees')
+      billboards += (pass as Pass & { impostorsDrawn: number }).impostorsDrawn;
+  return { billboards, clouds: 0, refreshedThisFrame: 0 };
+}
+
 /** Time the cameras are given to settle after a jump of the clock (setTime): long enough for every follow. */
 const settleSeconds = 10;
 
@@ -88,6 +97,7 @@ export class ClientApp implements TestHookSource {
     inspectorDrawCalls: 0,
     inspectorCaption: null,
     lights: { directional: [], point: [], spot: [], area: [] },
+    impostors: { billboards: 0, clouds: 0, refreshedThisFrame: 0 },
   };
   /** The frame graph last described by `onFrameGraph` (its lines); null while the frame graph is off. */
   private describedPasses: string | null = null;
@@ -267,6 +277,7 @@ export class ClientApp implements TestHookSource {
       targets: this.figures.targets.map((t) => ({ ...t, formats: [...t.formats] })),
       views: this.figures.views.map((v) => ({ ...v })),
       programs: [...this.figures.programs],
+      impostors: { ...this.figures.impostors },
       lights: {
         directional: this.figures.lights.directional.map((l) => ({ ...l })),
         point: this.figures.lights.point.map((l) => ({ ...l })),
@@ -407,6 +418,7 @@ export class ClientApp implements TestHookSource {
       inspectorDrawCalls: figures.toolDrawCalls,
       inspectorCaption: this.options.tools?.inspector.caption ?? null,
       lights: lights ? lights.list : { directional: [], point: [], spot: [], area: [] },
+      impostors: impostorCounts(passes),
     });
     this.lastCamera = camera;
     this.frameCount++;

@@ -155,4 +155,7 @@ export interface RenderFigures {
   inspectorDrawCalls: number;
   /** What the inspector's caption says (the buffer shown, its format, what the colours mean), or null. */
   inspectorCaption: string | null;
+  /** Chapter 9's impostors in the last frame: tree billboards and billboard clouds drawn, impostors
+   * re-rendered this frame (clouds and refreshes are not built yet: 0). */
+  impostors: { billboards: number; clouds: number; refreshedThisFrame: number };
 }

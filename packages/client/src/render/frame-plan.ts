@@ -42,6 +42,10 @@ const passModules = {
     const { LensFlarePass } = await import('./passes/lens-flare-pass');
     return () => new LensFlarePass();
   },
+  billboardTrees: async () => {
+    const { BillboardTreePass } = await import('./passes/billboard-tree-pass');
+    return (context: GLContext) => new BillboardTreePass(context);
+  },
   speedometer: async () => {
     const { SpeedometerPass } = await import('./passes/speedometer-pass');
     return (context: GLContext) => new SpeedometerPass(context);
@@ -141,7 +145,9 @@ export function framePassNames(settings: Settings, cameraName: string): PassName
   // than the lens sees past), the speedometer over everything.
   const speedometer = settings.speedometer !== 'off';
   if (settings.lighting) {
-    list.push('lit', 'toneMap');
+    list.push('lit');
+    if (drawsTreeBillboards(settings)) list.push('billboardTrees');
+    list.push('toneMap');
     if (cockpit) list.push('cockpitMask');
     if (settings.wireframe) list.push('wireframe');
     if (settings.lensFlares) list.push('lensFlare');
@@ -157,6 +163,21 @@ export function framePassNames(settings: Settings, cameraName: string): PassName
   return list;
 }
 
+/** True when the trees are drawn as billboards (book client 9.2) instead of their meshes: lit frames only. */
+export function drawsTreeBillboards(settings: Settings): boolean {
+  return (
+    settings.scene === 'race' &&
+    settings.lighting &&
+    settings.treesAndLamps &&
+    settings.treeImpostors === 'billboard'
+  );
+}
+
+/** A tree's trunk or crown (race-draw-items.ts names them), which chapter 9's impostors replace. */
+function isTreeMesh(item: DrawItem): boolean {
+  return item.mesh.name.startsWith('tree.');
+}
+
 /** Trees and lamps, which the book builds from primitives in chapter 3 (switchable). */
 function isTreeOrLamp(item: DrawItem): boolean {
   return item.group === 'treesAndLamps';
@@ -168,8 +189,12 @@ function isTreeOrLamp(item: DrawItem): boolean {
  */
 function viewIncludes(settings: Settings, cameraName: string): ((item: DrawItem) => boolean) | undefined {
   const driver = cameraName === 'driver';
-  if (settings.treesAndLamps && !driver) return undefined;
-  return (item) => (settings.treesAndLamps || !isTreeOrLamp(item)) && !(driver && item.playerCar === true);
+  const billboards = drawsTreeBillboards(settings);
+  if (settings.treesAndLamps && !driver && !billboards) return undefined;
+  return (item) =>
+    (settings.treesAndLamps || !isTreeOrLamp(item)) &&
+    !(driver && item.playerCar === true) &&
+    !(billboards && isTreeMesh(item));
 }
 
 /**
@@ -178,7 +203,7 @@ function viewIncludes(settings: Settings, cameraName: string): ((item: DrawItem)
  */
 export function frameViews(settings: Settings, cameraName: string, camera: CameraMatrices): ViewDefinition[] {
   if (settings.scene !== 'race') return [];
-  return [
+  const views: ViewDefinition[] = [
     {
       name: 'camera',
       camera,
@@ -188,4 +213,14 @@ export function frameViews(settings: Settings, cameraName: string, camera: Camer
       options: { cockpitMask: showsCockpit(settings, cameraName) },
     },
   ];
+  // The trees the billboards of chapter 9 stand for, culled by the same camera (render/passes/billboard-tree-pass.ts).
+  if (drawsTreeBillboards(settings))
+    views.push({
+      name: 'trees',
+      camera,
+      frustumCulling: settings.frustumCulling,
+      instancing: false,
+      include: isTreeMesh,
+    });
+  return views;
 }

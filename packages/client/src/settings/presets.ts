@@ -128,6 +128,7 @@ const chapter9: Omit<Preset, 'title' | 'bookClients' | 'values'> = {
   sections: [
     '9.1 Sprites and 9.2 Billboarding: screen-aligned billboards, the speedometer (client 9.0)',
     "chapter 9, the lens flare (9.2.4): sprites along the sun–centre line, hidden by the scene's depth (client 9.1)",
+    'chapter 9, axis-aligned and spherical billboards: the trees as pictures of their mesh (client 9.2)',
   ],
   sources: [
     `${client}/render/impostors/speedometer-gauge.ts`,
@@ -138,6 +139,10 @@ const chapter9: Omit<Preset, 'title' | 'bookClients' | 'values'> = {
     `${client}/render/passes/lens-flare-pass.ts`,
     `${client}/render/shaders/lens-flare.vert.glsl`,
     `${client}/render/shaders/lens-flare.frag.glsl`,
+    `${client}/render/impostors/billboard-frame.ts`,
+    `${client}/render/impostors/tree-picture.ts`,
+    `${client}/render/passes/billboard-tree-pass.ts`,
+    `${client}/render/shaders/billboard-tree.vert.glsl`,
   ],
 };
 
@@ -177,11 +182,11 @@ export const presets: Readonly<Record<Chapter, Preset>> = {
     values: { wireframe: false, logPanel: true },
   },
   '9': {
-    title: 'Image-based impostors: the speedometer and the lens flares',
+    title: 'Image-based impostors: the speedometer, lens flares, billboard trees',
     bookClients:
-      '9.0 the speedometer, analogue and digital; 9.1 lens flares hidden by the depth of the scene',
+      '9.0 the speedometer, analogue and digital; 9.1 lens flares hidden by the depth of the scene; 9.2 trees as billboards',
     ...chapter9,
-    values: { speedometer: 'both', lensFlares: true, logPanel: true },
+    values: { speedometer: 'both', lensFlares: true, treeImpostors: 'billboard', logPanel: true },
   },
   full: {
     title: 'Everything built so far',

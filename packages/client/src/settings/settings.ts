@@ -329,6 +329,18 @@ export const settingsSpec = {
     introducedIn: '9',
     default: false,
   }),
+  treeImpostors: choice(['mesh', 'billboard'] as const, {
+    label: 'Tree impostors',
+    help: 'mesh: every tree its trunk and crown; billboard: one picture of the tree mesh per tree, alpha tested (chapter 9, axis-aligned billboards, client 9.2).',
+    introducedIn: '9',
+    default: 'mesh',
+  }),
+  billboardMode: choice(['axis', 'viewplane', 'spherical'] as const, {
+    label: 'Billboard frame',
+    help: 'How a billboard turns to the eye: about the vertical (axis), parallel to the screen (viewplane) or facing the eye (spherical) (9.2 Billboarding, Figure 9.9).',
+    introducedIn: '9',
+    default: 'axis',
+  }),
 } satisfies Record<string, SettingSpec>;
 
 export type SettingName = keyof typeof settingsSpec;
