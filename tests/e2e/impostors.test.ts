@@ -169,7 +169,7 @@ describe('the tree billboards of client 9.2', () => {
     console.log(
       `trees: ${((100 * differing) / (width * height)).toFixed(2)} % of the pixels differ by > 48 levels`,
     );
-    // Measured on SwiftShader: 13.6 % (the mesh's facets shade each side apart, the picture bakes one light).
+    // Measured on SwiftShader: 12.1 % (the mesh's facets shade each side apart, the picture bakes one light).
     expect(differing / (width * height)).toBeLessThan(0.2);
   });
 });

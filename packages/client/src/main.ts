@@ -42,7 +42,7 @@ import { LogPanel } from './ui/log-panel';
 import { readProfile, rememberProfile } from './ui/player-profile';
 import { RaceHud } from './ui/race-hud';
 import { ResultsScreen } from './ui/results-screen';
-import { StartScreen } from './ui/start-screen';
+import type { StartScreen } from './ui/start-screen';
 import { parseClientParams } from './url-params';
 
 /** A repository viewer's address for the chapter card's source files (vite.config.ts, NVMC_SOURCE_URL). */
@@ -308,24 +308,28 @@ async function start(log: LogPanel): Promise<TestHookSource> {
     // The page without its parameters: the start of the game, as a new player opens it.
     backToStart: () => window.location.assign(window.location.pathname),
   });
-  const startScreen = new StartScreen(screensParent, profile, {
-    raceNow: (choice, chosen) => {
-      rememberProfile(storage, chosen);
-      const query = new URLSearchParams({
-        race: choice.race,
-        laps: String(choice.laps),
-        bots: String(choice.bots),
-        model: choice.model,
+  // Only a page opened without parameters shows the start screen (it is never shown again: leaving the
+  // results for it reloads the page), so its code is a chunk of its own, loaded then (the start bundle).
+  const startScreen: StartScreen | null = !startScreenFirst
+    ? null
+    : new (await import('./ui/start-screen')).StartScreen(screensParent, profile, {
+        raceNow: (choice, chosen) => {
+          rememberProfile(storage, chosen);
+          const query = new URLSearchParams({
+            race: choice.race,
+            laps: String(choice.laps),
+            bots: String(choice.bots),
+            model: choice.model,
+          });
+          window.location.assign(`${window.location.pathname}?${query}`);
+        },
+        openRaceFile: (file) => void openRaceFile(file),
+        profileChanged: (changed) => {
+          rememberProfile(storage, changed);
+          profile = readProfile(storage);
+        },
       });
-      window.location.assign(`${window.location.pathname}?${query}`);
-    },
-    openRaceFile: (file) => void openRaceFile(file),
-    profileChanged: (changed) => {
-      rememberProfile(storage, changed);
-      profile = readProfile(storage);
-    },
-  });
-  startScreen.visible = startScreenFirst;
+  if (startScreen) startScreen.visible = true;
   /** A race file from the picker or dropped on the page: validated as `nvmc validate` does, then raced. */
   async function openRaceFile(file: File): Promise<void> {
     let opened: Race;
@@ -334,22 +338,22 @@ async function start(log: LogPanel): Promise<TestHookSource> {
     } catch (error) {
       const message =
         error instanceof RaceError ? raceIssueLines(file.name, error.issues) : (error as Error).message;
-      startScreen.showProblem(message.trimEnd());
+      startScreen?.showProblem(message.trimEnd());
       log.log(message.trimEnd(), 'error');
       return;
     }
-    startScreen.showProblem(null);
+    startScreen?.showProblem(null);
     race = opened;
     autopilot.on = params.autopilot;
     await owner.playLocal();
-    startScreen.visible = false;
+    if (startScreen) startScreen.visible = false;
     log.log(`race file ${file.name}: racing "${opened.name}" locally`);
   }
   window.addEventListener('dragover', (event) => {
-    if (startScreen.visible) event.preventDefault();
+    if (startScreen?.visible) event.preventDefault();
   });
   window.addEventListener('drop', (event) => {
-    if (!startScreen.visible) return;
+    if (!startScreen?.visible) return;
     event.preventDefault();
     const file = event.dataTransfer?.files[0];
     if (file) void openRaceFile(file);
@@ -359,8 +363,8 @@ async function start(log: LogPanel): Promise<TestHookSource> {
       const status = shown.raceStatus();
       const player = shown.playerCar;
       const over = status.phase === 'finished' || player.finishTick >= 0 || player.dnf;
-      results.show(over && !startScreen.visible ? status.standings : null, shown.playerCarId);
-      raceHud.visible = app.settings.scene === 'race' && !results.visible && !startScreen.visible;
+      results.show(over && !startScreen?.visible ? status.standings : null, shown.playerCarId);
+      raceHud.visible = app.settings.scene === 'race' && !results.visible && !startScreen?.visible;
       if (!raceHud.visible) return;
       raceHud.update({
         race: shown.race,
@@ -373,7 +377,7 @@ async function start(log: LogPanel): Promise<TestHookSource> {
       });
     },
     state: () => ({
-      screen: startScreen.visible ? 'start' : results.visible ? 'results' : 'race',
+      screen: startScreen?.visible ? 'start' : results.visible ? 'results' : 'race',
       countdown: raceHud.visible ? raceHud.state.countdown : null,
       minimap: raceHud.state.minimap,
       autopilot: autopilot.on,

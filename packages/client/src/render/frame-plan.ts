@@ -3,6 +3,8 @@ import type { Settings } from '../settings/settings';
 import type { CameraMatrices, DrawItem, Pass } from './frame';
 import type { ViewDefinition } from './views';
 
+const impostorPasses = () => import('./passes/impostor-passes');
+
 /**
  * How each pass of the client is made. Each pass (with its shaders) is a chunk of its own, loaded the
  * first time a frame needs it: a chapter's techniques are not in the start bundle, and `?chapter=2`
@@ -37,17 +39,17 @@ const passModules = {
     const { CockpitPass } = await import('./passes/cockpit-pass');
     return (context: GLContext) => new CockpitPass(context);
   },
-  // Chapter 9, image-based impostors.
+  // Chapter 9's passes share one chunk (one import: the start bundle carries one loader, not three).
   lensFlare: async () => {
-    const { LensFlarePass } = await import('./passes/lens-flare-pass');
+    const { LensFlarePass } = await impostorPasses();
     return () => new LensFlarePass();
   },
   billboardTrees: async () => {
-    const { BillboardTreePass } = await import('./passes/billboard-tree-pass');
+    const { BillboardTreePass } = await impostorPasses();
     return (context: GLContext) => new BillboardTreePass(context);
   },
   speedometer: async () => {
-    const { SpeedometerPass } = await import('./passes/speedometer-pass');
+    const { SpeedometerPass } = await impostorPasses();
     return (context: GLContext) => new SpeedometerPass(context);
   },
 } satisfies Record<string, () => Promise<(context: GLContext) => Pass>>;

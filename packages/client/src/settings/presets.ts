@@ -126,24 +126,10 @@ const chapter6: Omit<Preset, 'title' | 'bookClients' | 'values'> = {
 
 const chapter9: Omit<Preset, 'title' | 'bookClients' | 'values'> = {
   sections: [
-    '9.1 Sprites and 9.2 Billboarding: screen-aligned billboards, the speedometer (client 9.0)',
-    "chapter 9, the lens flare (9.2.4): sprites along the sun–centre line, hidden by the scene's depth (client 9.1)",
-    'chapter 9, axis-aligned and spherical billboards: the trees as pictures of their mesh (client 9.2)',
+    '9.2 Billboarding: the speedometer (client 9.0), the trees (9.2), their frames (Figure 9.9)',
+    'chapter 9, the lens flare (9.2.4): hidden by the depth of the scene (client 9.1)',
   ],
-  sources: [
-    `${client}/render/impostors/speedometer-gauge.ts`,
-    `${client}/render/impostors/sprite-pictures.ts`,
-    `${client}/render/passes/speedometer-pass.ts`,
-    `${client}/render/shaders/screen-sprite.vert.glsl`,
-    `${client}/render/impostors/lens-flare-layout.ts`,
-    `${client}/render/passes/lens-flare-pass.ts`,
-    `${client}/render/shaders/lens-flare.vert.glsl`,
-    `${client}/render/shaders/lens-flare.frag.glsl`,
-    `${client}/render/impostors/billboard-frame.ts`,
-    `${client}/render/impostors/tree-picture.ts`,
-    `${client}/render/passes/billboard-tree-pass.ts`,
-    `${client}/render/shaders/billboard-tree.vert.glsl`,
-  ],
+  sources: [`${client}/render/impostors/`, `${client}/render/passes/`, `${client}/render/shaders/`],
 };
 
 export const presets: Readonly<Record<Chapter, Preset>> = {
@@ -182,9 +168,8 @@ export const presets: Readonly<Record<Chapter, Preset>> = {
     values: { wireframe: false, logPanel: true },
   },
   '9': {
-    title: 'Image-based impostors: the speedometer, lens flares, billboard trees',
-    bookClients:
-      '9.0 the speedometer, analogue and digital; 9.1 lens flares hidden by the depth of the scene; 9.2 trees as billboards',
+    title: 'Image-based impostors: speedometer, lens flares, billboard trees',
+    bookClients: '9.0 the speedometer; 9.1 lens flares; 9.2 trees as billboards',
     ...chapter9,
     values: { speedometer: 'both', lensFlares: true, treeImpostors: 'billboard', logPanel: true },
   },

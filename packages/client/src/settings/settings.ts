@@ -316,28 +316,28 @@ export const settingsSpec = {
     introducedIn: 'full',
     default: false,
   }),
-  // Chapter 9, image-based impostors: every switch off by default (the full game is wired at merge).
+  // Chapter 9 (image-based impostors): off in the game until it is wired in.
   speedometer: choice(['off', 'analog', 'digital', 'both'] as const, {
     label: 'Speedometer',
-    help: "Dial and needle, or digits, as screen-aligned billboards over the frame; on the dashboard in the driver's view (9.2 Billboarding, client 9.0).",
+    help: 'Dial, needle and digits as screen-aligned billboards (9.2 Billboarding, client 9.0).',
     introducedIn: '9',
     default: 'off',
   }),
   lensFlares: toggle({
     label: 'Lens flares',
-    help: "Sprites along the line from the sun through the screen's centre, fading as the scene's depth hides the sun (chapter 9, the lens flare; client 9.1).",
+    help: 'Sprites on the line from the sun through the centre, hidden by the depth (chapter 9, client 9.1).',
     introducedIn: '9',
     default: false,
   }),
   treeImpostors: choice(['mesh', 'billboard'] as const, {
     label: 'Tree impostors',
-    help: 'mesh: every tree its trunk and crown; billboard: one picture of the tree mesh per tree, alpha tested (chapter 9, axis-aligned billboards, client 9.2).',
+    help: 'Each tree its mesh, or a picture of it on a billboard (chapter 9, client 9.2).',
     introducedIn: '9',
     default: 'mesh',
   }),
   billboardMode: choice(['axis', 'viewplane', 'spherical'] as const, {
     label: 'Billboard frame',
-    help: 'How a billboard turns to the eye: about the vertical (axis), parallel to the screen (viewplane) or facing the eye (spherical) (9.2 Billboarding, Figure 9.9).',
+    help: 'Turned about the vertical, parallel to the screen, or facing the eye (9.2 Billboarding).',
     introducedIn: '9',
     default: 'axis',
   }),

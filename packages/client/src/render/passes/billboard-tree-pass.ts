@@ -1,13 +1,15 @@
+import type { Material } from '@nvmc/scene';
 import type { GLContext } from '../../gl/context';
-import { DataTexture } from '../../gl/data-texture';
 import { Texture } from '../../gl/texture';
 import type { Frame, Pass, PassBuilder } from '../frame';
 import type { ViewRef } from '../frame-graph';
 import { billboardCamera, billboardFrame } from '../impostors/billboard-frame';
 import { treePicture, treePictureHalfWidth } from '../impostors/tree-picture';
-import { litBaseColor } from '../lighting/colour-space';
 import treeFragment from '../shaders/billboard-tree.frag.glsl?raw';
 import treeVertex from '../shaders/billboard-tree.vert.glsl?raw';
+
+/** Trees per draw call: three vec4s each, 192 of the 256 vertex uniform vectors WebGL2 guarantees. */
+const treesPerDraw = 64;
 
 /** The view of the trees the billboards stand for (render/frame-plan.ts defines it). */
 export const treesViewName = 'trees';
@@ -23,14 +25,12 @@ export class BillboardTreePass implements Pass<{ trees: ViewRef }> {
   /** Billboards drawn in the last frame (state().render.impostors.billboards). */
   impostorsDrawn = 0;
   private readonly context: GLContext;
-  private readonly data: DataTexture;
   private picture: Texture | null = null;
   private pictureKey = '';
   private floats = new Float32Array(0);
 
   constructor(context: GLContext) {
     this.context = context;
-    this.data = new DataTexture(context, { format: 'rgba32f', width: 1024 });
   }
 
   setup(b: PassBuilder) {
@@ -45,7 +45,7 @@ export class BillboardTreePass implements Pass<{ trees: ViewRef }> {
     const trunk = view.batches.find((batch) => batch.item.mesh.name === 'tree.trunk');
     this.impostorsDrawn = 0;
     if (!crown || crown.count === 0) return;
-    this.ensurePicture(frame, crown.item.material, trunk?.item.material ?? crown.item.material);
+    this.ensurePicture(crown.item.material, trunk?.item.material ?? crown.item.material);
     const camera = billboardCamera(view.camera.view);
     const count = crown.count;
     if (this.floats.length < count * 12) this.floats = new Float32Array(count * 12 * 2);
@@ -58,7 +58,6 @@ export class BillboardTreePass implements Pass<{ trees: ViewRef }> {
       const b = billboardFrame(frame.settings.billboardMode, origin, camera);
       this.floats.set([origin[0], origin[1], origin[2], height, ...b.x, 0, ...b.y, 0], i * 12);
     }
-    this.data.upload(this.floats, count * 12);
     const { state } = frame.context;
     const gl = state.gl;
     state.applyPipeline({
@@ -69,17 +68,18 @@ export class BillboardTreePass implements Pass<{ trees: ViewRef }> {
       blend: null,
       stencil: null,
     });
+    // The race's colours are sRGB (the picture keeps them so, 8 bits where the eye sees steps); the shader
+    // decodes them to linear as the lit pass does, unless the book's display-space look is on.
+    const srgb = !frame.settings.displaySpace && crown.item.material.baseColorSpace === 'srgb';
     const program = frame.programs.get({
       name: 'billboard-tree',
       vertex: treeVertex,
       fragment: treeFragment,
+      defines: { SRGB_PICTURE: srgb },
     });
     program.use();
-    // Uploading binds unit 0: the picture goes to unit 1 afterwards.
-    this.data.bind(0);
-    this.picture!.bind(1);
-    program.setInt('uTrees', 0);
-    program.setInt('uPicture', 1);
+    this.picture!.bind(0);
+    program.setInt('uPicture', 0);
     program.setMat4('uViewProjection', view.camera.viewProjection as Float32Array);
     program.setFloat('uHalfWidth', treePictureHalfWidth);
     const lights = frame.lights;
@@ -89,20 +89,22 @@ export class BillboardTreePass implements Pass<{ trees: ViewRef }> {
     program.setVec3('uSunIrradiance', sun);
     gl.enable(gl.SAMPLE_ALPHA_TO_COVERAGE);
     state.bindVertexArray(null);
-    state.drawArrays(gl.TRIANGLES, 6 * count);
+    // At most `treesPerDraw` trees' frames fit the vertex shader's uniforms: one draw per group.
+    for (let first = 0; first < count; first += treesPerDraw) {
+      const group = Math.min(treesPerDraw, count - first);
+      program.setFloatArray('uTrees', this.floats.subarray(first * 12, (first + group) * 12), 4);
+      state.drawArrays(gl.TRIANGLES, 6 * group);
+    }
     gl.disable(gl.SAMPLE_ALPHA_TO_COVERAGE);
     this.impostorsDrawn = count;
   }
 
-  /** The picture in the race's tree colours (made again when they change: the display-space look). */
-  private ensurePicture(frame: Frame, crown: Parameters<typeof litBaseColor>[0], trunk: typeof crown): void {
-    const display = frame.settings.displaySpace;
-    const crownColour = litBaseColor(crown, display);
-    const trunkColour = litBaseColor(trunk, display);
-    const key = `${crownColour.join()}|${trunkColour.join()}`;
+  /** The picture in the race's tree colours (made again if they change). */
+  private ensurePicture(crown: Material, trunk: Material): void {
+    const key = `${crown.baseColor.join()}|${trunk.baseColor.join()}`;
     if (this.picture && key === this.pictureKey) return;
     this.picture?.dispose();
-    const picture = treePicture(crownColour, trunkColour);
+    const picture = treePicture(crown.baseColor, trunk.baseColor);
     this.picture = new Texture(this.context, {
       width: picture.width,
       height: picture.height,

@@ -14,5 +14,8 @@ void main() {
   vec4 texel = texture(uPicture, vUv);
   if (texel.a < 0.5) discard;
   vec3 albedo = texel.rgb / texel.a;
+#ifdef SRGB_PICTURE
+  albedo = mix(albedo / 12.92, pow((albedo + 0.055) / 1.055, vec3(2.4)), step(0.04045, albedo));
+#endif
   outColor = vec4(albedo * (uAmbient + uSunIrradiance * (0.6 / 3.14159265)), texel.a);
 }
