@@ -57,6 +57,15 @@ export interface AppScreens {
   state(): UiState;
 }
 
+/** Chapter 9's impostors drawn by the frame's passes (a pass that draws them says how many it drew). */
+function impostorCounts(passes: readonly Pass[]): RenderFigures['impostors'] {
+  let billboards = 0;
+  for (const pass of passes)
+    if (pass.name === 'billboard-trees')
+      billboards += (pass as Pass & { impostorsDrawn: number }).impostorsDrawn;
+  return { billboards, clouds: 0, refreshedThisFrame: 0 };
+}
+
 /** Time the cameras are given to settle after a jump of the clock (setTime): long enough for every follow. */
 const settleSeconds = 10;
 
@@ -89,6 +98,7 @@ export class ClientApp implements TestHookSource {
     inspectorCaption: null,
     postTapsPerPixel: 0,
     lights: { directional: [], point: [], spot: [], area: [] },
+    impostors: { billboards: 0, clouds: 0, refreshedThisFrame: 0 },
   };
   /** The frame graph last described by `onFrameGraph` (its lines); null while the frame graph is off. */
   private describedPasses: string | null = null;
@@ -268,6 +278,7 @@ export class ClientApp implements TestHookSource {
       targets: this.figures.targets.map((t) => ({ ...t, formats: [...t.formats] })),
       views: this.figures.views.map((v) => ({ ...v })),
       programs: [...this.figures.programs],
+      impostors: { ...this.figures.impostors },
       lights: {
         directional: this.figures.lights.directional.map((l) => ({ ...l })),
         point: this.figures.lights.point.map((l) => ({ ...l })),
@@ -387,6 +398,7 @@ export class ClientApp implements TestHookSource {
         clearColor: this.options.clearColor,
         lights,
         focusDistance: this.options.cameras.current.focusDistance?.() ?? undefined,
+        player: { speedKmh: Math.hypot(...this.session.playerCar.linearVelocity) * 3.6, cameraName },
         views: [
           ...frameViews(settings, cameraName, camera),
           ...shadowViews(passes, settings, camera, lights, this.culler.sceneBounds),
@@ -412,6 +424,7 @@ export class ClientApp implements TestHookSource {
       inspectorCaption: this.options.tools?.inspector.caption ?? null,
       postTapsPerPixel: passes.reduce((sum, pass) => sum + (pass.tapsPerPixel ?? 0), 0),
       lights: lights ? lights.list : { directional: [], point: [], spot: [], area: [] },
+      impostors: impostorCounts(passes),
     });
     this.lastCamera = camera;
     this.frameCount++;

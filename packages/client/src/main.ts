@@ -386,8 +386,8 @@ async function start(log: LogPanel): Promise<TestHookSource> {
       const status = shown.raceStatus();
       const player = shown.playerCar;
       const over = status.phase === 'finished' || player.finishTick >= 0 || player.dnf;
-      results.show(over && !startScreen.visible ? status.standings : null, shown.playerCarId);
-      raceHud.visible = app.settings.scene === 'race' && !results.visible && !startScreen.visible;
+      results.show(over && !startScreen?.visible ? status.standings : null, shown.playerCarId);
+      raceHud.visible = app.settings.scene === 'race' && !results.visible && !startScreen?.visible;
       if (!raceHud.visible) return;
       raceHud.update({
         race: shown.race,
@@ -400,7 +400,7 @@ async function start(log: LogPanel): Promise<TestHookSource> {
       });
     },
     state: () => ({
-      screen: startScreen.visible ? 'start' : results.visible ? 'results' : 'race',
+      screen: startScreen?.visible ? 'start' : results.visible ? 'results' : 'race',
       countdown: raceHud.visible ? raceHud.state.countdown : null,
       minimap: raceHud.state.minimap,
       autopilot: autopilot.on,

@@ -6,6 +6,8 @@ import type { LitPass } from './passes/lit-pass';
 import type { ShadowMapPass } from './shadows/shadow-map-pass';
 import type { ViewDefinition } from './views';
 
+const impostorPasses = () => import('./passes/impostor-passes');
+
 /**
  * How each pass of the client is made. Each pass (with its shaders) is a chunk of its own, loaded the
  * first time a frame needs it: a chapter's techniques are not in the start bundle, and `?chapter=2`
@@ -77,6 +79,19 @@ const passModules = {
   shadowMap: async () => {
     const { ShadowMapPass } = await import('./shadows/shadow-map-pass');
     return () => new ShadowMapPass();
+  },
+  // Chapter 9's passes share one chunk (one import: the start bundle carries one loader, not three).
+  lensFlare: async () => {
+    const { LensFlarePass } = await impostorPasses();
+    return () => new LensFlarePass();
+  },
+  billboardTrees: async () => {
+    const { BillboardTreePass } = await impostorPasses();
+    return (context: GLContext) => new BillboardTreePass(context);
+  },
+  speedometer: async () => {
+    const { SpeedometerPass } = await impostorPasses();
+    return (context: GLContext) => new SpeedometerPass(context);
   },
 } satisfies Record<string, () => Promise<(context: GLContext) => Pass>>;
 
@@ -156,6 +171,8 @@ export function showsCockpit(settings: Settings, cameraName: string): boolean {
  *   chapter 10         between the lit scene and tone mapping, the post-processing steps
  *                      (`postPassNames`), each reading the picture the step before made;
  *   chapter 7          the lit scene textured (litTextured), the sky where the scene left the far plane;
+ *   chapter 9          the sun's lens flares after the lit scene, reading its depth (client 9.1), and
+ *                      the speedometer over the finished frame (client 9.0);
  *
  * then the renderer presents the screen on the canvas. Later chapters add lines here: shadow maps
  * before the scene (§8.2 "Shadow Mapping"), the sky (§7.7.3), the rear mirror (§7.6), reflections
@@ -175,20 +192,27 @@ export function framePassNames(settings: Settings, cameraName: string): PassName
   if (settings.scene === 'triangle') return ['triangle'];
   const cockpit = showsCockpit(settings, cameraName);
   const list: PassName[] = [];
+  // Chapter 9's overlays come last: the sun's flares over the scene (under the cockpit, which is nearer
+  // than the lens sees past), the speedometer over everything.
+  const speedometer = settings.speedometer !== 'off';
   if (settings.lighting) {
     if (settings.shadows !== 'off') list.push('shadowMap');
     list.push(settings.textures ? 'litTextured' : 'lit');
+    if (drawsTreeBillboards(settings)) list.push('billboardTrees');
     if (settings.skybox === 'procedural') list.push('sky');
     list.push(...postPassNames(settings), 'toneMap');
     if (cockpit) list.push('cockpitMask');
     if (settings.wireframe) list.push('wireframe');
+    if (settings.lensFlares) list.push('lensFlare');
     if (cockpit) list.push('cockpit');
+    if (speedometer) list.push('speedometer');
     return list;
   }
   if (cockpit) list.push('cockpitMask');
   list.push('flat');
   if (settings.wireframe) list.push('wireframe');
   if (cockpit) list.push('cockpit');
+  if (speedometer) list.push('speedometer');
   return list;
 }
 
@@ -204,6 +228,21 @@ export function postPassNames(settings: Settings): PassName[] {
   return list;
 }
 
+/** True when the trees are drawn as billboards (book client 9.2) instead of their meshes: lit frames only. */
+export function drawsTreeBillboards(settings: Settings): boolean {
+  return (
+    settings.scene === 'race' &&
+    settings.lighting &&
+    settings.treesAndLamps &&
+    settings.treeImpostors === 'billboard'
+  );
+}
+
+/** A tree's trunk or crown (race-draw-items.ts names them), which chapter 9's impostors replace. */
+function isTreeMesh(item: DrawItem): boolean {
+  return item.mesh.name.startsWith('tree.');
+}
+
 /** Trees and lamps, which the book builds from primitives in chapter 3 (switchable). */
 function isTreeOrLamp(item: DrawItem): boolean {
   return item.group === 'treesAndLamps';
@@ -215,8 +254,12 @@ function isTreeOrLamp(item: DrawItem): boolean {
  */
 function viewIncludes(settings: Settings, cameraName: string): ((item: DrawItem) => boolean) | undefined {
   const driver = cameraName === 'driver';
-  if (settings.treesAndLamps && !driver) return undefined;
-  return (item) => (settings.treesAndLamps || !isTreeOrLamp(item)) && !(driver && item.playerCar === true);
+  const billboards = drawsTreeBillboards(settings);
+  if (settings.treesAndLamps && !driver && !billboards) return undefined;
+  return (item) =>
+    (settings.treesAndLamps || !isTreeOrLamp(item)) &&
+    !(driver && item.playerCar === true) &&
+    !(billboards && isTreeMesh(item));
 }
 
 /**
@@ -225,7 +268,7 @@ function viewIncludes(settings: Settings, cameraName: string): ((item: DrawItem)
  */
 export function frameViews(settings: Settings, cameraName: string, camera: CameraMatrices): ViewDefinition[] {
   if (settings.scene !== 'race') return [];
-  return [
+  const views: ViewDefinition[] = [
     {
       name: 'camera',
       camera,
@@ -235,6 +278,16 @@ export function frameViews(settings: Settings, cameraName: string, camera: Camer
       options: { cockpitMask: showsCockpit(settings, cameraName) },
     },
   ];
+  // The trees the billboards of chapter 9 stand for, culled by the same camera (render/passes/billboard-tree-pass.ts).
+  if (drawsTreeBillboards(settings))
+    views.push({
+      name: 'trees',
+      camera,
+      frustumCulling: settings.frustumCulling,
+      instancing: false,
+      include: isTreeMesh,
+    });
+  return views;
 }
 
 /** The light views of the frame's shadow pass (the sun's cascades, chapter 8), or none without it. */

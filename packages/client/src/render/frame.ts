@@ -75,6 +75,8 @@ export interface FrameSetup {
   focusDistance?: number;
   /** The material lab's split screen: the left half lit with the first model, the right with the second. */
   split?: readonly [BrdfName, BrdfName] | null;
+  /** The player's car as the dashboard gadgets show it (chapter 9's speedometer); null without a race. */
+  player: { speedKmh: number; cameraName: string } | null;
 }
 
 /** What every pass's execute is given: the setup's figures plus the GL context, programs and helpers. */

@@ -22,9 +22,11 @@ export const screenTarget: TargetDescription = {
 };
 
 /** What one frame is drawn from (the app builds it each frame from the settings). */
-export interface FrameInput extends Omit<FrameSetup, 'viewNames' | 'lights'> {
+export interface FrameInput extends Omit<FrameSetup, 'viewNames' | 'lights' | 'player'> {
   /** The frame's lights (chapter 6); none when the frame is not lit. */
   lights?: FrameSetup['lights'];
+  /** The player's speed and camera (chapter 9's speedometer); none without a race. */
+  player?: FrameSetup['player'];
   /** The views this frame may draw, each culled once if a pass asks for it. */
   views: readonly ViewDefinition[];
   /** The scene's items and their BVH; null when the frame draws no scene (chapter 2). */
@@ -88,6 +90,7 @@ export class Renderer {
       lights: input.lights ?? null,
       focusDistance: input.focusDistance,
       split: input.split ?? null,
+      player: input.player ?? null,
     };
     state.resetCounters();
     this.views.begin(input.culler, input.views);

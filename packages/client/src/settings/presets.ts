@@ -159,6 +159,14 @@ const chapter8: Omit<Preset, 'title' | 'bookClients' | 'values'> = {
   ],
 };
 
+const chapter9: Omit<Preset, 'title' | 'bookClients' | 'values'> = {
+  sections: [
+    '9.2 Billboarding: the speedometer (client 9.0), the trees (9.2), their frames (Figure 9.9)',
+    'chapter 9, the lens flare (9.2.4): hidden by the depth of the scene (client 9.1)',
+  ],
+  sources: [`${client}/render/impostors/`, `${client}/render/passes/`, `${client}/render/shaders/`],
+};
+
 export const presets: Readonly<Record<Chapter, Preset>> = {
   '2': {
     title: 'The first client: a triangle',
@@ -221,7 +229,7 @@ export const presets: Readonly<Record<Chapter, Preset>> = {
       '10.0 the photographer with depth of field (L locks onto the car and focuses on it); blur and ' +
       'unsharp masking of the picture',
     ...chapter10,
-    values: { camera: 'photographer', depthOfField: true, unsharp: 0.6, logPanel: true },
+    values: { wireframe: false, camera: 'photographer', depthOfField: true, unsharp: 0.6, logPanel: true },
   },
   '8': {
     title: 'Shadows: the sun casts soft shadows from cascaded shadow maps',
@@ -230,6 +238,18 @@ export const presets: Readonly<Record<Chapter, Preset>> = {
       '(shadows=pcf&pcfTaps=2); beyond the book: PCSS, Poisson-disc PCF, cascades, depth textures',
     ...chapter8,
     values: { wireframe: false, logPanel: true, shadows: 'pcss' },
+  },
+  '9': {
+    title: 'Image-based impostors: speedometer, lens flares, billboard trees',
+    bookClients: '9.0 the speedometer; 9.1 lens flares; 9.2 trees as billboards',
+    ...chapter9,
+    values: {
+      wireframe: false,
+      speedometer: 'both',
+      lensFlares: true,
+      treeImpostors: 'billboard',
+      logPanel: true,
+    },
   },
   full: {
     title: 'Everything built so far',

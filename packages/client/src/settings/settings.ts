@@ -20,7 +20,7 @@ import { cameraNames } from '../cameras/book-cameras';
  */
 
 /** The book's chapters that have a client, in order; 'full' is everything built so far. */
-export const chapters = ['2', '3', '4', '5', '6', '7', '8', '10', 'full'] as const;
+export const chapters = ['2', '3', '4', '5', '6', '7', '8', '9', '10', 'full'] as const;
 export type Chapter = (typeof chapters)[number];
 
 interface SettingCommon {
@@ -473,6 +473,31 @@ export const settingsSpec = {
     help: "List the frame's passes with what each reads and writes (not in the book).",
     introducedIn: 'full',
     default: false,
+  }),
+  // Chapter 9 (image-based impostors): off in the game until it is wired in.
+  speedometer: choice(['off', 'analog', 'digital', 'both'] as const, {
+    label: 'Speedometer',
+    help: 'Dial, needle and digits as screen-aligned billboards (9.2 Billboarding, client 9.0).',
+    introducedIn: '9',
+    default: 'off',
+  }),
+  lensFlares: toggle({
+    label: 'Lens flares',
+    help: 'Sprites on the line from the sun through the centre, hidden by the depth (chapter 9, client 9.1).',
+    introducedIn: '9',
+    default: false,
+  }),
+  treeImpostors: choice(['mesh', 'billboard'] as const, {
+    label: 'Tree impostors',
+    help: 'Each tree its mesh, or a picture of it on a billboard (chapter 9, client 9.2).',
+    introducedIn: '9',
+    default: 'mesh',
+  }),
+  billboardMode: choice(['axis', 'viewplane', 'spherical'] as const, {
+    label: 'Billboard frame',
+    help: 'Turned about the vertical, parallel to the screen, or facing the eye (9.2 Billboarding).',
+    introducedIn: '9',
+    default: 'axis',
   }),
 } satisfies Record<string, SettingSpec>;
 
