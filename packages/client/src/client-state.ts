@@ -82,6 +82,24 @@ export interface UiState {
   minimap: boolean;
   /** True while the core's bot drives the player's car. */
   autopilot: boolean;
+  // The game's extras (game/game-extras.ts) are a chunk loaded just after the first frame: until it
+  // has arrived the fields below are absent.
+  /** The sound (audio/sound.ts): no context before the first key or click, suspended while muted, running. */
+  audio?: 'off' | 'suspended' | 'running';
+  /** The sound graph's values read back from its AudioParams, and the volume and mute; null before it exists. */
+  sound?: SoundFigures | null;
+}
+
+/** `state().ui.sound`: audio/race-audio.ts's figures and audio/sound-settings.ts's choices. */
+export interface SoundFigures {
+  engineHz: number;
+  engineGain: number;
+  squealGain: number;
+  rivals: number;
+  beeps: number;
+  impacts: number;
+  volume: number;
+  muted: boolean;
 }
 
 /** The part of `state()` that comes from the session alone (the app and the book clients both report it). */

@@ -11,6 +11,7 @@ import { type AppScreens, ClientApp } from './app';
 import { createBookCameras } from './cameras/book-cameras';
 import { CameraRig } from './cameras/camera-rig';
 import { chooseCar } from './car/choose-car';
+import type { GameExtras } from './game/game-extras';
 import { GLContext, NoWebGL2Error } from './gl/context';
 import { ShaderError } from './gl/program';
 import { readGamepad } from './input/gamepad';
@@ -377,8 +378,11 @@ async function start(log: LogPanel): Promise<TestHookSource> {
       countdown: raceHud.visible ? raceHud.state.countdown : null,
       minimap: raceHud.state.minimap,
       autopilot: autopilot.on,
+      ...extras?.ui(),
     }),
   };
+  // Sound, ghosts and the replay viewer (game/game-extras.ts): a chunk of its own, loaded after the first frame.
+  let extras: GameExtras | undefined;
   const app: ClientApp = new ClientApp({
     screens,
     context,
@@ -456,6 +460,10 @@ async function start(log: LogPanel): Promise<TestHookSource> {
   // What the page requested before this mark is the start bundle (bench/bundle.bench.ts measures it).
   performance.mark(firstFrameMark);
   log.log('first frame drawn; drive with W/A/S/D or the arrow keys');
+  extras = (await import('./game/game-extras')).installGameExtras({
+    session: () => session,
+    app,
+  });
   const { SettingsPanel: Panel } = await import('./settings/settings-panel');
   panel = new Panel(app.settings, { closed: true, onChange: (next) => applySettings(next) });
   element<HTMLCanvasElement>('nvmc-canvas').focus();

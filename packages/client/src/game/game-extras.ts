@@ -1,0 +1,40 @@
+import type { ClientApp } from '../app';
+import { installSound } from '../audio/sound';
+import type { UiState } from '../client-state';
+import type { Session } from '../session/session';
+
+/** What the game's extras are given by main.ts: the session shown now and the app. */
+export interface GameHost {
+  /** The session the frame shows now (Race again, a race file or a server replace it). */
+  session(): Session;
+  app: ClientApp;
+}
+
+export interface GameExtras {
+  /** Their part of `state().ui`. */
+  ui(): Partial<UiState>;
+}
+
+/** The page's localStorage, or null where the browser refuses it. */
+function pageStorage(): Storage | null {
+  try {
+    return window.localStorage;
+  } catch {
+    return null;
+  }
+}
+
+/**
+ * The parts of the game (issue 18) that are not needed to draw the first frame, in one chunk that
+ * main.ts loads after it, so the start bundle does not carry them: the sound (audio/sound.ts).
+ */
+export function installGameExtras(host: GameHost): GameExtras {
+  const sound = installSound({
+    window,
+    storage: pageStorage(),
+    session: host.session,
+    // The start screen (ui/start-screen.ts) gets the volume and the mute.
+    controlsParent: document.getElementById('nvmc-start'),
+  });
+  return { ui: () => ({ ...sound.ui() }) };
+}
