@@ -88,6 +88,19 @@ export interface UiState {
   audio?: 'off' | 'suspended' | 'running';
   /** The sound graph's values read back from its AudioParams, and the volume and mute; null before it exists. */
   sound?: SoundFigures | null;
+  /** The ghost lap (ghost/ghosts.ts): shown or not (G), the lap it replays, and where it is now. */
+  ghost?: GhostState;
+}
+
+/** `state().ui.ghost`. */
+export interface GhostState {
+  /** Whether the ghost is drawn (G, the start screen's box). */
+  shown: boolean;
+  /** The ghost's lap time, ticks, and where it came from (the stored best, or a loaded file); null for none. */
+  lapTicks: number | null;
+  source: 'best' | 'file' | null;
+  /** Where the ghost car is drawn this frame (ground x, z and yaw); null when it is not drawn. */
+  pose: { x: number; z: number; yaw: number } | null;
 }
 
 /** `state().ui.sound`: audio/race-audio.ts's figures and audio/sound-settings.ts's choices. */

@@ -51,6 +51,8 @@ export function installSound(host: SoundHost): Sound {
   }
 
   const frame = () => {
+    // The next frame is asked for first: a frame that fails (and reports it) does not end the loop.
+    page.requestAnimationFrame(frame);
     const session = host.session();
     if (audio && context) {
       // A new session (Race again, another race) brings other cars: the old ones' engines go.
@@ -66,7 +68,6 @@ export function installSound(host: SoundHost): Sound {
           status: session.raceStatus(),
         });
     }
-    page.requestAnimationFrame(frame);
   };
 
   const gesture = () => {

@@ -1,6 +1,7 @@
 import type { ClientApp } from '../app';
 import { installSound } from '../audio/sound';
 import type { UiState } from '../client-state';
+import { installGhosts } from '../ghost/ghosts';
 import type { Session } from '../session/session';
 
 /** What the game's extras are given by main.ts: the session shown now and the app. */
@@ -26,15 +27,21 @@ function pageStorage(): Storage | null {
 
 /**
  * The parts of the game (issue 18) that are not needed to draw the first frame, in one chunk that
- * main.ts loads after it, so the start bundle does not carry them: the sound (audio/sound.ts).
+ * main.ts loads after it, so the start bundle does not carry them: the sound (audio/sound.ts) and the
+ * ghost laps (ghost/ghosts.ts).
  */
 export function installGameExtras(host: GameHost): GameExtras {
-  const sound = installSound({
+  const storage = pageStorage();
+  // The start screen (ui/start-screen.ts) gets the volume and mute, and the ghost's switch and files.
+  const startScreen = document.getElementById('nvmc-start');
+  const sound = installSound({ window, storage, session: host.session, controlsParent: startScreen });
+  const ghosts = installGhosts({
     window,
-    storage: pageStorage(),
+    storage,
     session: host.session,
-    // The start screen (ui/start-screen.ts) gets the volume and the mute.
-    controlsParent: document.getElementById('nvmc-start'),
+    viewProjection: () => host.app.state().camera.viewProjection,
+    canvas: document.getElementById('nvmc-canvas') as HTMLCanvasElement,
+    controlsParent: startScreen,
   });
-  return { ui: () => ({ ...sound.ui() }) };
+  return { ui: () => ({ ...sound.ui(), ...ghosts.ui() }) };
 }
