@@ -137,7 +137,10 @@ export function installGhosts(host: GhostHost): Ghosts {
     if (current && recorder) {
       const car = session.playerCar;
       const lap = recorder.sample(car, session.tick);
-      if (lap && keepIfBest(storage, lap) && ghost?.source !== 'file') ghost = { lap, source: 'best' };
+      // The start screen's race behind it is the attract mode (a bot at the wheel): not the player's lap.
+      const attract = host.controlsParent !== null && !host.controlsParent.hidden;
+      if (lap && !attract && keepIfBest(storage, lap) && ghost?.source !== 'file')
+        ghost = { lap, source: 'best' };
       if (ghost && car.finishTick < 0 && !car.dnf)
         pose = ghostPoseAt(ghost.lap, session.tick - car.lapStartTick);
       overlay.draw(
