@@ -12,6 +12,7 @@ import { type AppScreens, ClientApp } from './app';
 import { createBookCameras } from './cameras/book-cameras';
 import { CameraRig } from './cameras/camera-rig';
 import { chooseCar } from './car/choose-car';
+import type { GameExtras } from './game/game-extras';
 import { GLContext, NoWebGL2Error } from './gl/context';
 import { ShaderError } from './gl/program';
 import { readGamepad } from './input/gamepad';
@@ -405,6 +406,7 @@ async function start(log: LogPanel): Promise<TestHookSource> {
       minimap: raceHud.state.minimap,
       autopilot: autopilot.on,
       photo: photo?.state ?? null,
+      ...extras?.ui(),
     }),
   };
   /**
@@ -420,6 +422,8 @@ async function start(log: LogPanel): Promise<TestHookSource> {
       });
     return items;
   }
+  // Sound, ghosts and the replay viewer (game/game-extras.ts): a chunk of its own, loaded after the first frame.
+  let extras: GameExtras | undefined;
   const app: ClientApp = new ClientApp({
     screens,
     context,
@@ -559,6 +563,10 @@ async function start(log: LogPanel): Promise<TestHookSource> {
   // The physics library is not needed to draw the grid: it loads now, and the race runs once it is
   // here (window.nvmc.ready waits for it, so tests can step the world).
   const physics = loadPhysics();
+  extras = (await import('./game/game-extras')).installGameExtras({
+    session: () => session,
+    app,
+  });
   const { SettingsPanel: Panel } = await import('./settings/settings-panel');
   panel = new Panel(app.settings, { closed: true, onChange: (next) => applySettings(next) });
   await physics;
