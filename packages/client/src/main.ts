@@ -41,12 +41,12 @@ import { type ClientErrorKind, showErrorOverlay } from './ui/error-overlay';
 import { autopilotKey, isClientKey, logPanelKey, photoKey } from './ui/hotkeys';
 import { fillHudFigures } from './ui/hud-figures';
 import { InspectorCaption } from './ui/inspector-caption';
-import { LazyResultsScreen } from './ui/lazy-results-screen';
-import { LazyStartScreen } from './ui/lazy-start-screen';
 import { LogPanel } from './ui/log-panel';
 import { readProfile, rememberProfile } from './ui/player-profile';
 import { RaceHud } from './ui/race-hud';
+import { ResultsScreen } from './ui/results-screen';
 import { screenshotFileName } from './ui/screenshot';
+import { StartScreen } from './ui/start-screen';
 import { parseClientParams } from './url-params';
 
 /** A repository viewer's address for the chapter card's source files (vite.config.ts, NVMC_SOURCE_URL). */
@@ -192,8 +192,12 @@ async function start(log: LogPanel): Promise<TestHookSource> {
     // ?client=<name>: a client in the book's NVMCClient shape draws instead of the app (book-clients/).
     log.log(`book client "${params.client}" (book-clients/${params.client}.ts) runs on the session`);
     try {
-      // The book clients and their host are loaded only for ?client= (a chunk of their own).
-      const { runBookClient } = await import('./book-clients/run-book-client');
+      // The book clients and their host are loaded only for ?client= (a chunk of their own); they step
+      // the session from their first frame, so the physics library comes with them.
+      const [{ runBookClient }] = await Promise.all([
+        import('./book-clients/run-book-client'),
+        loadPhysics(),
+      ]);
       return await runBookClient({
         name: params.client,
         canvas: element<HTMLCanvasElement>('nvmc-canvas'),
@@ -329,14 +333,14 @@ async function start(log: LogPanel): Promise<TestHookSource> {
   // The player's screens over the race: the race HUD, and the results once the player has finished.
   const screensParent = element<HTMLElement>('nvmc-client');
   const raceHud = new RaceHud(screensParent);
-  const results = new LazyResultsScreen(screensParent, {
+  const results = new ResultsScreen(screensParent, {
     raceAgain: () => {
       void owner.playLocal().catch((error: Error) => log.log(error.message, 'error'));
     },
     // The page without its parameters: the start of the game, as a new player opens it.
     backToStart: () => window.location.assign(window.location.pathname),
   });
-  const startScreen = new LazyStartScreen(screensParent, profile, {
+  const startScreen = new StartScreen(screensParent, profile, {
     raceNow: (choice, chosen) => {
       rememberProfile(storage, chosen);
       const query = new URLSearchParams({
@@ -387,8 +391,8 @@ async function start(log: LogPanel): Promise<TestHookSource> {
       const status = shown.raceStatus();
       const player = shown.playerCar;
       const over = status.phase === 'finished' || player.finishTick >= 0 || player.dnf;
-      results.show(over && !startScreen?.visible ? status.standings : null, shown.playerCarId);
-      raceHud.visible = app.settings.scene === 'race' && !results.visible && !startScreen?.visible;
+      results.show(over && !startScreen.visible ? status.standings : null, shown.playerCarId);
+      raceHud.visible = app.settings.scene === 'race' && !results.visible && !startScreen.visible;
       if (!raceHud.visible) return;
       raceHud.update({
         race: shown.race,
@@ -401,7 +405,7 @@ async function start(log: LogPanel): Promise<TestHookSource> {
       });
     },
     state: () => ({
-      screen: startScreen?.visible ? 'start' : results.visible ? 'results' : 'race',
+      screen: startScreen.visible ? 'start' : results.visible ? 'results' : 'race',
       countdown: raceHud.visible ? raceHud.state.countdown : null,
       minimap: raceHud.state.minimap,
       autopilot: autopilot.on,
