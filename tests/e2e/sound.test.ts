@@ -46,7 +46,9 @@ describe('the sound', () => {
     expect(grid.car.speedKmh).toBe(0);
     const idle = await settlesAt(expectedHz(0));
     expect(idle).toBeCloseTo(idleHz, 0);
-    expect(grid.ui!.sound!.rivals).toBe(2);
+    // The rivals' engines join the graph at its first animation frame (the idle engine's pitch is there
+    // from the start, so the settle above may come first): wait for the two of them.
+    await page.waitForFunction(() => window.nvmc!.state().ui!.sound!.rivals === 2, undefined, waits);
 
     // Raced by the autopilot to a few seconds after the start: faster car, higher engine.
     const racing = await page.evaluate(() => window.nvmc!.setTime(7));
