@@ -252,7 +252,7 @@ export const presets: Readonly<Record<Chapter, Preset>> = {
     },
   },
   full: {
-    title: 'Everything built so far',
+    title: 'The game: everything through chapter 6 (chapters 7–10 are their own presets for now)',
     bookClients: 'all of the above',
     sections: [
       ...chapter2.sections,
