@@ -101,11 +101,21 @@ describe("the book's clients, one chapter preset each", () => {
     await expect.poll(() => overlay.getAttribute('data-kind')).toBe('url');
   });
 
-  it('the full preset opens without wireframe edges or the log panel; the ` key shows the log', async () => {
+  it('the full preset opens with chapters 6–9 drawn, no wireframe edges or log panel; ` shows the log', async () => {
     const page = await open({});
     const game = await clientState(page);
-    expect(game.settings).toMatchObject({ chapter: 'full', wireframe: false, logPanel: false });
-    expect(scenePasses(game.render.passes)).toEqual(['lit', 'tone-map']);
+    expect(game.settings).toMatchObject({ chapter: 'full', wireframe: false, logPanel: false, textures: true });
+    // Sun shadows (8), the textured lit scene (6, 7), billboard trees (9), the sky (7), tone mapping
+    // (6), the lens flares and the speedometer (9).
+    expect(scenePasses(game.render.passes)).toEqual([
+      'shadowMap',
+      'lit',
+      'billboard-trees',
+      'sky',
+      'tone-map',
+      'lens-flare',
+      'speedometer',
+    ]);
     expect(await page.locator('#nvmc-log').isVisible()).toBe(false);
     expect(game.canvas).toEqual({ width: 640, height: 480 });
     const frames = await page.evaluate(() => window.nvmc!.frames());

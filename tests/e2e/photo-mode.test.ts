@@ -28,7 +28,20 @@ describe('the photo mode', () => {
     const { page } = await browser.open({
       width: 320,
       height: 180,
-      query: { chapter: 'full', t: 6, paused: 1, logPanel: 0 },
+      // The raster frame as the tracer models the scene: flat materials, no textures or sky box (the
+      // photo has its own sky gradient), tree meshes rather than their billboards, no speedometer or
+      // flares over the picture. The sun's shadows stay: the tracer casts them too.
+      query: {
+        chapter: 'full',
+        t: 6,
+        paused: 1,
+        logPanel: 0,
+        textures: 0,
+        skybox: 'off',
+        treeImpostors: 'mesh',
+        speedometer: 'off',
+        lensFlares: 0,
+      },
     });
     // The raster frame, brought down to the photo's size (half the canvas a side) as luminance.
     const lumaOf = (source: string) =>

@@ -124,6 +124,23 @@ const chapter6: Omit<Preset, 'title' | 'bookClients' | 'values'> = {
   ],
 };
 
+const chapter7: Omit<Preset, 'title' | 'bookClients' | 'values'> = {
+  sections: [
+    '7.3 Texture Filtering (7.3.1 Magnification, 7.3.2 Minification with Mipmapping)',
+    '7.4 Perspective Correct Interpolation',
+    '7.5 Upgrade Your Client: Add Textures to the Terrain, Street and Buildings (client 7.0)',
+    '7.7.3 Upgrade Your Client: Add a Skybox for the Horizon (client 7.3)',
+    '7.8.4 Tangent Space Normal Mapping',
+  ],
+  sources: [
+    'scripts/assets/make-textures.ts',
+    `${client}/render/texturing/`,
+    `${client}/render/sky/preetham.ts`,
+    `${client}/render/shaders/texturing.frag.glsl`,
+    `${client}/render/shaders/texturing.vert.glsl`,
+  ],
+};
+
 const chapter10: Omit<Preset, 'title' | 'bookClients' | 'values'> = {
   sections: [
     'chapter 10: the fullscreen quad over the rendered scene (post-processing)',
@@ -207,21 +224,8 @@ export const presets: Readonly<Record<Chapter, Preset>> = {
     bookClients:
       '7.0 textures and filtering (filtering=nearest|linear|mipmap|anisotropic|levels, perspectiveCorrect=0 for ' +
       'the affine artefact); the skybox (a Preetham sky for the hour); normal maps on the road and façades',
-    sections: [
-      '7.3 Texture Filtering (7.3.1 Magnification, 7.3.2 Minification with Mipmapping)',
-      '7.4 Perspective Correct Interpolation',
-      '7.5 Upgrade Your Client: Add Textures to the Terrain, Street and Buildings (client 7.0)',
-      '7.7.3 Upgrade Your Client: Add a Skybox for the Horizon (client 7.3)',
-      '7.8.4 Tangent Space Normal Mapping',
-    ],
-    sources: [
-      'scripts/assets/make-textures.ts',
-      `${client}/render/texturing/`,
-      `${client}/render/sky/preetham.ts`,
-      `${client}/render/shaders/texturing.frag.glsl`,
-      `${client}/render/shaders/texturing.vert.glsl`,
-    ],
-    values: { wireframe: false, logPanel: true, textures: true, skybox: 'procedural' },
+    ...chapter7,
+    values: { wireframe: false, logPanel: true },
   },
   '10': {
     title: 'Screen-space effects: depth of field for the photographer, blur, sharpening',
@@ -243,16 +247,10 @@ export const presets: Readonly<Record<Chapter, Preset>> = {
     title: 'Image-based impostors: speedometer, lens flares, billboard trees',
     bookClients: '9.0 the speedometer; 9.1 lens flares; 9.2 trees as billboards',
     ...chapter9,
-    values: {
-      wireframe: false,
-      speedometer: 'both',
-      lensFlares: true,
-      treeImpostors: 'billboard',
-      logPanel: true,
-    },
+    values: { wireframe: false, logPanel: true },
   },
   full: {
-    title: 'The game: everything through chapter 6 (chapters 7–10 are their own presets for now)',
+    title: 'The game: everything of chapters 2–10 that a race wants on',
     bookClients: 'all of the above',
     sections: [
       ...chapter2.sections,
@@ -260,6 +258,10 @@ export const presets: Readonly<Record<Chapter, Preset>> = {
       ...chapter4.sections,
       ...chapter5.sections,
       ...chapter6.sections,
+      ...chapter7.sections,
+      ...chapter8.sections,
+      ...chapter9.sections,
+      ...chapter10.sections,
     ],
     sources: [`${client}/settings/presets.ts`, `${client}/render/frame-plan.ts`],
     values: {},

@@ -303,12 +303,13 @@ export const settingsSpec = {
     introducedIn: '6',
     default: false,
   }),
-  // Chapter 8, shadows (issue 14). Off by default, so the full client is unchanged until it is wired in.
+  // Chapter 8, shadows. The game casts PCF shadows (the chapter 8 preset shows PCSS); earlier chapters none.
   shadows: choice(['off', 'map', 'pcf', 'pcss'] as const, {
     label: 'Shadows',
     help: "The sun's shadow map (8.2 Shadow Mapping, client 8.0): one test per pixel, PCF (8.4.2.1, client 8.1) or PCSS, whose penumbra grows with the blocker's distance (not in the book).",
     introducedIn: '8',
-    default: 'off',
+    default: 'pcf',
+    before: 'off',
   }),
   shadowPacking: choice(['depth', 'rgba8', 'rgba8-book'] as const, {
     label: 'Shadow depth',
@@ -374,7 +375,8 @@ export const settingsSpec = {
     label: 'Cascades',
     help: "The sun's view split along the camera's depth, one map per slice, blended at the seams (cascaded shadow maps, not in the book).",
     introducedIn: '8',
-    default: 3,
+    // Two: each cascade draws the casters once more, and past the second the city is mostly too far to matter.
+    default: 2,
     min: 1,
     max: 4,
     step: 1,
@@ -385,32 +387,33 @@ export const settingsSpec = {
     introducedIn: '8',
     default: 'none',
   }),
-  // Chapter 7 (texturing): off by default, so `full` stays as it is until the lead wires them in; the
-  // chapter 7 preset turns them on.
+  // Chapter 7, texturing: on in the game and from chapter 7; earlier chapters are flat colours.
   textures: toggle({
     label: 'Textures',
-    help: 'Book 7.5.',
+    help: 'Asphalt, kerbs, grass, façades and roofs from the asset script (7.5 Upgrade Your Client: Add Textures to the Terrain, Street and Buildings, client 7.0).',
     introducedIn: '7',
-    default: false,
+    default: true,
+    before: false,
   }),
   // `levels`: trilinear, each pixel coloured by its mip level (book Figure 7.9).
   filtering: choice(['nearest', 'linear', 'mipmap', 'anisotropic', 'levels'] as const, {
     label: 'Filtering',
-    help: '7.3',
+    help: 'Nearest texel, bilinear, trilinear through the mipmaps, anisotropic, or each mip level in its own colour (7.3 Texture Filtering).',
     introducedIn: '7',
     default: 'mipmap',
   }),
   perspectiveCorrect: toggle({
     label: 'Perspective',
-    help: 'Book 7.4.',
+    help: 'Texture coordinates interpolated in perspective, or affinely in screen space: the road bends at the triangle seams (7.4 Perspective Correct Interpolation).',
     introducedIn: '7',
     default: true,
   }),
   skybox: choice(['off', 'procedural'] as const, {
     label: 'Skybox',
-    help: '7.7.3',
+    help: 'A Preetham sky for the hour in a cube map behind everything (7.7.3 Upgrade Your Client: Add a Skybox for the Horizon, client 7.3).',
     introducedIn: '7',
-    default: 'off',
+    default: 'procedural',
+    before: 'off',
   }),
   logPanel: toggle({
     label: 'Log panel',
@@ -419,7 +422,8 @@ export const settingsSpec = {
     // The game (full) opens without it; the chapter presets, which teach with it, show it.
     default: false,
   }),
-  // Chapter 10, screen-space effects: off by default (the full preset is unchanged), on in ?chapter=10.
+  // Chapter 10, screen-space effects: off in the game (depth of field blurs whatever camera is on); the
+  // chapter 10 preset shows them with the photographer.
   depthOfField: toggle({
     label: 'Depth of field',
     help: "The photographer's thin lens, blur from each pixel's depth (book 10.1.2, client 10.0).",
@@ -474,24 +478,27 @@ export const settingsSpec = {
     introducedIn: 'full',
     default: false,
   }),
-  // Chapter 9 (image-based impostors): off in the game until it is wired in.
+  // Chapter 9, image-based impostors: in the game and from chapter 9.
   speedometer: choice(['off', 'analog', 'digital', 'both'] as const, {
     label: 'Speedometer',
     help: 'Dial, needle and digits as screen-aligned billboards (9.2 Billboarding, client 9.0).',
     introducedIn: '9',
-    default: 'off',
+    default: 'both',
+    before: 'off',
   }),
   lensFlares: toggle({
     label: 'Lens flares',
     help: 'Sprites on the line from the sun through the centre, hidden by the depth (chapter 9, client 9.1).',
     introducedIn: '9',
-    default: false,
+    default: true,
+    before: false,
   }),
   treeImpostors: choice(['mesh', 'billboard'] as const, {
     label: 'Tree impostors',
     help: 'Each tree its mesh, or a picture of it on a billboard (chapter 9, client 9.2).',
     introducedIn: '9',
-    default: 'mesh',
+    default: 'billboard',
+    before: 'mesh',
   }),
   billboardMode: choice(['axis', 'viewplane', 'spherical'] as const, {
     label: 'Billboard frame',

@@ -2,8 +2,11 @@ import { Buffer } from '../../gl/buffer';
 import type { GLContext } from '../../gl/context';
 import { blendModes } from '../../gl/gl-state';
 import { VertexArray } from '../../gl/vertex-array';
-import { cockpitColor, cockpitTriangles, windshieldBand, windshieldTint } from '../cockpit-shape';
+import { cockpitLight } from '../cockpit-light';
+import { cockpitColor, cockpitTriangles, dashboardTop, windshieldBand, windshieldTint } from '../cockpit-shape';
 import type { Frame, Pass, PassBuilder } from '../frame';
+import shadedFragment from '../shaders/cockpit-shaded.frag.glsl?raw';
+import shadedVertex from '../shaders/cockpit-shaded.vert.glsl?raw';
 import bandFragment from '../shaders/windshield-band.frag.glsl?raw';
 import bandVertex from '../shaders/windshield-band.vert.glsl?raw';
 import { cockpitProgram } from './cockpit-mask-pass';
@@ -13,8 +16,12 @@ import { cockpitProgram } from './cockpit-mask-pass';
  * "Blending"): the cockpit filled
  * where the stencil says it is, then the windshield's upper band blended over the view ("over"
  * blending, alpha fading downwards) where the stencil is not set, so the tint lies on the glass and
- * never on the pillars.
+ * never on the pillars. In a lit frame (chapter 6 on) the fill follows the light of the hour and is
+ * shaded as a dashboard and pillars (`cockpit-light.ts`, `cockpit-shaded.frag.glsl`); unlit, it is the
+ * book's one colour.
  */
+const shadedCockpitProgram = { name: 'cockpit-shaded', vertex: shadedVertex, fragment: shadedFragment };
+
 export class CockpitPass implements Pass<null> {
   readonly name = 'cockpit';
   private readonly fill: VertexArray;
@@ -47,9 +54,15 @@ export class CockpitPass implements Pass<null> {
     const gl = state.gl;
     // THE COCKPIT, where the mask is
     state.applyPipeline({ depthTest: false, depthWrite: false, stencil: { mode: 'equal', ref: 1 } });
-    const fillProgram = frame.programs.get(cockpitProgram);
+    const fillProgram = frame.programs.get(frame.lights ? shadedCockpitProgram : cockpitProgram);
     fillProgram.use();
     fillProgram.setVec3('uColor', cockpitColor);
+    if (frame.lights) {
+      fillProgram.setFloat('uLight', cockpitLight(frame.lights));
+      // dashboardTop(x) = a + b·x²: a at x = 0, b from x = 1.
+      const a = dashboardTop(0);
+      fillProgram.setVec2('uDashboard', [a, dashboardTop(1) - a]);
+    }
     this.fill.bind();
     state.drawArrays(gl.TRIANGLES, this.fillVertexCount);
 
