@@ -104,7 +104,12 @@ describe("the book's clients, one chapter preset each", () => {
   it('the full preset opens with chapters 6–9 drawn, no wireframe edges or log panel; ` shows the log', async () => {
     const page = await open({});
     const game = await clientState(page);
-    expect(game.settings).toMatchObject({ chapter: 'full', wireframe: false, logPanel: false, textures: true });
+    expect(game.settings).toMatchObject({
+      chapter: 'full',
+      wireframe: false,
+      logPanel: false,
+      textures: true,
+    });
     // Sun shadows (8), the textured lit scene (6, 7), billboard trees (9), the sky (7), tone mapping
     // (6), the lens flares and the speedometer (9).
     expect(scenePasses(game.render.passes)).toEqual([

@@ -3,7 +3,13 @@ import type { GLContext } from '../../gl/context';
 import { blendModes } from '../../gl/gl-state';
 import { VertexArray } from '../../gl/vertex-array';
 import { cockpitLight } from '../cockpit-light';
-import { cockpitColor, cockpitTriangles, dashboardTop, windshieldBand, windshieldTint } from '../cockpit-shape';
+import {
+  cockpitColor,
+  cockpitTriangles,
+  dashboardTop,
+  windshieldBand,
+  windshieldTint,
+} from '../cockpit-shape';
 import type { Frame, Pass, PassBuilder } from '../frame';
 import shadedFragment from '../shaders/cockpit-shaded.frag.glsl?raw';
 import shadedVertex from '../shaders/cockpit-shaded.vert.glsl?raw';
