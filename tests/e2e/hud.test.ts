@@ -4,6 +4,7 @@ import { describe, expect, it } from 'vitest';
 import { canvasPng, clientState, waitFrames } from './helpers/browser';
 import { useBrowser } from './helpers/browser-session';
 import { compareImages, decodePng, exactTolerance, readPng } from './helpers/golden';
+import { leanPicture } from './helpers/lean-picture';
 
 // Small viewports: SwiftShader draws on the CPU.
 
@@ -54,7 +55,7 @@ async function cycleInspectorTo(page: Page, target: string): Promise<void> {
 
 describe('the HUD, camera menu, pause and inspector', () => {
   it('shows the draw calls and the camera, and H hides and shows it', async () => {
-    const page = await open({ chapter: 'full', paused: 1 });
+    const page = await open({ chapter: 'full', ...leanPicture, paused: 1 });
     const draws = await hudRow(page, 'draws', /^[1-9][\d\u2009]* calls · [1-9][\d\u2009]* triangles$/);
     const state = await clientState(page);
     expect(Number(draws.split(' calls')[0].replace(/\u2009/g, ''))).toBe(state.render.drawCalls);
@@ -68,7 +69,7 @@ describe('the HUD, camera menu, pause and inspector', () => {
   });
 
   it('switches the camera when a camera in the menu is clicked', async () => {
-    const page = await open({ chapter: 'full', paused: 1 });
+    const page = await open({ chapter: 'full', ...leanPicture, paused: 1 });
     expect((await clientState(page)).render.camera).not.toBe('top');
     await page.locator('#nvmc-hud button[data-camera="top"]').click();
     await expect.poll(async () => (await clientState(page)).render.camera).toBe('top');

@@ -4,6 +4,7 @@ import { createGameServer, createLogger, type GameServer, racesDir } from '@nvmc
 import type { Browser, Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { clientState, launchChromium, openClient } from './helpers/browser';
+import { leanPicture } from './helpers/lean-picture';
 
 // The client global-setup.ts built; this file serves it from its own server with rooms (/ws).
 const clientDir = fileURLToPath(new URL('./__output__/client/', import.meta.url));
@@ -65,7 +66,11 @@ afterAll(async () => {
 });
 
 async function open(query: Record<string, string | number>) {
-  const { page, errors } = await openClient(browser, server.url, { width: 320, height: 200, query });
+  const { page, errors } = await openClient(browser, server.url, {
+    width: 320,
+    height: 200,
+    query: { ...leanPicture, ...query },
+  });
   pages.push(page);
   return { page, errors };
 }

@@ -2,6 +2,7 @@ import { describe, expect, it } from 'vitest';
 import { formatRaceTime } from '../../packages/core/src/sim/rules/race-figures';
 import { clientState } from './helpers/browser';
 import { useBrowser } from './helpers/browser-session';
+import { leanPicture } from './helpers/lean-picture';
 
 // The player's screens (issue 18): the race HUD's countdown and minimap, the autopilot, the results.
 // Paused races moved by setTime (fixed ticks), so nothing depends on the wall clock.
@@ -12,7 +13,7 @@ const browser = useBrowser({ timeoutMs: waits.timeout });
 
 describe("the player's race screens", () => {
   it('counts down 3-2-1-GO from the race ticks, with the minimap and the position over the race', async () => {
-    const { page } = await browser.open({ ...size, query: { paused: 1, bots: 2 } });
+    const { page } = await browser.open({ ...size, query: { ...leanPicture, paused: 1, bots: 2 } });
     const start = await clientState(page);
     expect(start.ui).toMatchObject({ screen: 'race', countdown: '3', minimap: true, autopilot: false });
     const calls: (string | null)[] = [];
@@ -27,7 +28,10 @@ describe("the player's race screens", () => {
   });
 
   it('a one-lap race on autopilot reaches the results screen with the player lap time', async () => {
-    const { page } = await browser.open({ ...size, query: { paused: 1, bots: 1, laps: 1, autopilot: 1 } });
+    const { page } = await browser.open({
+      ...size,
+      query: { ...leanPicture, paused: 1, bots: 1, laps: 1, autopilot: 1 },
+    });
     expect((await clientState(page)).ui).toMatchObject({ screen: 'race', autopilot: true });
     // Raced a few simulated seconds at a time (the autopilot decides every tick) until the player is home.
     let state = await clientState(page);

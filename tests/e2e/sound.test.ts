@@ -3,6 +3,7 @@ import { engineTone, idleHz } from '../../packages/client/src/audio/engine-tone'
 import { defaultArcadeSpec } from '../../packages/core/src/sim/car-spec';
 import { clientState } from './helpers/browser';
 import { useBrowser } from './helpers/browser-session';
+import { leanPicture } from './helpers/lean-picture';
 
 // The sound (issue 18, item 6): no audio before a user gesture, a running context after a key press,
 // the player's engine frequency read back from the audio graph (the oscillator's AudioParam). A paused
@@ -17,7 +18,7 @@ describe('the sound', () => {
     const { page } = await browser.open({
       width: 320,
       height: 180,
-      query: { paused: 1, bots: 2, autopilot: 1 },
+      query: { ...leanPicture, paused: 1, bots: 2, autopilot: 1 },
     });
     // The game's extras chunk arrives just after the first frame; no context before a gesture.
     await page.waitForFunction(() => window.nvmc!.state().ui?.audio !== undefined, undefined, waits);
