@@ -9,7 +9,7 @@ import type { CameraMatrices, DrawItem, Pass } from './render/frame';
 import { describeFrame } from './render/frame-description';
 import { framePasses, framePassNames, frameViews, type PassRegistry, shadowViews } from './render/frame-plan';
 import { FrameLightBuilder, type FrameLights, headlightsOn } from './render/lighting/frame-lights';
-import type { Renderer } from './render/renderer';
+import type { FrameInput, Renderer } from './render/renderer';
 import { SceneCuller } from './render/scene-culler';
 import { type Session, ticksPerSecond } from './session/session';
 import type { Settings } from './settings/settings';
@@ -66,6 +66,12 @@ function impostorCounts(passes: readonly Pass[]): RenderFigures['impostors'] {
   return { billboards, clouds: 0, refreshedThisFrame: 0 };
 }
 
+/** Particles alive in the frame's particle pass (chapter 10), 0 without one. */
+function particleCount(passes: readonly Pass[]): number {
+  const pass = passes.find((p) => p.name === 'particles') as (Pass & { liveParticles: number }) | undefined;
+  return pass?.liveParticles ?? 0;
+}
+
 /** Time the cameras are given to settle after a jump of the clock (setTime): long enough for every follow. */
 const settleSeconds = 10;
 
@@ -99,6 +105,7 @@ export class ClientApp implements TestHookSource {
     postTapsPerPixel: 0,
     lights: { directional: [], point: [], spot: [], area: [] },
     impostors: { billboards: 0, clouds: 0, refreshedThisFrame: 0 },
+    particles: 0,
   };
   /** The frame graph last described by `onFrameGraph` (its lines); null while the frame graph is off. */
   private describedPasses: string | null = null;
@@ -399,6 +406,7 @@ export class ClientApp implements TestHookSource {
         lights,
         focusDistance: this.options.cameras.current.focusDistance?.() ?? undefined,
         player: { speedKmh: Math.hypot(...this.session.playerCar.linearVelocity) * 3.6, cameraName },
+        effects: settings.particles ? this.particleInput(settings) : null,
         views: [
           ...frameViews(settings, cameraName, camera),
           ...shadowViews(passes, settings, camera, lights, this.culler.sceneBounds),
@@ -425,11 +433,24 @@ export class ClientApp implements TestHookSource {
       postTapsPerPixel: passes.reduce((sum, pass) => sum + (pass.tapsPerPixel ?? 0), 0),
       lights: lights ? lights.list : { directional: [], point: [], spot: [], area: [] },
       impostors: impostorCounts(passes),
+      particles: particleCount(passes),
     });
     this.lastCamera = camera;
     this.frameCount++;
     this.dirty = false;
     return true;
+  }
+
+  /** What the particles are made from (chapter 10): the clock, the rain, the cars. */
+  private particleInput(settings: Settings): FrameInput['effects'] {
+    const session = this.session;
+    return {
+      time: session.time,
+      seed: session.seed,
+      rain: settings.rain >= 0 ? settings.rain : this.race.environment.weather.rainStrength,
+      playerCarId: session.playerCarId,
+      cars: session.cars(),
+    };
   }
 
   /** Prints the frame graph when the `frameGraph` setting is on and the passes differ from the last print. */

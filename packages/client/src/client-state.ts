@@ -207,4 +207,7 @@ export interface RenderFigures {
   /** Chapter 9's impostors in the last frame: tree billboards and billboard clouds drawn, impostors
    * re-rendered this frame (clouds and refreshes are not built yet: 0). */
   impostors: { billboards: number; clouds: number; refreshedThisFrame: number };
+  /** Particles alive in the last frame (chapter 10: raindrops and their splashes, smoke, sparks,
+   * confetti); 0 without the `particles` setting (the app only). */
+  particles?: number;
 }

@@ -11,6 +11,8 @@ export interface ProgramOptions {
    * silently ignored by GL). On by default in development builds.
    */
   strict?: boolean;
+  /** Vertex outputs captured by transform feedback, interleaved in this order (set before linking). */
+  transformFeedback?: readonly string[];
 }
 
 /** Thrown when a shader fails to compile or a program to link; the message quotes the failing GLSL lines. */
@@ -103,9 +105,14 @@ export class Program implements Restorable {
   private handle!: WebGLProgram;
   private uniforms = new Map<string, WebGLUniformLocation | null>();
   private readonly blockBindings = new Map<string, number>();
+  private readonly feedback: readonly string[];
 
-  constructor(context: GLContext, { name, vertex, fragment, strict = developmentBuild }: ProgramOptions) {
+  constructor(
+    context: GLContext,
+    { name, vertex, fragment, strict = developmentBuild, transformFeedback = [] }: ProgramOptions,
+  ) {
     this.context = context;
+    this.feedback = transformFeedback;
     this.name = name;
     this.strict = strict;
     this.vertexSource = vertex;
@@ -137,6 +144,8 @@ export class Program implements Restorable {
     const program = gl.createProgram();
     gl.attachShader(program, vertex);
     gl.attachShader(program, fragment);
+    if (this.feedback.length > 0)
+      gl.transformFeedbackVaryings(program, [...this.feedback], gl.INTERLEAVED_ATTRIBS);
     gl.linkProgram(program);
     // Shaders are no longer needed once linked (or once the link has failed).
     gl.deleteShader(vertex);

@@ -76,6 +76,10 @@ const passModules = {
     const { UnsharpPass } = await import('./passes/unsharp-pass');
     return () => new UnsharpPass();
   },
+  particles: async () => {
+    const { ParticlePass } = await import('./passes/particle-pass');
+    return (context: GLContext) => new ParticlePass(context);
+  },
   shadowMap: async () => {
     const { ShadowMapPass } = await import('./shadows/shadow-map-pass');
     return () => new ShadowMapPass();
@@ -222,6 +226,8 @@ export function framePassNames(settings: Settings, cameraName: string): PassName
  */
 export function postPassNames(settings: Settings): PassName[] {
   const list: PassName[] = [];
+  // The particles first: rain and smoke are part of the scene the lens and the blurs see (§10.4).
+  if (settings.particles && settings.scene === 'race') list.push('particles');
   if (settings.depthOfField) list.push('depthOfFieldX', 'depthOfFieldY');
   if (settings.blur !== 'off') list.push('blurX', 'blurY');
   if (settings.unsharp > 0) list.push('unsharpX', 'unsharpY', 'unsharp');

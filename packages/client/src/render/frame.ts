@@ -7,6 +7,7 @@ import type { TargetDescription } from './frame-resources';
 import type { FullScreenTriangle } from './full-screen-triangle';
 import type { GpuMesh, MeshArrays } from './gpu-mesh';
 import type { FrameLights } from './lighting/frame-lights';
+import type { ParticleInput } from './particles/particle-input';
 import type { ProgramCache } from './program-cache';
 import type { View } from './views';
 
@@ -77,6 +78,8 @@ export interface FrameSetup {
   split?: readonly [BrdfName, BrdfName] | null;
   /** The player's car as the dashboard gadgets show it (chapter 9's speedometer); null without a race. */
   player: { speedKmh: number; cameraName: string } | null;
+  /** The race's state the particles come from (chapter 10: rain, smoke, sparks, confetti); null: none. */
+  effects?: ParticleInput | null;
 }
 
 /** What every pass's execute is given: the setup's figures plus the GL context, programs and helpers. */

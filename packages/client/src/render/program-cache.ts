@@ -9,6 +9,8 @@ export interface ProgramSpec {
   vertex: string;
   fragment: string;
   defines?: ShaderDefines;
+  /** Vertex outputs transform feedback captures (gl/program.ts), none for a program that draws. */
+  transformFeedback?: readonly string[];
 }
 
 /**
@@ -35,6 +37,7 @@ export class ProgramCache {
         name: key,
         vertex: composeShader(`${spec.name} (vertex)`, spec.vertex, spec.defines, this.chunks),
         fragment: composeShader(`${spec.name} (fragment)`, spec.fragment, spec.defines, this.chunks),
+        transformFeedback: spec.transformFeedback,
       });
       this.programs.set(key, program);
     }

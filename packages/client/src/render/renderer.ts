@@ -22,11 +22,13 @@ export const screenTarget: TargetDescription = {
 };
 
 /** What one frame is drawn from (the app builds it each frame from the settings). */
-export interface FrameInput extends Omit<FrameSetup, 'viewNames' | 'lights' | 'player'> {
+export interface FrameInput extends Omit<FrameSetup, 'viewNames' | 'lights' | 'player' | 'effects'> {
   /** The frame's lights (chapter 6); none when the frame is not lit. */
   lights?: FrameSetup['lights'];
   /** The player's speed and camera (chapter 9's speedometer); none without a race. */
   player?: FrameSetup['player'];
+  /** The race's state for the particles (chapter 10); none without them. */
+  effects?: FrameSetup['effects'];
   /** The views this frame may draw, each culled once if a pass asks for it. */
   views: readonly ViewDefinition[];
   /** The scene's items and their BVH; null when the frame draws no scene (chapter 2). */
@@ -91,6 +93,7 @@ export class Renderer {
       focusDistance: input.focusDistance,
       split: input.split ?? null,
       player: input.player ?? null,
+      effects: input.effects ?? null,
     };
     state.resetCounters();
     this.views.begin(input.culler, input.views);

@@ -130,6 +130,7 @@ const chapter10: Omit<Preset, 'title' | 'bookClients' | 'values'> = {
     '10.1.1 Blurring: box and Gaussian filters, separable in two passes',
     '10.1.2 Upgrade Your Client: A Better Photographer with Depth of Field (client 10.0)',
     'chapter 10, sharpen: unsharp masking',
+    '10.4 Particle systems (text only): rain with splashes, tyre smoke, sparks, confetti, on the GPU',
   ],
   sources: [
     `${client}/render/post/`,
@@ -139,6 +140,11 @@ const chapter10: Omit<Preset, 'title' | 'bookClients' | 'values'> = {
     `${client}/render/shaders/blur.frag.glsl`,
     `${client}/render/shaders/depth-of-field.frag.glsl`,
     `${client}/render/shaders/unsharp.frag.glsl`,
+    `${client}/render/particles/`,
+    `${client}/render/passes/particle-pass.ts`,
+    `${client}/render/shaders/particle-update.vert.glsl`,
+    `${client}/render/shaders/particle.vert.glsl`,
+    `${client}/render/shaders/particle.frag.glsl`,
   ],
 };
 
@@ -229,7 +235,14 @@ export const presets: Readonly<Record<Chapter, Preset>> = {
       '10.0 the photographer with depth of field (L locks onto the car and focuses on it); blur and ' +
       'unsharp masking of the picture',
     ...chapter10,
-    values: { wireframe: false, camera: 'photographer', depthOfField: true, unsharp: 0.6, logPanel: true },
+    values: {
+      wireframe: false,
+      camera: 'photographer',
+      depthOfField: true,
+      unsharp: 0.6,
+      particles: true,
+      logPanel: true,
+    },
   },
   '8': {
     title: 'Shadows: the sun casts soft shadows from cascaded shadow maps',

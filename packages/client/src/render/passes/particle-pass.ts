@@ -1,0 +1,115 @@
+import { mat4 } from 'gl-matrix';
+import type { GLContext } from '../../gl/context';
+import { blendModes } from '../../gl/gl-state';
+import type { Frame, Pass, PassBuilder } from '../frame';
+import { latestImage, type TargetRef, type ViewRef } from '../frame-graph';
+import { FullScreenTriangle } from '../full-screen-triangle';
+import { feedbackVaryings, ParticleSystem } from '../particles/particle-system';
+import { postTarget } from '../post/post-chain';
+import overcastFragment from '../shaders/overcast.frag.glsl?raw';
+import particleFragment from '../shaders/particle.frag.glsl?raw';
+import particleVertex from '../shaders/particle.vert.glsl?raw';
+import updateFragment from '../shaders/particle-update.frag.glsl?raw';
+import updateVertex from '../shaders/particle-update.vert.glsl?raw';
+
+interface Resources {
+  source: TargetRef;
+  scene: TargetRef;
+  output: TargetRef;
+  camera: ViewRef;
+}
+
+/**
+ * The race's particles over the lit scene (chapter 10, §10.4 "Particle systems"): rain from the
+ * `rain` setting or the race's weather, with splashes, tyre smoke, sparks and the finish's confetti
+ * (render/particles/). The picture so far is copied into `post-particles`, the particles are moved on
+ * the GPU by transform feedback and drawn over it, blended, each fragment tested against the scene's
+ * depth by hand so it can fade out softly near a surface (the depth texture is read, not bound for
+ * testing: a texture cannot be read and attached at once).
+ */
+export class ParticlePass implements Pass<Resources> {
+  readonly name = 'particles';
+  private readonly system: ParticleSystem;
+  private readonly inverse = mat4.create();
+  private readonly eyeFromView = mat4.create();
+  /** Particles alive in the last frame (state().render.particles). */
+  liveParticles = 0;
+
+  constructor(context: GLContext) {
+    this.system = new ParticleSystem(context);
+  }
+
+  /** Transform-feedback steps of the last frame. */
+  get stepsLastFrame(): number {
+    return this.system.stepsLastFrame;
+  }
+
+  setup(b: PassBuilder): Resources {
+    const source = b.read(`${latestImage(b)}.color`);
+    const scene = b.read('scene.depth');
+    const output = b.create('post-particles', postTarget);
+    return { source, scene, output, camera: b.view('camera') };
+  }
+
+  execute(frame: Frame, { source, scene, output, camera }: Resources): void {
+    const { state } = frame.context;
+    const input = frame.effects;
+    // The picture so far, greyer and darker under rain (the overcast grade), as the particles' backdrop.
+    state.applyPipeline({ depthTest: false, depthWrite: false, cullFace: 'none', stencil: null });
+    const copy = frame.programs.get({
+      name: 'overcast',
+      vertex: FullScreenTriangle.vertexShader,
+      fragment: overcastFragment,
+    });
+    copy.use();
+    source.target.colors[0].bind(0);
+    copy.setInt('uSource', 0);
+    copy.setFloat('uWet', Math.min(1, Math.max(0, input?.rain ?? 0)));
+    frame.fullScreen.draw();
+    if (!input) {
+      this.liveParticles = 0;
+      return;
+    }
+    const matrices = camera.view.camera;
+    mat4.invert(this.eyeFromView, matrices.view);
+    const eye: [number, number, number] = [this.eyeFromView[12], this.eyeFromView[13], this.eyeFromView[14]];
+    const update = frame.programs.get({
+      name: 'particle-update',
+      vertex: updateVertex,
+      fragment: updateFragment,
+      transformFeedback: feedbackVaryings,
+    });
+    this.system.advance(input, eye, update);
+    this.liveParticles = this.system.live(input.time);
+
+    output.target.bind();
+    state.applyPipeline({
+      depthTest: false,
+      depthWrite: false,
+      cullFace: 'none',
+      stencil: null,
+      blend: blendModes.premultiplied,
+    });
+    const program = frame.programs.get({
+      name: 'particles',
+      vertex: particleVertex,
+      fragment: particleFragment,
+    });
+    program.use();
+    program.setMat4('uView', matrices.view as Float32Array);
+    program.setMat4('uProjection', matrices.projection as Float32Array);
+    mat4.invert(this.inverse, matrices.projection);
+    program.setMat4('uInverseProjection', this.inverse as Float32Array);
+    program.setVec2('uViewport', [frame.width, frame.height]);
+    program.setFloat('uRainCount', this.system.rainCount);
+    const lights = frame.lights;
+    const sun = lights?.directional[0];
+    program.setVec3('uSunIrradiance', sun?.irradiance ?? [0, 0, 0]);
+    program.setVec3('uAmbient', lights?.ambient ?? [0.3, 0.3, 0.3]);
+    const depth = scene.target.depth;
+    if (!depth) throw new Error('render: pass "particles" needs the scene\'s depth texture');
+    depth.bind(0);
+    program.setInt('uDepth', 0);
+    this.system.draw();
+  }
+}
