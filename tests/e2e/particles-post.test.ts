@@ -13,10 +13,21 @@ const browser = useBrowser({ timeoutMs: 60_000 });
 const size = { width: 320, height: 180 };
 const shots = process.env.NVMC_SHOTS;
 
-async function shoot(query: Record<string, string | number>): Promise<{ state: ClientState; image: RgbaImage }> {
+async function shoot(
+  query: Record<string, string | number>,
+): Promise<{ state: ClientState; image: RgbaImage }> {
   const { page } = await browser.open({
     ...size,
-    query: { chapter: 10, logPanel: 0, t: 5, paused: 1, unsharp: 0, depthOfField: 0, camera: 'chase', ...query },
+    query: {
+      chapter: 10,
+      logPanel: 0,
+      t: 5,
+      paused: 1,
+      unsharp: 0,
+      depthOfField: 0,
+      camera: 'chase',
+      ...query,
+    },
   });
   const state = await clientState(page);
   const png = await canvasPng(page);
