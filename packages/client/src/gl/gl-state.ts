@@ -272,6 +272,16 @@ export class GLState {
     this.framebuffer = undefined;
   }
 
+  /** Copies the colour of one framebuffer onto another of the same size and format (a blit). */
+  blitColor(from: WebGLFramebuffer, to: WebGLFramebuffer, width: number, height: number): void {
+    const gl = this.gl;
+    gl.bindFramebuffer(gl.READ_FRAMEBUFFER, from);
+    gl.bindFramebuffer(gl.DRAW_FRAMEBUFFER, to);
+    gl.blitFramebuffer(0, 0, width, height, 0, 0, width, height, gl.COLOR_BUFFER_BIT, gl.NEAREST);
+    // The read and draw bindings now differ: the next bindFramebuffer must really bind.
+    this.framebuffer = undefined;
+  }
+
   /** Copies the depth of one framebuffer onto another of the same size and depth format (a blit). */
   blitDepth(from: WebGLFramebuffer, to: WebGLFramebuffer, width: number, height: number): void {
     const gl = this.gl;

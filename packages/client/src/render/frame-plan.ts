@@ -3,6 +3,7 @@ import type { Settings } from '../settings/settings';
 import type { Box6, CameraMatrices, DrawItem, Pass } from './frame';
 import type { FrameLights } from './lighting/frame-lights';
 import type { LitPass } from './passes/lit-pass';
+import { withComparison } from './post/post-compare';
 import type { ShadowMapPass } from './shadows/shadow-map-pass';
 import type { ViewDefinition } from './views';
 
@@ -79,6 +80,18 @@ const passModules = {
   particles: async () => {
     const { ParticlePass } = await import('./passes/particle-pass');
     return (context: GLContext) => new ParticlePass(context);
+  },
+  bloom: async () => {
+    const { BloomPass } = await import('./passes/bloom-pass');
+    return () => new BloomPass();
+  },
+  fxaa: async () => {
+    const { FxaaPass } = await import('./passes/fxaa-pass');
+    return () => new FxaaPass();
+  },
+  postCompare: async () => {
+    const { PostComparePass } = await import('./passes/post-compare-pass');
+    return () => new PostComparePass();
   },
   shadowMap: async () => {
     const { ShadowMapPass } = await import('./shadows/shadow-map-pass');
@@ -204,11 +217,12 @@ export function framePassNames(settings: Settings, cameraName: string): PassName
     list.push(settings.textures ? 'litTextured' : 'lit');
     if (drawsTreeBillboards(settings)) list.push('billboardTrees');
     if (settings.skybox === 'procedural') list.push('sky');
-    list.push(...postPassNames(settings), 'toneMap');
+    list.push(...withComparison(postPassNames(settings), settings), 'toneMap');
     if (cockpit) list.push('cockpitMask');
     if (settings.wireframe) list.push('wireframe');
     if (settings.lensFlares) list.push('lensFlare');
     if (cockpit) list.push('cockpit');
+    if (settings.antialiasing === 'fxaa') list.push('fxaa');
     if (speedometer) list.push('speedometer');
     return list;
   }
@@ -231,6 +245,8 @@ export function postPassNames(settings: Settings): PassName[] {
   if (settings.depthOfField) list.push('depthOfFieldX', 'depthOfFieldY');
   if (settings.blur !== 'off') list.push('blurX', 'blurY');
   if (settings.unsharp > 0) list.push('unsharpX', 'unsharpY', 'unsharp');
+  // The glow last, from the finished linear picture, just before tone mapping.
+  if (settings.bloom) list.push('bloom');
   return list;
 }
 

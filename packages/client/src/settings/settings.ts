@@ -484,6 +484,43 @@ export const settingsSpec = {
     max: 1,
     step: 0.05,
   }),
+  // Beyond the book (chapter 10's post-processing): off in the game until it is wired in.
+  bloom: toggle({
+    label: 'Bloom',
+    help: 'The glow of light brighter than white: thresholded, halved down a chain of small targets and added back before tone mapping (chapter 10, post-processing; not in the book).',
+    introducedIn: '10',
+    default: false,
+  }),
+  bloomThreshold: range({
+    label: 'Bloom threshold',
+    help: 'Radiance (after the exposure) above which light glows; 1 is white.',
+    introducedIn: '10',
+    default: 1,
+    min: 0,
+    max: 8,
+    step: 0.05,
+  }),
+  bloomIntensity: range({
+    label: 'Bloom intensity',
+    help: 'How much of the glow is added to the picture.',
+    introducedIn: '10',
+    default: 0.6,
+    min: 0,
+    max: 3,
+    step: 0.05,
+  }),
+  antialiasing: choice(['off', 'fxaa'] as const, {
+    label: 'Antialiasing',
+    help: "FXAA on the finished picture: the off-screen scene has no MSAA (chapter 5's aliasing; not in the book).",
+    introducedIn: '10',
+    default: 'off',
+  }),
+  postCompare: choice(['off', 'particles', 'depthOfField', 'blur', 'unsharp', 'bloom', 'fxaa'] as const, {
+    label: 'Compare',
+    help: 'Split screen: the picture without one effect on the left, with it on the right (chapter 10; not in the book).',
+    introducedIn: '10',
+    default: 'off',
+  }),
   frameGraph: toggle({
     label: 'Frame graph',
     help: "List the frame's passes with what each reads and writes (not in the book).",
