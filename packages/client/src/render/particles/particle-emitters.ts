@@ -115,12 +115,14 @@ export class EffectEmitters {
       const right = [forward[1], -forward[0]];
       const smoke = this.take(`smoke/${car.id}`, smokeRate(slipSpeed(car)) * dt);
       for (let i = 0; i < smoke; i++) {
-        // From a rear wheel, drifting up and back with a fifth of the car's speed.
+        // Behind a rear wheel, drifting up with a fifth of the car's speed; the puffs of one frame are
+        // spread back along the way the car came over it, so they trail instead of bunching.
         const side = this.random() < 0.5 ? -0.8 : 0.8;
-        this.spawn(time, particleKind.smoke, 1.2 + this.random() * 0.8, 0.25, [
-          car.position[0] - forward[0] * 1.3 + right[0] * side,
-          0.15,
-          car.position[2] - forward[1] * 1.3 + right[1] * side,
+        const back = (dt * (i + this.random())) / smoke;
+        this.spawn(time, particleKind.smoke, 1.2 + this.random() * 0.8, 0.35, [
+          car.position[0] - forward[0] * 2.3 + right[0] * side - car.linearVelocity[0] * back,
+          0.3,
+          car.position[2] - forward[1] * 2.3 + right[1] * side - car.linearVelocity[2] * back,
           car.linearVelocity[0] * 0.2 + this.spread(0.6),
           0.4 + this.random() * 0.4,
           car.linearVelocity[2] * 0.2 + this.spread(0.6),
@@ -131,10 +133,11 @@ export class EffectEmitters {
       for (let i = 0; i < sparks; i++) {
         const side = this.random() < 0.5 ? -0.9 : 0.9;
         const along = this.spread(1.8);
+        const back = (dt * (i + this.random())) / sparks;
         this.spawn(time, particleKind.spark, 0.25 + this.random() * 0.35, 0.02, [
-          car.position[0] + forward[0] * along + right[0] * side,
+          car.position[0] + forward[0] * along + right[0] * side - car.linearVelocity[0] * back,
           0.3,
-          car.position[2] + forward[1] * along + right[1] * side,
+          car.position[2] + forward[1] * along + right[1] * side - car.linearVelocity[2] * back,
           -car.linearVelocity[0] * 0.25 + this.spread(4),
           1 + this.random() * 3,
           -car.linearVelocity[2] * 0.25 + this.spread(4),

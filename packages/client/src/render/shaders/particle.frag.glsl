@@ -26,14 +26,14 @@ void main() {
     softness = 0.3;
   } else if (vKind == 4) {
     float r = length(vCorner);
-    shape = smoothstep(1.0, 0.8, r) * smoothstep(0.3, 0.7, r);
+    shape = (1.0 - smoothstep(0.8, 1.0, r)) * smoothstep(0.3, 0.7, r);
     softness = 0.0;
   } else if (vKind == 3) {
     shape = 1.0;
     softness = 0.05;
   } else {
     float r = length(vCorner);
-    shape = smoothstep(1.0, 0.2, r);
+    shape = 1.0 - smoothstep(0.2, 1.0, r);
     softness = 0.8;
   }
   float soft = softness > 0.0 ? clamp(gap / softness, 0.0, 1.0) : step(-0.1, gap);
