@@ -240,7 +240,7 @@ export function framePassNames(settings: Settings, cameraName: string): PassName
  */
 export function postPassNames(settings: Settings): PassName[] {
   const list: PassName[] = [];
-  // The particles first: rain and smoke are part of the scene the lens and the blurs see (§10.4).
+  // The particles first: rain and smoke are part of the scene the lens and the blurs see (book chapter 10, particle systems).
   if (settings.particles && settings.scene === 'race') list.push('particles');
   if (settings.depthOfField) list.push('depthOfFieldX', 'depthOfFieldY');
   if (settings.blur !== 'off') list.push('blurX', 'blurY');

@@ -130,7 +130,8 @@ const chapter10: Omit<Preset, 'title' | 'bookClients' | 'values'> = {
     '10.1.1 Blurring: box and Gaussian filters, separable in two passes',
     '10.1.2 Upgrade Your Client: A Better Photographer with Depth of Field (client 10.0)',
     'chapter 10, sharpen: unsharp masking',
-    '10.4 Particle systems (text only): rain with splashes, tyre smoke, sparks, confetti, on the GPU',
+    'chapter 10, particle systems (text only): rain with splashes, tyre smoke, sparks, confetti, on the GPU',
+    'chapter 10, beyond the book: bloom, FXAA, a before/after split of one effect (postCompare)',
   ],
   sources: [
     `${client}/render/post/`,
@@ -145,6 +146,11 @@ const chapter10: Omit<Preset, 'title' | 'bookClients' | 'values'> = {
     `${client}/render/shaders/particle-update.vert.glsl`,
     `${client}/render/shaders/particle.vert.glsl`,
     `${client}/render/shaders/particle.frag.glsl`,
+    `${client}/render/passes/bloom-pass.ts`,
+    `${client}/render/passes/fxaa-pass.ts`,
+    `${client}/render/passes/post-compare-pass.ts`,
+    `${client}/render/shaders/bloom.frag.glsl`,
+    `${client}/render/shaders/fxaa.frag.glsl`,
   ],
 };
 

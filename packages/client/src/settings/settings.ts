@@ -468,16 +468,16 @@ export const settingsSpec = {
     max: 3,
     step: 0.05,
   }),
-  // Chapter 10, particles (§10.4, text only in the book): off in the game until it is wired in.
+  // Chapter 10, particle systems (text only in the book): off in the game until it is wired in.
   particles: toggle({
     label: 'Particles',
-    help: 'Rain with splashes, tyre smoke, sparks at the walls, confetti at the finish, moved on the GPU by transform feedback (§10.4 Particle systems).',
+    help: 'Rain with splashes, tyre smoke, sparks at the walls, confetti at the finish, moved on the GPU by transform feedback (book chapter 10, particle systems).',
     introducedIn: '10',
     default: false,
   }),
   rain: range({
     label: 'Rain',
-    help: "How hard it rains, 0–1 (10 000 drops at 1); −1: as the race's weather.rainStrength says (§10.4).",
+    help: "How hard it rains, 0–1 (10 000 drops at 1); −1: as the race's weather.rainStrength says (book chapter 10, particle systems).",
     introducedIn: '10',
     default: -1,
     min: -1,

@@ -57,7 +57,7 @@ export function sparkRate(car: Pick<EmitterCar, 'touchingWall' | 'speed' | 'impa
 }
 
 /**
- * The emitters of the race's effects (§10.4: an emitter creates particles with an initial state; the
+ * The emitters of the race's effects (chapter 10, particle systems: an emitter creates particles with an initial state; the
  * lifespan is per kind): tyre smoke where a car slides, sparks where it scrapes a wall, confetti over
  * the player's car when it finishes. Particles go into a ring of `maxEffectParticles` slots (the oldest
  * is overwritten when it is full); each is written once, as it is born, and the GPU moves it from then

@@ -2,7 +2,7 @@
  * The particles' own random numbers: an integer hash (xor-shift and multiply, three rounds), the same on
  * the CPU (here, for the reference and the tests) and on the GPU (`particleHash` in
  * shaders/particle-update.vert.glsl), so a raindrop's next place depends only on its seed and its
- * generation — never on Math.random — and a run is reproducible (§10.4: randomise creation to avoid
+ * generation — never on Math.random — and a run is reproducible (chapter 10, particle systems: randomise creation to avoid
  * visible patterns, but the same seed gives the same rain).
  */
 export function particleHash(value: number): number {

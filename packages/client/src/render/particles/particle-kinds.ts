@@ -1,5 +1,5 @@
 /**
- * The particles of chapter 10 (§10.4 "Particle systems", text only in the book): what one particle is in
+ * The particles of chapter 10 (chapter 10, particle systems: text only in the book): what one particle is in
  * the GPU buffer and how each kind moves. The same numbers drive the CPU reference (particle-step.ts)
  * and the transform-feedback shader (shaders/particle-update.vert.glsl gets them as uniforms), so the two
  * cannot drift apart.

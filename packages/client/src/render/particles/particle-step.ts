@@ -51,7 +51,7 @@ export function placeDrop(
 }
 
 /**
- * One explicit Euler step of one particle (§10.4: each particle's state is updated over time), the CPU
+ * One explicit Euler step of one particle (chapter 10, particle systems: each particle's state is updated over time), the CPU
  * reference of shaders/particle-update.vert.glsl: `from` and `to` are particle buffers (12 floats a
  * particle) and may be the same. A raindrop falls at its terminal speed, wraps around the box moving
  * with the eye, and on reaching the ground becomes a splash for `splashSeconds`, then falls again from
@@ -84,7 +84,7 @@ export function stepParticle(
       y += vy * dt;
       z = wrapAround(z + vz * dt, env.eye[2], rainBox.halfWidth);
       if (y <= env.ground) {
-        // §10.4: rain is removed when it hits the ground; here it splashes first.
+        // chapter 10, particle systems: rain is removed when it hits the ground; here it splashes first.
         y = env.ground;
         kind = particleKind.splash;
         age = 0;

@@ -20,7 +20,10 @@ export const particleCapacity = maxRainDrops + maxEffectParticles;
 /** The longest step (s): a longer frame is cut into steps of at most this. */
 const maxStep = 1 / 30;
 /** A jump of the clock longer than this (or backwards) starts the particles afresh (setTime, a seek). */
-const maxGap = 0.5;
+const maxGap = 5;
+/** The most simulated time one frame moves the particles: a slow frame (SwiftShader) moves them less
+ * than the clock instead of taking many steps. */
+const maxFrameStep = 0.25;
 
 /** The wind slanting the rain, m/s (the race format has none: a light breeze). */
 export const rainWind: readonly [number, number] = [1.2, 0.5];
@@ -29,7 +32,7 @@ export const rainWind: readonly [number, number] = [1.2, 0.5];
 export const feedbackVaryings = ['vPositionKind', 'vVelocitySeed', 'vAgeLife'] as const;
 
 /**
- * The particles on the GPU (chapter 10, §10.4): two buffers of `particleCapacity` particles used in turn;
+ * The particles on the GPU (chapter 10, chapter 10, particle systems): two buffers of `particleCapacity` particles used in turn;
  * each step is one draw of points with the rasterizer off whose vertex shader reads one buffer and
  * transform feedback writes the other, so thousands of particles cost the CPU one draw call. The CPU
  * only writes the particles the emitters give birth to, into their slots, before the step.
@@ -94,6 +97,7 @@ export class ParticleSystem implements Restorable {
       this.emitters.reset();
       dt = 0;
     }
+    dt = Math.min(dt, maxFrameStep);
     this.lastTime = input.time;
     this.emitters.emit(input.cars, input.playerCarId, input.time, dt);
     this.writeBorn();

@@ -20,7 +20,7 @@ interface Resources {
 }
 
 /**
- * The race's particles over the lit scene (chapter 10, §10.4 "Particle systems"): rain from the
+ * The race's particles over the lit scene (chapter 10, chapter 10, particle systems): rain from the
  * `rain` setting or the race's weather, with splashes, tyre smoke, sparks and the finish's confetti
  * (render/particles/). The picture so far is copied into `post-particles`, the particles are moved on
  * the GPU by transform feedback and drawn over it, blended, each fragment tested against the scene's

@@ -1,4 +1,4 @@
-// One explicit Euler step of every particle by transform feedback (chapter 10, §10.4 "Particle systems";
+// One explicit Euler step of every particle by transform feedback (chapter 10, chapter 10, particle systems;
 // WebGL2 writes the outputs into the other buffer, nothing is drawn): the GPU twin of
 // render/particles/particle-step.ts, which is the reference the tests check. The motion constants come
 // from render/particles/particle-kinds.ts as uniforms.

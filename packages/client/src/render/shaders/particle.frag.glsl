@@ -1,4 +1,4 @@
-// A particle's fragment, premultiplied (chapter 10, §10.4: for dense media like smoke the blending
+// A particle's fragment, premultiplied (chapter 10, particle systems: for dense media like smoke the blending
 // accumulates alpha, more particles on a pixel are more opaque). It is soft against the scene: the
 // scene's own depth is read here (not tested by the depth buffer) and a particle fades out as it nears
 // what lies behind it, instead of being cut along a hard line where it crosses a surface.

@@ -1,4 +1,4 @@
-// Every live particle as a quad, one instance each (chapter 10, §10.4: "billboards, or simply points or
+// Every live particle as a quad, one instance each (chapter 10, particle systems: "billboards, or simply points or
 // segments"): raindrops and sparks as segments along their velocity (a streak, the distance moved while
 // the shutter is open), a splash flat on the ground, smoke and confetti as billboards facing the eye
 // (§9.2 Billboarding, the spherical case for things "with no well-defined shape"). Lit by the sun and the

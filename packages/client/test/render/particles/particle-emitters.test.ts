@@ -44,7 +44,7 @@ function run(emitters: EffectEmitters, cars: EmitterCar[], seconds: number, play
   return { total, born };
 }
 
-describe('the particle emitters fed from the race state (§10.4)', () => {
+describe('the particle emitters fed from the race state (chapter 10, particle systems)', () => {
   it('smokes a sliding car at its rate, and a car rolling straight not at all', () => {
     expect(slipSpeed(sliding(4))).toBeCloseTo(4, 6);
     expect(smokeRate(smokeSlipThreshold)).toBe(0);

@@ -6,6 +6,7 @@ describe("chapter 10's post-processing in the frame plan", () => {
   it('runs between the lit scene and tone mapping, in order, only what the settings switch on', () => {
     expect(framePassNames(presetSettings('10'), 'photographer')).toEqual([
       'lit',
+      'particles',
       'depthOfFieldX',
       'depthOfFieldY',
       'unsharpX',
@@ -14,8 +15,9 @@ describe("chapter 10's post-processing in the frame plan", () => {
       'toneMap',
     ]);
     const all = { ...presetSettings('10'), blur: 'box' as const };
-    expect(framePassNames(all, 'chase').slice(0, 5)).toEqual([
+    expect(framePassNames(all, 'chase').slice(0, 6)).toEqual([
       'lit',
+      'particles',
       'depthOfFieldX',
       'depthOfFieldY',
       'blurX',
