@@ -147,6 +147,8 @@ const chapter10: Omit<Preset, 'title' | 'bookClients' | 'values'> = {
     '10.1.1 Blurring: box and Gaussian filters, separable in two passes',
     '10.1.2 Upgrade Your Client: A Better Photographer with Depth of Field (client 10.0)',
     'chapter 10, sharpen: unsharp masking',
+    'chapter 10, particle systems (text only): rain with splashes, tyre smoke, sparks, confetti, on the GPU',
+    'chapter 10, beyond the book: bloom, FXAA, a before/after split of one effect (postCompare)',
   ],
   sources: [
     `${client}/render/post/`,
@@ -156,6 +158,16 @@ const chapter10: Omit<Preset, 'title' | 'bookClients' | 'values'> = {
     `${client}/render/shaders/blur.frag.glsl`,
     `${client}/render/shaders/depth-of-field.frag.glsl`,
     `${client}/render/shaders/unsharp.frag.glsl`,
+    `${client}/render/particles/`,
+    `${client}/render/passes/particle-pass.ts`,
+    `${client}/render/shaders/particle-update.vert.glsl`,
+    `${client}/render/shaders/particle.vert.glsl`,
+    `${client}/render/shaders/particle.frag.glsl`,
+    `${client}/render/passes/bloom-pass.ts`,
+    `${client}/render/passes/fxaa-pass.ts`,
+    `${client}/render/passes/post-compare-pass.ts`,
+    `${client}/render/shaders/bloom.frag.glsl`,
+    `${client}/render/shaders/fxaa.frag.glsl`,
   ],
 };
 
@@ -233,7 +245,14 @@ export const presets: Readonly<Record<Chapter, Preset>> = {
       '10.0 the photographer with depth of field (L locks onto the car and focuses on it); blur and ' +
       'unsharp masking of the picture',
     ...chapter10,
-    values: { wireframe: false, camera: 'photographer', depthOfField: true, unsharp: 0.6, logPanel: true },
+    values: {
+      wireframe: false,
+      camera: 'photographer',
+      depthOfField: true,
+      unsharp: 0.6,
+      particles: true,
+      logPanel: true,
+    },
   },
   '8': {
     title: 'Shadows: the sun casts soft shadows from cascaded shadow maps',

@@ -11,6 +11,7 @@ describe("chapter 10's post-processing in the frame plan", () => {
       'litTextured',
       'billboardTrees',
       'sky',
+      'particles',
       'depthOfFieldX',
       'depthOfFieldY',
       'unsharpX',
@@ -21,8 +22,9 @@ describe("chapter 10's post-processing in the frame plan", () => {
       'speedometer',
     ]);
     const all = { ...presetSettings('10'), blur: 'box' as const };
-    expect(framePassNames(all, 'chase').slice(3, 8)).toEqual([
+    expect(framePassNames(all, 'chase').slice(3, 9)).toEqual([
       'sky',
+      'particles',
       'depthOfFieldX',
       'depthOfFieldY',
       'blurX',
