@@ -1,5 +1,6 @@
 import type { Race } from '@nvmc/core';
 import { carHeadlights, type SpotLight } from '@nvmc/scene';
+import { mat4 } from 'gl-matrix';
 import type { CameraRig } from './cameras/camera-rig';
 import type { GLContext } from './gl/context';
 import type { PlayerInput } from './input/player-input';
@@ -7,8 +8,16 @@ import type { CarDrawItems } from './render/car-hierarchy';
 import { nearFarFromBoxes } from './render/culling/near-far';
 import type { CameraMatrices, DrawItem, Pass } from './render/frame';
 import { describeFrame } from './render/frame-description';
-import { framePasses, framePassNames, frameViews, type PassRegistry, shadowViews } from './render/frame-plan';
+import {
+  drawsMirror,
+  framePasses,
+  framePassNames,
+  frameViews,
+  type PassRegistry,
+  shadowViews,
+} from './render/frame-plan';
 import { FrameLightBuilder, type FrameLights, headlightsOn } from './render/lighting/frame-lights';
+import { type MirrorViews, mirrorViews } from './render/mirror/rear-mirror';
 import type { Renderer } from './render/renderer';
 import { SceneCuller } from './render/scene-culler';
 import { type Session, ticksPerSecond } from './session/session';
@@ -400,7 +409,7 @@ export class ClientApp implements TestHookSource {
         focusDistance: this.options.cameras.current.focusDistance?.() ?? undefined,
         player: { speedKmh: Math.hypot(...this.session.playerCar.linearVelocity) * 3.6, cameraName },
         views: [
-          ...frameViews(settings, cameraName, camera),
+          ...frameViews(settings, cameraName, camera, this.mirrorViews(settings)),
           ...shadowViews(passes, settings, camera, lights, this.culler.sceneBounds),
         ],
         culler: settings.scene === 'race' ? this.culler : null,
@@ -430,6 +439,14 @@ export class ClientApp implements TestHookSource {
     this.frameCount++;
     this.dirty = false;
     return true;
+  }
+
+  /** The rear mirror's views from the driver's eye in the player's car (book 7.6), when the frame has it. */
+  private mirrorViews(settings: Settings): MirrorViews | null {
+    if (!drawsMirror(settings)) return null;
+    const driver = this.options.cameras.cameras.find((c) => c.name === 'driver');
+    if (!driver) return null;
+    return mirrorViews(driver.viewMatrix(mat4.create()), this.cameraTarget().frame);
   }
 
   /** Prints the frame graph when the `frameGraph` setting is on and the passes differ from the last print. */

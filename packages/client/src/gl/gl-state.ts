@@ -115,6 +115,11 @@ export interface PipelineState {
   depthFunc?: DepthFunction;
   cullFace?: CullFace;
   /**
+   * Which winding is a front face: counter-clockwise, or clockwise under a mirroring view (a reflection's
+   * determinant is −1, so it turns every triangle's winding round: book 7.6, the rear mirror).
+   */
+  frontFace?: 'ccw' | 'cw';
+  /**
    * Polygon offset [factor, units] pushing filled triangles back in depth so that edges drawn on them
    * afterwards win the depth test (chapter 5 ("Turning Vertices into Pixels"), the depth buffer and
    * polygon offset); null disables it.
@@ -132,6 +137,7 @@ const defaultPipeline: Required<PipelineState> = {
   depthWrite: true,
   depthFunc: 'less',
   cullFace: 'none',
+  frontFace: 'ccw',
   polygonOffset: null,
   blend: null,
   colorWrite: true,
@@ -157,6 +163,7 @@ export class GLState {
   private depthFunc: number | undefined;
   private depthMask: boolean | undefined;
   private cullFaceMode: number | undefined;
+  private frontFace: number | undefined;
   private polygonOffset: string | undefined;
   private colorMask: boolean | undefined;
   private activeUnit: number | undefined;
@@ -182,6 +189,7 @@ export class GLState {
     this.depthFunc = undefined;
     this.depthMask = undefined;
     this.cullFaceMode = undefined;
+    this.frontFace = undefined;
     this.polygonOffset = undefined;
     this.colorMask = undefined;
     this.activeUnit = undefined;
@@ -211,10 +219,10 @@ export class GLState {
     this.count(mode, count, instances);
   }
 
-  /** gl.drawArrays, counted. */
-  drawArrays(mode: number, count: number): void {
+  /** gl.drawArrays, counted (from vertex `first`, 0 by default). */
+  drawArrays(mode: number, count: number, first = 0): void {
     if (count <= 0) return;
-    this.gl.drawArrays(mode, 0, count);
+    this.gl.drawArrays(mode, first, count);
     this.count(mode, count, 1);
   }
 
@@ -326,6 +334,11 @@ export class GLState {
         gl.cullFace(mode);
         this.cullFaceMode = mode;
       }
+    }
+    const frontFace = s.frontFace === 'cw' ? gl.CW : gl.CCW;
+    if (this.frontFace !== frontFace) {
+      gl.frontFace(frontFace);
+      this.frontFace = frontFace;
     }
     this.setCapability(gl.POLYGON_OFFSET_FILL, s.polygonOffset !== null);
     if (s.polygonOffset !== null) {

@@ -2,7 +2,10 @@ import type { GLContext } from '../gl/context';
 import type { Settings } from '../settings/settings';
 import type { Box6, CameraMatrices, DrawItem, Pass } from './frame';
 import type { FrameLights } from './lighting/frame-lights';
+import type { MirrorPass } from './mirror/mirror-pass';
+import type { MirrorViews } from './mirror/rear-mirror';
 import type { LitPass } from './passes/lit-pass';
+import type { SkyPass } from './passes/sky-pass';
 import type { ShadowMapPass } from './shadows/shadow-map-pass';
 import type { ViewDefinition } from './views';
 
@@ -34,6 +37,15 @@ const passModules = {
   sky: async () => {
     const { SkyPass } = await import('./passes/sky-pass');
     return (context: GLContext) => new SkyPass(context);
+  },
+  // Chapter 7's rear mirror (book 7.6): its picture rendered to a texture, then shown on the glass.
+  mirror: async () => {
+    const { MirrorPass } = await import('./mirror/mirror-pass');
+    return () => new MirrorPass();
+  },
+  rearMirror: async () => {
+    const { RearMirrorPass } = await import('./mirror/rear-mirror-pass');
+    return (context: GLContext) => new RearMirrorPass(context);
   },
   toneMap: async () => {
     const { ToneMapPass } = await import('./passes/tone-map-pass');
@@ -184,6 +196,12 @@ export function framePasses(passes: PassLookup, settings: Settings, cameraName: 
   const lit = list.find((pass) => pass.name === 'lit') as LitPass | undefined;
   if (lit)
     lit.shadows = (list.find((pass) => pass.name === 'shadowMap') as ShadowMapPass | undefined) ?? null;
+  // The rear mirror draws its scene with the lit pass's programs and the sky pass's cube (book 7.6).
+  const mirror = list.find((pass) => pass.name === 'mirror') as MirrorPass | undefined;
+  if (mirror) {
+    mirror.lit = lit ?? null;
+    mirror.sky = (list.find((pass) => pass.name === 'sky') as SkyPass | undefined) ?? null;
+  }
   return list;
 }
 
@@ -200,11 +218,13 @@ export function framePassNames(settings: Settings, cameraName: string): PassName
     list.push(settings.textures ? 'litTextured' : 'lit');
     if (drawsTreeBillboards(settings)) list.push('billboardTrees');
     if (settings.skybox === 'procedural') list.push('sky');
+    if (drawsMirror(settings)) list.push('mirror');
     list.push(...postPassNames(settings), 'toneMap');
     if (cockpit) list.push('cockpitMask');
     if (settings.wireframe) list.push('wireframe');
     if (settings.lensFlares) list.push('lensFlare');
     if (cockpit) list.push('cockpit');
+    if (drawsMirror(settings)) list.push('rearMirror');
     if (speedometer) list.push('speedometer');
     return list;
   }
@@ -226,6 +246,11 @@ export function postPassNames(settings: Settings): PassName[] {
   if (settings.blur !== 'off') list.push('blurX', 'blurY');
   if (settings.unsharp > 0) list.push('unsharpX', 'unsharpY', 'unsharp');
   return list;
+}
+
+/** True when the frame has the rear mirror (book client 7.1): the race, lit. */
+export function drawsMirror(settings: Settings): boolean {
+  return settings.scene === 'race' && settings.lighting && settings.mirror;
 }
 
 /** True when the trees are drawn as billboards (book client 9.2) instead of their meshes: lit frames only. */
@@ -266,7 +291,12 @@ function viewIncludes(settings: Settings, cameraName: string): ((item: DrawItem)
  * The views of the frame: the camera's, culled as the settings say, with the cockpit's stencil mask
  * when it is the driver's. (Later: the sun for shadow maps, the rear mirror, cube-map faces.)
  */
-export function frameViews(settings: Settings, cameraName: string, camera: CameraMatrices): ViewDefinition[] {
+export function frameViews(
+  settings: Settings,
+  cameraName: string,
+  camera: CameraMatrices,
+  mirror: MirrorViews | null = null,
+): ViewDefinition[] {
   if (settings.scene !== 'race') return [];
   const views: ViewDefinition[] = [
     {
@@ -286,6 +316,17 @@ export function frameViews(settings: Settings, cameraName: string, camera: Camer
       frustumCulling: settings.frustumCulling,
       instancing: false,
       include: isTreeMesh,
+    });
+  // The rear mirror's view (book 7.6): what the driver sees in the glass, without the player's own car
+  // (the eye is inside it), or the plain rear camera of the later book clients.
+  if (drawsMirror(settings) && mirror)
+    views.push({
+      name: 'mirror',
+      camera: settings.mirrorView === 'rear' ? mirror.rear : mirror.mirror,
+      frustumCulling: settings.frustumCulling,
+      instancing: settings.instancing,
+      include: viewIncludes(settings, 'driver'),
+      options: { mirrorCorners: mirror.corners.map((c) => [c[0], c[1], c[2]]) },
     });
   return views;
 }

@@ -10,6 +10,9 @@ export interface ViewOptions {
   /** The cockpit is in the stencil buffer: this view's scene draws only where the stencil is not set (book
    * client 5.0). */
   cockpitMask?: boolean;
+  /** The rear mirror's corners in world space, x y z each, counter-clockwise from the eye (book 7.6): the
+   * mirror's view carries them, so the pass showing its picture knows where the glass is. */
+  mirrorCorners?: readonly (readonly number[])[];
 }
 
 /**

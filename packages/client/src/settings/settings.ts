@@ -412,6 +412,19 @@ export const settingsSpec = {
     introducedIn: '7',
     default: 'off',
   }),
+  // Chapter 7, the rear mirror, reflections and normal maps (issue 13): off in the game until wired in.
+  mirror: toggle({
+    label: 'Rear mirror',
+    help: "The scene rendered to a texture from the mirrored view and shown on the cockpit's mirror; a rear-view inset in the other cameras (7.6 Upgrade Your Client: Add the Rear Mirror, client 7.1).",
+    introducedIn: '7',
+    default: false,
+  }),
+  mirrorView: choice(['reflected', 'rear'] as const, {
+    label: 'Mirror view',
+    help: "reflected: the view mirrored through the glass (7.6, V′ = V·R); rear: a plain camera looking back, as the book's later clients use (the picture flipped left to right).",
+    introducedIn: '7',
+    default: 'reflected',
+  }),
   logPanel: toggle({
     label: 'Log panel',
     help: "The book's NVMC.log under the canvas: what the client does, key by key (the ` key shows and hides it).",

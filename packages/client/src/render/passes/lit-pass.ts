@@ -5,7 +5,7 @@ import { blendModes } from '../../gl/gl-state';
 import type { Program } from '../../gl/program';
 import type { Settings } from '../../settings/settings';
 import { drawBatch } from '../draw-batch';
-import type { CameraMatrices, DrawBatch, Frame, FrameSetup, Pass, PassBuilder } from '../frame';
+import type { CameraMatrices, DrawBatch, Frame, FrameSetup, Pass, PassBuilder, View } from '../frame';
 import type { ViewRef } from '../frame-graph';
 import type { TargetDescription } from '../frame-resources';
 import { brdfDefine } from '../lighting/brdf-models';
@@ -107,44 +107,64 @@ export class LitPass implements Pass<{ camera: ViewRef; shadows: unknown }> {
     } else this.tiles = null;
     this.lightTexture.upload(lights.points, Math.max(1, lights.pointCount) * floatsPerPointLight);
 
-    // Opaque first, then what is see-through (glass) back to front over it, without writing depth.
+    const gl = frame.context.gl;
+    this.lit.clear();
+    // The lab's split screen (`labSplit`): the left half with one model, the right with another.
+    const half = Math.floor(frame.width / 2);
+    const halves: { brdf: Settings['brdf'] | null; scissor: [number, number, number, number] | null }[] =
+      frame.split
+        ? [
+            { brdf: frame.split[0], scissor: [0, 0, half, frame.height] },
+            { brdf: frame.split[1], scissor: [half, 0, frame.width - half, frame.height] },
+          ]
+        : [{ brdf: null, scissor: null }];
+    for (const { brdf, scissor } of halves) {
+      if (scissor) {
+        gl.enable(gl.SCISSOR_TEST);
+        gl.scissor(...scissor);
+      }
+      this.drawBatches(frame, view, lights, { brdf, tiled, frontFace: 'ccw' });
+      if (scissor) gl.disable(gl.SCISSOR_TEST);
+    }
+    this.shadowing?.source.release(frame, this.shadowing.reads);
+    this.shadowing = null;
+    this.frameTexturing?.textures.endFrame();
+    this.frameTexturing = null;
+  }
+
+  /**
+   * The scene of another view drawn with this pass's programs and textures into whatever target is
+   * bound (the rear mirror, a face of the car's cube map: book 7.6 and 7.7.4.1), with its own lights
+   * (`lightsInView`), no shadows and no light tiles; `frontFace` 'cw' under a mirroring view, whose
+   * reflection turns every triangle's winding round.
+   */
+  drawView(frame: Frame, view: View, lights: FrameLights, frontFace: 'ccw' | 'cw'): void {
+    this.lit.clear();
+    this.shadowing = null;
+    this.frameTexturing = frame.settings.textures ? this.texturing : null;
+    this.lightTexture.upload(lights.points, Math.max(1, lights.pointCount) * floatsPerPointLight);
+    this.drawBatches(frame, view, lights, { brdf: null, tiled: false, frontFace });
+    this.frameTexturing?.textures.endFrame();
+    this.frameTexturing = null;
+    // The camera's programs get their own lights again the next time the main view draws.
+    this.lit.clear();
+  }
+
+  /** Opaque first, then what is see-through (glass) back to front over it, without writing depth. */
+  private drawBatches(
+    frame: Frame,
+    view: View,
+    lights: FrameLights,
+    options: { brdf: Settings['brdf'] | null; tiled: boolean; frontFace: 'ccw' | 'cw' },
+  ): void {
     const opaque = view.batches.filter((b) => b.count > 0 && !isBlended(b.item.material));
     const blended = view.batches
       .filter((b) => b.count > 0 && isBlended(b.item.material))
       .map((b) => ({ batch: b, depth: viewDepth(view.camera.view, b.matrices) }))
       .sort((a, b) => a.depth - b.depth)
       .map((b) => b.batch);
-    // The lab's split screen (`labSplit`): the left half with one model, the right with another.
-    const halves: { brdf: Settings['brdf'] | null; scissor: [number, number, number, number] | null }[] =
-      frame.split
-        ? [
-            { brdf: frame.split[0], scissor: [0, 0, Math.floor(frame.width / 2), frame.height] },
-            {
-              brdf: frame.split[1],
-              scissor: [
-                Math.floor(frame.width / 2),
-                0,
-                frame.width - Math.floor(frame.width / 2),
-                frame.height,
-              ],
-            },
-          ]
-        : [{ brdf: null, scissor: null }];
-    const gl = frame.context.gl;
-    this.lit.clear();
-    for (const half of halves) {
-      if (half.scissor) {
-        gl.enable(gl.SCISSOR_TEST);
-        gl.scissor(...half.scissor);
-      }
-      for (const batch of opaque) this.drawBatch(frame, view.camera, batch, half.brdf, tiled, false);
-      for (const batch of blended) this.drawBatch(frame, view.camera, batch, half.brdf, tiled, true);
-      if (half.scissor) gl.disable(gl.SCISSOR_TEST);
-    }
-    this.shadowing?.source.release(frame, this.shadowing.reads);
-    this.shadowing = null;
-    this.frameTexturing?.textures.endFrame();
-    this.frameTexturing = null;
+    for (const batch of opaque) this.drawBatch(frame, view.camera, lights, batch, options, false);
+    for (const batch of blended) this.drawBatch(frame, view.camera, lights, batch, options, true);
   }
 
   /**
@@ -154,13 +174,16 @@ export class LitPass implements Pass<{ camera: ViewRef; shadows: unknown }> {
   private drawBatch(
     frame: Frame,
     camera: CameraMatrices,
+    lights: FrameLights,
     batch: DrawBatch,
-    splitBrdf: Settings['brdf'] | null,
-    tiled: boolean,
+    {
+      brdf: splitBrdf,
+      tiled,
+      frontFace,
+    }: { brdf: Settings['brdf'] | null; tiled: boolean; frontFace: 'ccw' | 'cw' },
     blended: boolean,
   ): void {
     const { settings } = frame;
-    const lights = frame.lights!;
     const m = batch.item.material;
     const brdf = splitBrdf ?? m.brdf ?? settings.brdf;
     const shadowing = this.shadowing;
@@ -198,6 +221,7 @@ export class LitPass implements Pass<{ camera: ViewRef; shadows: unknown }> {
       depthWrite: !blended,
       depthFunc: 'less',
       cullFace: settings.backFaceCulling && !blended ? 'back' : 'none',
+      frontFace,
       polygonOffset: [this.polygonOffset[0] * bias, this.polygonOffset[1] * bias],
       blend: blended ? blendModes.over : null,
       stencil: null,

@@ -1,7 +1,8 @@
 import { mat3, mat4 } from 'gl-matrix';
 import type { GLContext } from '../../gl/context';
-import type { Frame, Pass, PassBuilder } from '../frame';
+import type { CameraMatrices, Frame, Pass, PassBuilder } from '../frame';
 import type { ViewRef } from '../frame-graph';
+import type { FrameLights } from '../lighting/frame-lights';
 import skyFragment from '../shaders/sky.frag.glsl?raw';
 import skyVertex from '../shaders/sky.vert.glsl?raw';
 import { cubeFaces, preethamSky } from '../sky/preetham';
@@ -42,7 +43,15 @@ export class SkyPass implements Pass<{ camera: ViewRef }> {
   execute(frame: Frame, { camera }: { camera: ViewRef }): void {
     const lights = frame.lights;
     if (!lights) throw new Error('render: pass "sky" needs the frame\'s lights (FrameInput.lights)');
-    const view = camera.view.camera;
+    this.drawSky(frame, camera.view.camera, lights);
+  }
+
+  /**
+   * The sky behind another view's scene, into the bound target (the rear mirror, a cube-map face: book
+   * 7.6, 7.7.4.1), with that view's camera and lights (a mirroring view's rotation is orthogonal too, so
+   * its transpose takes view directions back to the world).
+   */
+  drawSky(frame: Frame, view: CameraMatrices, lights: FrameLights): void {
     mat3.fromMat4(this.worldFromView, view.view as mat4);
     mat3.transpose(this.worldFromView, this.worldFromView);
     // The sun is the brighter of the frame's directional lights (the moon's is dim; at night, when only

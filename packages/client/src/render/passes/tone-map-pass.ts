@@ -1,3 +1,4 @@
+import type { Texture } from '../../gl/texture';
 import type { Frame, Pass, PassBuilder } from '../frame';
 import { latestImage, type TargetRef } from '../frame-graph';
 import { FullScreenTriangle } from '../full-screen-triangle';
@@ -26,23 +27,7 @@ export class ToneMapPass implements Pass<{ scene: TargetRef; depth: TargetRef; s
     { scene, depth, screen }: { scene: TargetRef; depth: TargetRef; screen: TargetRef },
   ): void {
     const { state } = frame.context;
-    const { settings } = frame;
-    state.applyPipeline({ depthTest: false, depthWrite: false, cullFace: 'none', stencil: null });
-    const program = frame.programs.get({
-      name: 'tone-map',
-      vertex: FullScreenTriangle.vertexShader,
-      fragment: toneMapFragment,
-      defines: {
-        TONE_MAPPING: toneMappingDefine[settings.toneMapping],
-        DISPLAY_SPACE: settings.displaySpace,
-      },
-    });
-    program.use();
-    scene.target.colors[0].bind(0);
-    program.setInt('uScene', 0);
-    // The setting's exposure times the hour's automatic one (night opens the camera up).
-    program.setFloat('uExposure', settings.exposure * (frame.lights?.exposure ?? 1));
-    frame.fullScreen.draw();
+    drawToneMapped(frame, scene.target.colors[0]);
     state.blitDepth(
       depth.target.framebuffer().framebuffer,
       screen.target.framebuffer().framebuffer,
@@ -50,4 +35,28 @@ export class ToneMapPass implements Pass<{ scene: TargetRef; depth: TargetRef; s
       frame.height,
     );
   }
+}
+
+/**
+ * A linear picture tone mapped (the settings' exposure times the hour's, their curve, sRGB) into the bound
+ * target with one full-screen triangle: the screen's, and the rear mirror's picture (render/mirror/).
+ */
+export function drawToneMapped(frame: Frame, source: Texture): void {
+  const { settings } = frame;
+  frame.context.state.applyPipeline({ depthTest: false, depthWrite: false, cullFace: 'none', stencil: null });
+  const program = frame.programs.get({
+    name: 'tone-map',
+    vertex: FullScreenTriangle.vertexShader,
+    fragment: toneMapFragment,
+    defines: {
+      TONE_MAPPING: toneMappingDefine[settings.toneMapping],
+      DISPLAY_SPACE: settings.displaySpace,
+    },
+  });
+  program.use();
+  source.bind(0);
+  program.setInt('uScene', 0);
+  // The setting's exposure times the hour's automatic one (night opens the camera up).
+  program.setFloat('uExposure', settings.exposure * (frame.lights?.exposure ?? 1));
+  frame.fullScreen.draw();
 }
