@@ -409,7 +409,10 @@ export class ClientApp implements TestHookSource {
         focusDistance: this.options.cameras.current.focusDistance?.() ?? undefined,
         player: { speedKmh: Math.hypot(...this.session.playerCar.linearVelocity) * 3.6, cameraName },
         views: [
-          ...frameViews(settings, cameraName, camera, this.mirrorViews(settings)),
+          ...frameViews(settings, cameraName, camera, {
+            mirror: this.mirrorViews(settings),
+            carPosition: this.session.playerCar.frame.slice(12, 15),
+          }),
           ...shadowViews(passes, settings, camera, lights, this.culler.sceneBounds),
         ],
         culler: settings.scene === 'race' ? this.culler : null,

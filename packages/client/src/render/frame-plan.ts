@@ -6,6 +6,8 @@ import type { MirrorPass } from './mirror/mirror-pass';
 import type { MirrorViews } from './mirror/rear-mirror';
 import type { LitPass } from './passes/lit-pass';
 import type { SkyPass } from './passes/sky-pass';
+import { cubeFaceCamera, cubeFaceViewNames } from './reflections/cube-faces';
+import type { EnvironmentPass } from './reflections/environment-pass';
 import type { ShadowMapPass } from './shadows/shadow-map-pass';
 import type { ViewDefinition } from './views';
 
@@ -42,6 +44,11 @@ const passModules = {
   mirror: async () => {
     const { MirrorPass } = await import('./mirror/mirror-pass');
     return () => new MirrorPass();
+  },
+  // Chapter 7's reflections on the cars (book 7.7.4): the environment they reflect, before the lit scene.
+  environment: async () => {
+    const { EnvironmentPass } = await import('./reflections/environment-pass');
+    return (context: GLContext) => new EnvironmentPass(context);
   },
   rearMirror: async () => {
     const { RearMirrorPass } = await import('./mirror/rear-mirror-pass');
@@ -196,11 +203,19 @@ export function framePasses(passes: PassLookup, settings: Settings, cameraName: 
   const lit = list.find((pass) => pass.name === 'lit') as LitPass | undefined;
   if (lit)
     lit.shadows = (list.find((pass) => pass.name === 'shadowMap') as ShadowMapPass | undefined) ?? null;
+  const sky = (list.find((pass) => pass.name === 'sky') as SkyPass | undefined) ?? null;
+  // The cars' environment (book 7.7.4) is drawn with the lit pass's programs and sampled by it.
+  const environment = list.find((pass) => pass.name === 'environment') as EnvironmentPass | undefined;
+  if (lit) lit.environment = environment ?? null;
+  if (environment) {
+    environment.lit = lit ?? null;
+    environment.sky = sky;
+  }
   // The rear mirror draws its scene with the lit pass's programs and the sky pass's cube (book 7.6).
   const mirror = list.find((pass) => pass.name === 'mirror') as MirrorPass | undefined;
   if (mirror) {
     mirror.lit = lit ?? null;
-    mirror.sky = (list.find((pass) => pass.name === 'sky') as SkyPass | undefined) ?? null;
+    mirror.sky = sky;
   }
   return list;
 }
@@ -215,6 +230,7 @@ export function framePassNames(settings: Settings, cameraName: string): PassName
   const speedometer = settings.speedometer !== 'off';
   if (settings.lighting) {
     if (settings.shadows !== 'off') list.push('shadowMap');
+    if (drawsReflections(settings)) list.push('environment');
     list.push(settings.textures ? 'litTextured' : 'lit');
     if (drawsTreeBillboards(settings)) list.push('billboardTrees');
     if (settings.skybox === 'procedural') list.push('sky');
@@ -251,6 +267,16 @@ export function postPassNames(settings: Settings): PassName[] {
 /** True when the frame has the rear mirror (book client 7.1): the race, lit. */
 export function drawsMirror(settings: Settings): boolean {
   return settings.scene === 'race' && settings.lighting && settings.mirror;
+}
+
+/** True when the cars reflect their environment (book client 7.4): the race, lit, per pixel. */
+export function drawsReflections(settings: Settings): boolean {
+  return (
+    settings.scene === 'race' &&
+    settings.lighting &&
+    settings.reflections !== 'off' &&
+    settings.shading !== 'gouraud'
+  );
 }
 
 /** True when the trees are drawn as billboards (book client 9.2) instead of their meshes: lit frames only. */
@@ -295,8 +321,9 @@ export function frameViews(
   settings: Settings,
   cameraName: string,
   camera: CameraMatrices,
-  mirror: MirrorViews | null = null,
+  around: { mirror?: MirrorViews | null; carPosition?: ArrayLike<number> | null } = {},
 ): ViewDefinition[] {
+  const mirror = around.mirror ?? null;
   if (settings.scene !== 'race') return [];
   const views: ViewDefinition[] = [
     {
@@ -328,6 +355,21 @@ export function frameViews(
       include: viewIncludes(settings, 'driver'),
       options: { mirrorCorners: mirror.corners.map((c) => [c[0], c[1], c[2]]) },
     });
+  // The six faces of the cube map round the player's car (book 7.7.4.1: 1.5 m above its origin [CODE]),
+  // each the scene less the car; the environment pass asks for the faces it draws this frame.
+  const car = around.carPosition;
+  if (drawsReflections(settings) && settings.reflections === 'dynamic' && car) {
+    const centre = [car[0], car[1] + 1.5, car[2]];
+    cubeFaceViewNames.forEach((name, face) => {
+      views.push({
+        name,
+        camera: cubeFaceCamera(centre, face),
+        frustumCulling: settings.frustumCulling,
+        instancing: settings.instancing,
+        include: viewIncludes(settings, 'driver'),
+      });
+    });
+  }
   return views;
 }
 

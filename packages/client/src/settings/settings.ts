@@ -425,6 +425,21 @@ export const settingsSpec = {
     introducedIn: '7',
     default: 'reflected',
   }),
+  reflections: choice(['off', 'static', 'dynamic', 'spheremap'] as const, {
+    label: 'Reflections',
+    help: "Environment mapping on the cars' paint and windows: the sky's cube map, a cube map rendered round the player's car, or the book's sphere map (7.7.4 Upgrade Your Client: Add Reflections to the Car, 7.7.4.1, 7.7.1).",
+    introducedIn: '7',
+    default: 'off',
+  }),
+  reflectionFacesPerFrame: range({
+    label: 'Cube faces / frame',
+    help: "How many of the dynamic cube map's six faces are drawn each frame (the book's client draws all six every frame).",
+    introducedIn: '7',
+    default: 2,
+    min: 1,
+    max: 6,
+    step: 1,
+  }),
   logPanel: toggle({
     label: 'Log panel',
     help: "The book's NVMC.log under the canvas: what the client does, key by key (the ` key shows and hides it).",

@@ -1,17 +1,29 @@
 import type { Material } from '@nvmc/scene';
+import { mat3, type mat4 } from 'gl-matrix';
 import type { GLContext } from '../../gl/context';
 import { DataTexture } from '../../gl/data-texture';
 import { blendModes } from '../../gl/gl-state';
 import type { Program } from '../../gl/program';
 import type { Settings } from '../../settings/settings';
+import { isPaint } from '../car-paint';
 import { drawBatch } from '../draw-batch';
-import type { CameraMatrices, DrawBatch, Frame, FrameSetup, Pass, PassBuilder, View } from '../frame';
+import type {
+  CameraMatrices,
+  DrawBatch,
+  DrawItem,
+  Frame,
+  FrameSetup,
+  Pass,
+  PassBuilder,
+  View,
+} from '../frame';
 import type { ViewRef } from '../frame-graph';
 import type { TargetDescription } from '../frame-resources';
 import { brdfDefine } from '../lighting/brdf-models';
 import { litBaseColor } from '../lighting/colour-space';
 import { type FrameLights, floatsPerPointLight, maxSpotLights } from '../lighting/frame-lights';
 import { binLights, type LightTiles, tileTextureWidth } from '../lighting/light-tiles';
+import type { EnvironmentBinding, EnvironmentPass } from '../reflections/environment-pass';
 import litFragmentShader from '../shaders/lit.frag.glsl?raw';
 import litVertexShader from '../shaders/lit.vert.glsl?raw';
 import type { ShadowSource } from '../shadows/shadow-source';
@@ -58,6 +70,11 @@ export class LitPass implements Pass<{ camera: ViewRef; shadows: unknown }> {
   /** This frame's shadow maps as the pass reads them, while it draws (null: drawn without shadows). */
   private shadowing: { source: ShadowSource; reads: unknown } | null = null;
 
+  /** The environment the cars reflect (chapter 7, book 7.7.4), handed over by the frame plan; null: none. */
+  environment: EnvironmentPass | null = null;
+  /** This frame's environment while the pass draws the camera's view (null: no reflections). */
+  private reflecting: EnvironmentBinding | null = null;
+
   /** Chapter 7's textures, when this pass was made with them (the `textures` setting draws with them). */
   private readonly texturing: LitTexturing | null;
   /** This frame's texturing while the pass draws (null: the `textures` setting is off). */
@@ -78,6 +95,9 @@ export class LitPass implements Pass<{ camera: ViewRef; shadows: unknown }> {
     const sky = frame.lights?.sky ?? [0, 0, 0];
     b.create('scene', sceneTarget, { color: [sky[0], sky[1], sky[2], 1], depth: 1 });
     const shadows = this.shadows?.active ? this.shadows.declareReads(b, frame) : null;
+    // The dynamic cube map and the sphere map are drawn earlier in the frame (the environment pass).
+    if (this.environment && frame.settings.reflections === 'dynamic') b.read('environment.color');
+    if (this.environment && frame.settings.reflections === 'spheremap') b.read('sphereMap.color');
     return { camera: b.view('camera'), shadows };
   }
 
@@ -93,6 +113,10 @@ export class LitPass implements Pass<{ camera: ViewRef; shadows: unknown }> {
         ? { source: this.shadows, reads: shadows }
         : null;
     this.frameTexturing = settings.textures ? this.texturing : null;
+    this.reflecting =
+      settings.reflections !== 'off' && settings.shading !== 'gouraud'
+        ? (this.environment?.binding ?? null)
+        : null;
     if (tiled) {
       this.tiles = binLights(
         lights.spheres,
@@ -130,6 +154,7 @@ export class LitPass implements Pass<{ camera: ViewRef; shadows: unknown }> {
     this.shadowing = null;
     this.frameTexturing?.textures.endFrame();
     this.frameTexturing = null;
+    this.reflecting = null;
   }
 
   /**
@@ -141,6 +166,8 @@ export class LitPass implements Pass<{ camera: ViewRef; shadows: unknown }> {
   drawView(frame: Frame, view: View, lights: FrameLights, frontFace: 'ccw' | 'cw'): void {
     this.lit.clear();
     this.shadowing = null;
+    // Without reflections: a cube face must not sample the cube it is drawn into.
+    this.reflecting = null;
     this.frameTexturing = frame.settings.textures ? this.texturing : null;
     this.lightTexture.upload(lights.points, Math.max(1, lights.pointCount) * floatsPerPointLight);
     this.drawBatches(frame, view, lights, { brdf: null, tiled: false, frontFace });
@@ -196,6 +223,8 @@ export class LitPass implements Pass<{ camera: ViewRef; shadows: unknown }> {
       defines: {
         ...shadowing?.source.defines(frame),
         TEXTURED: texturing !== null,
+        REFLECTIONS: this.reflecting !== null,
+        SPHERE_MAP: this.reflecting?.mode === 'sphere',
         AFFINE: texturing !== null && !settings.perspectiveCorrect,
         MIP_LEVELS: texturing !== null && settings.filtering === 'levels',
         INSTANCED: settings.instancing,
@@ -213,6 +242,15 @@ export class LitPass implements Pass<{ camera: ViewRef; shadows: unknown }> {
       this.setLights(program, camera, lights, tiled);
       shadowing?.source.bind(program, frame, shadowing.reads);
       texturing?.textures.beginFrame(program, settings.filtering);
+      if (this.reflecting) {
+        this.reflecting.bind(environmentUnit);
+        program.setInt(this.reflecting.mode === 'cube' ? 'uEnvironment' : 'uSphereMap', environmentUnit);
+        const worldFromView = mat3.transpose(
+          mat3.create(),
+          mat3.fromMat4(mat3.create(), camera.view as mat4),
+        );
+        program.setMat3('uWorldFromView', worldFromView as Float32Array);
+      }
       this.lit.add(program);
     }
     const bias = batch.item.depthBias ?? 1;
@@ -239,6 +277,7 @@ export class LitPass implements Pass<{ camera: ViewRef; shadows: unknown }> {
     program.setFloat('uMetalness', m.metalness);
     program.setFloat('uSpecular', m.specular);
     program.setVec3('uEmission', [m.emission[0] * k, m.emission[1] * k, m.emission[2] * k]);
+    if (this.reflecting) program.setFloat('uReflectance', reflectance(batch.item));
     drawBatch(program, batch, 'triangles', settings.instancing);
   }
 
@@ -274,6 +313,19 @@ export class LitPass implements Pass<{ camera: ViewRef; shadows: unknown }> {
     program.setMat4('uViewMatrix', camera.view as Float32Array);
     program.setMat4('uProjectionMatrix', camera.projection as Float32Array);
   }
+}
+
+/** The texture unit of the environment the cars reflect (0–1 light lists, 2–4 surface maps, 5… shadows). */
+const environmentUnit = 10;
+
+/**
+ * How much of the environment a surface reflects head-on (Schlick's F0; more at grazing angles): the cars'
+ * paint under its clear coat and their windows (book 7.7.4 reflects on the whole car), nothing else.
+ */
+export function reflectance(item: DrawItem): number {
+  if (item.group !== 'cars') return 0;
+  if (isPaint(item.material.name)) return 0.12;
+  return isBlended(item.material) || /glass|window/i.test(item.material.name) ? 0.08 : 0;
 }
 
 /** Glass and whatever else the model says is see-through: blended over the opaque scene. */

@@ -52,21 +52,7 @@ export class SkyPass implements Pass<{ camera: ViewRef }> {
    * its transpose takes view directions back to the world).
    */
   drawSky(frame: Frame, view: CameraMatrices, lights: FrameLights): void {
-    mat3.fromMat4(this.worldFromView, view.view as mat4);
-    mat3.transpose(this.worldFromView, this.worldFromView);
-    // The sun is the brighter of the frame's directional lights (the moon's is dim; at night, when only
-    // the moon is left, the sky is chapter 6's flat night sky anyway), turned back to world space.
-    let sun: number[] = [0, 1, 0];
-    let brightest = -1;
-    for (const light of lights.directional) {
-      const e = luminance(light.irradiance);
-      if (e <= brightest) continue;
-      brightest = e;
-      const d = light.direction;
-      const m = this.worldFromView;
-      sun = [0, 1, 2].map((r) => m[r] * d[0] + m[3 + r] * d[1] + m[6 + r] * d[2]);
-    }
-    this.update(sun, lights.sky, lights.night);
+    this.skyCube(view, lights);
     const { state } = frame.context;
     state.applyPipeline({
       depthTest: true,
@@ -88,6 +74,29 @@ export class SkyPass implements Pass<{ camera: ViewRef }> {
     this.cube.bind(0);
     program.setInt('uSky', 0);
     frame.fullScreen.draw();
+  }
+
+  /**
+   * The sky's cube map brought up to date for the frame's sun (from a view's camera and lights): what the
+   * sky draws, and the static environment the cars reflect (book 7.7.4).
+   */
+  skyCube(view: CameraMatrices, lights: FrameLights): SkyCube {
+    mat3.fromMat4(this.worldFromView, view.view as mat4);
+    mat3.transpose(this.worldFromView, this.worldFromView);
+    // The sun is the brighter of the frame's directional lights (the moon's is dim; at night, when only
+    // the moon is left, the sky is chapter 6's flat night sky anyway), turned back to world space.
+    let sun: number[] = [0, 1, 0];
+    let brightest = -1;
+    for (const light of lights.directional) {
+      const e = luminance(light.irradiance);
+      if (e <= brightest) continue;
+      brightest = e;
+      const d = light.direction;
+      const m = this.worldFromView;
+      sun = [0, 1, 2].map((r) => m[r] * d[0] + m[3 + r] * d[1] + m[6 + r] * d[2]);
+    }
+    this.update(sun, lights.sky, lights.night);
+    return this.cube;
   }
 
   /** Rebuilds the cube map when the sun, the sky's colour or the night changed. */

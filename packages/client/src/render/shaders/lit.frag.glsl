@@ -18,6 +18,30 @@ in vec3 vRadiance;
 #else
 #include <lighting>
 #endif
+#ifdef REFLECTIONS
+// Chapter 7's reflections on the cars (book 7.7.4, Listing 7.8): the view ray reflected about the normal,
+// turned to world space, looks up the environment — a cube map (the sky, or the cube drawn round the car)
+// or with SPHERE_MAP the book's sphere map (7.7.1) — mixed in by Schlick's Fresnel from uReflectance.
+uniform float uReflectance;
+uniform mat3 uWorldFromView;
+#ifdef SPHERE_MAP
+uniform sampler2D uSphereMap;
+#else
+uniform samplerCube uEnvironment;
+#endif
+vec3 reflectEnvironment(vec3 radiance, vec3 N, vec3 V) {
+  if (uReflectance <= 0.0) return radiance;
+  vec3 r = uWorldFromView * reflect(-V, N);
+#ifdef SPHERE_MAP
+  float m = 2.0 * sqrt(r.x * r.x + r.y * r.y + (r.z + 1.0) * (r.z + 1.0));
+  vec3 environment = texture(uSphereMap, r.xy / max(m, 1e-6) + 0.5).rgb;
+#else
+  vec3 environment = texture(uEnvironment, r).rgb;
+#endif
+  float f = uReflectance + (1.0 - uReflectance) * pow(1.0 - max(dot(N, V), 0.0), 5.0);
+  return mix(radiance, environment, f);
+}
+#endif
 #ifndef TEXTURED
 void surfaceHook(inout vec3 c, inout vec3 n) {}
 void finishHook(inout vec3 r, inout vec3 e) {}
@@ -42,6 +66,9 @@ void main() {
   surfaceHook(baseColor, N);
   Surface s = Surface(baseColor, uRoughness, uMetalness, uSpecular);
   vec3 radiance = reflectedRadiance(vViewPosition, N, V, s, gl_FragCoord.xy);
+#ifdef REFLECTIONS
+  radiance = reflectEnvironment(radiance, N, V);
+#endif
 #ifdef SHADOW_DEBUG
   radiance = shadowDebug(vViewPosition, N, radiance);
 #endif
