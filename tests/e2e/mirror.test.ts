@@ -6,10 +6,13 @@ import { canvasPng, clientState } from './helpers/browser';
 import { useBrowser } from './helpers/browser-session';
 import { decodePng } from './helpers/golden';
 
-// Chapter 7's rear mirror (book 7.6, client 7.1), one small page driven through the settings panel: the
-// chase camera's rear-view inset shows the mirror's picture. The mirrored view V′ = V·R against a plain
-// camera looking back through the same window (`mirrorView=rear`, what the book's later clients do): the
-// mirror's picture is the rear camera's flipped left to right, and not the rear camera's as it is.
+// Chapter 7's rear mirror (book 7.6, client 7.1) and reflections (7.7.4, client 7.4), one small page driven
+// through the settings panel. The chase camera's rear-view inset shows the mirror's picture: the mirrored
+// view V′ = V·R against a plain camera looking back through the same window (`mirrorView=rear`, what the
+// book's later clients do) is the rear camera's picture flipped left to right, and not the rear camera's
+// as it is. The reflections: the sky's cube map changes the cars' paint and windows (the pixels that
+// differ from no reflections are the reflecting ones); taking the trees and lamps away changes those pixels
+// far more with the cube map drawn round the car, which sees them, than with the sky's, which does not.
 const size = { width: 320, height: 180 };
 const fixedTime = { t: 5, paused: 1 };
 const waits = { timeout: 30_000 };
@@ -23,8 +26,8 @@ async function frame(page: Page, name: string, change?: () => Promise<unknown>):
   if (change) {
     const frames = await page.evaluate(() => window.nvmc!.frames());
     await change();
+    // Paused, the change redraws the same moment.
     await page.waitForFunction((n) => window.nvmc!.frames() > n, frames, waits);
-    await page.evaluate((t) => window.nvmc!.setTime(t), fixedTime.t);
   }
   const png = await canvasPng(page);
   if (shots) {
@@ -35,6 +38,23 @@ async function frame(page: Page, name: string, change?: () => Promise<unknown>):
 }
 
 const luma = (p: number[]) => 0.299 * p[0] + 0.587 * p[1] + 0.114 * p[2];
+
+/** The pixels below the inset whose luma differs by more than `threshold` between two frames. */
+function differing(a: Image, b: Image, threshold: number): [number, number][] {
+  const [, y0, , h] = mirrorInsetRect(size.width, size.height);
+  const list: [number, number][] = [];
+  for (let y = y0 + h + 4; y < a.height; y++)
+    for (let x = 0; x < a.width; x++)
+      if (Math.abs(luma(a.pixel(x, y)) - luma(b.pixel(x, y))) > threshold) list.push([x, y]);
+  return list;
+}
+
+/** Mean |luma difference| of two frames over the pixels given. */
+function differenceAt(a: Image, b: Image, pixels: readonly [number, number][]): number {
+  let sum = 0;
+  for (const [x, y] of pixels) sum += Math.abs(luma(a.pixel(x, y)) - luma(b.pixel(x, y)));
+  return sum / pixels.length;
+}
 
 /** Mean |luma difference| of the inset's inner pixels, the second image flipped left to right or not. */
 function insetDifference(a: Image, b: Image, flipped: boolean): number {
@@ -52,7 +72,7 @@ function insetDifference(a: Image, b: Image, flipped: boolean): number {
 }
 
 describe("chapter 7's rear mirror", () => {
-  it("shows the rear camera's picture flipped left to right, from its own view and target", async () => {
+  it("shows the rear camera's picture flipped; the car reflects the sky, or what its cube map sees", async () => {
     const { page } = await browser.open({
       ...size,
       query: { chapter: 7, logPanel: 0, hud: 0, camera: 'chase', mirror: 1, ...fixedTime },
