@@ -24,9 +24,11 @@ type Image = ReturnType<typeof decodePng>;
 
 async function frame(page: Page, name: string, change?: () => Promise<unknown>): Promise<Image> {
   if (change) {
-    const frames = await page.evaluate(() => window.nvmc!.frames());
     await change();
-    // Paused, the change redraws the same moment.
+    // A frame drawn after every change (setTime draws one at once, or the next one does once a new pass
+    // has loaded).
+    const frames = await page.evaluate(() => window.nvmc!.frames());
+    await page.evaluate((t) => window.nvmc!.setTime(t), fixedTime.t);
     await page.waitForFunction((n) => window.nvmc!.frames() > n, frames, waits);
   }
   const png = await canvasPng(page);
@@ -49,11 +51,28 @@ function differing(a: Image, b: Image, threshold: number): [number, number][] {
   return list;
 }
 
-/** Mean |luma difference| of two frames over the pixels given. */
+/** How many of the pixels given differ between two frames by more than 2 levels of luma. */
 function differenceAt(a: Image, b: Image, pixels: readonly [number, number][]): number {
-  let sum = 0;
-  for (const [x, y] of pixels) sum += Math.abs(luma(a.pixel(x, y)) - luma(b.pixel(x, y)));
-  return sum / pixels.length;
+  return pixels.filter(([x, y]) => Math.abs(luma(a.pixel(x, y)) - luma(b.pixel(x, y))) > 2).length;
+}
+
+/**
+ * How a change of shading shows in a rectangle [x, y, w, h]: the fraction of its pixels whose luma moves by
+ * more than 2 levels, and how far its mean luma moves, relative.
+ */
+function shadingChange(a: Image, b: Image, [x0, y0, w, h]: [number, number, number, number]) {
+  let moved = 0;
+  let sumA = 0;
+  let sumB = 0;
+  for (let y = y0; y < y0 + h; y++)
+    for (let x = x0; x < x0 + w; x++) {
+      const la = luma(a.pixel(x, y));
+      const lb = luma(b.pixel(x, y));
+      if (Math.abs(la - lb) > 2) moved++;
+      sumA += la;
+      sumB += lb;
+    }
+  return { differing: moved / (w * h), meanShift: (sumA - sumB) / sumB };
 }
 
 /** Mean |luma difference| of the inset's inner pixels, the second image flipped left to right or not. */
@@ -75,7 +94,15 @@ describe("chapter 7's rear mirror", () => {
   it("shows the rear camera's picture flipped; the car reflects the sky, or what its cube map sees", async () => {
     const { page } = await browser.open({
       ...size,
-      query: { chapter: 7, logPanel: 0, hud: 0, camera: 'chase', mirror: 1, ...fixedTime },
+      query: {
+        chapter: 7,
+        logPanel: 0,
+        hud: 0,
+        camera: 'chase',
+        reflections: 'off',
+        reflectionFacesPerFrame: 6,
+        ...fixedTime,
+      },
     });
     const state = await clientState(page);
     expect(state.render.passes).toEqual(expect.arrayContaining(['mirror', 'rearMirror']));
@@ -93,13 +120,60 @@ describe("chapter 7's rear mirror", () => {
     expect(flippedDifference).toBeLessThan(1.5);
     expect(plainDifference).toBeGreaterThan(6 * flippedDifference + 3);
 
-    // Off, the mirror's view and targets are gone (nothing is drawn for it).
-    const mirror = page
-      .locator('.lil-controller', { hasText: 'Rear mirror' })
-      .locator('input[type=checkbox]');
-    await frame(page, 'off', () => mirror.click());
+    // Off, the mirror's view and targets are gone (nothing is drawn for it); the sky's reflections on.
+    const control = (label: string, element: string) =>
+      page.locator('.lil-controller', { hasText: label }).locator(element);
+    const mirror = control('Rear mirror', 'input[type=checkbox]');
+    const reflections = control('Reflections', 'select');
+    const trees = control('Trees and lamps', 'input[type=checkbox]');
+    const staticSky = await frame(page, 'static', async () => {
+      await mirror.click();
+      await reflections.selectOption('static');
+    });
     const off = await clientState(page);
     expect(off.render.views.map((v) => v.name)).not.toContain('mirror');
     expect(off.render.targets.map((t) => t.name)).not.toContain('mirror');
+    expect(off.render.passes).toContain('environment');
+    // The reflecting pixels: the cars' paint and glass, a small part of the frame.
+    const reflecting = differing(reflected, staticSky, 4);
+    expect(reflecting.length).toBeGreaterThan(150);
+    expect(reflecting.length).toBeLessThan(0.25 * size.width * size.height);
+
+    // The cube map round the car sees the trees and lamps; the sky's does not.
+    const dynamic = await frame(page, 'dynamic', () => reflections.selectOption('dynamic'));
+    const cube = await clientState(page);
+    expect(cube.render.targets.find((t) => t.name === 'environment')).toMatchObject({ kind: 'cube' });
+    expect(cube.render.views.some((v) => v.name.startsWith('cube'))).toBe(true);
+    const dynamicBare = await frame(page, 'dynamic-bare', () => trees.click());
+    const staticBare = await frame(page, 'static-bare', () => reflections.selectOption('static'));
+    const cubeChange = differenceAt(dynamic, dynamicBare, reflecting);
+    const skyChange = differenceAt(staticSky, staticBare, reflecting);
+
+    // Normal mapping (book 7.8): the road's shading changes pixel by pixel, its mean hardly.
+    const normalMap = control('Normal map', 'select');
+    const objectSpace = await frame(page, 'object', () => normalMap.selectOption('object'));
+    const flat = await frame(page, 'flat', () => normalMap.selectOption('off'));
+    const roadTop = Math.round(0.55 * size.height);
+    const road: [number, number, number, number] = [0, roadTop, size.width, size.height - roadTop];
+    const tangentChange = shadingChange(staticBare, flat, road);
+    const objectChange = shadingChange(objectSpace, flat, road);
+    if (shots)
+      writeFileSync(
+        `${shots}/figures.json`,
+        JSON.stringify({
+          flippedDifference,
+          plainDifference,
+          reflecting: reflecting.length,
+          cubeChange,
+          skyChange,
+          tangentChange,
+          objectChange,
+        }),
+      );
+    expect(cubeChange).toBeGreaterThan(4 * skyChange + 20);
+    for (const change of [tangentChange, objectChange]) {
+      expect(change.differing).toBeGreaterThan(0.05);
+      expect(Math.abs(change.meanShift)).toBeLessThan(0.04);
+    }
   });
 });

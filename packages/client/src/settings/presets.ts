@@ -221,7 +221,14 @@ export const presets: Readonly<Record<Chapter, Preset>> = {
       `${client}/render/shaders/texturing.frag.glsl`,
       `${client}/render/shaders/texturing.vert.glsl`,
     ],
-    values: { wireframe: false, logPanel: true, textures: true, skybox: 'procedural' },
+    values: {
+      wireframe: false,
+      logPanel: true,
+      textures: true,
+      skybox: 'procedural',
+      mirror: true,
+      reflections: 'dynamic',
+    },
   },
   '10': {
     title: 'Screen-space effects: depth of field for the photographer, blur, sharpening',

@@ -425,6 +425,12 @@ export const settingsSpec = {
     introducedIn: '7',
     default: 'reflected',
   }),
+  normalMap: choice(['off', 'object', 'tangent'] as const, {
+    label: 'Normal map',
+    help: "The street's and façades' normal maps: none; the book's object-space map on the street (7.8.2.1, 7.8.3 Upgrade Your Client: Add the Asphalt, client 7.2); tangent space with @nvmc/scene's tangents (7.8.4).",
+    introducedIn: '7',
+    default: 'tangent',
+  }),
   reflections: choice(['off', 'static', 'dynamic', 'spheremap'] as const, {
     label: 'Reflections',
     help: "Environment mapping on the cars' paint and windows: the sky's cube map, a cube map rendered round the player's car, or the book's sphere map (7.7.4 Upgrade Your Client: Add Reflections to the Car, 7.7.4.1, 7.7.1).",

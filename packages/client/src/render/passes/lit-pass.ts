@@ -241,7 +241,11 @@ export class LitPass implements Pass<{ camera: ViewRef; shadows: unknown }> {
     if (!this.lit.has(program)) {
       this.setLights(program, camera, lights, tiled);
       shadowing?.source.bind(program, frame, shadowing.reads);
-      texturing?.textures.beginFrame(program, settings.filtering);
+      texturing?.textures.beginFrame(
+        program,
+        settings.filtering,
+        mat3.fromMat4(mat3.create(), camera.view as mat4) as Float32Array,
+      );
       if (this.reflecting) {
         this.reflecting.bind(environmentUnit);
         program.setInt(this.reflecting.mode === 'cube' ? 'uEnvironment' : 'uSphereMap', environmentUnit);
@@ -268,7 +272,7 @@ export class LitPass implements Pass<{ camera: ViewRef; shadows: unknown }> {
     // model gives them: a tail light's red would wash out to pink).
     const glow = settings.displaySpace ? 1 : 1 + 3 * lights.night;
     const k = batch.item.group === 'treesAndLamps' ? glow : 1;
-    const textured = texturing?.textures.bindMaterial(program, m, lights.night) ?? false;
+    const textured = texturing?.textures.bindMaterial(program, m, lights.night, settings.normalMap) ?? false;
     // Lit per vertex, a textured surface is lit white and the texture modulates the light.
     const gouraud = settings.shading === 'gouraud';
     program.setVec3('uBaseColor', textured && gouraud ? [1, 1, 1] : litBaseColor(m, settings.displaySpace));

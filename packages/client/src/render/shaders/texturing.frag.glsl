@@ -3,6 +3,10 @@
 // off for those without textures (trees, lamps, cars).
 uniform bool uTextured;
 uniform bool uHasNormalMap;
+// The book's object-space normal map (7.8.2.1, Listing 7.10 of 7.8.3): the map's normal is the street's own,
+// in its object frame (the world's: the road's model matrix is the identity), turned into view space.
+uniform bool uObjectSpaceNormals;
+uniform mat3 uViewRotation;
 uniform bool uHasEmissiveMap;
 uniform sampler2D uAlbedoMap;
 uniform sampler2D uNormalMap;
@@ -41,6 +45,13 @@ vec3 normalMapped(vec3 N, vec2 uv) {
   return normalize(T * n.x + B * n.y + N * n.z);
 }
 
+// Book 7.8.3 (Listing 7.10): the street lies in the xz plane, so the map's blue "up" is the world's y:
+// N = (n.x, n.z, n.y). It ignores the road's own slope and banking (the book's street is flat).
+vec3 objectSpaceNormal(vec2 uv) {
+  vec3 n = texture(uNormalMap, uv).xyz * 2.0 - 1.0;
+  return normalize(uViewRotation * vec3(n.x, n.z, n.y));
+}
+
 // Book Figure 7.9's false-colour mip levels: the level L = log2 rho, rho the texels a pixel covers along
 // its longer screen axis (from the derivatives of uv), coloured 0 red, 1 yellow, 2 green, 3 cyan, 4 blue,
 // 5 magenta, and on; fractional levels blend between neighbours.
@@ -64,7 +75,7 @@ void surfaceHook(inout vec3 baseColor, inout vec3 N) {
   baseColor = mipLevelColour(uv) * (0.35 + 0.65 * dot(baseColor, vec3(0.3, 0.59, 0.11)));
 #endif
 #ifndef FLAT
-  if (uHasNormalMap) N = normalMapped(N, uv);
+  if (uHasNormalMap) N = uObjectSpaceNormals ? objectSpaceNormal(uv) : normalMapped(N, uv);
 #endif
 }
 

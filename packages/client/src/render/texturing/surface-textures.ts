@@ -9,6 +9,9 @@ import { type RaceTextureImages, type RaceTextureName, raceTextures } from './ra
  * How the textures are filtered (book 7.3 Texture Filtering; the settings' `filtering`); `levels` samples
  * as `mipmap` and the shader colours each pixel by its mip level (book Figure 7.9).
  */
+/** How the normal maps are used (the settings' `normalMap`, book 7.8.2.1 and 7.8.4). */
+export type NormalMapping = 'off' | 'object' | 'tangent';
+
 export type TextureFiltering = 'nearest' | 'linear' | 'mipmap' | 'anisotropic' | 'levels';
 
 /**
@@ -49,8 +52,11 @@ export class SurfaceTextures {
       );
   }
 
-  /** Binds the filtering mode's sampler to the three map units and points the program's samplers at them. */
-  beginFrame(program: Program, filtering: TextureFiltering): void {
+  /**
+   * Binds the filtering mode's sampler to the three map units and points the program's samplers at them;
+   * `viewRotation` (the camera's) turns object-space normal maps into view space.
+   */
+  beginFrame(program: Program, filtering: TextureFiltering, viewRotation: Float32Array): void {
     let sampler = this.samplers.get(filtering);
     if (!sampler) {
       sampler = new Sampler(this.context, samplings[filtering]);
@@ -60,6 +66,7 @@ export class SurfaceTextures {
     program.setInt('uAlbedoMap', units.albedo);
     program.setInt('uNormalMap', units.normal);
     program.setInt('uEmissiveMap', units.emissive);
+    program.setMat3('uViewRotation', viewRotation);
   }
 
   /** Gives the map units back to their textures' own parameters (other passes use those units too). */
@@ -70,17 +77,23 @@ export class SurfaceTextures {
 
   /**
    * Sets the program up for one material: its maps bound, the uv scale of its colour map, the night
-   * maps' strength (`night` from 0 by day to 1 at night); false (and uTextured off) when it has none.
+   * maps' strength (`night` from 0 by day to 1 at night), its normal map as `normalMap` says (book 7.8:
+   * none; object space, the book's street only; tangent space); false (and uTextured off) when it has no
+   * colour map.
    */
-  bindMaterial(program: Program, material: Material, night: number): boolean {
+  bindMaterial(program: Program, material: Material, night: number, normalMap: NormalMapping): boolean {
     const albedo = this.texture(material, 'baseColor');
     program.setInt('uTextured', albedo !== null ? 1 : 0);
     if (!albedo) return false;
     albedo.texture.bind(units.albedo);
     program.setVec2('uUvScale', raceTextures[albedo.name].uvScale);
     program.setVec2('uAlbedoSize', [albedo.texture.width, albedo.texture.height]);
-    const normal = this.texture(material, 'normal');
+    const mapped = this.texture(material, 'normal');
+    // The book's object-space map is the street's (7.8.3); the façades have theirs in tangent space only.
+    const objectSpace = normalMap === 'object' && mapped?.name === 'asphalt.normal';
+    const normal = normalMap === 'tangent' || objectSpace ? mapped : null;
     program.setInt('uHasNormalMap', normal !== null ? 1 : 0);
+    program.setInt('uObjectSpaceNormals', objectSpace ? 1 : 0);
     if (normal) normal.texture.bind(units.normal);
     else albedo.texture.bind(units.normal);
     const emissive = this.texture(material, 'emissive');
