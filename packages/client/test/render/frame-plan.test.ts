@@ -3,6 +3,7 @@ import { describe, expect, it, vi } from 'vitest';
 import type { GLContext } from '../../src/gl/context';
 import type { DrawItem, Pass } from '../../src/render/frame';
 import { framePasses, frameViews, type PassLookup, PassRegistry } from '../../src/render/frame-plan';
+import { mirrorViews } from '../../src/render/mirror/rear-mirror';
 import { presetSettings } from '../../src/settings/presets';
 
 /** Passes by name only: the plan chooses and orders them, it never draws. */
@@ -85,5 +86,51 @@ describe('the pass registry: each pass loaded the first time a frame needs it', 
     // Nothing else was loaded or made: the triangle of chapter 2 is not.
     expect(registry.names().sort()).toEqual(['flat', 'wireframe']);
     expect(loaded).toBe(2);
+  });
+});
+
+describe("chapter 7's mirror and reflections in the frame", () => {
+  const seven = presetSettings('7');
+  const frame = mat4.fromTranslation(mat4.create(), [5, 0, 3]);
+  const driver = mat4.invert(mat4.create(), mat4.translate(mat4.create(), frame, [0, 1.2, 0]));
+  const mirror = mirrorViews(driver, frame);
+
+  it('draws the environment before the lit scene, the mirror after the sky, its glass after the cockpit', () => {
+    expect(names(framePasses(passes, seven, 'driver'))).toEqual([
+      'environment',
+      'litTextured',
+      'sky',
+      'mirror',
+      'toneMap',
+      'cockpitMask',
+      'cockpit',
+      'rearMirror',
+    ]);
+    const off = { ...seven, mirror: false, reflections: 'off' as const };
+    expect(names(framePasses(passes, off, 'chase'))).toEqual(['litTextured', 'sky', 'toneMap']);
+  });
+
+  it("defines the mirror's view and the cube's six faces, each without the player's car", () => {
+    const views = frameViews(seven, 'chase', camera, { mirror, carPosition: [5, 0, 3] });
+    expect(views.map((v) => v.name)).toEqual([
+      'camera',
+      'mirror',
+      'cube+x',
+      'cube-x',
+      'cube+y',
+      'cube-y',
+      'cube+z',
+      'cube-z',
+    ]);
+    const player = { playerCar: true } as DrawItem;
+    for (const view of views.slice(1)) expect(view.include!(player)).toBe(false);
+    expect(views[1].camera).toBe(mirror.mirror);
+    expect(frameViews({ ...seven, mirrorView: 'rear' }, 'chase', camera, { mirror })[1].camera).toBe(
+      mirror.rear,
+    );
+    // The cube's centre is 1.5 m above the car (book client 7.4).
+    const face = views[2].camera.view;
+    const eye = mat4.invert(mat4.create(), face);
+    expect([eye[12], eye[13], eye[14]].map((v) => Math.round(v * 1e4) / 1e4)).toEqual([5, 1.5, 3]);
   });
 });
