@@ -203,15 +203,20 @@ export const presets: Readonly<Record<Chapter, Preset>> = {
     values: { wireframe: false, logPanel: true },
   },
   '7': {
-    title: 'Texturing: a textured race under a procedural sky',
+    title: 'Texturing: a textured race under a procedural sky, a rear mirror, reflections',
     bookClients:
       '7.0 textures and filtering (filtering=nearest|linear|mipmap|anisotropic|levels, perspectiveCorrect=0 for ' +
-      'the affine artefact); the skybox (a Preetham sky for the hour); normal maps on the road and façades',
+      'the affine artefact); 7.1 the rear mirror (mirrorView=rear: a rear camera); 7.2 normal maps ' +
+      '(normalMap=off|object|tangent); 7.3 the skybox (a Preetham sky); 7.4 reflections=static|dynamic|spheremap',
     sections: [
       '7.3 Texture Filtering (7.3.1 Magnification, 7.3.2 Minification with Mipmapping)',
       '7.4 Perspective Correct Interpolation',
       '7.5 Upgrade Your Client: Add Textures to the Terrain, Street and Buildings (client 7.0)',
+      '7.6 Upgrade Your Client: Add the Rear Mirror (client 7.1)',
+      '7.7.1 Sphere Mapping',
       '7.7.3 Upgrade Your Client: Add a Skybox for the Horizon (client 7.3)',
+      '7.7.4 Upgrade Your Client: Add Reflections to the Car (client 7.4)',
+      '7.8.3 Upgrade Your Client: Add the Asphalt (client 7.2)',
       '7.8.4 Tangent Space Normal Mapping',
     ],
     sources: [
@@ -220,6 +225,8 @@ export const presets: Readonly<Record<Chapter, Preset>> = {
       `${client}/render/sky/preetham.ts`,
       `${client}/render/shaders/texturing.frag.glsl`,
       `${client}/render/shaders/texturing.vert.glsl`,
+      `${client}/render/mirror/`,
+      `${client}/render/reflections/`,
     ],
     values: {
       wireframe: false,
