@@ -1,0 +1,68 @@
+import { mat4, vec3 } from 'gl-matrix';
+import { describe, expect, it } from 'vitest';
+import { type FrameLights, floatsPerPointLight } from '../../../src/render/lighting/frame-lights';
+import { lightsInView } from '../../../src/render/lighting/lights-in-view';
+import { reflectionThroughPlane } from '../../../src/render/mirror/rear-mirror';
+
+const at = (m: mat4, p: readonly number[]) => [...vec3.transformMat4(vec3.create(), [p[0], p[1], p[2]], m)];
+const turn = (m: mat4, d: readonly number[]) => {
+  const r = mat4.clone(m);
+  r[12] = r[13] = r[14] = 0;
+  return [...vec3.transformMat4(vec3.create(), [d[0], d[1], d[2]], r)];
+};
+
+/** One lamp, one spotlight, the sun, in the view space of `view`, from world-space values. */
+function lightsIn(view: mat4): FrameLights {
+  const points = new Float32Array(floatsPerPointLight);
+  points.set([...at(view, [3, 4, 5]), 16, 1, 0.9, 0.6, 1, ...turn(view, [0, -1, 0]), 0.03]);
+  const spheres = new Float32Array([...at(view, [3, 4, 5]), 16]);
+  return {
+    list: { directional: [], point: [], spot: [], area: [] },
+    directional: [
+      { direction: turn(view, [0.6, 0.8, 0]) as [number, number, number], irradiance: [1, 1, 1] },
+    ],
+    ambient: [0.1, 0.1, 0.1],
+    ambientGround: [0.05, 0.05, 0.05],
+    up: turn(view, [0, 1, 0]) as [number, number, number],
+    sky: [0.5, 0.6, 0.8],
+    exposure: 1,
+    night: 0,
+    points,
+    pointCount: 1,
+    spheres,
+    spots: {
+      position: new Float32Array([...at(view, [-2, 1, 7]), 30]),
+      axis: new Float32Array([...turn(view, [0, 0, -1]), 0.9]),
+      color: new Float32Array([1, 1, 1, 8]),
+      count: 1,
+    },
+    bookAttenuation: false,
+  };
+}
+
+function expectClose(actual: ArrayLike<number>, expected: ArrayLike<number>): void {
+  expect(actual.length).toBe(expected.length);
+  for (let i = 0; i < expected.length; i++) expect(actual[i]).toBeCloseTo(expected[i], 4);
+}
+
+describe('the lights moved into another view (the mirror, a cube face)', () => {
+  it('equal the lights built in that view, for a turned camera and for a mirroring one', () => {
+    const camera = mat4.lookAt(mat4.create(), [10, 2, -4], [0, 1, 0], [0, 1, 0]);
+    const other = mat4.lookAt(mat4.create(), [-3, 5, 8], [1, 0, 2], [0, 1, 0]);
+    const mirrored = mat4.multiply(
+      mat4.create(),
+      camera,
+      reflectionThroughPlane(vec3.fromValues(0, 1, 3), vec3.normalize(vec3.create(), [0.2, 0.1, 1])),
+    );
+    for (const target of [other, mirrored]) {
+      const moved = lightsInView(lightsIn(camera), camera, target);
+      const built = lightsIn(target);
+      expectClose(moved.points, built.points);
+      expectClose(moved.spheres, built.spheres);
+      expectClose(moved.spots.position, built.spots.position);
+      expectClose(moved.spots.axis, built.spots.axis);
+      expectClose(moved.directional[0].direction, built.directional[0].direction);
+      expectClose(moved.up, built.up);
+    }
+  });
+});
