@@ -1,4 +1,4 @@
-import type { GLContext } from '../../gl/context';
+import type { GLContext, Restorable } from '../../gl/context';
 import type { Frame, FrameSetup, Pass, PassBuilder } from '../frame';
 import type { TargetRef, ViewRef } from '../frame-graph';
 import type { RenderTarget, TargetDescription } from '../frame-resources';
@@ -45,7 +45,7 @@ interface EnvironmentResources {
  * `reflectionFacesPerFrame` of them each frame, in turn); `spheremap` the book's sphere map (7.7.1) made
  * from the sky's cube map, to compare. The lit pass samples `binding`.
  */
-export class EnvironmentPass implements Pass<EnvironmentResources> {
+export class EnvironmentPass implements Pass<EnvironmentResources>, Restorable {
   readonly name = 'environment';
   /** The lit pass whose programs draw the cube's faces (the frame plan hands it over). */
   lit: LitPass | null = null;
@@ -64,6 +64,12 @@ export class EnvironmentPass implements Pass<EnvironmentResources> {
 
   constructor(context: GLContext) {
     this.context = context;
+    context.track(this);
+  }
+
+  /** After a context loss the cube's faces are blank: the next frame draws all six again. */
+  restore(): void {
+    this.complete = false;
   }
 
   setup(b: PassBuilder, frame: FrameSetup): EnvironmentResources {

@@ -37,7 +37,9 @@ describe("the dynamic cube map's faces (book 7.7.4.1)", () => {
       [0, 0, 1],
       [0, 0, -1],
     ];
-    axes.forEach((axis, i) => expect(cubeFaceCoordinates(axis)).toEqual({ face: i, s: 0.5, t: 0.5 }));
+    axes.forEach((axis, i) => {
+      expect(cubeFaceCoordinates(axis)).toEqual({ face: i, s: 0.5, t: 0.5 });
+    });
   });
 });
 
