@@ -92,7 +92,7 @@ describe('the pass registry: each pass loaded the first time a frame needs it', 
 describe("chapter 7's mirror and reflections in the frame", () => {
   const seven = presetSettings('7');
   const frame = mat4.fromTranslation(mat4.create(), [5, 0, 3]);
-  const driver = mat4.invert(mat4.create(), mat4.translate(mat4.create(), frame, [0, 1.2, 0]));
+  const driver = mat4.invert(mat4.create(), mat4.translate(mat4.create(), frame, [0, 1.2, 0])) as mat4;
   const mirror = mirrorViews(driver, frame);
 
   it('draws the environment before the lit scene, the mirror after the sky, its glass after the cockpit', () => {
@@ -130,7 +130,7 @@ describe("chapter 7's mirror and reflections in the frame", () => {
     );
     // The cube's centre is 1.5 m above the car (book client 7.4).
     const face = views[2].camera.view;
-    const eye = mat4.invert(mat4.create(), face);
+    const eye = mat4.invert(mat4.create(), face) as mat4;
     expect([eye[12], eye[13], eye[14]].map((v) => Math.round(v * 1e4) / 1e4)).toEqual([5, 1.5, 3]);
   });
 });
