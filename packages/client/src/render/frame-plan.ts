@@ -2,8 +2,13 @@ import type { GLContext } from '../gl/context';
 import type { Settings } from '../settings/settings';
 import type { Box6, CameraMatrices, DrawItem, Pass } from './frame';
 import type { FrameLights } from './lighting/frame-lights';
+import type { MirrorPass } from './mirror/mirror-pass';
+import type { MirrorViews } from './mirror/rear-mirror';
 import type { LitPass } from './passes/lit-pass';
 import { withComparison } from './post/post-compare';
+import type { SkyPass } from './passes/sky-pass';
+import { cubeFaceCamera, cubeFaceViewNames } from './reflections/cube-faces';
+import type { EnvironmentPass } from './reflections/environment-pass';
 import type { ShadowMapPass } from './shadows/shadow-map-pass';
 import type { ViewDefinition } from './views';
 
@@ -35,6 +40,20 @@ const passModules = {
   sky: async () => {
     const { SkyPass } = await import('./passes/sky-pass');
     return (context: GLContext) => new SkyPass(context);
+  },
+  // Chapter 7's rear mirror (book 7.6): its picture rendered to a texture, then shown on the glass.
+  mirror: async () => {
+    const { MirrorPass } = await import('./mirror/mirror-pass');
+    return () => new MirrorPass();
+  },
+  // Chapter 7's reflections on the cars (book 7.7.4): the environment they reflect, before the lit scene.
+  environment: async () => {
+    const { EnvironmentPass } = await import('./reflections/environment-pass');
+    return (context: GLContext) => new EnvironmentPass(context);
+  },
+  rearMirror: async () => {
+    const { RearMirrorPass } = await import('./mirror/rear-mirror-pass');
+    return (context: GLContext) => new RearMirrorPass(context);
   },
   toneMap: async () => {
     const { ToneMapPass } = await import('./passes/tone-map-pass');
@@ -201,6 +220,20 @@ export function framePasses(passes: PassLookup, settings: Settings, cameraName: 
   const lit = list.find((pass) => pass.name === 'lit') as LitPass | undefined;
   if (lit)
     lit.shadows = (list.find((pass) => pass.name === 'shadowMap') as ShadowMapPass | undefined) ?? null;
+  const sky = (list.find((pass) => pass.name === 'sky') as SkyPass | undefined) ?? null;
+  // The cars' environment (book 7.7.4) is drawn with the lit pass's programs and sampled by it.
+  const environment = list.find((pass) => pass.name === 'environment') as EnvironmentPass | undefined;
+  if (lit) lit.environment = environment ?? null;
+  if (environment) {
+    environment.lit = lit ?? null;
+    environment.sky = sky;
+  }
+  // The rear mirror draws its scene with the lit pass's programs and the sky pass's cube (book 7.6).
+  const mirror = list.find((pass) => pass.name === 'mirror') as MirrorPass | undefined;
+  if (mirror) {
+    mirror.lit = lit ?? null;
+    mirror.sky = sky;
+  }
   return list;
 }
 
@@ -214,15 +247,18 @@ export function framePassNames(settings: Settings, cameraName: string): PassName
   const speedometer = settings.speedometer !== 'off';
   if (settings.lighting) {
     if (settings.shadows !== 'off') list.push('shadowMap');
+    if (drawsReflections(settings)) list.push('environment');
     list.push(settings.textures ? 'litTextured' : 'lit');
     if (drawsTreeBillboards(settings)) list.push('billboardTrees');
     if (settings.skybox === 'procedural') list.push('sky');
+    if (drawsMirror(settings)) list.push('mirror');
     list.push(...withComparison(postPassNames(settings), settings), 'toneMap');
     if (cockpit) list.push('cockpitMask');
     if (settings.wireframe) list.push('wireframe');
     if (settings.lensFlares) list.push('lensFlare');
     if (cockpit) list.push('cockpit');
     if (settings.antialiasing === 'fxaa') list.push('fxaa');
+    if (drawsMirror(settings)) list.push('rearMirror');
     if (speedometer) list.push('speedometer');
     return list;
   }
@@ -248,6 +284,21 @@ export function postPassNames(settings: Settings): PassName[] {
   // The glow last, from the finished linear picture, just before tone mapping.
   if (settings.bloom) list.push('bloom');
   return list;
+}
+
+/** True when the frame has the rear mirror (book client 7.1): the race, lit. */
+export function drawsMirror(settings: Settings): boolean {
+  return settings.scene === 'race' && settings.lighting && settings.mirror;
+}
+
+/** True when the cars reflect their environment (book client 7.4): the race, lit, per pixel. */
+export function drawsReflections(settings: Settings): boolean {
+  return (
+    settings.scene === 'race' &&
+    settings.lighting &&
+    settings.reflections !== 'off' &&
+    settings.shading !== 'gouraud'
+  );
 }
 
 /** True when the trees are drawn as billboards (book client 9.2) instead of their meshes: lit frames only. */
@@ -288,7 +339,13 @@ function viewIncludes(settings: Settings, cameraName: string): ((item: DrawItem)
  * The views of the frame: the camera's, culled as the settings say, with the cockpit's stencil mask
  * when it is the driver's. (Later: the sun for shadow maps, the rear mirror, cube-map faces.)
  */
-export function frameViews(settings: Settings, cameraName: string, camera: CameraMatrices): ViewDefinition[] {
+export function frameViews(
+  settings: Settings,
+  cameraName: string,
+  camera: CameraMatrices,
+  around: { mirror?: MirrorViews | null; carPosition?: ArrayLike<number> | null } = {},
+): ViewDefinition[] {
+  const mirror = around.mirror ?? null;
   if (settings.scene !== 'race') return [];
   const views: ViewDefinition[] = [
     {
@@ -309,6 +366,32 @@ export function frameViews(settings: Settings, cameraName: string, camera: Camer
       instancing: false,
       include: isTreeMesh,
     });
+  // The rear mirror's view (book 7.6): what the driver sees in the glass, without the player's own car
+  // (the eye is inside it), or the plain rear camera of the later book clients.
+  if (drawsMirror(settings) && mirror)
+    views.push({
+      name: 'mirror',
+      camera: settings.mirrorView === 'rear' ? mirror.rear : mirror.mirror,
+      frustumCulling: settings.frustumCulling,
+      instancing: settings.instancing,
+      include: viewIncludes(settings, 'driver'),
+      options: { mirrorCorners: mirror.corners.map((c) => [c[0], c[1], c[2]]) },
+    });
+  // The six faces of the cube map round the player's car (book 7.7.4.1: 1.5 m above its origin [CODE]),
+  // each the scene less the car; the environment pass asks for the faces it draws this frame.
+  const car = around.carPosition;
+  if (drawsReflections(settings) && settings.reflections === 'dynamic' && car) {
+    const centre = [car[0], car[1] + 1.5, car[2]];
+    cubeFaceViewNames.forEach((name, face) => {
+      views.push({
+        name,
+        camera: cubeFaceCamera(centre, face),
+        frustumCulling: settings.frustumCulling,
+        instancing: settings.instancing,
+        include: viewIncludes(settings, 'driver'),
+      });
+    });
+  }
   return views;
 }
 

@@ -415,6 +415,40 @@ export const settingsSpec = {
     default: 'procedural',
     before: 'off',
   }),
+  // Chapter 7, the rear mirror, reflections and normal maps (issue 13): off in the game until wired in.
+  mirror: toggle({
+    label: 'Rear mirror',
+    help: "The scene rendered to a texture from the mirrored view and shown on the cockpit's mirror; a rear-view inset in the other cameras (7.6 Upgrade Your Client: Add the Rear Mirror, client 7.1).",
+    introducedIn: '7',
+    default: false,
+  }),
+  mirrorView: choice(['reflected', 'rear'] as const, {
+    label: 'Mirror view',
+    help: "reflected: the view mirrored through the glass (7.6, V′ = V·R); rear: a plain camera looking back, as the book's later clients use (the picture flipped left to right).",
+    introducedIn: '7',
+    default: 'reflected',
+  }),
+  normalMap: choice(['off', 'object', 'tangent'] as const, {
+    label: 'Normal map',
+    help: "The street's and façades' normal maps: none; the book's object-space map on the street (7.8.2.1, 7.8.3 Upgrade Your Client: Add the Asphalt, client 7.2); tangent space with @nvmc/scene's tangents (7.8.4).",
+    introducedIn: '7',
+    default: 'tangent',
+  }),
+  reflections: choice(['off', 'static', 'dynamic', 'spheremap'] as const, {
+    label: 'Reflections',
+    help: "Environment mapping on the cars' paint and windows: the sky's cube map, a cube map rendered round the player's car, or the book's sphere map (7.7.4 Upgrade Your Client: Add Reflections to the Car, 7.7.4.1, 7.7.1).",
+    introducedIn: '7',
+    default: 'off',
+  }),
+  reflectionFacesPerFrame: range({
+    label: 'Cube faces / frame',
+    help: "How many of the dynamic cube map's six faces are drawn each frame (the book's client draws all six every frame).",
+    introducedIn: '7',
+    default: 2,
+    min: 1,
+    max: 6,
+    step: 1,
+  }),
   logPanel: toggle({
     label: 'Log panel',
     help: "The book's NVMC.log under the canvas: what the client does, key by key (the ` key shows and hides it).",
