@@ -1,5 +1,9 @@
 // @nvmc/scene: geometry shared by the client and the ray tracer. Pure TypeScript: no DOM, no GL.
 
+export * from './area-light/ltc-evaluate';
+export * from './area-light/ltc-fit';
+export * from './area-light/ltc-table';
+export * from './area-light/polygon-cosine';
 export * from './bounds';
 export * from './brdf';
 export * from './lights';
