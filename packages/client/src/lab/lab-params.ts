@@ -10,12 +10,16 @@ import { settingsSpec } from '../settings/settings';
  *   labPatch=r,g,b,ρ,μ    a flat square patch instead of the samples (linear base colour, roughness,
  *                         metalness; `labPatch=1` is a mid grey of roughness 0.5), lit by the light
  *                         alone: no ambient (the analytic read-back tests);
- *   labLight=x,y,z[,I]    where the lab's point light starts (world metres) and its intensity.
+ *   labLight=x,y,z[,I]    where the lab's point light starts (world metres) and its intensity;
+ *   labArea=x,y,z,w,h,L   a rectangle light instead of the point light: centred at (x, y, z), half-sizes
+ *                         w (along x) and h (along y) in the plane parallel to the patch, shining towards
+ *                         −z with radiance L (lit as the `areaLights` setting says: points or ltc).
  */
 export interface LabParams {
   split: [BrdfName, BrdfName] | null;
   patch: { baseColor: Vec3; roughness: number; metalness: number } | null;
   light: { position: Vec3; intensity: number } | null;
+  area: { centre: Vec3; halfSize: [number, number]; radiance: number } | null;
 }
 
 export type LabParamsResult = { ok: true; params: LabParams } | { ok: false; errors: string[] };
@@ -64,7 +68,15 @@ export function readLabParams(query: URLSearchParams): LabParamsResult {
       errors.push(`lab: ?labLight=${JSON.stringify(lightText)}: the intensity must be > 0`);
     else if (v) light = { position: [v[0], v[1], v[2]], intensity: v[3] ?? labLightIntensity };
   }
-  return errors.length > 0 ? { ok: false, errors } : { ok: true, params: { split, patch, light } };
+  let area: LabParams['area'] = null;
+  const areaText = query.get('labArea');
+  if (areaText !== null) {
+    const v = numbers('labArea', areaText, [6], errors);
+    if (v && (v[3] <= 0 || v[4] <= 0 || v[5] <= 0))
+      errors.push(`lab: ?labArea=${JSON.stringify(areaText)}: the half-sizes and the radiance must be > 0`);
+    else if (v) area = { centre: [v[0], v[1], v[2]], halfSize: [v[3], v[4]], radiance: v[5] };
+  }
+  return errors.length > 0 ? { ok: false, errors } : { ok: true, params: { split, patch, light, area } };
 }
 
 /** The lab light's intensity unless `labLight` gives one (its irradiance 1 m away). */

@@ -1,10 +1,10 @@
 import type { Vec3 } from '@nvmc/core';
-import type { CarModel, PointLight } from '@nvmc/scene';
+import type { AreaLight, CarModel, PointLight } from '@nvmc/scene';
 import type { ClientState } from '../client-state';
 import type { GLContext } from '../gl/context';
 import type { CameraMatrices } from '../render/frame';
 import { framePasses, framePassNames, type PassRegistry } from '../render/frame-plan';
-import type { FrameLights } from '../render/lighting/frame-lights';
+import { areaLightOfRadiance, type FrameLights } from '../render/lighting/frame-lights';
 import type { Renderer } from '../render/renderer';
 import { SceneCuller } from '../render/scene-culler';
 import type { Session } from '../session/session';
@@ -63,6 +63,8 @@ class Lab implements TestHookSource {
   private readonly scene: LabScene;
   private readonly culler: SceneCuller;
   private readonly light: PointLight;
+  /** The rectangle light of `labArea`, in place of the point light; null: the point light. */
+  private readonly area: AreaLight | null;
   private seconds = 0;
   private angle = 0;
   private frameCount = 0;
@@ -87,6 +89,16 @@ class Lab implements TestHookSource {
       // Far beyond the lab: the inverse square alone, without the range's fade (the analytic tests).
       range: 1000,
     };
+    const a = params.area;
+    // Its frame: x along x, the frame's y (its back) towards +z, so it shines towards −z, on the patch.
+    this.area = a
+      ? areaLightOfRadiance(
+          'lab.area',
+          [1, 0, 0, 0, 0, 0, 1, 0, 0, -1, 0, 0, a.centre[0], a.centre[1], a.centre[2], 1],
+          [a.halfSize[0], a.halfSize[1]],
+          a.radiance,
+        )
+      : null;
     page.context.onRestored(() => {
       this.dirty = true;
     });
@@ -181,7 +193,7 @@ class Lab implements TestHookSource {
           directional: [],
           point: (this.lastLights?.list.point ?? []).map((l) => ({ ...l, position: [...l.position] })),
           spot: [],
-          area: [],
+          area: (this.lastLights?.list.area ?? []).map((l) => ({ ...l, frame: [...l.frame] })),
         },
         drawCalls: figures.drawCalls,
         triangles: figures.triangles,
@@ -227,7 +239,7 @@ class Lab implements TestHookSource {
     this.angle = this.scene.turn(this.seconds);
     const camera = this.scene.camera(width / height);
     const lights = settings.lighting
-      ? labFrameLights(this.light, camera.view, settings, this.params.patch !== null)
+      ? labFrameLights(this.light, camera.view, settings, this.params.patch !== null, this.area)
       : null;
     const list = framePasses(passes.get, settings, 'lab');
     renderer.render(

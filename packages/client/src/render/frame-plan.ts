@@ -3,6 +3,7 @@ import type { Settings } from '../settings/settings';
 import type { Box6, CameraMatrices, DrawItem, Pass } from './frame';
 import type { FrameLights } from './lighting/frame-lights';
 import type { LitPass } from './passes/lit-pass';
+import type { LtcTablePass } from './passes/ltc-table-pass';
 import type { ShadowMapPass } from './shadows/shadow-map-pass';
 import type { ViewDefinition } from './views';
 
@@ -25,6 +26,12 @@ const passModules = {
   flat: async () => {
     const { FlatPass } = await import('./passes/flat-pass');
     return () => new FlatPass();
+  },
+  // The table of the rectangle lights (`areaLights=ltc`), fetched with its pass's chunk.
+  ltcTable: async () => {
+    const { LtcTablePass, loadLtcTable } = await import('./passes/ltc-table-pass');
+    const table = await loadLtcTable();
+    return (context: GLContext) => new LtcTablePass(context, table);
   },
   lit: async () => {
     const { LitPass } = await import('./passes/lit-pass');
@@ -182,8 +189,11 @@ export function framePasses(passes: PassLookup, settings: Settings, cameraName: 
   const list = framePassNames(settings, cameraName).map(passes);
   // The lit pass samples the maps the shadow pass drew (chapter 8): it is handed the pass, or none.
   const lit = list.find((pass) => pass.name === 'lit') as LitPass | undefined;
-  if (lit)
+  if (lit) {
     lit.shadows = (list.find((pass) => pass.name === 'shadowMap') as ShadowMapPass | undefined) ?? null;
+    // And the rectangle lights' table (`areaLights=ltc`), or none.
+    lit.ltc = (list.find((pass) => pass.name === 'ltcTable') as LtcTablePass | undefined) ?? null;
+  }
   return list;
 }
 
@@ -197,6 +207,7 @@ export function framePassNames(settings: Settings, cameraName: string): PassName
   const speedometer = settings.speedometer !== 'off';
   if (settings.lighting) {
     if (settings.shadows !== 'off') list.push('shadowMap');
+    if (settings.areaLights === 'ltc') list.push('ltcTable');
     list.push(settings.textures ? 'litTextured' : 'lit');
     if (drawsTreeBillboards(settings)) list.push('billboardTrees');
     if (settings.skybox === 'procedural') list.push('sky');

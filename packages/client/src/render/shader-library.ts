@@ -1,3 +1,4 @@
+import areaLights from './shaders/area-lights.glsl?raw';
 import brdf from './shaders/brdf.glsl?raw';
 import faceNormal from './shaders/face-normal.glsl?raw';
 import lighting from './shaders/lighting.glsl?raw';
@@ -9,6 +10,7 @@ import linearDepth from './shaders/linear-depth.glsl?raw';
  * lookups and tone mapping are written once.
  */
 export const shaderChunks: Readonly<Record<string, string>> = {
+  'area-lights': areaLights,
   brdf,
   'face-normal': faceNormal,
   lighting,

@@ -261,9 +261,9 @@ export const settingsSpec = {
     introducedIn: '6',
     default: 'inverse-square',
   }),
-  areaLights: choice(['off', 'points'] as const, {
+  areaLights: choice(['off', 'points', 'ltc'] as const, {
     label: 'Area lights',
-    help: "The tunnels' area lights, each sampled by a 3×2 grid of point lights as the book's client 6.2 does (book chapter 6, area lights).",
+    help: "The tunnels' area lights: points samples each by a 3×2 grid of point lights as the book's client 6.2 does (book chapter 6, area lights); ltc lights with true rectangles, linearly transformed cosines (Heitz et al. 2016, not in the book).",
     introducedIn: '6',
     default: 'points',
   }),

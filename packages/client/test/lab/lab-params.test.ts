@@ -11,6 +11,7 @@ describe('the material lab parameters (?scene=lab&labSplit=…&labPatch=…&labL
         split: ['phong', 'cook-torrance'],
         patch: { baseColor: [0.5, 0.4, 0.3], roughness: 0.2, metalness: 1 },
         light: { position: [1, 2, 3], intensity: 7 },
+        area: null,
       },
     });
     const plain = read('labPatch=1&labLight=0,0,2');
@@ -20,7 +21,13 @@ describe('the material lab parameters (?scene=lab&labSplit=…&labPatch=…&labL
       metalness: 0,
     });
     expect(plain.ok && plain.params.light?.intensity).toBe(40);
-    expect(read('')).toEqual({ ok: true, params: { split: null, patch: null, light: null } });
+    expect(read('')).toEqual({ ok: true, params: { split: null, patch: null, light: null, area: null } });
+    const area = read('labPatch=1&labArea=0.3,-0.2,1.5,0.6,0.4,5');
+    expect(area.ok && area.params.area).toEqual({
+      centre: [0.3, -0.2, 1.5],
+      halfSize: [0.6, 0.4],
+      radiance: 5,
+    });
   });
 
   it('names every bad parameter and applies none of them', () => {
@@ -36,5 +43,10 @@ describe('the material lab parameters (?scene=lab&labSplit=…&labPatch=…&labL
       ok: false,
       errors: ['lab: ?labLight="0,0,1,-1": the intensity must be > 0'],
     });
+    expect(read('labArea=0,0,1,0.5,0,2')).toEqual({
+      ok: false,
+      errors: ['lab: ?labArea="0,0,1,0.5,0,2": the half-sizes and the radiance must be > 0'],
+    });
+    expect(read('labArea=0,0,1').ok).toBe(false);
   });
 });

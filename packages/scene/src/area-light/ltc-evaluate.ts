@@ -56,7 +56,7 @@ export function cornersInShadingFrame(light: RectangleLight, P: P3, N: P3, V: P3
 }
 
 /** M⁻¹ = [[a, 0, b], [0, 1, 0], [c, 0, d]] applied to each corner. */
-function transformed(corners: readonly P3[], [a, b, c, d]: readonly number[]): P3[] {
+function transformed(corners: readonly P3[], [a, b, c, d]: ArrayLike<number> & Iterable<number>): P3[] {
   return corners.map(([x, y, z]) => [a * x + b * z, y, c * x + d * z] as P3);
 }
 

@@ -13,6 +13,10 @@ import { skyAtHour } from './time-of-day';
 export const floatsPerPointLight = 12;
 /** Spotlights evaluated per frame (uniform arrays): two per car, the player's first. */
 export const maxSpotLights = 16;
+/** Rectangle lights evaluated per frame with `areaLights=ltc` (uniform arrays; the races have 7–9). */
+export const maxAreaLights = 16;
+/** How far an area light reaches beyond its half-diagonal (its samples' range as point lights). */
+const areaReach = 14;
 
 /**
  * The book clients' light colours and distance factors (../shared/book/chapters-6-11.md 6.E–6.G), for
@@ -61,8 +65,86 @@ export interface FrameLights {
   spheres: Float32Array;
   /** View-space spotlights: position + range, axis + cos cut-off, colour·intensity + exponent. */
   spots: { position: Float32Array; axis: Float32Array; color: Float32Array; count: number };
+  /** View-space rectangle lights (`areaLights=ltc`, area-lights.glsl): 4 corners, side + range, radiance. */
+  areas: AreaLightArrays;
   /** True when `attenuation=book`. */
   bookAttenuation: boolean;
+}
+
+/** The uniform arrays of the rectangle lights: 4 corners (3 floats each), emitting side + range, radiance. */
+export interface AreaLightArrays {
+  corners: Float32Array;
+  side: Float32Array;
+  radiance: Float32Array;
+  count: number;
+}
+
+export function emptyAreaLights(): AreaLightArrays {
+  return {
+    corners: new Float32Array(12 * maxAreaLights),
+    side: new Float32Array(4 * maxAreaLights),
+    radiance: new Float32Array(3 * maxAreaLights),
+    count: 0,
+  };
+}
+
+/**
+ * An area light's radiance as a rectangle (`areaLights=ltc`): its whole intensity I (that of its six
+ * samples together, `areaIntensity` · intensity) over its area, L = I / A, so that far from it the
+ * rectangle lights as its samples do (a Lambertian emitter's intensity along its normal is L · A).
+ */
+export function areaLightRadiance(light: AreaLight, bookLook = false): Vec3 {
+  const area = 4 * light.size[0] * light.size[1];
+  // The book look: the six samples' colour/(0.005 · 6 · π² r²) each, as one intensity.
+  const intensity = bookLook
+    ? scale(book.area, (Math.PI * 6) / (book.areaSampleFactor * Math.PI * Math.PI))
+    : scale(light.color, areaIntensity * light.intensity);
+  return scale(intensity, 1 / area);
+}
+
+/** The rectangle's corners in the world, in order round it: (∓w, 0, ∓h) of its frame. */
+export function areaLightCorners(light: AreaLight): Vec3[] {
+  const [w, h] = light.size;
+  return [
+    [-w, 0, -h],
+    [w, 0, -h],
+    [w, 0, h],
+    [-w, 0, h],
+  ].map((c) => transformPoint(light.frame, c));
+}
+
+/** The area light of a rectangle of radiance `radiance` (white): the inverse of `areaLightRadiance`. */
+export function areaLightOfRadiance(
+  name: string,
+  frame: readonly number[],
+  size: readonly [number, number],
+  radiance: number,
+): AreaLight {
+  const intensity = (radiance * 4 * size[0] * size[1]) / areaIntensity;
+  return { kind: 'area', name, frame: [...frame], size: [size[0], size[1]], color: [1, 1, 1], intensity };
+}
+
+/**
+ * Writes the rectangles (at most `maxAreaLights`) into `out` in view space, each reaching `reach` metres
+ * beyond its half-diagonal.
+ */
+export function putAreaLights(
+  out: AreaLightArrays,
+  areas: readonly AreaLight[],
+  view: ArrayLike<number>,
+  bookLook: boolean,
+  reach = areaReach,
+): void {
+  out.count = Math.min(areas.length, maxAreaLights);
+  for (let i = 0; i < out.count; i++) {
+    const light = areas[i];
+    areaLightCorners(light).forEach((corner, k) => {
+      out.corners.set(transformPoint(view, corner), 12 * i + 3 * k);
+    });
+    const normal = transformDirection(view, transformDirection(light.frame, [0, -1, 0]));
+    out.side.set([...normal, reach + Math.hypot(light.size[0], light.size[1])], 4 * i);
+    out.radiance.set(areaLightRadiance(light, bookLook), 3 * i);
+  }
 }
 
 /** Where each car's headlights are: the body's model matrix (world, model facing +z) per car. */
@@ -129,6 +211,7 @@ export class FrameLightBuilder {
   private readonly spotColor = new Float32Array(4 * maxSpotLights);
   private readonly bbox: readonly number[];
   private sweep: PointLight[] = [];
+  private readonly rectangles = emptyAreaLights();
 
   constructor(race: Race) {
     const lights = raceLights(race);
@@ -199,8 +282,11 @@ export class FrameLightBuilder {
     const lampsOn = settings.streetLamps && (sky.night > 0 || bookLook);
     const lamps = settings.lightSweep > 0 ? this.sweepLights(settings.lightSweep) : lampsOn ? this.lamps : [];
     const lampLevel = bookLook || settings.lightSweep > 0 ? 1 : Math.min(1, 4 * sky.night);
-    const areas = settings.areaLights === 'points' ? this.areas : [];
-    const count = lamps.length + areas.length * 6;
+    const areas = settings.areaLights === 'off' ? [] : this.areas;
+    // `points`: each area light sampled by six point lights (the book's); `ltc`: a rectangle light.
+    const sampled = settings.areaLights === 'points' ? areas : [];
+    putAreaLights(this.rectangles, settings.areaLights === 'ltc' ? areas : [], view, bookLook);
+    const count = lamps.length + sampled.length * 6;
     if (this.points.length < count * floatsPerPointLight) {
       this.points = new Float32Array(count * floatsPerPointLight * 2);
       this.spheres = new Float32Array(count * 4 * 2);
@@ -248,7 +334,7 @@ export class FrameLightBuilder {
       // The list is for state() and the figures; the shader reads the texture.
       listPoints.push(lampLevel === 1 ? lamp : { ...lamp, intensity: lamp.intensity * lampLevel });
     }
-    for (const area of areas) {
+    for (const area of sampled) {
       const color = bookLook
         ? scale(book.area, Math.PI)
         : scale(area.color, (areaIntensity * area.intensity) / 6);
@@ -288,6 +374,7 @@ export class FrameLightBuilder {
       pointCount: n,
       spheres: this.spheres,
       spots: { position: this.spotPosition, axis: this.spotAxis, color: this.spotColor, count: spots },
+      areas: this.rectangles,
       bookAttenuation: settings.attenuation === 'book' || bookLook,
     };
   }

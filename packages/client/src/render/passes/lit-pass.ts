@@ -10,12 +10,18 @@ import type { ViewRef } from '../frame-graph';
 import type { TargetDescription } from '../frame-resources';
 import { brdfDefine } from '../lighting/brdf-models';
 import { litBaseColor } from '../lighting/colour-space';
-import { type FrameLights, floatsPerPointLight, maxSpotLights } from '../lighting/frame-lights';
+import {
+  type FrameLights,
+  floatsPerPointLight,
+  maxAreaLights,
+  maxSpotLights,
+} from '../lighting/frame-lights';
 import { binLights, type LightTiles, tileTextureWidth } from '../lighting/light-tiles';
 import litFragmentShader from '../shaders/lit.frag.glsl?raw';
 import litVertexShader from '../shaders/lit.vert.glsl?raw';
 import type { ShadowSource } from '../shadows/shadow-source';
 import type { SurfaceTextures } from '../texturing/surface-textures';
+import { type LtcTablePass, ltcTableUnit } from './ltc-table-pass';
 
 /** Chapter 7's texturing for the lit pass: the textures and the lit shaders with its hooks in. */
 export interface LitTexturing {
@@ -55,6 +61,8 @@ export class LitPass implements Pass<{ camera: ViewRef; shadows: unknown }> {
   private readonly polygonOffset: [number, number] = [1, 1];
   /** The sun's shadow maps to sample (chapter 8), handed over by the frame plan; null: no shadows. */
   shadows: ShadowSource | null = null;
+  /** The rectangle lights' table (`areaLights=ltc`), handed over by the frame plan; null: none. */
+  ltc: LtcTablePass | null = null;
   /** This frame's shadow maps as the pass reads them, while it draws (null: drawn without shadows). */
   private shadowing: { source: ShadowSource; reads: unknown } | null = null;
 
@@ -105,6 +113,7 @@ export class LitPass implements Pass<{ camera: ViewRef; shadows: unknown }> {
       );
       this.tileTexture.upload(this.tiles.data, this.tiles.length);
     } else this.tiles = null;
+    // The table's texture (rectangle lights) is uploaded on unit 0 by its pass; bound with the lights.
     this.lightTexture.upload(lights.points, Math.max(1, lights.pointCount) * floatsPerPointLight);
 
     // Opaque first, then what is see-through (glass) back to front over it, without writing depth.
@@ -182,12 +191,14 @@ export class LitPass implements Pass<{ camera: ViewRef; shadows: unknown }> {
         TILED: tiled,
         BOOK_ATTENUATION: lights.bookAttenuation,
         MAX_SPOTS: maxSpotLights,
+        AREA_LTC: this.ltc !== null && settings.areaLights === 'ltc',
+        MAX_AREA_LIGHTS: maxAreaLights,
       },
     });
     program.use();
     // Uniforms belong to a program: each variant used this frame gets the lights once.
     if (!this.lit.has(program)) {
-      this.setLights(program, camera, lights, tiled);
+      this.setLights(program, frame, camera, lights, tiled);
       shadowing?.source.bind(program, frame, shadowing.reads);
       texturing?.textures.beginFrame(program, settings.filtering);
       this.lit.add(program);
@@ -219,7 +230,13 @@ export class LitPass implements Pass<{ camera: ViewRef; shadows: unknown }> {
   }
 
   /** The frame's lights on a program (uniforms are per program: each variant gets them). */
-  private setLights(program: Program, camera: CameraMatrices, lights: FrameLights, tiled: boolean): void {
+  private setLights(
+    program: Program,
+    frame: Frame,
+    camera: CameraMatrices,
+    lights: FrameLights,
+    tiled: boolean,
+  ): void {
     // Uploading binds unit 0: each texture is bound to its unit here, after both uploads (both stay
     // bound for the rest of the pass: nothing else binds a texture).
     this.lightTexture.bind(0);
@@ -247,6 +264,15 @@ export class LitPass implements Pass<{ camera: ViewRef; shadows: unknown }> {
     program.setFloatArray('uSpotAxis', lights.spots.axis, 4);
     program.setFloatArray('uSpotColor', lights.spots.color, 4);
     program.setInt('uSpotCount', lights.spots.count);
+    if (this.ltc && frame.settings.areaLights === 'ltc') {
+      this.ltc.bind(ltcTableUnit);
+      program.setInt('uLtcTable', ltcTableUnit);
+      program.setInt('uLtcSize', this.ltc.table.size);
+      program.setFloatArray('uAreaCorners', lights.areas.corners, 3);
+      program.setFloatArray('uAreaSide', lights.areas.side, 4);
+      program.setFloatArray('uAreaRadiance', lights.areas.radiance, 3);
+      program.setInt('uAreaCount', lights.areas.count);
+    }
     program.setMat4('uViewMatrix', camera.view as Float32Array);
     program.setMat4('uProjectionMatrix', camera.projection as Float32Array);
   }

@@ -4,6 +4,9 @@
 // and the book's distance factor. With TILED a fragment loops only over its screen tile's list
 // (render/lighting/light-tiles.ts); the vertex shader (Gouraud) loops over all of them.
 #include <brdf>
+#ifdef AREA_LTC
+#include <area-lights>
+#endif
 uniform vec3 uDirectionalDirection[2];
 uniform vec3 uDirectionalIrradiance[2];
 uniform int uDirectionalCount;
@@ -95,5 +98,8 @@ vec3 reflectedRadiance(vec3 P, vec3 N, vec3 V, Surface s, vec2 pixel) {
   for (int i = 0; i < uPointCount; i++) sum += pointLight(i, P, N, V, s);
 #endif
   for (int i = 0; i < uSpotCount; i++) sum += spotLight(i, P, N, V, s);
+#ifdef AREA_LTC
+  for (int i = 0; i < uAreaCount; i++) sum += areaLight(i, P, N, V, s);
+#endif
   return sum;
 }

@@ -5,6 +5,8 @@ import { aabb, carHeadlights, carParts } from '@nvmc/scene';
 import { mat4 } from 'gl-matrix';
 import { describe, expect, it } from 'vitest';
 import {
+  areaLightCorners,
+  areaLightRadiance,
   areaLightSamples,
   FrameLightBuilder,
   floatsPerPointLight,
@@ -39,6 +41,31 @@ describe("chapter 6's light list, built each frame from the race, the cars and t
       headlights[0].position[1],
       headlights[0].position[2] + 7,
     ]);
+  });
+
+  it('areaLights=ltc: the same area lights as rectangles (corners in view space, L = I / A), no samples', () => {
+    const view = mat4.lookAt(mat4.create(), [0, 20, 30], [0, 0, 0], [0, 1, 0]);
+    const builder = new FrameLightBuilder(city);
+    const points = builder.build({ ...settings, timeOfDay: 21, areaLights: 'points' }, view, car);
+    // The builder reuses its arrays from frame to frame: read each frame before the next.
+    expect(points.areas.count).toBe(0);
+    // The first area light's first sample, after the lamps: its colour · intensity.
+    const first = city.lamps.length * floatsPerPointLight;
+    const sample = Array.from(points.points.subarray(first + 4, first + 7));
+    const ltc = builder.build({ ...settings, timeOfDay: 21, areaLights: 'ltc' }, view, car);
+    expect(ltc.list.area).toHaveLength(city.areaLights.length);
+    expect(ltc.areas.count).toBe(city.areaLights.length);
+    expect(ltc.pointCount).toBe(city.lamps.length);
+    const light = ltc.list.area[0];
+    const corner = areaLightCorners(light)[2];
+    const inView = [0, 1, 2].map(
+      (r) => view[r] * corner[0] + view[4 + r] * corner[1] + view[8 + r] * corner[2] + view[12 + r],
+    );
+    for (let k = 0; k < 3; k++) expect(ltc.areas.corners[6 + k]).toBeCloseTo(inView[k], 4);
+    // The rectangle's intensity along its normal, L · A, is its six samples' together.
+    const A = 4 * light.size[0] * light.size[1];
+    for (let k = 0; k < 3; k++) expect(areaLightRadiance(light)[k] * A).toBeCloseTo(6 * sample[k], 4);
+    expect(Array.from(ltc.areas.radiance.subarray(0, 3))).toEqual(areaLightRadiance(light).map(Math.fround));
   });
 
   it('switches: streetLamps=0, areaLights=off, headlights=off and on by day', () => {
