@@ -227,6 +227,34 @@ export const settingsSpec = {
     introducedIn: '6',
     default: 'cook-torrance',
   }),
+  // Each material class its own model (issue 12: "each selectable per material class"); `same`: `brdf`'s.
+  brdfPaint: choice(
+    ['same', 'lambert', 'phong', 'blinn-phong', 'cook-torrance', 'oren-nayar', 'minnaert'] as const,
+    {
+      label: 'Model: car paint',
+      help: "The reflection model of the cars' paint (same: the Reflection model's; book chapter 6, each material its model).",
+      introducedIn: '6',
+      default: 'same',
+    },
+  ),
+  brdfRoad: choice(
+    ['same', 'lambert', 'phong', 'blinn-phong', 'cook-torrance', 'oren-nayar', 'minnaert'] as const,
+    {
+      label: 'Model: road',
+      help: 'The reflection model of the track, the curbs and the ground (same: the Reflection model’s).',
+      introducedIn: '6',
+      default: 'same',
+    },
+  ),
+  brdfBuildings: choice(
+    ['same', 'lambert', 'phong', 'blinn-phong', 'cook-torrance', 'oren-nayar', 'minnaert'] as const,
+    {
+      label: 'Model: buildings',
+      help: 'The reflection model of the buildings and the tunnels (same: the Reflection model’s).',
+      introducedIn: '6',
+      default: 'same',
+    },
+  ),
   shading: choice(['flat', 'gouraud', 'phong'] as const, {
     label: 'Shading',
     help: 'One normal per face, lighting per vertex interpolated, or normals interpolated and lighting per pixel (book 6.9.2, shading techniques).',

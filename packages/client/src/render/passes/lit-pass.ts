@@ -17,6 +17,7 @@ import {
   maxSpotLights,
 } from '../lighting/frame-lights';
 import { binLights, type LightTiles, tileTextureWidth } from '../lighting/light-tiles';
+import { brdfOfItem } from '../lighting/material-class';
 import litFragmentShader from '../shaders/lit.frag.glsl?raw';
 import litVertexShader from '../shaders/lit.vert.glsl?raw';
 import type { ShadowSource } from '../shadows/shadow-source';
@@ -157,7 +158,8 @@ export class LitPass implements Pass<{ camera: ViewRef; shadows: unknown }> {
   }
 
   /**
-   * One batch with its material's reflection model (the material's own `brdf`, else the setting's;
+   * One batch with its material's reflection model (the material's own `brdf`, else its class's setting,
+   * else `brdf`, material-class.ts;
    * the split screen's half overrides both), the program's lights set the first time it is used.
    */
   private drawBatch(
@@ -171,7 +173,7 @@ export class LitPass implements Pass<{ camera: ViewRef; shadows: unknown }> {
     const { settings } = frame;
     const lights = frame.lights!;
     const m = batch.item.material;
-    const brdf = splitBrdf ?? m.brdf ?? settings.brdf;
+    const brdf = splitBrdf ?? brdfOfItem(batch.item, settings);
     const shadowing = this.shadowing;
     const texturing = this.frameTexturing;
     const fragment = texturing?.fragment ?? litFragmentShader;
