@@ -6,7 +6,8 @@ import { settingsSpec } from '../settings/settings';
  * The material lab's own URL parameters (`?scene=lab&…`), read by the lab's chunk alone (the start
  * bundle does not carry them):
  *
- *   labSplit=A,B          a split screen, the left half lit with model A, the right with model B;
+ *   labSplit=A,B          a split screen, the left half lit with model A, the right with model B (either
+ *                         may be `classes`: each material by its class's setting, brdfPaint and the rest);
  *   labPatch=r,g,b,ρ,μ    a flat square patch instead of the samples (linear base colour, roughness,
  *                         metalness; `labPatch=1` is a mid grey of roughness 0.5), lit by the light
  *                         alone: no ambient (the analytic read-back tests);
@@ -16,7 +17,7 @@ import { settingsSpec } from '../settings/settings';
  *                         −z with radiance L (lit as the `areaLights` setting says: points or ltc).
  */
 export interface LabParams {
-  split: [BrdfName, BrdfName] | null;
+  split: [SplitModel, SplitModel] | null;
   patch: { baseColor: Vec3; roughness: number; metalness: number } | null;
   light: { position: Vec3; intensity: number } | null;
   area: { centre: Vec3; halfSize: [number, number]; radiance: number } | null;
@@ -24,7 +25,11 @@ export interface LabParams {
 
 export type LabParamsResult = { ok: true; params: LabParams } | { ok: false; errors: string[] };
 
+/** A half of the split: one model for every material, or each material its class's (`classes`). */
+export type SplitModel = BrdfName | 'classes';
+
 const brdfNames = settingsSpec.brdf.values as readonly BrdfName[];
+const splitNames: readonly SplitModel[] = [...brdfNames, 'classes'];
 
 function numbers(name: string, text: string, counts: readonly number[], errors: string[]): number[] | null {
   const values = text.split(',').map((part) => Number(part));
@@ -44,12 +49,12 @@ export function readLabParams(query: URLSearchParams): LabParamsResult {
   const splitText = query.get('labSplit');
   if (splitText !== null) {
     const names = splitText.split(',');
-    const unknown = names.filter((n) => !brdfNames.includes(n as BrdfName));
+    const unknown = names.filter((n) => !splitNames.includes(n as SplitModel));
     if (names.length !== 2 || unknown.length > 0)
       errors.push(
-        `lab: ?labSplit=${JSON.stringify(splitText)} is not two of ${brdfNames.join(', ')} (e.g. labSplit=phong,cook-torrance)`,
+        `lab: ?labSplit=${JSON.stringify(splitText)} is not two of ${splitNames.join(', ')} (e.g. labSplit=phong,cook-torrance)`,
       );
-    else split = [names[0] as BrdfName, names[1] as BrdfName];
+    else split = [names[0] as SplitModel, names[1] as SplitModel];
   }
   let patch: LabParams['patch'] = null;
   const patchText = query.get('labPatch');

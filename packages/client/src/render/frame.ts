@@ -73,8 +73,11 @@ export interface FrameSetup {
   /** Depth of field's focus distance, metres, when something sets it (the photographer locked on the
    * car, book 10.1.2); absent, the `focusDistance` setting. */
   focusDistance?: number;
-  /** The material lab's split screen: the left half lit with the first model, the right with the second. */
-  split?: readonly [BrdfName, BrdfName] | null;
+  /**
+   * The material lab's split screen: the left half lit with the first model, the right with the second;
+   * `classes`: that half lights each material with its class's model (`brdfPaint`, …; material-class.ts).
+   */
+  split?: readonly [BrdfName | 'classes', BrdfName | 'classes'] | null;
   /** The player's car as the dashboard gadgets show it (chapter 9's speedometer); null without a race. */
   player: { speedKmh: number; cameraName: string } | null;
 }

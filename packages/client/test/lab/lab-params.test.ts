@@ -22,6 +22,8 @@ describe('the material lab parameters (?scene=lab&labSplit=…&labPatch=…&labL
     });
     expect(plain.ok && plain.params.light?.intensity).toBe(40);
     expect(read('')).toEqual({ ok: true, params: { split: null, patch: null, light: null, area: null } });
+    const classes = read('labSplit=cook-torrance,classes');
+    expect(classes.ok && classes.params.split).toEqual(['cook-torrance', 'classes']);
     const area = read('labPatch=1&labArea=0.3,-0.2,1.5,0.6,0.4,5');
     expect(area.ok && area.params.area).toEqual({
       centre: [0.3, -0.2, 1.5],

@@ -125,21 +125,23 @@ export class LitPass implements Pass<{ camera: ViewRef; shadows: unknown }> {
       .sort((a, b) => a.depth - b.depth)
       .map((b) => b.batch);
     // The lab's split screen (`labSplit`): the left half with one model, the right with another.
-    const halves: { brdf: Settings['brdf'] | null; scissor: [number, number, number, number] | null }[] =
-      frame.split
-        ? [
-            { brdf: frame.split[0], scissor: [0, 0, Math.floor(frame.width / 2), frame.height] },
-            {
-              brdf: frame.split[1],
-              scissor: [
-                Math.floor(frame.width / 2),
-                0,
-                frame.width - Math.floor(frame.width / 2),
-                frame.height,
-              ],
-            },
-          ]
-        : [{ brdf: null, scissor: null }];
+    const halves: {
+      brdf: Settings['brdf'] | 'classes' | null;
+      scissor: [number, number, number, number] | null;
+    }[] = frame.split
+      ? [
+          { brdf: frame.split[0], scissor: [0, 0, Math.floor(frame.width / 2), frame.height] },
+          {
+            brdf: frame.split[1],
+            scissor: [
+              Math.floor(frame.width / 2),
+              0,
+              frame.width - Math.floor(frame.width / 2),
+              frame.height,
+            ],
+          },
+        ]
+      : [{ brdf: null, scissor: null }];
     const gl = frame.context.gl;
     this.lit.clear();
     for (const half of halves) {
@@ -166,14 +168,14 @@ export class LitPass implements Pass<{ camera: ViewRef; shadows: unknown }> {
     frame: Frame,
     camera: CameraMatrices,
     batch: DrawBatch,
-    splitBrdf: Settings['brdf'] | null,
+    splitBrdf: Settings['brdf'] | 'classes' | null,
     tiled: boolean,
     blended: boolean,
   ): void {
     const { settings } = frame;
     const lights = frame.lights!;
     const m = batch.item.material;
-    const brdf = splitBrdf ?? brdfOfItem(batch.item, settings);
+    const brdf = splitBrdf === null || splitBrdf === 'classes' ? brdfOfItem(batch.item, settings) : splitBrdf;
     const shadowing = this.shadowing;
     const texturing = this.frameTexturing;
     const fragment = texturing?.fragment ?? litFragmentShader;
