@@ -9,6 +9,7 @@ import { withComparison } from './post/post-compare';
 import type { SkyPass } from './passes/sky-pass';
 import { cubeFaceCamera, cubeFaceViewNames } from './reflections/cube-faces';
 import type { EnvironmentPass } from './reflections/environment-pass';
+import type { LtcTablePass } from './passes/ltc-table-pass';
 import type { ShadowMapPass } from './shadows/shadow-map-pass';
 import type { ViewDefinition } from './views';
 
@@ -31,6 +32,12 @@ const passModules = {
   flat: async () => {
     const { FlatPass } = await import('./passes/flat-pass');
     return () => new FlatPass();
+  },
+  // The table of the rectangle lights (`areaLights=ltc`), fetched with its pass's chunk.
+  ltcTable: async () => {
+    const { LtcTablePass, loadLtcTable } = await import('./passes/ltc-table-pass');
+    const table = await loadLtcTable();
+    return (context: GLContext) => new LtcTablePass(context, table);
   },
   lit: async () => {
     const { LitPass } = await import('./passes/lit-pass');
@@ -218,8 +225,11 @@ export function framePasses(passes: PassLookup, settings: Settings, cameraName: 
   const list = framePassNames(settings, cameraName).map(passes);
   // The lit pass samples the maps the shadow pass drew (chapter 8): it is handed the pass, or none.
   const lit = list.find((pass) => pass.name === 'lit') as LitPass | undefined;
-  if (lit)
+  if (lit) {
     lit.shadows = (list.find((pass) => pass.name === 'shadowMap') as ShadowMapPass | undefined) ?? null;
+    // And the rectangle lights' table (`areaLights=ltc`), or none.
+    lit.ltc = (list.find((pass) => pass.name === 'ltcTable') as LtcTablePass | undefined) ?? null;
+  }
   const sky = (list.find((pass) => pass.name === 'sky') as SkyPass | undefined) ?? null;
   // The cars' environment (book 7.7.4) is drawn with the lit pass's programs and sampled by it.
   const environment = list.find((pass) => pass.name === 'environment') as EnvironmentPass | undefined;
@@ -248,6 +258,7 @@ export function framePassNames(settings: Settings, cameraName: string): PassName
   if (settings.lighting) {
     if (settings.shadows !== 'off') list.push('shadowMap');
     if (drawsReflections(settings)) list.push('environment');
+    if (settings.areaLights === 'ltc') list.push('ltcTable');
     list.push(settings.textures ? 'litTextured' : 'lit');
     if (drawsTreeBillboards(settings)) list.push('billboardTrees');
     if (settings.skybox === 'procedural') list.push('sky');

@@ -21,13 +21,20 @@ import type { ViewRef } from '../frame-graph';
 import type { TargetDescription } from '../frame-resources';
 import { brdfDefine } from '../lighting/brdf-models';
 import { litBaseColor } from '../lighting/colour-space';
-import { type FrameLights, floatsPerPointLight, maxSpotLights } from '../lighting/frame-lights';
+import {
+  type FrameLights,
+  floatsPerPointLight,
+  maxAreaLights,
+  maxSpotLights,
+} from '../lighting/frame-lights';
 import { binLights, type LightTiles, tileTextureWidth } from '../lighting/light-tiles';
 import type { EnvironmentBinding, EnvironmentPass } from '../reflections/environment-pass';
+import { brdfOfItem } from '../lighting/material-class';
 import litFragmentShader from '../shaders/lit.frag.glsl?raw';
 import litVertexShader from '../shaders/lit.vert.glsl?raw';
 import type { ShadowSource } from '../shadows/shadow-source';
 import type { SurfaceTextures } from '../texturing/surface-textures';
+import { type LtcTablePass, ltcTableUnit } from './ltc-table-pass';
 
 /** Chapter 7's texturing for the lit pass: the textures and the lit shaders with its hooks in. */
 export interface LitTexturing {
@@ -67,6 +74,8 @@ export class LitPass implements Pass<{ camera: ViewRef; shadows: unknown }> {
   private readonly polygonOffset: [number, number] = [1, 1];
   /** The sun's shadow maps to sample (chapter 8), handed over by the frame plan; null: no shadows. */
   shadows: ShadowSource | null = null;
+  /** The rectangle lights' table (`areaLights=ltc`), handed over by the frame plan; null: none. */
+  ltc: LtcTablePass | null = null;
   /** This frame's shadow maps as the pass reads them, while it draws (null: drawn without shadows). */
   private shadowing: { source: ShadowSource; reads: unknown } | null = null;
 
@@ -129,13 +138,14 @@ export class LitPass implements Pass<{ camera: ViewRef; shadows: unknown }> {
       );
       this.tileTexture.upload(this.tiles.data, this.tiles.length);
     } else this.tiles = null;
+    // The table's texture (rectangle lights) is uploaded on unit 0 by its pass; bound with the lights.
     this.lightTexture.upload(lights.points, Math.max(1, lights.pointCount) * floatsPerPointLight);
 
     const gl = frame.context.gl;
     this.lit.clear();
     // The lab's split screen (`labSplit`): the left half with one model, the right with another.
     const half = Math.floor(frame.width / 2);
-    const halves: { brdf: Settings['brdf'] | null; scissor: [number, number, number, number] | null }[] =
+    const halves: { brdf: Settings['brdf'] | 'classes' | null; scissor: [number, number, number, number] | null }[] =
       frame.split
         ? [
             { brdf: frame.split[0], scissor: [0, 0, half, frame.height] },
@@ -182,7 +192,7 @@ export class LitPass implements Pass<{ camera: ViewRef; shadows: unknown }> {
     frame: Frame,
     view: View,
     lights: FrameLights,
-    options: { brdf: Settings['brdf'] | null; tiled: boolean; frontFace: 'ccw' | 'cw' },
+    options: { brdf: Settings['brdf'] | 'classes' | null; tiled: boolean; frontFace: 'ccw' | 'cw' },
   ): void {
     const opaque = view.batches.filter((b) => b.count > 0 && !isBlended(b.item.material));
     const blended = view.batches
@@ -195,7 +205,8 @@ export class LitPass implements Pass<{ camera: ViewRef; shadows: unknown }> {
   }
 
   /**
-   * One batch with its material's reflection model (the material's own `brdf`, else the setting's;
+   * One batch with its material's reflection model (the material's own `brdf`, else its class's setting,
+   * else `brdf`, material-class.ts;
    * the split screen's half overrides both), the program's lights set the first time it is used.
    */
   private drawBatch(
@@ -207,12 +218,12 @@ export class LitPass implements Pass<{ camera: ViewRef; shadows: unknown }> {
       brdf: splitBrdf,
       tiled,
       frontFace,
-    }: { brdf: Settings['brdf'] | null; tiled: boolean; frontFace: 'ccw' | 'cw' },
+    }: { brdf: Settings['brdf'] | 'classes' | null; tiled: boolean; frontFace: 'ccw' | 'cw' },
     blended: boolean,
   ): void {
     const { settings } = frame;
     const m = batch.item.material;
-    const brdf = splitBrdf ?? m.brdf ?? settings.brdf;
+    const brdf = splitBrdf === null || splitBrdf === 'classes' ? brdfOfItem(batch.item, settings) : splitBrdf;
     const shadowing = this.shadowing;
     const texturing = this.frameTexturing;
     const fragment = texturing?.fragment ?? litFragmentShader;
@@ -234,12 +245,14 @@ export class LitPass implements Pass<{ camera: ViewRef; shadows: unknown }> {
         TILED: tiled,
         BOOK_ATTENUATION: lights.bookAttenuation,
         MAX_SPOTS: maxSpotLights,
+        AREA_LTC: this.ltc !== null && settings.areaLights === 'ltc',
+        MAX_AREA_LIGHTS: maxAreaLights,
       },
     });
     program.use();
     // Uniforms belong to a program: each variant used this frame gets the lights once.
     if (!this.lit.has(program)) {
-      this.setLights(program, camera, lights, tiled);
+      this.setLights(program, frame, camera, lights, tiled);
       shadowing?.source.bind(program, frame, shadowing.reads);
       texturing?.textures.beginFrame(
         program,
@@ -286,7 +299,13 @@ export class LitPass implements Pass<{ camera: ViewRef; shadows: unknown }> {
   }
 
   /** The frame's lights on a program (uniforms are per program: each variant gets them). */
-  private setLights(program: Program, camera: CameraMatrices, lights: FrameLights, tiled: boolean): void {
+  private setLights(
+    program: Program,
+    frame: Frame,
+    camera: CameraMatrices,
+    lights: FrameLights,
+    tiled: boolean,
+  ): void {
     // Uploading binds unit 0: each texture is bound to its unit here, after both uploads (both stay
     // bound for the rest of the pass: nothing else binds a texture).
     this.lightTexture.bind(0);
@@ -314,6 +333,15 @@ export class LitPass implements Pass<{ camera: ViewRef; shadows: unknown }> {
     program.setFloatArray('uSpotAxis', lights.spots.axis, 4);
     program.setFloatArray('uSpotColor', lights.spots.color, 4);
     program.setInt('uSpotCount', lights.spots.count);
+    if (this.ltc && frame.settings.areaLights === 'ltc') {
+      this.ltc.bind(ltcTableUnit);
+      program.setInt('uLtcTable', ltcTableUnit);
+      program.setInt('uLtcSize', this.ltc.table.size);
+      program.setFloatArray('uAreaCorners', lights.areas.corners, 3);
+      program.setFloatArray('uAreaSide', lights.areas.side, 4);
+      program.setFloatArray('uAreaRadiance', lights.areas.radiance, 3);
+      program.setInt('uAreaCount', lights.areas.count);
+    }
     program.setMat4('uViewMatrix', camera.view as Float32Array);
     program.setMat4('uProjectionMatrix', camera.projection as Float32Array);
   }

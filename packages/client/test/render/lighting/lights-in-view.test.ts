@@ -1,6 +1,10 @@
 import { mat4, vec3 } from 'gl-matrix';
 import { describe, expect, it } from 'vitest';
-import { type FrameLights, floatsPerPointLight } from '../../../src/render/lighting/frame-lights';
+import {
+  emptyAreaLights,
+  type FrameLights,
+  floatsPerPointLight,
+} from '../../../src/render/lighting/frame-lights';
 import { lightsInView } from '../../../src/render/lighting/lights-in-view';
 import { reflectionThroughPlane } from '../../../src/render/mirror/rear-mirror';
 
@@ -11,7 +15,36 @@ const turn = (m: mat4, d: readonly number[]) => {
   return [...vec3.transformMat4(vec3.create(), [d[0], d[1], d[2]], r)];
 };
 
-/** One lamp, one spotlight, the sun, in the view space of `view`, from world-space values. */
+/** A tunnel's rectangle light 4 m up, emitting downwards, its corners counter-clockwise seen from below. */
+const rectangle = [
+  [-1, 4, -2],
+  [1, 4, -2],
+  [1, 4, 2],
+  [-1, 4, 2],
+];
+
+function rectangleIn(view: mat4) {
+  const areas = emptyAreaLights();
+  rectangle.forEach((corner, k) => areas.corners.set(at(view, corner), 3 * k));
+  areas.side.set([...turn(view, [0, -1, 0]), 12]);
+  areas.radiance.set([5, 5, 5]);
+  areas.count = 1;
+  return areas;
+}
+
+/** The sign of the rectangle's winding against its emitting side: the polygon integral reads it. */
+function winding(areas: FrameLights['areas']): number {
+  const c = (k: number) =>
+    vec3.fromValues(areas.corners[3 * k], areas.corners[3 * k + 1], areas.corners[3 * k + 2]);
+  const n = vec3.cross(
+    vec3.create(),
+    vec3.sub(vec3.create(), c(1), c(0)),
+    vec3.sub(vec3.create(), c(2), c(0)),
+  );
+  return Math.sign(vec3.dot(n, [areas.side[0], areas.side[1], areas.side[2]]));
+}
+
+/** One lamp, one spotlight, the sun, a rectangle light, in the view space of `view`, from world-space values. */
 function lightsIn(view: mat4): FrameLights {
   const points = new Float32Array(floatsPerPointLight);
   points.set([...at(view, [3, 4, 5]), 16, 1, 0.9, 0.6, 1, ...turn(view, [0, -1, 0]), 0.03]);
@@ -36,6 +69,7 @@ function lightsIn(view: mat4): FrameLights {
       color: new Float32Array([1, 1, 1, 8]),
       count: 1,
     },
+    areas: rectangleIn(view),
     bookAttenuation: false,
   };
 }
@@ -63,6 +97,12 @@ describe('the lights moved into another view (the mirror, a cube face)', () => {
       expectClose(moved.spots.axis, built.spots.axis);
       expectClose(moved.directional[0].direction, built.directional[0].direction);
       expectClose(moved.up, built.up);
+      expectClose(moved.areas.side, built.areas.side);
+      // The same corners; under the mirror two are swapped so the winding keeps its side.
+      const corners = (a: FrameLights['areas']) =>
+        [0, 1, 2, 3].map((k) => [...a.corners.subarray(3 * k, 3 * k + 3)].map((x) => (Math.abs(x) < 5e-4 ? 0 : x).toFixed(3)).join());
+      expect(corners(moved.areas).sort()).toEqual(corners(built.areas).sort());
+      expect(winding(moved.areas)).toBe(winding(lightsIn(camera).areas));
     }
   });
 });
