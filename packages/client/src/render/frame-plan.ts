@@ -4,6 +4,7 @@ import type { Box6, CameraMatrices, DrawItem, Pass } from './frame';
 import type { FrameLights } from './lighting/frame-lights';
 import type { LitPass } from './passes/lit-pass';
 import type { ShadowMapPass } from './shadows/shadow-map-pass';
+import type { ShadowVolumePass } from './shadows/shadow-volume-pass';
 import type { ViewDefinition } from './views';
 
 const impostorPasses = () => import('./passes/impostor-passes');
@@ -79,6 +80,10 @@ const passModules = {
   shadowMap: async () => {
     const { ShadowMapPass } = await import('./shadows/shadow-map-pass');
     return () => new ShadowMapPass();
+  },
+  shadowVolumes: async () => {
+    const { ShadowVolumePass } = await import('./shadows/shadow-volume-pass');
+    return () => new ShadowVolumePass();
   },
   // Chapter 9's passes share one chunk (one import: the start bundle carries one loader, not three).
   lensFlare: async () => {
@@ -182,8 +187,11 @@ export function framePasses(passes: PassLookup, settings: Settings, cameraName: 
   const list = framePassNames(settings, cameraName).map(passes);
   // The lit pass samples the maps the shadow pass drew (chapter 8): it is handed the pass, or none.
   const lit = list.find((pass) => pass.name === 'lit') as LitPass | undefined;
-  if (lit)
+  if (lit) {
     lit.shadows = (list.find((pass) => pass.name === 'shadowMap') as ShadowMapPass | undefined) ?? null;
+    lit.volumes =
+      (list.find((pass) => pass.name === 'shadowVolumes') as ShadowVolumePass | undefined) ?? null;
+  }
   return list;
 }
 
@@ -196,7 +204,8 @@ export function framePassNames(settings: Settings, cameraName: string): PassName
   // than the lens sees past), the speedometer over everything.
   const speedometer = settings.speedometer !== 'off';
   if (settings.lighting) {
-    if (settings.shadows !== 'off') list.push('shadowMap');
+    if (drawsShadowMaps(settings)) list.push('shadowMap');
+    if (drawsShadowVolumes(settings)) list.push('shadowVolumes');
     list.push(settings.textures ? 'litTextured' : 'lit');
     if (drawsTreeBillboards(settings)) list.push('billboardTrees');
     if (settings.skybox === 'procedural') list.push('sky');
@@ -214,6 +223,16 @@ export function framePassNames(settings: Settings, cameraName: string): PassName
   if (cockpit) list.push('cockpit');
   if (speedometer) list.push('speedometer');
   return list;
+}
+
+/** True when the sun's shadow maps are drawn (chapter 8): a map mode, or either mode with `shadowCompare`. */
+export function drawsShadowMaps(settings: Settings): boolean {
+  return settings.shadows !== 'off' && (settings.shadows !== 'volumes' || settings.shadowCompare);
+}
+
+/** True when the sun's shadow volumes are drawn (8.5): `shadows=volumes`, or any mode with `shadowCompare`. */
+export function drawsShadowVolumes(settings: Settings): boolean {
+  return settings.shadows === 'volumes' || (settings.shadows !== 'off' && settings.shadowCompare);
 }
 
 /**
@@ -290,7 +309,8 @@ export function frameViews(settings: Settings, cameraName: string, camera: Camer
   return views;
 }
 
-/** The light views of the frame's shadow pass (the sun's cascades, chapter 8), or none without it. */
+/** The light views of the frame's shadow passes (the sun's cascades, chapter 8; the shadow volumes' casters,
+ * 8.5), or none without them. */
 export function shadowViews(
   passes: readonly Pass[],
   settings: Settings,
@@ -299,6 +319,11 @@ export function shadowViews(
   sceneBox: Box6,
 ): ViewDefinition[] {
   const shadowMap = passes.find((pass) => pass.name === 'shadowMap') as ShadowMapPass | undefined;
+  const volumes = passes.find((pass) => pass.name === 'shadowVolumes') as ShadowVolumePass | undefined;
   const sun = lights?.list.directional[0];
-  return shadowMap ? shadowMap.views(settings, camera, sun ? sun.direction : null, sceneBox) : [];
+  const towardsSun = sun ? sun.direction : null;
+  return [
+    ...(shadowMap ? shadowMap.views(settings, camera, towardsSun, sceneBox) : []),
+    ...(volumes ? volumes.views(settings, camera, towardsSun, sceneBox) : []),
+  ];
 }

@@ -70,6 +70,8 @@ export class GpuMesh {
   readonly triangleIndexCount: number;
   readonly edgeIndexCount: number;
   readonly indexType: number;
+  /** The positions and triangles it was made from (chapter 8's shadow volumes are built from them). */
+  readonly triangles: Pick<MeshGeometry, 'positions' | 'indices'>;
   private readonly context: GLContext;
   private readonly vertexBuffers: VertexAttribute[] = [];
   private readonly triangleIndices: Buffer;
@@ -89,6 +91,7 @@ export class GpuMesh {
       throw new Error(`render: mesh "${name}": edges length ${geometry.edges.length} is not a multiple of 2`);
     this.context = context;
     this.name = name;
+    this.triangles = { positions: geometry.positions, indices: geometry.indices };
     const layout: VertexAttributeName[] = [];
     for (const { name: attribute, size, location } of vertexAttributes) {
       const values = geometry[attribute];

@@ -304,9 +304,9 @@ export const settingsSpec = {
     default: false,
   }),
   // Chapter 8, shadows (issue 14). Off by default, so the full client is unchanged until it is wired in.
-  shadows: choice(['off', 'map', 'pcf', 'pcss'] as const, {
+  shadows: choice(['off', 'map', 'pcf', 'pcss', 'volumes'] as const, {
     label: 'Shadows',
-    help: "The sun's shadow map (8.2 Shadow Mapping, client 8.0): one test per pixel, PCF (8.4.2.1, client 8.1) or PCSS, whose penumbra grows with the blocker's distance (not in the book).",
+    help: "The sun's shadow map (8.2 Shadow Mapping, client 8.0): one test per pixel, PCF (8.4.2.1, client 8.1) or PCSS, whose penumbra grows with the blocker's distance (not in the book); or the cars' and buildings' shadow volumes counted in the stencil buffer (8.5 Shadow Volumes).",
     introducedIn: '8',
     default: 'off',
   }),
@@ -378,6 +378,18 @@ export const settingsSpec = {
     min: 1,
     max: 4,
     step: 1,
+  }),
+  shadowVolumeMethod: choice(['zpass', 'zfail'] as const, {
+    label: 'Shadow volume count',
+    help: 'Count the volumes in front of each pixel (z-pass: wrong when the eye is inside a volume) or behind it, with the volumes capped (z-fail) (8.5 Shadow Volumes).',
+    introducedIn: '8',
+    default: 'zfail',
+  }),
+  shadowCompare: toggle({
+    label: 'Compare shadow techniques',
+    help: 'Split screen: the left half shaded with the shadow maps (the mode set, PCF with volumes), the right with the shadow volumes, the same frame (8.5 Shadow Volumes).',
+    introducedIn: '8',
+    default: false,
   }),
   shadowDebug: choice(['none', 'cascades', 'depthError'] as const, {
     label: 'Shadow debug',

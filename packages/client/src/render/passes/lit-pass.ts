@@ -14,7 +14,7 @@ import { type FrameLights, floatsPerPointLight, maxSpotLights } from '../lightin
 import { binLights, type LightTiles, tileTextureWidth } from '../lighting/light-tiles';
 import litFragmentShader from '../shaders/lit.frag.glsl?raw';
 import litVertexShader from '../shaders/lit.vert.glsl?raw';
-import type { ShadowSource } from '../shadows/shadow-source';
+import type { ShadowSource, StencilShadowSource } from '../shadows/shadow-source';
 import type { SurfaceTextures } from '../texturing/surface-textures';
 
 /** Chapter 7's texturing for the lit pass: the textures and the lit shaders with its hooks in. */
@@ -55,6 +55,9 @@ export class LitPass implements Pass<{ camera: ViewRef; shadows: unknown }> {
   private readonly polygonOffset: [number, number] = [1, 1];
   /** The sun's shadow maps to sample (chapter 8), handed over by the frame plan; null: no shadows. */
   shadows: ShadowSource | null = null;
+  /** The sun's shadow volumes (chapter 8, 8.5), handed over by the frame plan; null: none. With `shadows`
+   * too (the `shadowCompare` split screen), the maps shade the left half and the volumes the right. */
+  volumes: StencilShadowSource | null = null;
   /** This frame's shadow maps as the pass reads them, while it draws (null: drawn without shadows). */
   private shadowing: { source: ShadowSource; reads: unknown } | null = null;
 
@@ -114,22 +117,32 @@ export class LitPass implements Pass<{ camera: ViewRef; shadows: unknown }> {
       .map((b) => ({ batch: b, depth: viewDepth(view.camera.view, b.matrices) }))
       .sort((a, b) => a.depth - b.depth)
       .map((b) => b.batch);
-    // The lab's split screen (`labSplit`): the left half with one model, the right with another.
-    const halves: { brdf: Settings['brdf'] | null; scissor: [number, number, number, number] | null }[] =
-      frame.split
+    // The lab's split screen (`labSplit`): the left half with one model, the right with another; the
+    // race's `shadowCompare`: the left half with the shadow maps, the right with the shadow volumes.
+    const left: [number, number, number, number] = [0, 0, Math.floor(frame.width / 2), frame.height];
+    const right: [number, number, number, number] = [
+      Math.floor(frame.width / 2),
+      0,
+      frame.width - Math.floor(frame.width / 2),
+      frame.height,
+    ];
+    const mapped = this.shadowing;
+    const volumes = this.volumes?.active && settings.shading !== 'gouraud' ? this.volumes : null;
+    const halves: {
+      brdf: Settings['brdf'] | null;
+      scissor: [number, number, number, number] | null;
+      volumes: StencilShadowSource | null;
+    }[] = frame.split
+      ? [
+          { brdf: frame.split[0], scissor: left, volumes: null },
+          { brdf: frame.split[1], scissor: right, volumes: null },
+        ]
+      : volumes && mapped
         ? [
-            { brdf: frame.split[0], scissor: [0, 0, Math.floor(frame.width / 2), frame.height] },
-            {
-              brdf: frame.split[1],
-              scissor: [
-                Math.floor(frame.width / 2),
-                0,
-                frame.width - Math.floor(frame.width / 2),
-                frame.height,
-              ],
-            },
+            { brdf: null, scissor: left, volumes: null },
+            { brdf: null, scissor: right, volumes },
           ]
-        : [{ brdf: null, scissor: null }];
+        : [{ brdf: null, scissor: null, volumes }];
     const gl = frame.context.gl;
     this.lit.clear();
     for (const half of halves) {
@@ -137,10 +150,19 @@ export class LitPass implements Pass<{ camera: ViewRef; shadows: unknown }> {
         gl.enable(gl.SCISSOR_TEST);
         gl.scissor(...half.scissor);
       }
-      for (const batch of opaque) this.drawBatch(frame, view.camera, batch, half.brdf, tiled, false);
-      for (const batch of blended) this.drawBatch(frame, view.camera, batch, half.brdf, tiled, true);
+      // With volumes: the scene without the sun, the volumes counted, the sun added where none covers it
+      // (8.5); see-through surfaces after, lit by the sun unshadowed (they are not in the stencil's count).
+      this.shadowing = half.volumes ? { source: half.volumes, reads: null } : mapped;
+      for (const batch of opaque) this.drawBatch(frame, view.camera, batch, half.brdf, tiled, 'opaque');
+      if (half.volumes) {
+        half.volumes.drawVolumes(frame, view.camera);
+        this.shadowing = null;
+        for (const batch of opaque) this.drawBatch(frame, view.camera, batch, half.brdf, tiled, 'sun');
+      }
+      for (const batch of blended) this.drawBatch(frame, view.camera, batch, half.brdf, tiled, 'blended');
       if (half.scissor) gl.disable(gl.SCISSOR_TEST);
     }
+    this.shadowing = mapped;
     this.shadowing?.source.release(frame, this.shadowing.reads);
     this.shadowing = null;
     this.frameTexturing?.textures.endFrame();
@@ -157,8 +179,11 @@ export class LitPass implements Pass<{ camera: ViewRef; shadows: unknown }> {
     batch: DrawBatch,
     splitBrdf: Settings['brdf'] | null,
     tiled: boolean,
-    blended: boolean,
+    /** `sun`: the sun's share alone, added where the stencil holds 0 (after shadow volumes, 8.5). */
+    step: 'opaque' | 'blended' | 'sun',
   ): void {
+    const blended = step === 'blended';
+    const sun = step === 'sun';
     const { settings } = frame;
     const lights = frame.lights!;
     const m = batch.item.material;
@@ -182,6 +207,7 @@ export class LitPass implements Pass<{ camera: ViewRef; shadows: unknown }> {
         TILED: tiled,
         BOOK_ATTENUATION: lights.bookAttenuation,
         MAX_SPOTS: maxSpotLights,
+        SUN_ONLY: sun,
       },
     });
     program.use();
@@ -195,12 +221,13 @@ export class LitPass implements Pass<{ camera: ViewRef; shadows: unknown }> {
     const bias = batch.item.depthBias ?? 1;
     frame.context.state.applyPipeline({
       depthTest: settings.depthTest,
-      depthWrite: !blended,
-      depthFunc: 'less',
+      depthWrite: step === 'opaque',
+      // The sun's pass draws the same surfaces again, with the same offset: equal depths pass.
+      depthFunc: sun ? 'lequal' : 'less',
       cullFace: settings.backFaceCulling && !blended ? 'back' : 'none',
       polygonOffset: [this.polygonOffset[0] * bias, this.polygonOffset[1] * bias],
-      blend: blended ? blendModes.over : null,
-      stencil: null,
+      blend: blended ? blendModes.over : sun ? blendModes.additive : null,
+      stencil: sun ? { mode: 'equal', ref: 0 } : null,
     });
     // The lamps' heads glow brighter at night, when they are on (the cars' lamps keep the emission their
     // model gives them: a tail light's red would wash out to pink).

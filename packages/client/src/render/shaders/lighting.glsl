@@ -77,6 +77,10 @@ vec3 spotLight(int i, vec3 P, vec3 N, vec3 V, Surface s) {
 // at night), the sun (and moon), every point light that may reach it, every spotlight. `pixel` is
 // gl_FragCoord.xy (the tile it falls in).
 vec3 reflectedRadiance(vec3 P, vec3 N, vec3 V, Surface s, vec2 pixel) {
+#ifdef SUN_ONLY
+  // Shadow volumes (8.5): the sun's share alone, added where the stencil says no volume covers the point.
+  return uDirectionalIrradiance[0] * reflectedTimesCosine(N, V, uDirectionalDirection[0], s);
+#endif
   vec3 ambient = mix(uAmbientGround, uAmbient, 0.5 + 0.5 * dot(N, uUp));
   vec3 sum = ambient * (diffuseColor(s) + 0.5 * specularColor(s)) / PI;
   for (int i = 0; i < uDirectionalCount; i++) {

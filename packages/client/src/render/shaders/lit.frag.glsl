@@ -48,5 +48,9 @@ void main() {
 #endif
   vec3 emission = uEmission;
   finishHook(radiance, emission);
+#ifdef SUN_ONLY
+  // Shadow volumes' sun pass (8.5) adds the sun alone: the emission is in the scene already.
+  emission = vec3(0.0);
+#endif
   oColor = vec4(radiance + emission, uOpacity);
 }

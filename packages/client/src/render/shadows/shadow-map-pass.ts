@@ -160,7 +160,8 @@ export class ShadowMapPass implements Pass<ShadowMapResources>, ShadowSource {
   }
 
   defines({ settings }: FrameSetup): Record<string, boolean | number> {
-    const filter = { off: 0, map: 0, pcf: 1, pcss: 2 }[settings.shadows];
+    // With volumes (the `shadowCompare` split screen's map half): PCF.
+    const filter = { off: 0, map: 0, pcf: 1, pcss: 2, volumes: 1 }[settings.shadows];
     const debug = { none: 0, cascades: 1, depthError: 2 }[settings.shadowDebug];
     return {
       SHADOWS: true,

@@ -1,5 +1,5 @@
 import type { Program } from '../../gl/program';
-import type { Frame, FrameSetup, PassBuilder } from '../frame';
+import type { CameraMatrices, Frame, FrameSetup, PassBuilder } from '../frame';
 
 /**
  * What the lit pass needs of the shadow pass (8.2 Shadow Mapping, the lighting pass): a type only, so
@@ -19,4 +19,13 @@ export interface ShadowSource {
   bind(program: Program, frame: Frame, reads: unknown): void;
   /** Puts the maps' sampling state back after the lit pass (the inspector samples them plainly). */
   release(frame: Frame, reads: unknown): void;
+}
+
+/**
+ * Shadows counted in the stencil buffer (8.5 Shadow Volumes): the lit pass draws the scene with the sun
+ * hidden (`receiverShader`), has the volumes counted in its stencil (`drawVolumes`), then adds the sun's
+ * share where the count is 0. A type only, like `ShadowSource` (`shadow-volume-pass.ts` is its own chunk).
+ */
+export interface StencilShadowSource extends ShadowSource {
+  drawVolumes(frame: Frame, camera: CameraMatrices): void;
 }

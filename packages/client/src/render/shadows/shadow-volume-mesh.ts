@@ -112,7 +112,7 @@ export function triangleNormal(
 }
 
 /** True when the face looks at the light (the test the vertex shader makes per vertex). */
-function facesLight(n: readonly number[], towardsLight: readonly number[]): boolean {
+function facesLight(n: ArrayLike<number>, towardsLight: ArrayLike<number>): boolean {
   return n[0] * towardsLight[0] + n[1] * towardsLight[1] + n[2] * towardsLight[2] > 0;
 }
 
