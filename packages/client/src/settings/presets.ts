@@ -148,6 +148,7 @@ const chapter8: Omit<Preset, 'title' | 'bookClients' | 'values'> = {
     '8.3 Upgrade Your Client: Add Shadows and 8.3.1 Encoding the Depth Value in an RGBA Texture (client 8.0)',
     '8.4.1 Limited Numerical Precision: Surface Acne (bias, slope bias, 8.4.1.1 front-face culling)',
     '8.4.2 Limited Shadow Map Resolution: Aliasing and 8.4.2.1 Percentage Closer Filtering (client 8.1)',
+    '8.5 Shadow Volumes: 8.5.1 Constructing the Shadow Volumes, 8.5.2 The Algorithm (z-pass and z-fail)',
   ],
   sources: [
     `${client}/render/shadows/sun-cascades.ts`,
@@ -156,6 +157,9 @@ const chapter8: Omit<Preset, 'title' | 'bookClients' | 'values'> = {
     `${client}/render/shadows/shadow-source.ts`,
     `${client}/render/shaders/shadow-map.frag.glsl`,
     `${client}/render/shaders/shadow-receive.glsl`,
+    `${client}/render/shadows/shadow-volume-mesh.ts`,
+    `${client}/render/shadows/shadow-volume-pass.ts`,
+    `${client}/render/shaders/shadow-volume.vert.glsl`,
   ],
 };
 
@@ -235,7 +239,8 @@ export const presets: Readonly<Record<Chapter, Preset>> = {
     title: 'Shadows: the sun casts soft shadows from cascaded shadow maps',
     bookClients:
       '8.0 shadow mapping with depth in RGBA8 (shadows=map&shadowPacking=rgba8-book&cascades=1); 8.1 PCF ' +
-      '(shadows=pcf&pcfTaps=2); beyond the book: PCSS, Poisson-disc PCF, cascades, depth textures',
+      '(shadows=pcf&pcfTaps=2); 8.5 shadow volumes (shadows=volumes, shadowVolumeMethod=zpass|zfail, ' +
+      'shadowCompare=1 beside the maps); beyond the book: PCSS, Poisson-disc PCF, cascades, depth textures',
     ...chapter8,
     values: { wireframe: false, logPanel: true, shadows: 'pcss' },
   },

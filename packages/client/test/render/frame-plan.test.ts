@@ -16,6 +16,20 @@ const names = (list: Pass[]) => list.map((pass) => pass.name);
 const camera = { view: mat4.create(), projection: mat4.create(), viewProjection: mat4.create() };
 
 describe('the frame as passes chosen by the settings', () => {
+  it("chapter 8's shadows: maps, volumes (8.5), or both for the split screen, before the lit scene", () => {
+    const chapter8 = presetSettings('8');
+    const plan = (values: Partial<typeof chapter8>) =>
+      names(framePasses(passes, { ...chapter8, ...values }, 'chase')).filter((n) =>
+        ['shadowMap', 'shadowVolumes', 'lit', 'litTextured'].includes(n),
+      );
+    const lit = chapter8.textures ? 'litTextured' : 'lit';
+    expect(plan({ shadows: 'pcss' })).toEqual(['shadowMap', lit]);
+    expect(plan({ shadows: 'volumes' })).toEqual(['shadowVolumes', lit]);
+    expect(plan({ shadows: 'volumes', shadowCompare: true })).toEqual(['shadowMap', 'shadowVolumes', lit]);
+    expect(plan({ shadows: 'pcf', shadowCompare: true })).toEqual(['shadowMap', 'shadowVolumes', lit]);
+    expect(plan({ shadows: 'off', shadowCompare: true })).toEqual([lit]);
+  });
+
   it('chapter 2 draws the triangle alone, and asks the registry for no other pass', () => {
     made.length = 0;
     expect(names(framePasses(passes, presetSettings('2'), 'top'))).toEqual(['triangle']);
