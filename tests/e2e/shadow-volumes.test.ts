@@ -39,8 +39,6 @@ function groundDistance(state: ClientState, { x, y }: Pixel): number {
   return Math.hypot(...[0, 1, 2].map((k) => (b[k] - a[k]) * t));
 }
 
-const luminance = ([r, g, b]: readonly number[]) => 0.2126 * r + 0.7152 * g + 0.0722 * b;
-
 /** Luminance of the scene target (linear, before tone mapping) at each pixel. */
 function luminances(page: Page, pixels: readonly Pixel[]): Promise<number[]> {
   return page.evaluate(
