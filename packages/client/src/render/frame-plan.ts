@@ -11,6 +11,7 @@ import { cubeFaceCamera, cubeFaceViewNames } from './reflections/cube-faces';
 import type { EnvironmentPass } from './reflections/environment-pass';
 import type { LtcTablePass } from './passes/ltc-table-pass';
 import type { ShadowMapPass } from './shadows/shadow-map-pass';
+import type { ShadowVolumePass } from './shadows/shadow-volume-pass';
 import type { ViewDefinition } from './views';
 
 const impostorPasses = () => import('./passes/impostor-passes');
@@ -123,6 +124,10 @@ const passModules = {
     const { ShadowMapPass } = await import('./shadows/shadow-map-pass');
     return () => new ShadowMapPass();
   },
+  shadowVolumes: async () => {
+    const { ShadowVolumePass } = await import('./shadows/shadow-volume-pass');
+    return () => new ShadowVolumePass();
+  },
   // Chapter 9's passes share one chunk (one import: the start bundle carries one loader, not three).
   lensFlare: async () => {
     const { LensFlarePass } = await impostorPasses();
@@ -229,6 +234,8 @@ export function framePasses(passes: PassLookup, settings: Settings, cameraName: 
     lit.shadows = (list.find((pass) => pass.name === 'shadowMap') as ShadowMapPass | undefined) ?? null;
     // And the rectangle lights' table (`areaLights=ltc`), or none.
     lit.ltc = (list.find((pass) => pass.name === 'ltcTable') as LtcTablePass | undefined) ?? null;
+    lit.volumes =
+      (list.find((pass) => pass.name === 'shadowVolumes') as ShadowVolumePass | undefined) ?? null;
   }
   const sky = (list.find((pass) => pass.name === 'sky') as SkyPass | undefined) ?? null;
   // The cars' environment (book 7.7.4) is drawn with the lit pass's programs and sampled by it.
@@ -256,7 +263,8 @@ export function framePassNames(settings: Settings, cameraName: string): PassName
   // than the lens sees past), the speedometer over everything.
   const speedometer = settings.speedometer !== 'off';
   if (settings.lighting) {
-    if (settings.shadows !== 'off') list.push('shadowMap');
+    if (drawsShadowMaps(settings)) list.push('shadowMap');
+    if (drawsShadowVolumes(settings)) list.push('shadowVolumes');
     if (drawsReflections(settings)) list.push('environment');
     if (settings.areaLights === 'ltc') list.push('ltcTable');
     list.push(settings.textures ? 'litTextured' : 'lit');
@@ -279,6 +287,16 @@ export function framePassNames(settings: Settings, cameraName: string): PassName
   if (cockpit) list.push('cockpit');
   if (speedometer) list.push('speedometer');
   return list;
+}
+
+/** True when the sun's shadow maps are drawn (chapter 8): a map mode, or either mode with `shadowCompare`. */
+export function drawsShadowMaps(settings: Settings): boolean {
+  return settings.shadows !== 'off' && (settings.shadows !== 'volumes' || settings.shadowCompare);
+}
+
+/** True when the sun's shadow volumes are drawn (8.5): `shadows=volumes`, or any mode with `shadowCompare`. */
+export function drawsShadowVolumes(settings: Settings): boolean {
+  return settings.shadows === 'volumes' || (settings.shadows !== 'off' && settings.shadowCompare);
 }
 
 /**
@@ -406,7 +424,8 @@ export function frameViews(
   return views;
 }
 
-/** The light views of the frame's shadow pass (the sun's cascades, chapter 8), or none without it. */
+/** The light views of the frame's shadow passes (the sun's cascades, chapter 8; the shadow volumes' casters,
+ * 8.5), or none without them. */
 export function shadowViews(
   passes: readonly Pass[],
   settings: Settings,
@@ -415,6 +434,11 @@ export function shadowViews(
   sceneBox: Box6,
 ): ViewDefinition[] {
   const shadowMap = passes.find((pass) => pass.name === 'shadowMap') as ShadowMapPass | undefined;
+  const volumes = passes.find((pass) => pass.name === 'shadowVolumes') as ShadowVolumePass | undefined;
   const sun = lights?.list.directional[0];
-  return shadowMap ? shadowMap.views(settings, camera, sun ? sun.direction : null, sceneBox) : [];
+  const towardsSun = sun ? sun.direction : null;
+  return [
+    ...(shadowMap ? shadowMap.views(settings, camera, towardsSun, sceneBox) : []),
+    ...(volumes ? volumes.views(settings, camera, towardsSun, sceneBox) : []),
+  ];
 }

@@ -32,7 +32,7 @@ import type { EnvironmentBinding, EnvironmentPass } from '../reflections/environ
 import { brdfOfItem } from '../lighting/material-class';
 import litFragmentShader from '../shaders/lit.frag.glsl?raw';
 import litVertexShader from '../shaders/lit.vert.glsl?raw';
-import type { ShadowSource } from '../shadows/shadow-source';
+import type { ShadowSource, StencilShadowSource } from '../shadows/shadow-source';
 import type { SurfaceTextures } from '../texturing/surface-textures';
 import { type LtcTablePass, ltcTableUnit } from './ltc-table-pass';
 
@@ -76,6 +76,9 @@ export class LitPass implements Pass<{ camera: ViewRef; shadows: unknown }> {
   shadows: ShadowSource | null = null;
   /** The rectangle lights' table (`areaLights=ltc`), handed over by the frame plan; null: none. */
   ltc: LtcTablePass | null = null;
+  /** The sun's shadow volumes (chapter 8, 8.5), handed over by the frame plan; null: none. With `shadows`
+   * too (the `shadowCompare` split screen), the maps shade the left half and the volumes the right. */
+  volumes: StencilShadowSource | null = null;
   /** This frame's shadow maps as the pass reads them, while it draws (null: drawn without shadows). */
   private shadowing: { source: ShadowSource; reads: unknown } | null = null;
 
@@ -143,23 +146,37 @@ export class LitPass implements Pass<{ camera: ViewRef; shadows: unknown }> {
 
     const gl = frame.context.gl;
     this.lit.clear();
-    // The lab's split screen (`labSplit`): the left half with one model, the right with another.
+    // The lab's split screen (`labSplit`): the left half with one model, the right with another; the
+    // race's `shadowCompare`: the left half with the shadow maps, the right with the shadow volumes.
     const half = Math.floor(frame.width / 2);
-    const halves: { brdf: Settings['brdf'] | 'classes' | null; scissor: [number, number, number, number] | null }[] =
-      frame.split
+    const left: [number, number, number, number] = [0, 0, half, frame.height];
+    const right: [number, number, number, number] = [half, 0, frame.width - half, frame.height];
+    const mapped = this.shadowing;
+    const volumes = this.volumes?.active && settings.shading !== 'gouraud' ? this.volumes : null;
+    const halves: {
+      brdf: Settings['brdf'] | 'classes' | null;
+      scissor: [number, number, number, number] | null;
+      volumes: StencilShadowSource | null;
+    }[] = frame.split
+      ? [
+          { brdf: frame.split[0], scissor: left, volumes: null },
+          { brdf: frame.split[1], scissor: right, volumes: null },
+        ]
+      : volumes && mapped
         ? [
-            { brdf: frame.split[0], scissor: [0, 0, half, frame.height] },
-            { brdf: frame.split[1], scissor: [half, 0, frame.width - half, frame.height] },
+            { brdf: null, scissor: left, volumes: null },
+            { brdf: null, scissor: right, volumes },
           ]
-        : [{ brdf: null, scissor: null }];
-    for (const { brdf, scissor } of halves) {
+        : [{ brdf: null, scissor: null, volumes }];
+    for (const { brdf, scissor, volumes: counted } of halves) {
       if (scissor) {
         gl.enable(gl.SCISSOR_TEST);
         gl.scissor(...scissor);
       }
-      this.drawBatches(frame, view, lights, { brdf, tiled, frontFace: 'ccw' });
+      this.drawBatches(frame, view, lights, { brdf, tiled, frontFace: 'ccw' }, counted, mapped);
       if (scissor) gl.disable(gl.SCISSOR_TEST);
     }
+    this.shadowing = mapped;
     this.shadowing?.source.release(frame, this.shadowing.reads);
     this.shadowing = null;
     this.frameTexturing?.textures.endFrame();
@@ -193,6 +210,9 @@ export class LitPass implements Pass<{ camera: ViewRef; shadows: unknown }> {
     view: View,
     lights: FrameLights,
     options: { brdf: Settings['brdf'] | 'classes' | null; tiled: boolean; frontFace: 'ccw' | 'cw' },
+    /** The sun's shadow volumes to count for these batches (8.5), and the shadow maps otherwise. */
+    volumes: StencilShadowSource | null = null,
+    mapped: { source: ShadowSource; reads: unknown } | null = this.shadowing,
   ): void {
     const opaque = view.batches.filter((b) => b.count > 0 && !isBlended(b.item.material));
     const blended = view.batches
@@ -200,8 +220,16 @@ export class LitPass implements Pass<{ camera: ViewRef; shadows: unknown }> {
       .map((b) => ({ batch: b, depth: viewDepth(view.camera.view, b.matrices) }))
       .sort((a, b) => a.depth - b.depth)
       .map((b) => b.batch);
-    for (const batch of opaque) this.drawBatch(frame, view.camera, lights, batch, options, false);
-    for (const batch of blended) this.drawBatch(frame, view.camera, lights, batch, options, true);
+    // With volumes: the scene without the sun, the volumes counted, the sun added where none covers it
+    // (8.5); see-through surfaces after, lit by the sun unshadowed (they are not in the stencil's count).
+    this.shadowing = volumes ? { source: volumes, reads: null } : mapped;
+    for (const batch of opaque) this.drawBatch(frame, view.camera, lights, batch, options, 'opaque');
+    if (volumes) {
+      volumes.drawVolumes(frame, view.camera);
+      this.shadowing = null;
+      for (const batch of opaque) this.drawBatch(frame, view.camera, lights, batch, options, 'sun');
+    }
+    for (const batch of blended) this.drawBatch(frame, view.camera, lights, batch, options, 'blended');
   }
 
   /**
@@ -219,8 +247,11 @@ export class LitPass implements Pass<{ camera: ViewRef; shadows: unknown }> {
       tiled,
       frontFace,
     }: { brdf: Settings['brdf'] | 'classes' | null; tiled: boolean; frontFace: 'ccw' | 'cw' },
-    blended: boolean,
+    /** `sun`: the sun's share alone, added where the stencil holds 0 (after shadow volumes, 8.5). */
+    step: 'opaque' | 'blended' | 'sun',
   ): void {
+    const blended = step === 'blended';
+    const sun = step === 'sun';
     const { settings } = frame;
     const m = batch.item.material;
     const brdf = splitBrdf === null || splitBrdf === 'classes' ? brdfOfItem(batch.item, settings) : splitBrdf;
@@ -247,6 +278,7 @@ export class LitPass implements Pass<{ camera: ViewRef; shadows: unknown }> {
         MAX_SPOTS: maxSpotLights,
         AREA_LTC: this.ltc !== null && settings.areaLights === 'ltc',
         MAX_AREA_LIGHTS: maxAreaLights,
+        SUN_ONLY: sun,
       },
     });
     program.use();
@@ -273,13 +305,14 @@ export class LitPass implements Pass<{ camera: ViewRef; shadows: unknown }> {
     const bias = batch.item.depthBias ?? 1;
     frame.context.state.applyPipeline({
       depthTest: settings.depthTest,
-      depthWrite: !blended,
-      depthFunc: 'less',
+      depthWrite: step === 'opaque',
+      // The sun's pass draws the same surfaces again, with the same offset: equal depths pass.
+      depthFunc: sun ? 'lequal' : 'less',
       cullFace: settings.backFaceCulling && !blended ? 'back' : 'none',
       frontFace,
       polygonOffset: [this.polygonOffset[0] * bias, this.polygonOffset[1] * bias],
-      blend: blended ? blendModes.over : null,
-      stencil: null,
+      blend: blended ? blendModes.over : sun ? blendModes.additive : null,
+      stencil: sun ? { mode: 'equal', ref: 0 } : null,
     });
     // The lamps' heads glow brighter at night, when they are on (the cars' lamps keep the emission their
     // model gives them: a tail light's red would wash out to pink).
