@@ -112,6 +112,10 @@ export function declare<R>(
       problems.push(`render: pass "${d.passNames[current]}" uses "${name}", which no earlier pass creates`);
       return null;
     }
+    // With MRT the first colour is `.color0`; `.color` still names it, so a pass reading the picture
+    // (`scene.color`) need not know whether the lit pass added normal or velocity buffers (chapter 10).
+    if (name === `${target}.color` && (entry.description.colors?.length ?? 0) > 1)
+      return { target, attachments: [`${target}.color0`] };
     if (!attachmentNames(target, entry.description).includes(name)) {
       problems.push(
         `render: pass "${d.passNames[current]}" uses "${name}": target "${target}" has ${attachmentNames(target, entry.description).join(', ')}`,
@@ -137,7 +141,11 @@ export function declare<R>(
       d.targets.set(name, { description, createdBy: current });
       for (const attachment of attachmentNames(name, description)) {
         const kind = attachment.slice(name.length + 1);
-        const value = kind.startsWith('color') ? clear.color : kind === 'depth' ? clear.depth : clear.stencil;
+        const value = kind.startsWith('color')
+          ? (clear.colors?.[Number(kind.slice(5)) || 0] ?? clear.color)
+          : kind === 'depth'
+            ? clear.depth
+            : clear.stencil;
         d.accesses.push({ pass: current, attachment, kind: 'write', clear: value });
       }
       noteWrite(name);

@@ -3,6 +3,7 @@ import type { Settings } from '../settings/settings';
 import type { Box6, CameraMatrices, DrawItem, Pass } from './frame';
 import type { FrameLights } from './lighting/frame-lights';
 import type { LitPass } from './passes/lit-pass';
+import type { MotionBlurPass } from './passes/motion-blur-pass';
 import type { ShadowMapPass } from './shadows/shadow-map-pass';
 import type { ViewDefinition } from './views';
 
@@ -75,6 +76,19 @@ const passModules = {
   unsharp: async () => {
     const { UnsharpPass } = await import('./passes/unsharp-pass');
     return () => new UnsharpPass();
+  },
+  // Chapter 10's toon edges (client 10.1) and motion blur (client 10.2).
+  edgeMask: async () => {
+    const { EdgeMaskPass } = await import('./passes/edge-mask-pass');
+    return () => new EdgeMaskPass();
+  },
+  edges: async () => {
+    const { EdgesPass } = await import('./passes/edges-pass');
+    return () => new EdgesPass();
+  },
+  motionBlur: async () => {
+    const { MotionBlurPass } = await import('./passes/motion-blur-pass');
+    return () => new MotionBlurPass();
   },
   shadowMap: async () => {
     const { ShadowMapPass } = await import('./shadows/shadow-map-pass');
@@ -184,6 +198,9 @@ export function framePasses(passes: PassLookup, settings: Settings, cameraName: 
   const lit = list.find((pass) => pass.name === 'lit') as LitPass | undefined;
   if (lit)
     lit.shadows = (list.find((pass) => pass.name === 'shadowMap') as ShadowMapPass | undefined) ?? null;
+  // Motion blur reprojects the sky with the camera the lit pass's velocities were measured from.
+  const motionBlur = list.find((pass) => pass.name === 'motion-blur') as MotionBlurPass | undefined;
+  if (motionBlur) motionBlur.history = lit?.motion ?? null;
   return list;
 }
 
@@ -217,11 +234,15 @@ export function framePassNames(settings: Settings, cameraName: string): PassName
 }
 
 /**
- * Chapter 10's steps on the lit scene's linear picture, in order: the photographer's depth of field
+ * Chapter 10's steps on the lit scene's linear picture, in order: the toon client's edges (10.1), motion
+ * blur along the velocity buffer (client 10.2), the photographer's depth of field
  * (10.1.2, client 10.0), the blur (10.1.1), unsharp masking (its own Gaussian, then the sum).
  */
 export function postPassNames(settings: Settings): PassName[] {
   const list: PassName[] = [];
+  // The outlines first (from the scene's own depth and normals), then the blur along each pixel's motion.
+  if (settings.edges !== 'off') list.push('edgeMask', 'edges');
+  if (settings.motionBlur) list.push('motionBlur');
   if (settings.depthOfField) list.push('depthOfFieldX', 'depthOfFieldY');
   if (settings.blur !== 'off') list.push('blurX', 'blurY');
   if (settings.unsharp > 0) list.push('unsharpX', 'unsharpY', 'unsharp');

@@ -108,6 +108,8 @@ export interface PassBuilder {
 export type ClearValue = number | readonly number[];
 export interface ClearValues {
   color?: readonly number[];
+  /** Per colour attachment of an MRT target (`color0`, `color1`…), where it differs from `color`. */
+  colors?: readonly (readonly number[] | undefined)[];
   depth?: number;
   stencil?: number;
 }

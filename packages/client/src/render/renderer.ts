@@ -147,7 +147,19 @@ export class Renderer {
       if (output === canvasTarget) {
         state.bindFramebuffer(null);
         state.setViewport({ x: 0, y: 0, width: input.width, height: input.height });
-      } else if (output) this.pool.get(output)!.bind();
+      } else if (output) {
+        const target = this.pool.get(output)!;
+        target.bind();
+        // An MRT target (the lit scene with its normal and velocity buffers, chapter 10) is drawn only
+        // into the colours the pass declares: the sky's shader writes no normal, and an output a shader
+        // does not write is undefined in WebGL2.
+        if ((target.description.colors?.length ?? 0) > 1)
+          this.drawInto(target, (k) =>
+            d.accesses.some(
+              (a) => a.pass === i && a.kind === 'write' && a.attachment === `${output}.color${k}`,
+            ),
+          );
+      }
       const before = { ...state.counters };
       pass.execute(frame, resources[i]);
       if (pass.tool) {
@@ -173,9 +185,17 @@ export class Renderer {
     this.context.state.blitToCanvas(screen.framebuffer().framebuffer, width, height);
   }
 
+  /** Enables the colour attachments `writes` picks on the bound MRT target, the others NONE. */
+  private drawInto(target: RenderTarget, writes: (index: number) => boolean): void {
+    const gl = this.context.gl;
+    const count = target.description.colors?.length ?? 0;
+    gl.drawBuffers(Array.from({ length: count }, (_, k) => (writes(k) ? gl.COLOR_ATTACHMENT0 + k : gl.NONE)));
+  }
+
   private clear(target: RenderTarget, list: { attachment: string; value: ClearValue }[]): void {
     const { gl, state } = this.context;
     target.bind();
+    if ((target.description.colors?.length ?? 0) > 1) this.drawInto(target, () => true);
     state.prepareClear();
     let bits = 0;
     for (const { attachment, value } of list) {

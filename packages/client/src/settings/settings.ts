@@ -468,6 +468,43 @@ export const settingsSpec = {
     max: 3,
     step: 0.05,
   }),
+  // Chapter 10, toon shading, edges and motion blur (book clients 10.1 and 10.2): off by default.
+  toon: toggle({
+    label: 'Toon shading',
+    help: "The lighting in three levels, dark, normal, light (chapter 10's toon shading, client 10.1).",
+    introducedIn: '10',
+    default: false,
+  }),
+  edges: choice(['off', 'sobel', 'prewitt'] as const, {
+    label: 'Edges',
+    help: 'Black outlines where the depth or the normal jumps, by the Sobel or Prewitt masks (chapter 10).',
+    introducedIn: '10',
+    default: 'off',
+  }),
+  edgeWidth: range({
+    label: 'Edge width (px)',
+    help: "1: the book's thin outline; each more widens it one pixel on every side (exercise 10.5.2 #5).",
+    introducedIn: '10',
+    default: 1,
+    min: 1,
+    max: 4,
+    step: 1,
+  }),
+  motionBlur: toggle({
+    label: 'Motion blur',
+    help: 'Each pixel blurred along its velocity since the last frame (chapter 10, client 10.2).',
+    introducedIn: '10',
+    default: false,
+  }),
+  shutter: range({
+    label: 'Shutter (frames)',
+    help: "How long the shutter stays open, in frames: the blur's length is the velocity times this.",
+    introducedIn: '10',
+    default: 1,
+    min: 0.25,
+    max: 4,
+    step: 0.25,
+  }),
   frameGraph: toggle({
     label: 'Frame graph',
     help: "List the frame's passes with what each reads and writes (not in the book).",

@@ -12,6 +12,8 @@ import { brdfDefine } from '../lighting/brdf-models';
 import { litBaseColor } from '../lighting/colour-space';
 import { type FrameLights, floatsPerPointLight, maxSpotLights } from '../lighting/frame-lights';
 import { binLights, type LightTiles, tileTextureWidth } from '../lighting/light-tiles';
+import { MotionHistory } from '../post/motion-history';
+import { type SceneBuffers, sceneBuffers, sceneTargetWith, unwrittenVelocity } from '../post/scene-buffers';
 import litFragmentShader from '../shaders/lit.frag.glsl?raw';
 import litVertexShader from '../shaders/lit.vert.glsl?raw';
 import type { ShadowSource } from '../shadows/shadow-source';
@@ -63,6 +65,10 @@ export class LitPass implements Pass<{ camera: ViewRef; shadows: unknown }> {
   /** This frame's texturing while the pass draws (null: the `textures` setting is off). */
   private frameTexturing: LitTexturing | null = null;
 
+  /** The screen-space buffers written this frame (chapter 10), and the matrices the velocity needs. */
+  private buffers: SceneBuffers = { normals: false, velocity: false };
+  readonly motion = new MotionHistory();
+
   constructor(context: GLContext, texturing: LitTexturing | null = null) {
     this.texturing = texturing;
     this.lightTexture = new DataTexture(context, { format: 'rgba32f', width: tileTextureWidth });
@@ -76,7 +82,13 @@ export class LitPass implements Pass<{ camera: ViewRef; shadows: unknown }> {
 
   setup(b: PassBuilder, frame: FrameSetup) {
     const sky = frame.lights?.sky ?? [0, 0, 0];
-    b.create('scene', sceneTarget, { color: [sky[0], sky[1], sky[2], 1], depth: 1 });
+    // Chapter 10's normal and velocity buffers ride along as more colours when a step needs them
+    // (render/post/scene-buffers.ts): no normal where nothing was drawn, no velocity written there.
+    b.create('scene', sceneTargetWith(sceneTarget, sceneBuffers(frame.settings)), {
+      color: [sky[0], sky[1], sky[2], 1],
+      colors: [undefined, [0, 0, 0, 0], [unwrittenVelocity, 0, 0, 0]],
+      depth: 1,
+    });
     const shadows = this.shadows?.active ? this.shadows.declareReads(b, frame) : null;
     return { camera: b.view('camera'), shadows };
   }
@@ -87,6 +99,12 @@ export class LitPass implements Pass<{ camera: ViewRef; shadows: unknown }> {
     const { settings } = frame;
     const view = camera.view;
     const tiled = settings.lightCulling === 'tiles' && settings.shading !== 'gouraud';
+    this.buffers = sceneBuffers(settings);
+    if (this.buffers.velocity)
+      this.motion.advance(
+        view.camera.viewProjection,
+        view.batches.filter((b) => b.item.dynamic).map((b) => b.item),
+      );
     // Shadows are looked up per pixel: Gouraud's lighting per vertex goes without.
     this.shadowing =
       shadows !== null && this.shadows && settings.shading !== 'gouraud'
@@ -166,6 +184,10 @@ export class LitPass implements Pass<{ camera: ViewRef; shadows: unknown }> {
     const shadowing = this.shadowing;
     const texturing = this.frameTexturing;
     const fragment = texturing?.fragment ?? litFragmentShader;
+    const { normals, velocity } = this.buffers;
+    // Moving items are drawn one by one while velocities are written: each copy has its own last matrix.
+    const oneByOne = velocity && batch.item.dynamic === true;
+    const instanced = settings.instancing && !oneByOne;
     const program = frame.programs.get({
       name: texturing ? 'lit.textured' : 'lit',
       vertex: texturing?.vertex ?? litVertexShader,
@@ -175,13 +197,16 @@ export class LitPass implements Pass<{ camera: ViewRef; shadows: unknown }> {
         TEXTURED: texturing !== null,
         AFFINE: texturing !== null && !settings.perspectiveCorrect,
         MIP_LEVELS: texturing !== null && settings.filtering === 'levels',
-        INSTANCED: settings.instancing,
+        INSTANCED: instanced,
         BRDF: brdfDefine[brdf],
         FLAT: settings.shading === 'flat',
         GOURAUD: settings.shading === 'gouraud',
         TILED: tiled,
         BOOK_ATTENUATION: lights.bookAttenuation,
         MAX_SPOTS: maxSpotLights,
+        TOON: settings.toon && settings.shading !== 'gouraud',
+        NORMAL_BUFFER: normals,
+        VELOCITY_BUFFER: velocity,
       },
     });
     program.use();
@@ -215,7 +240,23 @@ export class LitPass implements Pass<{ camera: ViewRef; shadows: unknown }> {
     program.setFloat('uMetalness', m.metalness);
     program.setFloat('uSpecular', m.specular);
     program.setVec3('uEmission', [m.emission[0] * k, m.emission[1] * k, m.emission[2] * k]);
-    drawBatch(program, batch, 'triangles', settings.instancing);
+    if (velocity) program.setMat4('uPreviousViewProjection', this.motion.cameraBefore);
+    if (oneByOne) this.drawMoving(program, batch);
+    else drawBatch(program, batch, 'triangles', instanced);
+  }
+
+  /** A moving item's copies one by one, each with its model matrix and the one it had last frame. */
+  private drawMoving(program: Program, batch: DrawBatch): void {
+    const mesh = batch.item.mesh;
+    const vertexArray = mesh.plain.triangles;
+    if (batch.count === 0 || !vertexArray) return;
+    vertexArray.bind();
+    const state = program.context.state;
+    for (let i = 0; i < batch.count; i++) {
+      program.setMat4('uModelMatrix', batch.matrices.subarray(i * 16, i * 16 + 16));
+      program.setMat4('uPreviousModelMatrix', this.motion.previousOf(batch.item, batch.matrices, i * 16));
+      state.drawElements(state.gl.TRIANGLES, mesh.triangleIndexCount, mesh.indexType);
+    }
   }
 
   /** The frame's lights on a program (uniforms are per program: each variant gets them). */

@@ -35,7 +35,9 @@ export class SkyPass implements Pass<{ camera: ViewRef }> {
   }
 
   setup(b: PassBuilder) {
-    b.write('scene');
+    // The colour and depth only: the sky has no normal or velocity for chapter 10's buffers.
+    b.write('scene.color');
+    b.write('scene.depth');
     return { camera: b.view('camera') };
   }
 

@@ -22,10 +22,36 @@ in vec3 vRadiance;
 void surfaceHook(inout vec3 c, inout vec3 n) {}
 void finishHook(inout vec3 r, inout vec3 e) {}
 #endif
-out vec4 oColor;
+layout(location = 0) out vec4 oColor;
+// Chapter 10's screen-space buffers, written with the colour through MRT when a post step needs them:
+// the view-space normal (edges, ambient occlusion) and the screen velocity (motion blur).
+#ifdef NORMAL_BUFFER
+layout(location = 1) out vec4 oNormal;
+#endif
+#ifdef VELOCITY_BUFFER
+in vec4 vCurrentClip;
+in vec4 vPreviousClip;
+layout(location = 2) out vec2 oVelocity;
+#endif
+#ifdef TOON
+// Toon shading (book chapter 10, "Upgrade: toon shading", client 10.1): three levels, dark, normal and
+// light (the book's 0.3, 0.7, 0.9, switching at 0.3 and 0.7), of the light the surface gets as a fraction
+// of what the sun and the sky give a surface facing the sun. The book quantises the image's intensity in
+// a post pass; quantising the lighting here keeps a dark paint dark.
+vec3 toonRadiance(vec3 radiance, vec3 baseColor) {
+  const vec3 kLuminance = vec3(0.2126, 0.7152, 0.0722);
+  float full = max((uDirectionalCount > 0 ? dot(uDirectionalIrradiance[0], kLuminance) : 0.0) +
+    dot(uAmbient, kLuminance), 1e-4) / PI;
+  float lit = dot(radiance, kLuminance) / max(dot(baseColor, kLuminance) * full, 1e-6);
+  float level = lit < 0.3 ? 0.3 : lit > 0.7 ? 0.9 : 0.7;
+  return baseColor * full * level;
+}
+#endif
 void main() {
+  vec3 toonBase = uBaseColor;
 #ifdef GOURAUD
   vec3 radiance = vRadiance;
+  vec3 N = normalize(vViewNormal);
 #else
   vec3 V = normalize(-vViewPosition);
 #ifdef FLAT
@@ -41,12 +67,24 @@ void main() {
   vec3 baseColor = uBaseColor;
   surfaceHook(baseColor, N);
   Surface s = Surface(baseColor, uRoughness, uMetalness, uSpecular);
+  toonBase = baseColor;
   vec3 radiance = reflectedRadiance(vViewPosition, N, V, s, gl_FragCoord.xy);
 #ifdef SHADOW_DEBUG
   radiance = shadowDebug(vViewPosition, N, radiance);
 #endif
 #endif
+#ifdef TOON
+  radiance = toonRadiance(radiance, toonBase);
+#endif
   vec3 emission = uEmission;
   finishHook(radiance, emission);
   oColor = vec4(radiance + emission, uOpacity);
+#ifdef NORMAL_BUFFER
+  oNormal = vec4(N, 1.0);
+#endif
+#ifdef VELOCITY_BUFFER
+  // How far the point moved on the screen since the last frame, in texture units (half the NDC
+  // difference: the book's client uses the NDC difference itself, twice the motion).
+  oVelocity = 0.5 * (vCurrentClip.xy / vCurrentClip.w - vPreviousClip.xy / vPreviousClip.w);
+#endif
 }

@@ -13,6 +13,17 @@ uniform mat4 uViewMatrix;
 uniform mat4 uProjectionMatrix;
 out vec3 vViewPosition;
 out vec3 vViewNormal;
+#ifdef VELOCITY_BUFFER
+// Motion blur (book chapter 10, "Motion blur"): where the vertex was on the screen last frame, from the
+// last frame's model and view-projection matrices (the book's previous_transform). Instanced items are
+// the still scenery (moving items are drawn one by one while velocities are written).
+uniform mat4 uPreviousViewProjection;
+#ifndef INSTANCED
+uniform mat4 uPreviousModelMatrix;
+#endif
+out vec4 vCurrentClip;
+out vec4 vPreviousClip;
+#endif
 #ifndef TEXTURED
 void vertexHook(mat4 m) {}
 #endif
@@ -36,6 +47,15 @@ void main() {
   vViewPosition = viewPosition.xyz;
   vViewNormal = transpose(inverse(mat3(modelView))) * aNormal;
   gl_Position = uProjectionMatrix * viewPosition;
+#ifdef VELOCITY_BUFFER
+#ifdef INSTANCED
+  mat4 previousModel = model;
+#else
+  mat4 previousModel = uPreviousModelMatrix;
+#endif
+  vCurrentClip = gl_Position;
+  vPreviousClip = uPreviousViewProjection * previousModel * vec4(aPosition, 1.0);
+#endif
   vertexHook(modelView);
 #ifdef GOURAUD
   vec3 N = normalize(vViewNormal);

@@ -33,6 +33,6 @@ export async function texturedLitPass(): Promise<(context: GLContext) => Pass> {
     new LitPass(context, {
       textures: new SurfaceTextures(context, images),
       vertex: withHooks(litVertexShader, 'void main()', vertexHooks),
-      fragment: withHooks(litFragmentShader, 'out vec4 oColor;', surfaceHooks),
+      fragment: withHooks(litFragmentShader, 'layout(location = 0) out vec4 oColor;', surfaceHooks),
     });
 }

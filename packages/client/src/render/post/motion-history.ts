@@ -1,0 +1,71 @@
+import type { mat4 } from 'gl-matrix';
+import type { DrawItem } from '../frame';
+
+/**
+ * The last frame's matrices for the velocity buffer (book chapter 10, "Motion blur": each object keeps
+ * its previous transform, `previous_transform` in Listing 10.6, and the camera its previous
+ * view-projection). The history moves on only when something moved since the frame before: a paused
+ * race redrawn (a resize, the inspector) keeps the motion of its last step instead of losing it, while
+ * a car standing still in a running race has no velocity.
+ */
+export class MotionHistory {
+  private last = new Map<DrawItem, Float32Array[]>();
+  private previous = new Map<DrawItem, Float32Array[]>();
+  private lastViewProjection: Float32Array | null = null;
+  private previousViewProjection = new Float32Array(16);
+
+  /**
+   * Notes this frame's camera and moving items (their instances keep their order from frame to frame,
+   * the cars of the race); call once per frame before asking `previousOf`.
+   */
+  advance(viewProjection: mat4, items: readonly DrawItem[]): void {
+    const now = viewProjection as Float32Array;
+    let moved = !this.lastViewProjection || !same(this.lastViewProjection, now, 0);
+    for (const item of items) {
+      const last = this.last.get(item);
+      if (!last || last.length !== item.instances.length) moved = true;
+      else if (item.instances.some((m, i) => !same(last[i], m, 0))) moved = true;
+    }
+    if (!moved) return;
+    const first = !this.lastViewProjection;
+    this.previousViewProjection.set(first ? now : this.lastViewProjection!);
+    this.lastViewProjection = Float32Array.from(now);
+    const previous = new Map<DrawItem, Float32Array[]>();
+    const last = new Map<DrawItem, Float32Array[]>();
+    for (const item of items) {
+      const before = this.last.get(item);
+      last.set(
+        item,
+        item.instances.map((m) => Float32Array.from(m)),
+      );
+      previous.set(
+        item,
+        item.instances.map((m, i) => Float32Array.from(before?.[i] ?? m)),
+      );
+    }
+    this.last = last;
+    this.previous = previous;
+  }
+
+  /** The camera's view-projection of the frame before (this frame's on the first). */
+  get cameraBefore(): Float32Array {
+    return this.previousViewProjection;
+  }
+
+  /**
+   * The previous model matrix of the instance whose current matrix a batch packed at `offset` (the
+   * culler copies the survivors back to back); the current matrix itself when it is not found.
+   */
+  previousOf(item: DrawItem, packed: Float32Array, offset: number): Float32Array {
+    const last = this.last.get(item);
+    const previous = this.previous.get(item);
+    if (last && previous)
+      for (let i = 0; i < last.length; i++) if (same(last[i], packed, offset)) return previous[i];
+    return packed.subarray(offset, offset + 16);
+  }
+}
+
+function same(a: Float32Array, b: ArrayLike<number>, offset: number): boolean {
+  for (let k = 0; k < 16; k++) if (a[k] !== b[offset + k]) return false;
+  return true;
+}

@@ -1,0 +1,35 @@
+import type { Settings } from '../../settings/settings';
+import type { TargetDescription } from '../frame-resources';
+
+/**
+ * The screen-space buffers chapter 10's steps read, written by the lit pass with the colour in one
+ * pass through multiple render targets (the book draws the scene once more per buffer: WebGL 1 had no
+ * MRT). `scene.color0` is the radiance, `scene.color1` the view-space normal (xyz, w = 1 on a surface,
+ * 0 where nothing was drawn), `scene.color2` the velocity (texture units per frame). Without any of
+ * them the scene keeps its one colour, `scene.color`.
+ */
+export interface SceneBuffers {
+  normals: boolean;
+  velocity: boolean;
+}
+
+/** What the settings' steps need: edges and motion blur (the velocity sits at location 2, after the normal). */
+export function sceneBuffers(settings: Settings): SceneBuffers {
+  const velocity = settings.motionBlur;
+  return { normals: velocity || settings.edges !== 'off', velocity };
+}
+
+/**
+ * A velocity no surface wrote (the clear value: the sky, the billboards): the motion blur step
+ * reprojects the pixel's depth with the last frame's camera instead (far beyond any real velocity).
+ */
+export const unwrittenVelocity = 60000;
+
+/** The scene target with the buffers asked for. */
+export function sceneTargetWith(base: TargetDescription, buffers: SceneBuffers): TargetDescription {
+  if (!buffers.normals) return base;
+  return {
+    ...base,
+    colors: [...(base.colors ?? []), 'rgba16f', ...(buffers.velocity ? (['rg16f'] as const) : [])],
+  };
+}
