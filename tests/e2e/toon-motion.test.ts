@@ -188,7 +188,9 @@ describe('chapter 10: toon shading, edges and motion blur', () => {
     await frame(page, 'motion-on', t1, () => control('Motion blur').locator('input').click());
     const blurred = await frame(page, 'motion-blurred', t2);
     expect(blurred.state.render.passes).toContain('motion-blur');
-    const sharp = await frame(page, 'motion-sharp', t2, () => control('Motion blur').locator('input').click());
+    const sharp = await frame(page, 'motion-sharp', t2, () =>
+      control('Motion blur').locator('input').click(),
+    );
     // The rival that drives past the photographer then (the player's car waits at the start).
     const rival = (state: ClientState) => state.cars.find((c) => c.id === 1)!.position;
     const from = project(before.state, rival(before.state));
