@@ -130,6 +130,8 @@ const chapter10: Omit<Preset, 'title' | 'bookClients' | 'values'> = {
     '10.1.1 Blurring: box and Gaussian filters, separable in two passes',
     '10.1.2 Upgrade Your Client: A Better Photographer with Depth of Field (client 10.0)',
     'chapter 10, sharpen: unsharp masking',
+    'chapter 10, edge detection and Upgrade Your Client: toon shading (client 10.1)',
+    'chapter 10, motion blur and Upgrade Your Client: a better photographer with panning (client 10.2)',
   ],
   sources: [
     `${client}/render/post/`,
@@ -139,6 +141,12 @@ const chapter10: Omit<Preset, 'title' | 'bookClients' | 'values'> = {
     `${client}/render/shaders/blur.frag.glsl`,
     `${client}/render/shaders/depth-of-field.frag.glsl`,
     `${client}/render/shaders/unsharp.frag.glsl`,
+    `${client}/render/passes/edge-mask-pass.ts`,
+    `${client}/render/passes/edges-pass.ts`,
+    `${client}/render/passes/motion-blur-pass.ts`,
+    `${client}/render/shaders/edge-mask.frag.glsl`,
+    `${client}/render/shaders/edges.frag.glsl`,
+    `${client}/render/shaders/motion-blur.frag.glsl`,
   ],
 };
 
@@ -227,7 +235,8 @@ export const presets: Readonly<Record<Chapter, Preset>> = {
     title: 'Screen-space effects: depth of field for the photographer, blur, sharpening',
     bookClients:
       '10.0 the photographer with depth of field (L locks onto the car and focuses on it); blur and ' +
-      'unsharp masking of the picture',
+      'unsharp masking of the picture; 10.1 toon shading with edges (toon=1&edges=sobel); 10.2 motion ' +
+      'blur from the velocity buffer (motionBlur=1; L on the photographer pans with the car)',
     ...chapter10,
     values: { wireframe: false, camera: 'photographer', depthOfField: true, unsharp: 0.6, logPanel: true },
   },
