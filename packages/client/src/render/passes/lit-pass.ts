@@ -185,8 +185,9 @@ export class LitPass implements Pass<{ camera: ViewRef; shadows: unknown }> {
     const texturing = this.frameTexturing;
     const fragment = texturing?.fragment ?? litFragmentShader;
     const { normals, velocity } = this.buffers;
-    // Moving items are drawn one by one while velocities are written: each copy has its own last matrix.
-    const oneByOne = velocity && batch.item.dynamic === true;
+    // Moving items are drawn one by one while velocities are written: each copy has its own last matrix
+    // (and without instancing every item is, its last matrix set with its own).
+    const oneByOne = velocity && (batch.item.dynamic === true || !settings.instancing);
     const instanced = settings.instancing && !oneByOne;
     const program = frame.programs.get({
       name: texturing ? 'lit.textured' : 'lit',
