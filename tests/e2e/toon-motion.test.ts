@@ -2,7 +2,7 @@ import { writeFileSync } from 'node:fs';
 import type { Page } from 'playwright-core';
 import { describe, expect, it } from 'vitest';
 import type { ClientState } from '../../packages/client/src/test-hook';
-import { canvasPng, clientState, setClientTime } from './helpers/browser';
+import { canvasPng, setClientTime } from './helpers/browser';
 import { useBrowser } from './helpers/browser-session';
 import { type RgbaImage, readPng } from './helpers/golden';
 
