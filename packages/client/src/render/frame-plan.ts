@@ -10,6 +10,7 @@ import type { SkyPass } from './passes/sky-pass';
 import { cubeFaceCamera, cubeFaceViewNames } from './reflections/cube-faces';
 import type { EnvironmentPass } from './reflections/environment-pass';
 import type { LtcTablePass } from './passes/ltc-table-pass';
+import type { MotionBlurPass } from './passes/motion-blur-pass';
 import type { ShadowMapPass } from './shadows/shadow-map-pass';
 import type { ShadowVolumePass } from './shadows/shadow-volume-pass';
 import type { ViewDefinition } from './views';
@@ -119,6 +120,19 @@ const passModules = {
   postCompare: async () => {
     const { PostComparePass } = await import('./passes/post-compare-pass');
     return () => new PostComparePass();
+  },
+  // Chapter 10's toon edges (client 10.1) and motion blur (client 10.2).
+  edgeMask: async () => {
+    const { EdgeMaskPass } = await import('./passes/edge-mask-pass');
+    return () => new EdgeMaskPass();
+  },
+  edges: async () => {
+    const { EdgesPass } = await import('./passes/edges-pass');
+    return () => new EdgesPass();
+  },
+  motionBlur: async () => {
+    const { MotionBlurPass } = await import('./passes/motion-blur-pass');
+    return () => new MotionBlurPass();
   },
   shadowMap: async () => {
     const { ShadowMapPass } = await import('./shadows/shadow-map-pass');
@@ -251,6 +265,9 @@ export function framePasses(passes: PassLookup, settings: Settings, cameraName: 
     mirror.lit = lit ?? null;
     mirror.sky = sky;
   }
+  // Motion blur reprojects the sky with the camera the lit pass's velocities were measured from.
+  const motionBlur = list.find((pass) => pass.name === 'motion-blur') as MotionBlurPass | undefined;
+  if (motionBlur) motionBlur.history = lit?.motion ?? null;
   return list;
 }
 
@@ -300,13 +317,17 @@ export function drawsShadowVolumes(settings: Settings): boolean {
 }
 
 /**
- * Chapter 10's steps on the lit scene's linear picture, in order: the photographer's depth of field
+ * Chapter 10's steps on the lit scene's linear picture, in order: the toon client's edges (10.1), motion
+ * blur along the velocity buffer (client 10.2), the photographer's depth of field
  * (10.1.2, client 10.0), the blur (10.1.1), unsharp masking (its own Gaussian, then the sum).
  */
 export function postPassNames(settings: Settings): PassName[] {
   const list: PassName[] = [];
   // The particles first: rain and smoke are part of the scene the lens and the blurs see (book chapter 10, particle systems).
   if (settings.particles && settings.scene === 'race') list.push('particles');
+  // The outlines first (from the scene's own depth and normals), then the blur along each pixel's motion.
+  if (settings.edges !== 'off') list.push('edgeMask', 'edges');
+  if (settings.motionBlur) list.push('motionBlur');
   if (settings.depthOfField) list.push('depthOfFieldX', 'depthOfFieldY');
   if (settings.blur !== 'off') list.push('blurX', 'blurY');
   if (settings.unsharp > 0) list.push('unsharpX', 'unsharpY', 'unsharp');

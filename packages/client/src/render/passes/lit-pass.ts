@@ -30,6 +30,8 @@ import {
 import { binLights, type LightTiles, tileTextureWidth } from '../lighting/light-tiles';
 import type { EnvironmentBinding, EnvironmentPass } from '../reflections/environment-pass';
 import { brdfOfItem } from '../lighting/material-class';
+import { MotionHistory } from '../post/motion-history';
+import { type SceneBuffers, sceneBuffers, sceneTargetWith, unwrittenVelocity } from '../post/scene-buffers';
 import litFragmentShader from '../shaders/lit.frag.glsl?raw';
 import litVertexShader from '../shaders/lit.vert.glsl?raw';
 import type { ShadowSource, StencilShadowSource } from '../shadows/shadow-source';
@@ -92,6 +94,10 @@ export class LitPass implements Pass<{ camera: ViewRef; shadows: unknown }> {
   /** This frame's texturing while the pass draws (null: the `textures` setting is off). */
   private frameTexturing: LitTexturing | null = null;
 
+  /** The screen-space buffers written this frame (chapter 10), and the matrices the velocity needs. */
+  private buffers: SceneBuffers = { normals: false, velocity: false };
+  readonly motion = new MotionHistory();
+
   constructor(context: GLContext, texturing: LitTexturing | null = null) {
     this.texturing = texturing;
     this.lightTexture = new DataTexture(context, { format: 'rgba32f', width: tileTextureWidth });
@@ -105,7 +111,13 @@ export class LitPass implements Pass<{ camera: ViewRef; shadows: unknown }> {
 
   setup(b: PassBuilder, frame: FrameSetup) {
     const sky = frame.lights?.sky ?? [0, 0, 0];
-    b.create('scene', sceneTarget, { color: [sky[0], sky[1], sky[2], 1], depth: 1 });
+    // Chapter 10's normal and velocity buffers ride along as more colours when a step needs them
+    // (render/post/scene-buffers.ts): no normal where nothing was drawn, no velocity written there.
+    b.create('scene', sceneTargetWith(sceneTarget, sceneBuffers(frame.settings)), {
+      color: [sky[0], sky[1], sky[2], 1],
+      colors: [undefined, [0, 0, 0, 0], [unwrittenVelocity, 0, 0, 0]],
+      depth: 1,
+    });
     const shadows = this.shadows?.active ? this.shadows.declareReads(b, frame) : null;
     // The dynamic cube map and the sphere map are drawn earlier in the frame (the environment pass).
     if (this.environment && frame.settings.reflections === 'dynamic') b.read('environment.color');
@@ -119,6 +131,12 @@ export class LitPass implements Pass<{ camera: ViewRef; shadows: unknown }> {
     const { settings } = frame;
     const view = camera.view;
     const tiled = settings.lightCulling === 'tiles' && settings.shading !== 'gouraud';
+    this.buffers = sceneBuffers(settings);
+    if (this.buffers.velocity)
+      this.motion.advance(
+        view.camera.viewProjection,
+        view.batches.filter((b) => b.item.dynamic).map((b) => b.item),
+      );
     // Shadows are looked up per pixel: Gouraud's lighting per vertex goes without.
     this.shadowing =
       shadows !== null && this.shadows && settings.shading !== 'gouraud'
@@ -192,6 +210,10 @@ export class LitPass implements Pass<{ camera: ViewRef; shadows: unknown }> {
    */
   drawView(frame: Frame, view: View, lights: FrameLights, frontFace: 'ccw' | 'cw'): void {
     this.lit.clear();
+    // Another view's target has one colour: no normal or velocity buffer (and the motion history
+    // belongs to the camera's view alone).
+    const buffers = this.buffers;
+    this.buffers = { normals: false, velocity: false };
     this.shadowing = null;
     // Without reflections: a cube face must not sample the cube it is drawn into.
     this.reflecting = null;
@@ -202,6 +224,7 @@ export class LitPass implements Pass<{ camera: ViewRef; shadows: unknown }> {
     this.frameTexturing = null;
     // The camera's programs get their own lights again the next time the main view draws.
     this.lit.clear();
+    this.buffers = buffers;
   }
 
   /** Opaque first, then what is see-through (glass) back to front over it, without writing depth. */
@@ -258,6 +281,11 @@ export class LitPass implements Pass<{ camera: ViewRef; shadows: unknown }> {
     const shadowing = this.shadowing;
     const texturing = this.frameTexturing;
     const fragment = texturing?.fragment ?? litFragmentShader;
+    const { normals, velocity } = this.buffers;
+    // Moving items are drawn one by one while velocities are written: each copy has its own last matrix
+    // (and without instancing every item is, its last matrix set with its own).
+    const oneByOne = velocity && (batch.item.dynamic === true || !settings.instancing);
+    const instanced = settings.instancing && !oneByOne;
     const program = frame.programs.get({
       name: texturing ? 'lit.textured' : 'lit',
       vertex: texturing?.vertex ?? litVertexShader,
@@ -269,7 +297,7 @@ export class LitPass implements Pass<{ camera: ViewRef; shadows: unknown }> {
         SPHERE_MAP: this.reflecting?.mode === 'sphere',
         AFFINE: texturing !== null && !settings.perspectiveCorrect,
         MIP_LEVELS: texturing !== null && settings.filtering === 'levels',
-        INSTANCED: settings.instancing,
+        INSTANCED: instanced,
         BRDF: brdfDefine[brdf],
         FLAT: settings.shading === 'flat',
         GOURAUD: settings.shading === 'gouraud',
@@ -279,6 +307,9 @@ export class LitPass implements Pass<{ camera: ViewRef; shadows: unknown }> {
         AREA_LTC: this.ltc !== null && settings.areaLights === 'ltc',
         MAX_AREA_LIGHTS: maxAreaLights,
         SUN_ONLY: sun,
+        TOON: settings.toon && settings.shading !== 'gouraud',
+        NORMAL_BUFFER: normals,
+        VELOCITY_BUFFER: velocity,
       },
     });
     program.use();
@@ -328,7 +359,23 @@ export class LitPass implements Pass<{ camera: ViewRef; shadows: unknown }> {
     program.setFloat('uSpecular', m.specular);
     program.setVec3('uEmission', [m.emission[0] * k, m.emission[1] * k, m.emission[2] * k]);
     if (this.reflecting) program.setFloat('uReflectance', reflectance(batch.item));
-    drawBatch(program, batch, 'triangles', settings.instancing);
+    if (velocity) program.setMat4('uPreviousViewProjection', this.motion.cameraBefore);
+    if (oneByOne) this.drawMoving(program, batch);
+    else drawBatch(program, batch, 'triangles', instanced);
+  }
+
+  /** A moving item's copies one by one, each with its model matrix and the one it had last frame. */
+  private drawMoving(program: Program, batch: DrawBatch): void {
+    const mesh = batch.item.mesh;
+    const vertexArray = mesh.plain.triangles;
+    if (batch.count === 0 || !vertexArray) return;
+    vertexArray.bind();
+    const state = program.context.state;
+    for (let i = 0; i < batch.count; i++) {
+      program.setMat4('uModelMatrix', batch.matrices.subarray(i * 16, i * 16 + 16));
+      program.setMat4('uPreviousModelMatrix', this.motion.previousOf(batch.item, batch.matrices, i * 16));
+      state.drawElements(state.gl.TRIANGLES, mesh.triangleIndexCount, mesh.indexType);
+    }
   }
 
   /** The frame's lights on a program (uniforms are per program: each variant gets them). */
