@@ -13,7 +13,7 @@ export const treePictureHalfWidth = treeProportions.crownRadius;
 export const treePictureSize = { width: 64, height: 128 } as const;
 
 /** Which way the picture's light comes from (front, above, a little from the right), for its shading. */
-const pictureLight = [0.35, 0.55, 0.76];
+export const pictureLight = [0.35, 0.55, 0.76];
 
 type Project = (x: number, y: number, z: number) => [number, number, number];
 
