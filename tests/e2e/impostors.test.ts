@@ -1,11 +1,14 @@
 import { writeFileSync } from 'node:fs';
 import type { Page } from 'playwright-core';
+import { treeMesh } from '@nvmc/scene';
+import pixelmatch from 'pixelmatch';
 import { describe, expect, it } from 'vitest';
 import {
   needleAngleDegrees,
   needleDirection,
   speedometerLayout,
 } from '../../packages/client/src/render/impostors/speedometer-gauge';
+import { treeCloud } from '../../packages/client/src/render/impostors/tree-cloud';
 import { canvasPng, setClientTime } from './helpers/browser';
 import { useBrowser } from './helpers/browser-session';
 import { decodePng } from './helpers/golden';
@@ -132,16 +135,39 @@ describe('the lens flares of client 9.1', () => {
   });
 });
 
-describe('the tree billboards of client 9.2', () => {
+/** pixelmatch's count of differing pixels (its default threshold 0.1) between two decoded canvases. */
+function pixelmatchCount(a: Image, b: Image): number {
+  const raw = (image: Image) => {
+    const data = new Uint8Array(image.width * image.height * 4);
+    for (let y = 0; y < image.height; y++)
+      for (let x = 0; x < image.width; x++) data.set(image.pixel(x, y), (y * image.width + x) * 4);
+    return data;
+  };
+  return pixelmatch(raw(a), raw(b), undefined, a.width, a.height, { threshold: 0.1 });
+}
+
+describe('the tree billboards of client 9.2 and the forest LOD', () => {
   it('stand in for every tree in view at a fraction of the triangles, the picture alike', async () => {
     const frames: { state: Awaited<ReturnType<typeof setClientTime>>; image: Image }[] = [];
-    for (const treeImpostors of ['mesh', 'billboard']) {
+    const tops: { state: Awaited<ReturnType<typeof setClientTime>>; image: Image }[] = [];
+    for (const treeImpostors of ['mesh', 'billboard', 'lod']) {
       const { page } = await browser.open({
         width: 320,
         height: 180,
-        query: { ...chapter9, race: 'countryside', t: 5, speedometer: 'off', lensFlares: 0, treeImpostors },
+        query: {
+          ...chapter9,
+          race: 'countryside',
+          camera: 'top',
+          t: 5,
+          speedometer: 'off',
+          lensFlares: 0,
+          treeImpostors,
+        },
       });
-      // Over the countryside's forest, looking down across it.
+      // The race's top view (the whole forest), then over the countryside's forest, looking down across it.
+      const top = await setClientTime(page, 5);
+      tops.push({ state: top, image: await pixels(page, `trees-top-${treeImpostors}`) });
+      if (treeImpostors === 'lod') break;
       const state = await look(page, [-60, 30, -90], [20, 0, 10]);
       frames.push({ state, image: await pixels(page, `trees-${treeImpostors}`) });
     }
@@ -171,5 +197,24 @@ describe('the tree billboards of client 9.2', () => {
     );
     // Measured on SwiftShader: 12.1 % (the mesh's facets shade each side apart, the picture bakes one light).
     expect(differing / (width * height)).toBeLessThan(0.2);
+
+    // The forest LOD on the top view: every tree is a mesh, a cloud or a billboard; the trees' triangles
+    // under LOD from the counts (each level's triangles a tree), under meshes from the difference of the
+    // two frames' totals (all else is the same frame).
+    const [meshTop, , lodTop] = tops;
+    const lod = lodTop.state.render.impostors;
+    const { trunk, crown } = treeMesh({ resolution: 8 });
+    const meshTriangles = (trunk.indices.length + crown.indices.length) / 3;
+    const cloudTriangles = treeCloud([0, 0, 0], [0, 0, 0]).indices.length / 3;
+    expect(lod.meshes + lod.clouds + lod.billboards).toBeGreaterThanOrEqual(290);
+    expect(lod.clouds).toBeGreaterThan(0);
+    const lodTrees = lod.meshes * meshTriangles + lod.clouds * cloudTriangles + 2 * lod.billboards;
+    const meshTrees = meshTop.state.render.triangles - lodTop.state.render.triangles + lodTrees;
+    const alike = pixelmatchCount(meshTop.image, lodTop.image);
+    console.log(
+      `forest LOD, top view: ${lod.meshes} meshes, ${lod.clouds} clouds, ${lod.billboards} billboards; trees' triangles ${meshTrees} → ${lodTrees} (${(meshTrees / lodTrees).toFixed(1)}×); pixelmatch ${alike} px (${((100 * alike) / (width * height)).toFixed(2)} %)`,
+    );
+    expect(meshTrees / lodTrees).toBeGreaterThanOrEqual(5);
+    expect(alike / (width * height)).toBeLessThan(0.05);
   });
 });

@@ -60,10 +60,18 @@ export interface AppScreens {
 /** Chapter 9's impostors drawn by the frame's passes (a pass that draws them says how many it drew). */
 function impostorCounts(passes: readonly Pass[]): RenderFigures['impostors'] {
   let billboards = 0;
-  for (const pass of passes)
+  let clouds = 0;
+  let meshes = 0;
+  for (const pass of passes) {
     if (pass.name === 'billboard-trees')
       billboards += (pass as Pass & { impostorsDrawn: number }).impostorsDrawn;
-  return { billboards, clouds: 0, refreshedThisFrame: 0 };
+    if (pass.name === 'cloud-trees') {
+      const cloudPass = pass as Pass & { cloudsDrawn: number; meshesDrawn: number };
+      clouds += cloudPass.cloudsDrawn;
+      meshes += cloudPass.meshesDrawn;
+    }
+  }
+  return { billboards, clouds, meshes, refreshedThisFrame: 0 };
 }
 
 /** Time the cameras are given to settle after a jump of the clock (setTime): long enough for every follow. */
@@ -98,7 +106,7 @@ export class ClientApp implements TestHookSource {
     inspectorCaption: null,
     postTapsPerPixel: 0,
     lights: { directional: [], point: [], spot: [], area: [] },
-    impostors: { billboards: 0, clouds: 0, refreshedThisFrame: 0 },
+    impostors: { billboards: 0, clouds: 0, meshes: 0, refreshedThisFrame: 0 },
   };
   /** The frame graph last described by `onFrameGraph` (its lines); null while the frame graph is off. */
   private describedPasses: string | null = null;

@@ -204,7 +204,8 @@ export interface RenderFigures {
   postTapsPerPixel?: number;
   /** What the inspector's caption says (the buffer shown, its format, what the colours mean), or null. */
   inspectorCaption: string | null;
-  /** Chapter 9's impostors in the last frame: tree billboards and billboard clouds drawn, impostors
-   * re-rendered this frame (clouds and refreshes are not built yet: 0). */
-  impostors: { billboards: number; clouds: number; refreshedThisFrame: number };
+  /** Chapter 9's impostors in the last frame: tree billboards and billboard clouds drawn, the trees drawn
+   * as meshes beside clouds (the forest's level of detail; counted by the cloud pass, 0 without it), and
+   * impostors re-rendered this frame (on-the-fly impostors are not built yet: 0). */
+  impostors: { billboards: number; clouds: number; meshes: number; refreshedThisFrame: number };
 }

@@ -1,6 +1,7 @@
 import type { GLContext } from '../gl/context';
 import type { Settings } from '../settings/settings';
 import type { Box6, CameraMatrices, DrawItem, Pass } from './frame';
+import { lodViewer, treeLevel } from './impostors/forest-lod';
 import type { FrameLights } from './lighting/frame-lights';
 import type { LitPass } from './passes/lit-pass';
 import type { ShadowMapPass } from './shadows/shadow-map-pass';
@@ -88,6 +89,10 @@ const passModules = {
   billboardTrees: async () => {
     const { BillboardTreePass } = await impostorPasses();
     return (context: GLContext) => new BillboardTreePass(context);
+  },
+  cloudTrees: async () => {
+    const { CloudTreePass } = await impostorPasses();
+    return (context: GLContext) => new CloudTreePass(context);
   },
   speedometer: async () => {
     const { SpeedometerPass } = await impostorPasses();
@@ -199,6 +204,7 @@ export function framePassNames(settings: Settings, cameraName: string): PassName
     if (settings.shadows !== 'off') list.push('shadowMap');
     list.push(settings.textures ? 'litTextured' : 'lit');
     if (drawsTreeBillboards(settings)) list.push('billboardTrees');
+    if (drawsTreeClouds(settings)) list.push('cloudTrees');
     if (settings.skybox === 'procedural') list.push('sky');
     list.push(...postPassNames(settings), 'toneMap');
     if (cockpit) list.push('cockpitMask');
@@ -228,14 +234,39 @@ export function postPassNames(settings: Settings): PassName[] {
   return list;
 }
 
-/** True when the trees are drawn as billboards (book client 9.2) instead of their meshes: lit frames only. */
-export function drawsTreeBillboards(settings: Settings): boolean {
+/** True when some trees are drawn as impostors (chapter 9) instead of their meshes: lit frames only. */
+function drawsTreeImpostors(settings: Settings): boolean {
   return (
     settings.scene === 'race' &&
     settings.lighting &&
     settings.treesAndLamps &&
-    settings.treeImpostors === 'billboard'
+    settings.treeImpostors !== 'mesh'
   );
+}
+
+/** True when the trees, or the far ones (`lod`), are drawn as billboards (book client 9.2). */
+export function drawsTreeBillboards(settings: Settings): boolean {
+  return (
+    drawsTreeImpostors(settings) &&
+    (settings.treeImpostors === 'billboard' || settings.treeImpostors === 'lod')
+  );
+}
+
+/** True when the trees, or those in the middle distance (`lod`), are billboard clouds (book client 9.3). */
+export function drawsTreeClouds(settings: Settings): boolean {
+  return (
+    drawsTreeImpostors(settings) && (settings.treeImpostors === 'cloud' || settings.treeImpostors === 'lod')
+  );
+}
+
+/**
+ * The forest's level of detail (render/impostors/forest-lod.ts) as two views' copy filters: the camera's
+ * view keeps the trees near enough for their meshes, the `trees` view the others (its passes draw them).
+ */
+function treeCopies(settings: Settings, camera: CameraMatrices, meshes: boolean) {
+  const viewer = lodViewer(camera.view);
+  return (item: DrawItem, model: Float32Array) =>
+    !isTreeMesh(item) || (treeLevel(settings.treeImpostors, model, viewer) === 'mesh') === meshes;
 }
 
 /** A tree's trunk or crown (race-draw-items.ts names them), which chapter 9's impostors replace. */
@@ -254,7 +285,9 @@ function isTreeOrLamp(item: DrawItem): boolean {
  */
 function viewIncludes(settings: Settings, cameraName: string): ((item: DrawItem) => boolean) | undefined {
   const driver = cameraName === 'driver';
-  const billboards = drawsTreeBillboards(settings);
+  // Every tree is an impostor (drawn by the trees' passes), or, with the level of detail, the near ones
+  // are meshes here (`treeCopies`).
+  const billboards = drawsTreeImpostors(settings) && settings.treeImpostors !== 'lod';
   if (settings.treesAndLamps && !driver && !billboards) return undefined;
   return (item) =>
     (settings.treesAndLamps || !isTreeOrLamp(item)) &&
@@ -268,6 +301,7 @@ function viewIncludes(settings: Settings, cameraName: string): ((item: DrawItem)
  */
 export function frameViews(settings: Settings, cameraName: string, camera: CameraMatrices): ViewDefinition[] {
   if (settings.scene !== 'race') return [];
+  const lodOn = drawsTreeImpostors(settings) && settings.treeImpostors === 'lod';
   const views: ViewDefinition[] = [
     {
       name: 'camera',
@@ -275,17 +309,19 @@ export function frameViews(settings: Settings, cameraName: string, camera: Camer
       frustumCulling: settings.frustumCulling,
       instancing: settings.instancing,
       include: viewIncludes(settings, cameraName),
+      includeInstance: lodOn ? treeCopies(settings, camera, true) : undefined,
       options: { cockpitMask: showsCockpit(settings, cameraName) },
     },
   ];
   // The trees the billboards of chapter 9 stand for, culled by the same camera (render/passes/billboard-tree-pass.ts).
-  if (drawsTreeBillboards(settings))
+  if (drawsTreeImpostors(settings))
     views.push({
       name: 'trees',
       camera,
       frustumCulling: settings.frustumCulling,
       instancing: false,
       include: isTreeMesh,
+      includeInstance: lodOn ? treeCopies(settings, camera, false) : undefined,
     });
   return views;
 }

@@ -16,6 +16,10 @@ export interface CullOptions {
   frustumCulling?: boolean;
   /** Items to draw this frame (default all): the others get no copies and are not counted. */
   include?: (item: DrawItem) => boolean;
+  /** Copies of an included item to draw (default all), by its model matrix: the forest's level of detail
+   * (chapter 9) gives a tree's near copies to one view and its far ones to another. A copy left out is
+   * neither drawn nor counted as culled. */
+  includeInstance?: (item: DrawItem, model: Float32Array) => boolean;
 }
 
 /** Objects drawn and culled in the last frame (the HUD shows them). */
@@ -79,7 +83,7 @@ export class SceneCuller {
    * outside the frustum. Sets the view's counts of objects drawn and culled.
    */
   cull(viewProjection: mat4, into: ViewBatches, options: CullOptions = {}): void {
-    const { frustumCulling = true, include = () => true } = options;
+    const { frustumCulling = true, include = () => true, includeInstance } = options;
     const batches = into.batches;
     if (batches.length !== this.items.length || batches.some((b, i) => b.item !== this.items[i]))
       throw new Error('render: cull: the view batches were made for other items');
@@ -91,11 +95,19 @@ export class SceneCuller {
         batch.matrices = new Float32Array(batch.item.instances.length * 16);
     }
     const included = this.items.map((item) => include(item));
-    const add = (item: number, instance: number) => {
+    const leftOut = new Array<number>(this.items.length).fill(0);
+    // True when the copy is drawn; a copy the view's instance filter leaves out is counted apart.
+    const add = (item: number, instance: number): boolean => {
       const batch = batches[item];
-      if (!included[item]) return;
-      batch.matrices.set(batch.item.instances[instance], batch.count * 16);
+      if (!included[item]) return false;
+      const model = batch.item.instances[instance];
+      if (includeInstance && !includeInstance(batch.item, model)) {
+        leftOut[item]++;
+        return false;
+      }
+      batch.matrices.set(model, batch.count * 16);
       batch.count++;
+      return true;
     };
     const counts = into.counts;
     counts.drawn = 0;
@@ -103,30 +115,25 @@ export class SceneCuller {
     if (!frustumCulling) {
       this.items.forEach((item, i) => {
         if (!included[i]) return;
-        for (let k = 0; k < item.instances.length; k++) add(i, k);
-        counts.drawn += item.instances.length;
+        for (let k = 0; k < item.instances.length; k++) if (add(i, k)) counts.drawn++;
       });
       return;
     }
     const frustum = Frustum.fromViewProjection(viewProjection);
     this.bvh.cull(frustum, (object) => {
-      if (!included[object.item]) return;
-      add(object.item, object.instance);
-      counts.drawn++;
+      if (add(object.item, object.instance)) counts.drawn++;
     });
     // Every included copy not handed back was culled (a switched-off item is neither).
     batches.forEach((batch, i) => {
-      if (!batch.item.dynamic && included[i]) counts.culled += batch.item.instances.length - batch.count;
+      if (!batch.item.dynamic && included[i])
+        counts.culled += batch.item.instances.length - batch.count - leftOut[i];
     });
     this.items.forEach((item, i) => {
       if (!item.dynamic || !included[i]) return;
       item.instances.forEach((model, k) => {
         if (frustum.testBox(transformBox(item.localBounds, model, this.scratchBox)) === 'outside') {
           counts.culled++;
-        } else {
-          add(i, k);
-          counts.drawn++;
-        }
+        } else if (add(i, k)) counts.drawn++;
       });
     });
   }

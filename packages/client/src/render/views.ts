@@ -26,6 +26,8 @@ export interface ViewDefinition {
   instancing: boolean;
   /** Items this view draws (all by default). */
   include?: (item: DrawItem) => boolean;
+  /** Copies of an included item this view draws, by model matrix (all by default; render/scene-culler.ts). */
+  includeInstance?: (item: DrawItem, model: Float32Array) => boolean;
   options?: ViewOptions;
 }
 
@@ -160,6 +162,7 @@ export class ViewSet {
       this.culler.cull(definition.camera.viewProjection, batches, {
         frustumCulling: definition.frustumCulling,
         include: definition.include,
+        includeInstance: definition.includeInstance,
       });
       if (definition.instancing) batches.upload();
     }

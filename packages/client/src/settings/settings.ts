@@ -493,9 +493,9 @@ export const settingsSpec = {
     default: true,
     before: false,
   }),
-  treeImpostors: choice(['mesh', 'billboard'] as const, {
+  treeImpostors: choice(['mesh', 'billboard', 'cloud', 'lod'] as const, {
     label: 'Tree impostors',
-    help: 'Each tree its mesh, or a picture of it on a billboard (chapter 9, client 9.2).',
+    help: 'Each tree its mesh, a picture on a billboard (client 9.2), a billboard cloud (9.3), or by distance: mesh, cloud, billboard.',
     introducedIn: '9',
     default: 'billboard',
     before: 'mesh',

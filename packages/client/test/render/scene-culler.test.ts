@@ -143,3 +143,27 @@ describe('frustum culling of the scene with the BVH', () => {
     expect(() => views.get('mirror')).toThrow('render: no view "mirror" this frame (views: camera, sun)');
   });
 });
+
+describe("a view's copy filter (the forest's level of detail)", () => {
+  it('draws only the copies it keeps, counting the others neither drawn nor culled', () => {
+    const trees = item(
+      'tree.crown',
+      unitBox,
+      [-9, -3, 0, 3, 9, 40].map((x) => [x, 0, 0]),
+    );
+    const culler = new SceneCuller([trees]);
+    for (const frustumCulling of [true, false]) {
+      const batches = new ViewBatches([trees], null);
+      culler.cull(viewProjection(), batches, {
+        frustumCulling,
+        includeInstance: (_item, model) => model[12] >= 0,
+      });
+      const xs = Array.from(
+        { length: batches.batches[0].count },
+        (_, i) => batches.batches[0].matrices[16 * i + 12],
+      );
+      expect(xs.sort((a, b) => a - b)).toEqual(frustumCulling ? [0, 3, 9] : [0, 3, 9, 40]);
+      expect(batches.counts).toEqual(frustumCulling ? { drawn: 3, culled: 1 } : { drawn: 4, culled: 0 });
+    }
+  });
+});

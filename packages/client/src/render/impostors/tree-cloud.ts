@@ -11,8 +11,9 @@ import { pictureLight, rasteriseMesh } from './tree-picture';
  * pictures share one atlas; the planes are quads in the unit tree's space, drawn instanced per tree.
  */
 
-/** How far (unit tree: 1 m tall) a vertex may lie from its plane: 6 cm. */
-export const treeCloudEpsilon = 0.06;
+/** How far (unit tree: 1 m tall) a vertex may lie from its plane: 12 cm: four planes
+ * (6 cm keeps every facet of the cone on a plane of its own: ten). */
+export const treeCloudEpsilon = 0.12;
 /** Texels per metre of the unit tree in the atlas. */
 const texelsPerUnit = 96;
 /** Empty texels round each plane's picture in the atlas, so linear filtering never reads a neighbour. */

@@ -4,6 +4,7 @@ import { Texture } from '../../gl/texture';
 import type { Frame, Pass, PassBuilder } from '../frame';
 import type { ViewRef } from '../frame-graph';
 import { billboardCamera, billboardFrame } from '../impostors/billboard-frame';
+import { lodViewer, treeLevel } from '../impostors/forest-lod';
 import { treePicture, treePictureHalfWidth } from '../impostors/tree-picture';
 import treeFragment from '../shaders/billboard-tree.frag.glsl?raw';
 import treeVertex from '../shaders/billboard-tree.vert.glsl?raw';
@@ -47,17 +48,23 @@ export class BillboardTreePass implements Pass<{ trees: ViewRef }> {
     if (!crown || crown.count === 0) return;
     this.ensurePicture(crown.item.material, trunk?.item.material ?? crown.item.material);
     const camera = billboardCamera(view.camera.view);
-    const count = crown.count;
-    if (this.floats.length < count * 12) this.floats = new Float32Array(count * 12 * 2);
+    if (this.floats.length < crown.count * 12) this.floats = new Float32Array(crown.count * 12 * 2);
     const m = crown.matrices;
-    for (let i = 0; i < count; i++) {
-      const o = i * 16;
+    // With the forest's level of detail (`lod`) the view holds the middle trees too: those are clouds.
+    const viewer = lodViewer(view.camera.view);
+    let count = 0;
+    for (let tree = 0; tree < crown.count; tree++) {
+      const o = tree * 16;
+      const model = m.subarray(o, o + 16);
+      if (treeLevel(frame.settings.treeImpostors, model, viewer) !== 'billboard') continue;
+      const i = count++;
       const origin = [m[o + 12], m[o + 13], m[o + 14]];
       // The instance's uniform scale is the tree's height (race/trees.ts).
       const height = Math.hypot(m[o], m[o + 1], m[o + 2]);
       const b = billboardFrame(frame.settings.billboardMode, origin, camera);
       this.floats.set([origin[0], origin[1], origin[2], height, ...b.x, 0, ...b.y, 0], i * 12);
     }
+    if (count === 0) return;
     const { state } = frame.context;
     const gl = state.gl;
     state.applyPipeline({
