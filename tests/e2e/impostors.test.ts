@@ -1,7 +1,7 @@
 import { writeFileSync } from 'node:fs';
-import type { Page } from 'playwright-core';
 import { treeMesh } from '@nvmc/scene';
 import pixelmatch from 'pixelmatch';
+import type { Page } from 'playwright-core';
 import { describe, expect, it } from 'vitest';
 import {
   needleAngleDegrees,
