@@ -18,6 +18,7 @@ export interface HudRenderSource {
   objectsCulled: number;
   camera: string;
   postTapsPerPixel?: number;
+  impostors?: { meshes: number; clouds: number; billboards: number };
 }
 
 /**
@@ -35,6 +36,13 @@ export function fillHudFigures(
   figures.objectsCulled = render.objectsCulled;
   figures.camera = render.camera;
   figures.postTaps = render.postTapsPerPixel ?? 0;
+  figures.trees = render.impostors
+    ? {
+        meshes: render.impostors.meshes,
+        clouds: render.impostors.clouds,
+        billboards: render.impostors.billboards,
+      }
+    : null;
   figures.speedKmh = session.playerCar.speed * 3.6;
   const status = session.raceStatus();
   const own = status.standings.find((standing) => standing.carId === session.playerCarId);

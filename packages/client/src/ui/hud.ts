@@ -27,6 +27,8 @@ export interface HudFigures {
   paused: boolean;
   /** Texture reads per pixel of the post-processing (chapter 10), 0 without. */
   postTaps: number;
+  /** Chapter 9's trees drawn as meshes, billboard clouds and billboards; null (hidden) without impostors. */
+  trees?: { meshes: number; clouds: number; billboards: number } | null;
 }
 
 /** Figures before the first frame. */
@@ -207,7 +209,7 @@ export class Hud {
       'objects',
       figures.objectsDrawn === null
         ? null
-        : `${count(figures.objectsDrawn)} drawn · ${count(figures.objectsCulled ?? 0)} culled`,
+        : `${count(figures.objectsDrawn)} drawn · ${count(figures.objectsCulled ?? 0)} culled${treeLevels(figures)}`,
     );
     this.set('camera', figures.camera);
     this.set('speed', `${fixed(figures.speedKmh, 0)} km/h`);
@@ -248,4 +250,11 @@ export class Hud {
   dispose(): void {
     this.element.remove();
   }
+}
+
+/** The forest's levels for the HUD's objects row (chapter 9), empty without impostors. */
+function treeLevels(figures: HudFigures): string {
+  const trees = figures.trees;
+  if (!trees || trees.clouds + trees.billboards === 0) return '';
+  return ` · trees ${trees.meshes} meshes, ${trees.clouds} clouds, ${trees.billboards} billboards`;
 }
