@@ -3,7 +3,6 @@ export { fromBase64, ReplayError, toBase64 } from './bytes';
 export { type ReplayMismatch, ReplayPlayer, type ReplayVerdict, verifyReplay } from './player';
 export { raceContentId } from './race-id';
 export { ReplayRecorder, type ReplayRecorderOptions } from './recorder';
-export { ReplayTimeline, type ReplayTimelineOptions } from './timeline';
 export {
   decodeReplay,
   encodeReplay,
@@ -14,3 +13,4 @@ export {
   type ReplayCar,
   type ReplayCheckpoint,
 } from './replay';
+export { ReplayTimeline, type ReplayTimelineOptions } from './timeline';
