@@ -88,7 +88,7 @@ export interface ClientState {
 
 /** The player's screens: which one shows, the race HUD's countdown call and minimap, the autopilot. */
 export interface UiState {
-  screen: 'start' | 'race' | 'results';
+  screen: 'start' | 'race' | 'results' | 'replay';
   /** "3", "2", "1", "GO" or null, as the race HUD shows it. */
   countdown: string | null;
   /** True while the race HUD shows the minimap. */
@@ -105,6 +105,28 @@ export interface UiState {
   sound?: SoundFigures | null;
   /** The ghost lap (ghost/ghosts.ts): shown or not (G), the lap it replays, and where it is now. */
   ghost?: GhostState;
+  /** The replay viewer (replay/replay-viewer.ts, a chunk of its own): null unless a replay is shown. */
+  replay?: ReplayState | null;
+}
+
+/** `state().ui.replay`. */
+export interface ReplayState {
+  /** The tick shown and the recording's last tick. */
+  tick: number;
+  ticks: number;
+  /** Playback speed, ×0.25 to ×4. */
+  speed: number;
+  paused: boolean;
+  /** The car the cameras follow (the car picker). */
+  following: number;
+  /** The re-simulated world's hash at `tick` (World.hash), and the recording's at that tick (null where it holds none). */
+  hash: string;
+  recordedHash: string | null;
+  /**
+   * The first tick whose recorded hash the re-simulation reached and did not match (a replay recorded
+   * by another JavaScript engine drifts in the last bits), or null.
+   */
+  mismatchTick: number | null;
 }
 
 /** `state().ui.ghost`. */

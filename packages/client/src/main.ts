@@ -26,6 +26,7 @@ import { PassRegistry } from './render/frame-plan';
 import { InspectorPass } from './render/passes/inspector-pass';
 import { type RaceNormals, raceDrawItems } from './render/race-draw-items';
 import { Renderer } from './render/renderer';
+import type { ReplayViewer } from './replay/replay-viewer';
 import { LocalSession, type LocalSessionOptions } from './session/local-session';
 import type { Session } from './session/session';
 import { connectRemote, roomIdOf, SessionOwner, serverAddress } from './session/session-owner';
@@ -337,6 +338,11 @@ async function start(log: LogPanel): Promise<TestHookSource> {
     raceAgain: () => {
       void owner.playLocal().catch((error: Error) => log.log(error.message, 'error'));
     },
+    watchReplay: () => {
+      if (!(session instanceof LocalSession)) return;
+      const recorded = session.replay();
+      void replayViewerNow().then((viewer) => viewer.watch(recorded, `${session.race.id} race`));
+    },
     // The page without its parameters: the start of the game, as a new player opens it.
     backToStart: () => window.location.assign(window.location.pathname),
   });
@@ -352,6 +358,7 @@ async function start(log: LogPanel): Promise<TestHookSource> {
       window.location.assign(`${window.location.pathname}?${query}`);
     },
     openRaceFile: (file) => void openRaceFile(file),
+    openReplayFile: (file) => void openReplayFile(file),
     profileChanged: (changed) => {
       rememberProfile(storage, changed);
       profile = readProfile(storage);
@@ -377,6 +384,35 @@ async function start(log: LogPanel): Promise<TestHookSource> {
     startScreen.visible = false;
     log.log(`race file ${file.name}: racing "${opened.name}" locally`);
   }
+  // The replay viewer (replay/replay-viewer.ts) is a chunk of its own, loaded the first time a replay is opened.
+  let replayViewer: ReplayViewer | null = null;
+  async function replayViewerNow(): Promise<ReplayViewer> {
+    if (replayViewer) return replayViewer;
+    const { ReplayViewer: Viewer } = await import('./replay/replay-viewer');
+    replayViewer = new Viewer({
+      parent: screensParent,
+      session: () => session,
+      loadRace,
+      show: async (replay) => {
+        replay.setPaused(params.paused);
+        await owner.show(replay);
+        startScreen.showProblem(null);
+        startScreen.visible = false;
+      },
+      problem: (message) => {
+        startScreen.showProblem(message);
+        startScreen.visible = true;
+        log.log(message, 'error');
+      },
+      close: () => window.location.assign(window.location.pathname),
+      log: (message) => log.log(message),
+    });
+    return replayViewer;
+  }
+  /** A replay file from the start screen's picker or dropped on the page. */
+  async function openReplayFile(file: File): Promise<void> {
+    await (await replayViewerNow()).openFile(file);
+  }
   window.addEventListener('dragover', (event) => {
     if (startScreen.visible) event.preventDefault();
   });
@@ -384,14 +420,17 @@ async function start(log: LogPanel): Promise<TestHookSource> {
     if (!startScreen.visible) return;
     event.preventDefault();
     const file = event.dataTransfer?.files[0];
-    if (file) void openRaceFile(file);
+    if (file && /\.nvrp$/i.test(file.name)) void openReplayFile(file);
+    else if (file) void openRaceFile(file);
   });
   const screens: AppScreens = {
     update: (shown, viewProjection) => {
       const status = shown.raceStatus();
       const player = shown.playerCar;
       const over = status.phase === 'finished' || player.finishTick >= 0 || player.dnf;
-      results.show(over && !startScreen.visible ? status.standings : null, shown.playerCarId);
+      const watching = shown.kind === 'replay';
+      replayViewer?.update(shown);
+      results.show(over && !startScreen.visible && !watching ? status.standings : null, shown.playerCarId);
       raceHud.visible = app.settings.scene === 'race' && !results.visible && !startScreen.visible;
       if (!raceHud.visible) return;
       raceHud.update({
@@ -405,12 +444,19 @@ async function start(log: LogPanel): Promise<TestHookSource> {
       });
     },
     state: () => ({
-      screen: startScreen.visible ? 'start' : results.visible ? 'results' : 'race',
+      screen: startScreen.visible
+        ? 'start'
+        : session.kind === 'replay'
+          ? 'replay'
+          : results.visible
+            ? 'results'
+            : 'race',
       countdown: raceHud.visible ? raceHud.state.countdown : null,
       minimap: raceHud.state.minimap,
       autopilot: autopilot.on,
       photo: photo?.state ?? null,
       ...extras?.ui(),
+      replay: replayViewer?.state(session) ?? null,
     }),
   };
   /**
@@ -574,6 +620,8 @@ async function start(log: LogPanel): Promise<TestHookSource> {
   const { SettingsPanel: Panel } = await import('./settings/settings-panel');
   panel = new Panel(app.settings, { closed: true, onChange: (next) => applySettings(next) });
   await physics;
+  // ?replay=URL: the recorded race is watched in the replay viewer once the page is up.
+  if (params.replay) await (await replayViewerNow()).openUrl(params.replay, window.location.href);
   element<HTMLCanvasElement>('nvmc-canvas').focus();
   return app;
 }

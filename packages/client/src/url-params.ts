@@ -46,6 +46,11 @@ export interface ClientParams {
   car: string | null;
   /** The core's bot drives the player's car (`?autopilot=1`; the O key toggles it): demos and tests. */
   autopilot: boolean;
+  /**
+   * A recorded race to watch in the replay viewer (`?replay=URL`): an `nvmc-replay/1` file fetched
+   * relative to the page. Null: none.
+   */
+  replay: string | null;
 }
 
 export const defaultParams: Readonly<ClientParams> = {
@@ -63,6 +68,7 @@ export const defaultParams: Readonly<ClientParams> = {
   client: null,
   car: null,
   autopilot: false,
+  replay: null,
 };
 
 /** Most bots a local race takes (as LocalSession). */
@@ -180,6 +186,12 @@ export function parseClientParams(search: string): ParamsResult {
   if (car !== null) {
     if (car.trim() !== '' && !/\s/.test(car)) params.car = car;
     else errors.push(`url: ?car=${JSON.stringify(car)} is not the address of a .glb, .gltf or .obj file`);
+  }
+
+  const replay = query.get('replay');
+  if (replay !== null) {
+    if (replay.trim() !== '' && !/\s/.test(replay)) params.replay = replay;
+    else errors.push(`url: ?replay=${JSON.stringify(replay)} is not the address of a replay file`);
   }
 
   return errors.length > 0 ? { ok: false, errors } : { ok: true, params };

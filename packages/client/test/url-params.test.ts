@@ -25,7 +25,18 @@ describe('client URL parameters', () => {
       client: null,
       car: null,
       autopilot: false,
+      replay: null,
     });
+  });
+
+  it('takes ?replay= as the address of a replay file, and refuses an empty or spaced one', () => {
+    const parsed = parseClientParams('?replay=replays%2Frace.nvrp');
+    expect(parsed.ok && parsed.params.replay).toBe('replays/race.nvrp');
+    expect(parseClientParams('?replay=')).toEqual({
+      ok: false,
+      errors: ['url: ?replay="" is not the address of a replay file'],
+    });
+    expect(parseClientParams('?replay=a%20b.nvrp').ok).toBe(false);
   });
 
   it('takes ?autopilot=1 (the bot drives the player) and names a bad value', () => {

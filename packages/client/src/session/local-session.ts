@@ -6,6 +6,9 @@ import {
   physicsReady,
   type Race,
   type RaceStatus,
+  type Replay,
+  ReplayRecorder,
+  raceContentId,
   World,
   type WorldSnapshot,
 } from '@nvmc/core';
@@ -41,6 +44,17 @@ export const maxLocalBots = 15;
 /** The player's car id; bots follow from 1. */
 export const localPlayerId = 0;
 
+/** Each race's content id, computed once per race (a replay names the race it was recorded on). */
+const raceIds = new WeakMap<Race, string>();
+function raceIdOf(race: Race): string {
+  let id = raceIds.get(race);
+  if (id === undefined) {
+    id = raceContentId(race);
+    raceIds.set(race, id);
+  }
+  return id;
+}
+
 /** Bot skills spread from good to fair, so the field strings out instead of driving in a queue. */
 function botSkill(index: number, count: number): number {
   return count <= 1 ? 0.8 : 0.9 - (0.35 * index) / (count - 1);
@@ -64,6 +78,8 @@ export class LocalSession implements Session {
   /** The world before the first tick, to seek backwards without rebuilding the race's indices. */
   private readonly initial: WorldSnapshot;
   private readonly events = new RaceEventHub();
+  /** The race from its grid as a replay (the results screen's Watch replay); restarted when the clock goes back. */
+  private recorder: ReplayRecorder;
   private input: CarInput = { ...neutralInput };
   private pendingSeconds = 0;
   private isPaused = false;
@@ -88,6 +104,16 @@ export class LocalSession implements Session {
     this.world.addCar({ id: localPlayerId, name: playerName });
     for (let k = 0; k < bots; k++) this.world.addCar({ id: k + 1, bot: { skill: botSkill(k, bots) } });
     this.initial = this.world.snapshot();
+    this.recorder = this.newRecorder();
+  }
+
+  private newRecorder(): ReplayRecorder {
+    return new ReplayRecorder(this.world, { raceId: raceIdOf(this.race) });
+  }
+
+  /** The race so far as a replay (core/replay): the player's inputs, the bots, a hash every second. */
+  replay(): Replay {
+    return this.recorder.finish();
   }
 
   get tick(): number {
@@ -133,6 +159,7 @@ export class LocalSession implements Session {
   /** Puts every car back on the grid at tick 0 (the input held stays held). */
   reset(): void {
     this.world.restore(this.initial);
+    this.recorder = this.newRecorder();
     this.world.setInput(localPlayerId, this.input);
     this.pendingSeconds = 0;
   }
@@ -140,6 +167,7 @@ export class LocalSession implements Session {
   /** Advances exactly one tick. */
   step(): void {
     this.world.step();
+    this.recorder.record();
     const events = this.world.drainEvents();
     if (events.length) this.events.emit(events);
   }
@@ -169,6 +197,7 @@ export class LocalSession implements Session {
       // Backwards: the reproducible state at that time is the one reached with no input.
       const held = this.input;
       this.world.restore(this.initial);
+      this.recorder = this.newRecorder();
       this.world.setInput(localPlayerId, neutralInput);
       while (this.world.tick < target) this.step();
       this.input = held;

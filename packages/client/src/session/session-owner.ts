@@ -72,6 +72,11 @@ export class SessionOwner {
     });
   }
 
+  /** Shows a session made elsewhere (the replay viewer's recorded race). */
+  show(session: Session): Promise<Session> {
+    return this.switchTo(async () => session);
+  }
+
   private switchTo(make: () => Promise<Session>): Promise<Session> {
     if (this.switching) return Promise.reject(new Error('session: already switching sessions'));
     this.switching = (async () => {

@@ -6,7 +6,8 @@ export const ticksPerSecond = 60;
 /** Longest real time one `advance` may simulate, seconds: a tab back from the background must not replay minutes. */
 export const maxCatchUpSeconds = 0.25;
 
-export type SessionKind = 'local' | 'remote';
+/** A local race, a server's, or a recorded one played back (replay/replay-session.ts). */
+export type SessionKind = 'local' | 'remote' | 'replay';
 
 /** Called with each race event (start, checkpoints, laps, finishes…) as the session's world produces it. */
 export type RaceEventListener = (event: RaceEvent) => void;

@@ -2,6 +2,8 @@ import { formatRaceTime, type Standing } from '@nvmc/core';
 
 export interface ResultsScreenActions {
   raceAgain(): void;
+  /** The race just run in the replay viewer (a local race records itself). */
+  watchReplay(): void;
   backToStart(): void;
 }
 
@@ -43,6 +45,7 @@ export class ResultsScreen {
       return node;
     };
     button('Race again', () => actions.raceAgain()).dataset.action = 'race-again';
+    button('Watch replay', () => actions.watchReplay()).dataset.action = 'watch-replay';
     button('Back to start', () => actions.backToStart()).dataset.action = 'back-to-start';
     this.element.append(title, table, buttons);
     parent.append(this.element);

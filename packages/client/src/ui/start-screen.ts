@@ -12,6 +12,8 @@ export interface StartScreenActions {
   raceNow(choice: RaceChoice, profile: PlayerProfile): void;
   /** A race file picked or dropped on the page. */
   openRaceFile(file: File): void;
+  /** A replay file picked (the replay viewer plays it). */
+  openReplayFile(file: File): void;
   /** The name or colour changed (to remember them). */
   profileChanged(profile: PlayerProfile): void;
 }
@@ -101,9 +103,24 @@ export class StartScreen {
     open.textContent = 'Open a race file…';
     open.dataset.action = 'open-race-file';
     open.addEventListener('click', () => picker.click());
+    const replayPicker = doc.createElement('input');
+    replayPicker.type = 'file';
+    replayPicker.accept = '.nvrp';
+    replayPicker.hidden = true;
+    replayPicker.dataset.action = 'replay-file';
+    replayPicker.addEventListener('change', () => {
+      const file = replayPicker.files?.[0];
+      if (file) actions.openReplayFile(file);
+      replayPicker.value = '';
+    });
+    const openReplay = doc.createElement('button');
+    openReplay.type = 'button';
+    openReplay.textContent = 'Watch a replay…';
+    openReplay.dataset.action = 'open-replay';
+    openReplay.addEventListener('click', () => replayPicker.click());
     const buttons = doc.createElement('div');
     buttons.className = 'nvmc-screen-buttons';
-    buttons.append(raceNow, open, picker);
+    buttons.append(raceNow, open, openReplay, picker, replayPicker);
     form.append(buttons);
     form.addEventListener('submit', (event) => {
       event.preventDefault();
@@ -111,7 +128,7 @@ export class StartScreen {
     });
     const hint = doc.createElement('p');
     hint.className = 'start-hint';
-    hint.textContent = 'or drop a race file (book .js / .json, nvmc-race/2) on the page';
+    hint.textContent = 'or drop a race file (book .js / .json, nvmc-race/2) or a replay (.nvrp) on the page';
     this.problem = doc.createElement('pre');
     this.problem.className = 'start-problem';
     this.problem.hidden = true;

@@ -3,6 +3,7 @@ import type { CarInput } from '../sim/inputs';
 import { World } from '../sim/world';
 import type { WorldSnapshot } from '../sim/world-state';
 import { ReplayError } from './bytes';
+import type { ReplayMismatch } from './player';
 import { raceContentId } from './race-id';
 import type { Replay } from './replay';
 
@@ -12,6 +13,9 @@ import type { Replay } from './replay';
  * world kept every `snapshotInterval` ticks as the re-simulation first passes them. Seeking restores
  * the nearest snapshot at or before the target and steps from there, so a seek costs at most
  * `snapshotInterval` ticks once the timeline has been played through (the replay viewer's seek bar).
+ * Each recorded hash the re-simulation passes is compared: the first that differs is kept, since a
+ * replay re-simulated by another JavaScript engine (a browser's Math.sin is not Node's to the last
+ * bit) drifts from the recording, and the viewer says so rather than showing it as the race.
  */
 
 export interface ReplayTimelineOptions {
@@ -34,6 +38,8 @@ export class ReplayTimeline {
   private readonly driven: CarRuns[];
   /** snapshots[k]: the world at tick k · snapshotInterval, once the re-simulation has reached it. */
   private readonly snapshots: WorldSnapshot[] = [];
+  private readonly hashes: Map<number, string>;
+  private firstMismatch: ReplayMismatch | null = null;
 
   constructor(
     race: Race,
@@ -49,6 +55,7 @@ export class ReplayTimeline {
       throw new ReplayError(`replay: snapshotInterval must be an integer ≥ 1, got ${snapshotInterval}`);
     }
     this.snapshotInterval = snapshotInterval;
+    this.hashes = new Map(replay.checkpoints.map((c) => [c.tick, c.hash]));
     this.world = new World({
       race,
       seed: replay.seed,
@@ -75,6 +82,7 @@ export class ReplayTimeline {
       this.driven.push({ id: car.id, starts, inputs });
     });
     this.snapshots.push(this.world.snapshot());
+    this.compare();
   }
 
   get tick(): number {
@@ -92,7 +100,12 @@ export class ReplayTimeline {
 
   /** The recorded hash at a tick, or null where the replay holds none. */
   recordedHash(tick: number): string | null {
-    return this.replay.checkpoints.find((c) => c.tick === tick)?.hash ?? null;
+    return this.hashes.get(tick) ?? null;
+  }
+
+  /** The first recorded hash the re-simulation has reached and found different, or null (none so far). */
+  get mismatch(): ReplayMismatch | null {
+    return this.firstMismatch && { ...this.firstMismatch };
   }
 
   /** One tick forward with the recorded inputs; false (nothing done) at the end of the replay. */
@@ -106,7 +119,17 @@ export class ReplayTimeline {
     const next = this.world.tick;
     if (next % this.snapshotInterval === 0 && this.snapshots.length === next / this.snapshotInterval)
       this.snapshots.push(this.world.snapshot());
+    this.compare();
     return true;
+  }
+
+  /** Compares the world with the recorded hash of this tick, if any, keeping the earliest mismatch. */
+  private compare(): void {
+    const tick = this.world.tick;
+    const expected = this.hashes.get(tick);
+    if (expected === undefined || (this.firstMismatch && this.firstMismatch.tick <= tick)) return;
+    const actual = this.world.hash();
+    if (actual !== expected) this.firstMismatch = { tick, expected, actual };
   }
 
   /** Brings the world to `tick` (clamped to [0, ticks]): from the nearest kept snapshot at or before it. */

@@ -28,6 +28,26 @@ describe('ReplayTimeline', () => {
     expect(timeline.tick).toBe(900);
     expect(timeline.done).toBe(true);
     expect(timeline.step()).toBe(false);
+    expect(timeline.mismatch).toBeNull();
+  });
+
+  it('keeps the first recorded hash the re-simulation does not reach', () => {
+    const edited = structuredClone(replay);
+    // Another throttle from tick 500 on: the hashes of tick 501 and after differ.
+    let start = 0;
+    const runs = edited.inputs[0];
+    const k = runs.findIndex((run) => (start += run.ticks) > 500);
+    const at = start - runs[k].ticks;
+    runs[k].input = { ...runs[k].input, throttle: runs[k].input.throttle === 1 ? 0 : 1 };
+    const timeline = new ReplayTimeline(race, edited, { snapshotInterval: 100 });
+    timeline.seek(at);
+    expect(timeline.mismatch).toBeNull();
+    timeline.seek(899);
+    expect(timeline.mismatch).toMatchObject({ tick: at + 1, expected: edited.checkpoints[at + 1].hash });
+    // Going back and forth again keeps the earliest.
+    timeline.seek(0);
+    timeline.seek(899);
+    expect(timeline.mismatch!.tick).toBe(at + 1);
   });
 
   it('seeks backwards, forwards and past kept snapshots to the recorded world', () => {
