@@ -1,5 +1,5 @@
 // What the client reports of itself (`window.nvmc.state()`), apart from the test hook that serves it.
-import type { BBox, CarInput, NetStatsFigures, RaceStatus, Standing, Vec3 } from '@nvmc/core';
+import type { BBox, CarInput, NetStatsFigures, RaceStatus, RoomSummary, Standing, Vec3 } from '@nvmc/core';
 import type { AreaLight, DirectionalLight, Material, PointLight, SpotLight } from '@nvmc/scene';
 import type { PhotoState } from './photo/photo-mode';
 import type { TargetFigures } from './render/frame-resources';
@@ -105,8 +105,21 @@ export interface UiState {
   sound?: SoundFigures | null;
   /** The ghost lap (ghost/ghosts.ts): shown or not (G), the lap it replays, and where it is now. */
   ghost?: GhostState;
+  /** The start screen's online lobby (lobby/online-lobby.ts, a chunk loaded after the first frame). */
+  lobby?: LobbyState;
   /** The replay viewer (replay/replay-viewer.ts, a chunk of its own): null unless a replay is shown. */
   replay?: ReplayState | null;
+}
+
+/** `state().ui.lobby`: the page's game server's rooms, or why there are none. */
+export interface LobbyState {
+  /** Before the first answer, with an answer, or none (no server: local play only). */
+  status: 'connecting' | 'online' | 'offline';
+  rooms: RoomSummary[];
+  /** The round trip of the last listing's ping, ms; null offline. */
+  pingMs: number | null;
+  /** Why the server did not answer, or why the last Join or Create failed; null if nothing failed. */
+  problem: string | null;
 }
 
 /** `state().ui.replay`. */

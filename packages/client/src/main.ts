@@ -19,6 +19,7 @@ import { readGamepad } from './input/gamepad';
 import { drivingKeysFrom, drivingKeysOfControls, Keyboard } from './input/keyboard';
 import { PlayerInput } from './input/player-input';
 import { hasTouchScreen, TouchControls } from './input/touch-controls';
+import type { OnlineLobby } from './lobby/online-lobby';
 import type { PhotoMode } from './photo/photo-mode';
 import { readRaceFile } from './race/read-race-file';
 import { CarDrawItems } from './render/car-hierarchy';
@@ -157,7 +158,8 @@ async function start(log: LogPanel): Promise<TestHookSource> {
     playerName: profile.name,
   });
   const remoteOptions = () => ({
-    name: 'Player',
+    // The name the start screen remembers (ui/player-profile.ts); the server cleans and cuts it.
+    name: profile.name.trim() || 'Player',
     netsim: params.netsim,
     storage: window.sessionStorage,
     log: (message: string) => log.log(message),
@@ -386,6 +388,7 @@ async function start(log: LogPanel): Promise<TestHookSource> {
   }
   // The replay viewer (replay/replay-viewer.ts) is a chunk of its own, loaded the first time a replay is opened.
   let replayViewer: ReplayViewer | null = null;
+  let lobby: OnlineLobby | null = null;
   async function replayViewerNow(): Promise<ReplayViewer> {
     if (replayViewer) return replayViewer;
     const { ReplayViewer: Viewer } = await import('./replay/replay-viewer');
@@ -457,6 +460,7 @@ async function start(log: LogPanel): Promise<TestHookSource> {
       photo: photo?.state ?? null,
       ...extras?.ui(),
       replay: replayViewer?.state(session) ?? null,
+      ...(lobby ? { lobby: lobby.state() } : {}),
     }),
   };
   /**
@@ -620,6 +624,32 @@ async function start(log: LogPanel): Promise<TestHookSource> {
   const { SettingsPanel: Panel } = await import('./settings/settings-panel');
   panel = new Panel(app.settings, { closed: true, onChange: (next) => applySettings(next) });
   await physics;
+  // The start screen's Online part (lobby/online-lobby.ts): the rooms of the server that served the page.
+  if (startScreen.visible) {
+    const { OnlineLobby: Lobby } = await import('./lobby/online-lobby');
+    const online = async (make: () => Promise<Session>) => {
+      await make();
+      autopilot.on = params.autopilot;
+      startScreen.visible = false;
+      lobby?.stop();
+    };
+    lobby = new Lobby(startScreen.element, serverAddress('same', window.location), {
+      join: (roomId) => online(() => owner.connect('same', roomId)),
+      create: (room) => online(() => owner.connect('same', 0, window.location, room)),
+      newRoom: () => {
+        const choice = startScreen.choice();
+        return {
+          name: `${profile.name.trim() || 'Player'}'s room`,
+          raceId: choice.race,
+          laps: choice.laps,
+          carModel: choice.model,
+          maxPlayers: 8,
+          bots: choice.bots,
+        };
+      },
+    });
+    lobby.start(() => startScreen.visible);
+  }
   // ?replay=URL: the recorded race is watched in the replay viewer once the page is up.
   if (params.replay) await (await replayViewerNow()).openUrl(params.replay, window.location.href);
   element<HTMLCanvasElement>('nvmc-canvas').focus();

@@ -4,6 +4,7 @@ import {
   type CarModelName,
   type CarPose,
   type CarState,
+  type ClientMessage,
   ClockSync,
   carFlags,
   carInputFromNet,
@@ -70,6 +71,8 @@ export interface RemoteSessionOptions {
   name?: string;
   /** Room to join; 0 quick-joins (default). */
   roomId?: number;
+  /** A room to create and join instead (the lobby's Create room); null: join `roomId`. */
+  create?: NewRoom | null;
   /** Simulated latency and jitter on both directions (`?netsim=`). */
   netsim?: NetSimSettings | null;
   /** Where the reconnection token is kept (sessionStorage in the browser). */
@@ -83,6 +86,9 @@ export interface RemoteSessionOptions {
   /** Gives up connecting (or reconnecting) after this long, ms. */
   connectTimeoutMs?: number;
 }
+
+/** A room the player creates (protocol v2's createRoom, docs/protocol.md). */
+export type NewRoom = Omit<Extract<ClientMessage, { type: 'createRoom' }>, 'type'>;
 
 /** The sessionStorage key of the reconnection token. */
 export const tokenStorageKey = 'nvmc.reconnectToken';
@@ -214,6 +220,7 @@ export class RemoteSession implements Session {
     this.options = {
       name: 'Player',
       roomId: 0,
+      create: null,
       createSocket: (url) => new WebSocket(url) as unknown as SocketLike,
       now: () => performance.now(),
       log: () => {},
@@ -589,7 +596,11 @@ export class RemoteSession implements Session {
     // Otherwise (or if it does not), join the room asked for.
     // Back into the room we were in (the car is gone if the grace period passed), else the one asked for.
     const join = () => {
-      if (!this.joinedOnThisSocket)
+      if (this.joinedOnThisSocket) return;
+      // A room asked to be created is created once, the first time; a reconnection goes back into it.
+      if (this.options.create && this.joined === null)
+        this.send({ type: 'createRoom', ...this.options.create });
+      else
         this.send({ type: 'joinRoom', roomId: this.joined?.roomId ?? this.options.roomId, spectate: false });
     };
     this.joinedOnThisSocket = false;

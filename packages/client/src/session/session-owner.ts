@@ -1,6 +1,6 @@
 import { loadPhysics, type Race } from '@nvmc/core';
 import { LocalSession, type LocalSessionOptions } from './local-session';
-import type { RemoteSession, RemoteSessionOptions } from './remote-session';
+import type { NewRoom, RemoteSession, RemoteSessionOptions } from './remote-session';
 import type { Session } from './session';
 
 /** The `/ws` address for `?server=` (`same`: the host that served the page, ws or wss as the page). */
@@ -53,12 +53,19 @@ export class SessionOwner {
     return this.session;
   }
 
-  /** Joins a room (0: quick join) on a server (`same` or a ws:// address). */
-  connect(server: string, roomId = 0, page = globalThis.location): Promise<Session> {
+  /** Joins a room (0: quick join) on a server (`same` or a ws:// address), or creates the room `create` describes. */
+  connect(
+    server: string,
+    roomId = 0,
+    page = globalThis.location,
+    create: NewRoom | null = null,
+  ): Promise<Session> {
     const url = serverAddress(server, page);
     return this.switchTo(async () => {
-      this.options.log?.(`session: connecting to ${url}${roomId ? ` room ${roomId}` : ' (quick join)'}…`);
-      const session = await connectRemote({ ...this.options.remoteOptions(), url, roomId });
+      this.options.log?.(
+        `session: connecting to ${url}${create ? ` to create room "${create.name}"` : roomId ? ` room ${roomId}` : ' (quick join)'}…`,
+      );
+      const session = await connectRemote({ ...this.options.remoteOptions(), url, roomId, create });
       this.options.log?.(`session: playing in room ${session.roomId} on ${url}`);
       return session;
     });
