@@ -37,8 +37,14 @@ describe('the start screen', () => {
       .dispatchEvent('change');
     await page.locator('#nvmc-start label', { hasText: 'Laps' }).locator('input').fill('1');
     await page.locator('#nvmc-start label', { hasText: 'Bots' }).locator('input').fill('2');
+    await page.locator('#nvmc-start label', { hasText: 'Bot skill' }).locator('select').selectOption('hard');
+    // The Online part lists the rooms of the server that served the page (the tests' game server).
+    await page.waitForFunction(() => window.nvmc!.state().ui!.lobby?.status === 'online', undefined, waits);
+    expect((await clientState(page)).ui!.lobby).toMatchObject({ status: 'online', problem: null });
+    expect(await page.locator('#nvmc-lobby button[data-action=create-room]').isEnabled()).toBe(true);
     await page.locator('button[data-action=race-now]').click();
     await page.waitForURL(/laps=1/, waits);
+    expect(new URL(page.url()).searchParams.get('botSkill')).toBe('1');
     await page.evaluate(() => window.nvmc!.ready);
     const race = await clientState(page);
     expect(race.ui).toMatchObject({ screen: 'race', autopilot: false });

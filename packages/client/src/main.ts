@@ -154,6 +154,7 @@ async function start(log: LogPanel): Promise<TestHookSource> {
     carModel: params.model,
     bots: params.bots,
     laps: params.laps,
+    botSkill: params.botSkill,
     countdownTicks: params.countdown * 60,
     playerName: profile.name,
   });
@@ -355,6 +356,7 @@ async function start(log: LogPanel): Promise<TestHookSource> {
         race: choice.race,
         laps: String(choice.laps),
         bots: String(choice.bots),
+        botSkill: String(choice.botSkill),
         model: choice.model,
       });
       window.location.assign(`${window.location.pathname}?${query}`);

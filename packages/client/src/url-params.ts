@@ -20,6 +20,8 @@ export interface ClientParams {
   bots: number;
   /** Laps of a local race (`?laps=`). */
   laps: number;
+  /** The strongest bot's skill in [0, 1] in a local race (`?botSkill=`); the others spread down from it. */
+  botSkill: number;
   /** Countdown of a local race, seconds (`?countdown=`; 0 starts at once). */
   countdown: number;
   /**
@@ -61,6 +63,7 @@ export const defaultParams: Readonly<ClientParams> = {
   model: 'arcade',
   bots: 3,
   laps: 3,
+  botSkill: 0.9,
   countdown: 3,
   server: null,
   room: 0,
@@ -124,6 +127,13 @@ export function parseClientParams(search: string): ParamsResult {
     if (paused === '1' || paused === 'true') params.paused = true;
     else if (paused === '0' || paused === 'false') params.paused = false;
     else errors.push(`url: ?paused=${JSON.stringify(paused)} is not one of 1, 0, true, false`);
+  }
+
+  const botSkill = query.get('botSkill');
+  if (botSkill !== null) {
+    const value = /^\d(\.\d+)?$/.test(botSkill) ? Number(botSkill) : Number.NaN;
+    if (value >= 0 && value <= 1) params.botSkill = value;
+    else errors.push(`url: ?botSkill=${JSON.stringify(botSkill)} is not a number in [0, 1]`);
   }
 
   const autopilot = query.get('autopilot');

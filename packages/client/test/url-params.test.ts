@@ -18,6 +18,7 @@ describe('client URL parameters', () => {
       model: 'arcade',
       bots: 3,
       laps: 3,
+      botSkill: 0.9,
       countdown: 3,
       server: null,
       room: 0,
@@ -26,6 +27,15 @@ describe('client URL parameters', () => {
       car: null,
       autopilot: false,
       replay: null,
+    });
+  });
+
+  it('takes ?botSkill= in [0, 1] and names a bad value', () => {
+    expect(parseClientParams('?botSkill=0.6')).toMatchObject({ ok: true, params: { botSkill: 0.6 } });
+    expect(parseClientParams('?botSkill=1')).toMatchObject({ ok: true, params: { botSkill: 1 } });
+    expect(parseClientParams('?botSkill=1.5')).toEqual({
+      ok: false,
+      errors: ['url: ?botSkill="1.5" is not a number in [0, 1]'],
     });
   });
 

@@ -36,6 +36,8 @@ export interface LocalSessionOptions {
   countdownTicks?: number;
   /** The player's name in the standings (default "You"). */
   playerName?: string;
+  /** The strongest bot's skill in [0, 1] (default 0.9); the others spread down from it (`?botSkill=`). */
+  botSkill?: number;
 }
 
 /** Most bots a local race takes: the grid and a small CPU. */
@@ -55,9 +57,10 @@ function raceIdOf(race: Race): string {
   return id;
 }
 
-/** Bot skills spread from good to fair, so the field strings out instead of driving in a queue. */
-function botSkill(index: number, count: number): number {
-  return count <= 1 ? 0.8 : 0.9 - (0.35 * index) / (count - 1);
+/** Bot skills spread from `top` down by 0.35, so the field strings out instead of driving in a queue. */
+function botSkill(index: number, count: number, top: number): number {
+  const skill = count <= 1 ? top - 0.1 : top - (0.35 * index) / (count - 1);
+  return Math.min(1, Math.max(0, skill));
 }
 
 /**
@@ -92,7 +95,10 @@ export class LocalSession implements Session {
     laps = 3,
     countdownTicks = 180,
     playerName = 'You',
+    botSkill: topSkill = 0.9,
   }: LocalSessionOptions) {
+    if (!(topSkill >= 0 && topSkill <= 1))
+      throw new Error(`session: botSkill must be a number in [0, 1], got ${topSkill}`);
     if (!Number.isInteger(bots) || bots < 0 || bots > maxLocalBots)
       throw new Error(`session: bots must be an integer in [0, ${maxLocalBots}], got ${bots}`);
     this.race = race;
@@ -102,7 +108,8 @@ export class LocalSession implements Session {
     this.botCount = bots;
     this.world = new World({ race, seed, laps, carModel, countdownTicks });
     this.world.addCar({ id: localPlayerId, name: playerName });
-    for (let k = 0; k < bots; k++) this.world.addCar({ id: k + 1, bot: { skill: botSkill(k, bots) } });
+    for (let k = 0; k < bots; k++)
+      this.world.addCar({ id: k + 1, bot: { skill: botSkill(k, bots, topSkill) } });
     this.initial = this.world.snapshot();
     this.recorder = this.newRecorder();
   }

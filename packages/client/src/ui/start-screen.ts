@@ -5,8 +5,13 @@ export interface RaceChoice {
   race: string;
   laps: number;
   bots: number;
+  /** The strongest bot's skill (LocalSession's botSkill): the others spread down from it. */
+  botSkill: number;
   model: 'arcade' | 'classic';
 }
+
+/** The start screen's bot skills: the strongest bot's skill for each (the AI's speed, line and steadiness). */
+export const botSkillChoices = { easy: 0.6, medium: 0.9, hard: 1 } as const;
 
 export interface StartScreenActions {
   raceNow(choice: RaceChoice, profile: PlayerProfile): void;
@@ -32,6 +37,7 @@ export class StartScreen {
     race: HTMLSelectElement;
     laps: HTMLInputElement;
     bots: HTMLInputElement;
+    botSkill: HTMLSelectElement;
     model: HTMLSelectElement;
     name: HTMLInputElement;
     colour: HTMLInputElement;
@@ -80,6 +86,7 @@ export class StartScreen {
       race: field('Race', select(shippedRaceNames, 'city')),
       laps: field('Laps', number(3, 1, 99)),
       bots: field('Bots', number(3, 0, 15)),
+      botSkill: field('Bot skill', select(Object.keys(botSkillChoices), 'medium')),
       model: field('Car model', select(['arcade', 'classic'], 'arcade')),
     };
     const profileNow = (): PlayerProfile => ({ name: name.value, colour: colour.value });
@@ -160,6 +167,8 @@ export class StartScreen {
       race: this.fields.race.value,
       laps: whole(this.fields.laps, 1, 99, 3),
       bots: whole(this.fields.bots, 0, 15, 3),
+      botSkill:
+        botSkillChoices[this.fields.botSkill.value as keyof typeof botSkillChoices] ?? botSkillChoices.medium,
       model: this.fields.model.value === 'classic' ? 'classic' : 'arcade',
     };
   }

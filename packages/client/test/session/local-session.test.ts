@@ -29,6 +29,14 @@ describe('local session on the core World', () => {
     expect(slots.size).toBe(4);
   });
 
+  it('spreads the bots down from the strongest bot skill asked for, and refuses one outside [0, 1]', () => {
+    const session = new LocalSession({ race: city, bots: 2, botSkill: 1 });
+    expect(session.cars().map((c) => c.bot?.skill ?? null)).toEqual([null, 1, 0.65]);
+    expect(() => new LocalSession({ race: city, botSkill: 1.5 })).toThrow(
+      'session: botSkill must be a number in [0, 1], got 1.5',
+    );
+  });
+
   it('steps exactly as a World with the same cars and inputs', () => {
     const session = new LocalSession({ race: city, seed: 5, bots: 2, countdownTicks: 30 });
     const world = new World({ race: city, seed: 5, countdownTicks: 30 });
