@@ -38,10 +38,14 @@ describe('the start screen', () => {
     await page.locator('#nvmc-start label', { hasText: 'Laps' }).locator('input').fill('1');
     await page.locator('#nvmc-start label', { hasText: 'Bots' }).locator('input').fill('2');
     await page.locator('#nvmc-start label', { hasText: 'Bot skill' }).locator('select').selectOption('hard');
-    // The Online part lists the rooms of the server that served the page (the tests' game server).
-    await page.waitForFunction(() => window.nvmc!.state().ui!.lobby?.status === 'online', undefined, waits);
-    expect((await clientState(page)).ui!.lobby).toMatchObject({ status: 'online', problem: null });
-    expect(await page.locator('#nvmc-lobby button[data-action=create-room]').isEnabled()).toBe(true);
+    // The Online part asks the server that served the page for its rooms. The tests' server has no
+    // multiplayer (tests/integration/lobby.test.ts lists a real one's): the lobby says so, names the
+    // address, and Race now still races locally.
+    await page.waitForFunction(() => window.nvmc!.state().ui!.lobby?.status === 'offline', undefined, waits);
+    const { host } = new URL(page.url());
+    expect((await clientState(page)).ui!.lobby).toMatchObject({ rooms: [], pingMs: null });
+    expect((await clientState(page)).ui!.lobby!.problem).toContain(`ws://${host}/ws`);
+    expect(await page.locator('#nvmc-lobby button[data-action=create-room]').isDisabled()).toBe(true);
     await page.locator('button[data-action=race-now]').click();
     await page.waitForURL(/laps=1/, waits);
     expect(new URL(page.url()).searchParams.get('botSkill')).toBe('1');
