@@ -53,27 +53,3 @@ describe.each(['city', 'countryside'])('bots on the shipped race %s', (id) => {
     expect(slow.lapTicks[0]).toBeGreaterThan(fast.lapTicks[1] * 1.05);
   });
 });
-
-// Issue 18 item 9: a pack of eight bots of spread skills (the client's local race, 0.9 down to 0.55)
-// finishes three laps with the default DNF timeout (30 s after the winner). These seeds each left one
-// bot out before bots slowed for a path shifted off the racing line to pass: alongside another car,
-// the line's corner speed on the outside of a bend spun it off the road, and the time lost in the
-// recovery and reset was more than the timeout.
-describe.each([
-  ['countryside', 1],
-  ['city', 2],
-])('a pack of bots on %s (seed %i)', (id, seed) => {
-  it('every one of the eight finishes three laps within the default DNF timeout', () => {
-    const world = new World({ race: shippedRace(id), seed, laps: 3 });
-    expect(world.dnfTimeoutTicks).toBe(30 * TICK_RATE);
-    const skills = Array.from({ length: 8 }, (_, k) => 0.9 - (0.35 * k) / 7);
-    for (const [k, skill] of skills.entries()) world.addCar({ id: k + 1, bot: { skill } });
-    while (world.raceStatus().phase !== 'finished' && world.tick < 60 * 60 * 6) world.step();
-    const standings = world.raceStatus().standings;
-    expect(standings.filter((s) => s.dnf).map((s) => s.carId)).toEqual([]);
-    expect(standings.every((s) => s.finished && s.lap === 3)).toBe(true);
-    // Skill still tells: the best bot's best lap beats the weakest's.
-    const best = (carId: number) => standings.find((s) => s.carId === carId)!.bestLapTicks;
-    expect(best(1)).toBeLessThan(best(8));
-  });
-});

@@ -180,8 +180,6 @@ export function botInput(ctx: BotContext, car: CarState, bot: BotState): CarInpu
   const soon = pointAhead(ctx, car, Math.abs(u) * 0.35 + 2, { x: 0, z: 0, index: 0, speed: 0 });
   let targetSpeed = Math.min(here.speed, soon.speed) * skillSpeedFactor(skill);
   if (finished) targetSpeed *= 0.6;
-  // The line's speeds are for the line: a path shifted off it to pass is tighter through a bend.
-  targetSpeed *= Math.max(0.7, 1 - 0.05 * Math.abs(bot.avoidOffset));
   targetSpeed = Math.min(targetSpeed, speedCap);
   // Off the road the line's speed is not safe: slow down to rejoin.
   if (car.surface === 'ground') targetSpeed = Math.min(targetSpeed, 18);
