@@ -37,8 +37,18 @@ describe('the start screen', () => {
       .dispatchEvent('change');
     await page.locator('#nvmc-start label', { hasText: 'Laps' }).locator('input').fill('1');
     await page.locator('#nvmc-start label', { hasText: 'Bots' }).locator('input').fill('2');
+    await page.locator('#nvmc-start label', { hasText: 'Bot skill' }).locator('select').selectOption('hard');
+    // The Online part asks the server that served the page for its rooms. The tests' server has no
+    // multiplayer (tests/integration/lobby.test.ts lists a real one's): the lobby says so, names the
+    // address, and Race now still races locally.
+    await page.waitForFunction(() => window.nvmc!.state().ui!.lobby?.status === 'offline', undefined, waits);
+    const { host } = new URL(page.url());
+    expect((await clientState(page)).ui!.lobby).toMatchObject({ rooms: [], pingMs: null });
+    expect((await clientState(page)).ui!.lobby!.problem).toContain(`ws://${host}/ws`);
+    expect(await page.locator('#nvmc-lobby button[data-action=create-room]').isDisabled()).toBe(true);
     await page.locator('button[data-action=race-now]').click();
     await page.waitForURL(/laps=1/, waits);
+    expect(new URL(page.url()).searchParams.get('botSkill')).toBe('1');
     await page.evaluate(() => window.nvmc!.ready);
     const race = await clientState(page);
     expect(race.ui).toMatchObject({ screen: 'race', autopilot: false });

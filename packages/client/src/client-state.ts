@@ -1,5 +1,5 @@
 // What the client reports of itself (`window.nvmc.state()`), apart from the test hook that serves it.
-import type { BBox, CarInput, NetStatsFigures, RaceStatus, Standing, Vec3 } from '@nvmc/core';
+import type { BBox, CarInput, NetStatsFigures, RaceStatus, RoomSummary, Standing, Vec3 } from '@nvmc/core';
 import type { AreaLight, DirectionalLight, Material, PointLight, SpotLight } from '@nvmc/scene';
 import type { PhotoState } from './photo/photo-mode';
 import type { TargetFigures } from './render/frame-resources';
@@ -88,7 +88,7 @@ export interface ClientState {
 
 /** The player's screens: which one shows, the race HUD's countdown call and minimap, the autopilot. */
 export interface UiState {
-  screen: 'start' | 'race' | 'results';
+  screen: 'start' | 'race' | 'results' | 'replay';
   /** "3", "2", "1", "GO" or null, as the race HUD shows it. */
   countdown: string | null;
   /** True while the race HUD shows the minimap. */
@@ -105,6 +105,41 @@ export interface UiState {
   sound?: SoundFigures | null;
   /** The ghost lap (ghost/ghosts.ts): shown or not (G), the lap it replays, and where it is now. */
   ghost?: GhostState;
+  /** The start screen's online lobby (lobby/online-lobby.ts, a chunk loaded after the first frame). */
+  lobby?: LobbyState;
+  /** The replay viewer (replay/replay-viewer.ts, a chunk of its own): null unless a replay is shown. */
+  replay?: ReplayState | null;
+}
+
+/** `state().ui.lobby`: the page's game server's rooms, or why there are none. */
+export interface LobbyState {
+  /** Before the first answer, with an answer, or none (no server: local play only). */
+  status: 'connecting' | 'online' | 'offline';
+  rooms: RoomSummary[];
+  /** The round trip of the last listing's ping, ms; null offline. */
+  pingMs: number | null;
+  /** Why the server did not answer, or why the last Join or Create failed; null if nothing failed. */
+  problem: string | null;
+}
+
+/** `state().ui.replay`. */
+export interface ReplayState {
+  /** The tick shown and the recording's last tick. */
+  tick: number;
+  ticks: number;
+  /** Playback speed, ×0.25 to ×4. */
+  speed: number;
+  paused: boolean;
+  /** The car the cameras follow (the car picker). */
+  following: number;
+  /** The re-simulated world's hash at `tick` (World.hash), and the recording's at that tick (null where it holds none). */
+  hash: string;
+  recordedHash: string | null;
+  /**
+   * The first tick whose recorded hash the re-simulation reached and did not match (a replay recorded
+   * by another JavaScript engine drifts in the last bits), or null.
+   */
+  mismatchTick: number | null;
 }
 
 /** `state().ui.ghost`. */

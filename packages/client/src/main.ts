@@ -19,6 +19,7 @@ import { readGamepad } from './input/gamepad';
 import { drivingKeysFrom, drivingKeysOfControls, Keyboard } from './input/keyboard';
 import { PlayerInput } from './input/player-input';
 import { hasTouchScreen, TouchControls } from './input/touch-controls';
+import type { OnlineLobby } from './lobby/online-lobby';
 import type { PhotoMode } from './photo/photo-mode';
 import { readRaceFile } from './race/read-race-file';
 import { CarDrawItems } from './render/car-hierarchy';
@@ -26,6 +27,7 @@ import { PassRegistry } from './render/frame-plan';
 import { InspectorPass } from './render/passes/inspector-pass';
 import { type RaceNormals, raceDrawItems } from './render/race-draw-items';
 import { Renderer } from './render/renderer';
+import type { ReplayViewer } from './replay/replay-viewer';
 import { LocalSession, type LocalSessionOptions } from './session/local-session';
 import type { Session } from './session/session';
 import { connectRemote, roomIdOf, SessionOwner, serverAddress } from './session/session-owner';
@@ -152,11 +154,13 @@ async function start(log: LogPanel): Promise<TestHookSource> {
     carModel: params.model,
     bots: params.bots,
     laps: params.laps,
+    botSkill: params.botSkill,
     countdownTicks: params.countdown * 60,
     playerName: profile.name,
   });
   const remoteOptions = () => ({
-    name: 'Player',
+    // The name the start screen remembers (ui/player-profile.ts); the server cleans and cuts it.
+    name: profile.name.trim() || 'Player',
     netsim: params.netsim,
     storage: window.sessionStorage,
     log: (message: string) => log.log(message),
@@ -337,6 +341,11 @@ async function start(log: LogPanel): Promise<TestHookSource> {
     raceAgain: () => {
       void owner.playLocal().catch((error: Error) => log.log(error.message, 'error'));
     },
+    watchReplay: () => {
+      if (!(session instanceof LocalSession)) return;
+      const recorded = session.replay();
+      void replayViewerNow().then((viewer) => viewer.watch(recorded, `${session.race.id} race`));
+    },
     // The page without its parameters: the start of the game, as a new player opens it.
     backToStart: () => window.location.assign(window.location.pathname),
   });
@@ -347,11 +356,13 @@ async function start(log: LogPanel): Promise<TestHookSource> {
         race: choice.race,
         laps: String(choice.laps),
         bots: String(choice.bots),
+        botSkill: String(choice.botSkill),
         model: choice.model,
       });
       window.location.assign(`${window.location.pathname}?${query}`);
     },
     openRaceFile: (file) => void openRaceFile(file),
+    openReplayFile: (file) => void openReplayFile(file),
     profileChanged: (changed) => {
       rememberProfile(storage, changed);
       profile = readProfile(storage);
@@ -377,6 +388,36 @@ async function start(log: LogPanel): Promise<TestHookSource> {
     startScreen.visible = false;
     log.log(`race file ${file.name}: racing "${opened.name}" locally`);
   }
+  // The replay viewer (replay/replay-viewer.ts) is a chunk of its own, loaded the first time a replay is opened.
+  let replayViewer: ReplayViewer | null = null;
+  let lobby: OnlineLobby | null = null;
+  async function replayViewerNow(): Promise<ReplayViewer> {
+    if (replayViewer) return replayViewer;
+    const { ReplayViewer: Viewer } = await import('./replay/replay-viewer');
+    replayViewer = new Viewer({
+      parent: screensParent,
+      session: () => session,
+      loadRace,
+      show: async (replay) => {
+        replay.setPaused(params.paused);
+        await owner.show(replay);
+        startScreen.showProblem(null);
+        startScreen.visible = false;
+      },
+      problem: (message) => {
+        startScreen.showProblem(message);
+        startScreen.visible = true;
+        log.log(message, 'error');
+      },
+      close: () => window.location.assign(window.location.pathname),
+      log: (message) => log.log(message),
+    });
+    return replayViewer;
+  }
+  /** A replay file from the start screen's picker or dropped on the page. */
+  async function openReplayFile(file: File): Promise<void> {
+    await (await replayViewerNow()).openFile(file);
+  }
   window.addEventListener('dragover', (event) => {
     if (startScreen.visible) event.preventDefault();
   });
@@ -384,14 +425,17 @@ async function start(log: LogPanel): Promise<TestHookSource> {
     if (!startScreen.visible) return;
     event.preventDefault();
     const file = event.dataTransfer?.files[0];
-    if (file) void openRaceFile(file);
+    if (file && /\.nvrp$/i.test(file.name)) void openReplayFile(file);
+    else if (file) void openRaceFile(file);
   });
   const screens: AppScreens = {
     update: (shown, viewProjection) => {
       const status = shown.raceStatus();
       const player = shown.playerCar;
       const over = status.phase === 'finished' || player.finishTick >= 0 || player.dnf;
-      results.show(over && !startScreen.visible ? status.standings : null, shown.playerCarId);
+      const watching = shown.kind === 'replay';
+      replayViewer?.update(shown);
+      results.show(over && !startScreen.visible && !watching ? status.standings : null, shown.playerCarId);
       raceHud.visible = app.settings.scene === 'race' && !results.visible && !startScreen.visible;
       if (!raceHud.visible) return;
       raceHud.update({
@@ -405,12 +449,20 @@ async function start(log: LogPanel): Promise<TestHookSource> {
       });
     },
     state: () => ({
-      screen: startScreen.visible ? 'start' : results.visible ? 'results' : 'race',
+      screen: startScreen.visible
+        ? 'start'
+        : session.kind === 'replay'
+          ? 'replay'
+          : results.visible
+            ? 'results'
+            : 'race',
       countdown: raceHud.visible ? raceHud.state.countdown : null,
       minimap: raceHud.state.minimap,
       autopilot: autopilot.on,
       photo: photo?.state ?? null,
       ...extras?.ui(),
+      replay: replayViewer?.state(session) ?? null,
+      ...(lobby ? { lobby: lobby.state() } : {}),
     }),
   };
   /**
@@ -574,6 +626,34 @@ async function start(log: LogPanel): Promise<TestHookSource> {
   const { SettingsPanel: Panel } = await import('./settings/settings-panel');
   panel = new Panel(app.settings, { closed: true, onChange: (next) => applySettings(next) });
   await physics;
+  // The start screen's Online part (lobby/online-lobby.ts): the rooms of the server that served the page.
+  if (startScreen.visible) {
+    const { OnlineLobby: Lobby } = await import('./lobby/online-lobby');
+    const online = async (make: () => Promise<Session>) => {
+      await make();
+      autopilot.on = params.autopilot;
+      startScreen.visible = false;
+      lobby?.stop();
+    };
+    lobby = new Lobby(startScreen.element, serverAddress('same', window.location), {
+      join: (roomId) => online(() => owner.connect('same', roomId)),
+      create: (room) => online(() => owner.connect('same', 0, window.location, room)),
+      newRoom: () => {
+        const choice = startScreen.choice();
+        return {
+          name: `${profile.name.trim() || 'Player'}'s room`,
+          raceId: choice.race,
+          laps: choice.laps,
+          carModel: choice.model,
+          maxPlayers: 8,
+          bots: choice.bots,
+        };
+      },
+    });
+    lobby.start(() => startScreen.visible);
+  }
+  // ?replay=URL: the recorded race is watched in the replay viewer once the page is up.
+  if (params.replay) await (await replayViewerNow()).openUrl(params.replay, window.location.href);
   element<HTMLCanvasElement>('nvmc-canvas').focus();
   return app;
 }

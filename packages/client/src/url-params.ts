@@ -20,6 +20,8 @@ export interface ClientParams {
   bots: number;
   /** Laps of a local race (`?laps=`). */
   laps: number;
+  /** The strongest bot's skill in [0, 1] in a local race (`?botSkill=`); the others spread down from it. */
+  botSkill: number;
   /** Countdown of a local race, seconds (`?countdown=`; 0 starts at once). */
   countdown: number;
   /**
@@ -46,6 +48,11 @@ export interface ClientParams {
   car: string | null;
   /** The core's bot drives the player's car (`?autopilot=1`; the O key toggles it): demos and tests. */
   autopilot: boolean;
+  /**
+   * A recorded race to watch in the replay viewer (`?replay=URL`): an `nvmc-replay/1` file fetched
+   * relative to the page. Null: none.
+   */
+  replay: string | null;
 }
 
 export const defaultParams: Readonly<ClientParams> = {
@@ -56,6 +63,7 @@ export const defaultParams: Readonly<ClientParams> = {
   model: 'arcade',
   bots: 3,
   laps: 3,
+  botSkill: 0.9,
   countdown: 3,
   server: null,
   room: 0,
@@ -63,6 +71,7 @@ export const defaultParams: Readonly<ClientParams> = {
   client: null,
   car: null,
   autopilot: false,
+  replay: null,
 };
 
 /** Most bots a local race takes (as LocalSession). */
@@ -118,6 +127,13 @@ export function parseClientParams(search: string): ParamsResult {
     if (paused === '1' || paused === 'true') params.paused = true;
     else if (paused === '0' || paused === 'false') params.paused = false;
     else errors.push(`url: ?paused=${JSON.stringify(paused)} is not one of 1, 0, true, false`);
+  }
+
+  const botSkill = query.get('botSkill');
+  if (botSkill !== null) {
+    const value = /^\d(\.\d+)?$/.test(botSkill) ? Number(botSkill) : Number.NaN;
+    if (value >= 0 && value <= 1) params.botSkill = value;
+    else errors.push(`url: ?botSkill=${JSON.stringify(botSkill)} is not a number in [0, 1]`);
   }
 
   const autopilot = query.get('autopilot');
@@ -180,6 +196,12 @@ export function parseClientParams(search: string): ParamsResult {
   if (car !== null) {
     if (car.trim() !== '' && !/\s/.test(car)) params.car = car;
     else errors.push(`url: ?car=${JSON.stringify(car)} is not the address of a .glb, .gltf or .obj file`);
+  }
+
+  const replay = query.get('replay');
+  if (replay !== null) {
+    if (replay.trim() !== '' && !/\s/.test(replay)) params.replay = replay;
+    else errors.push(`url: ?replay=${JSON.stringify(replay)} is not the address of a replay file`);
   }
 
   return errors.length > 0 ? { ok: false, errors } : { ok: true, params };

@@ -18,6 +18,7 @@ describe('client URL parameters', () => {
       model: 'arcade',
       bots: 3,
       laps: 3,
+      botSkill: 0.9,
       countdown: 3,
       server: null,
       room: 0,
@@ -25,7 +26,27 @@ describe('client URL parameters', () => {
       client: null,
       car: null,
       autopilot: false,
+      replay: null,
     });
+  });
+
+  it('takes ?botSkill= in [0, 1] and names a bad value', () => {
+    expect(parseClientParams('?botSkill=0.6')).toMatchObject({ ok: true, params: { botSkill: 0.6 } });
+    expect(parseClientParams('?botSkill=1')).toMatchObject({ ok: true, params: { botSkill: 1 } });
+    expect(parseClientParams('?botSkill=1.5')).toEqual({
+      ok: false,
+      errors: ['url: ?botSkill="1.5" is not a number in [0, 1]'],
+    });
+  });
+
+  it('takes ?replay= as the address of a replay file, and refuses an empty or spaced one', () => {
+    const parsed = parseClientParams('?replay=replays%2Frace.nvrp');
+    expect(parsed.ok && parsed.params.replay).toBe('replays/race.nvrp');
+    expect(parseClientParams('?replay=')).toEqual({
+      ok: false,
+      errors: ['url: ?replay="" is not the address of a replay file'],
+    });
+    expect(parseClientParams('?replay=a%20b.nvrp').ok).toBe(false);
   });
 
   it('takes ?autopilot=1 (the bot drives the player) and names a bad value', () => {

@@ -6,6 +6,9 @@ import {
   physicsReady,
   type Race,
   type RaceStatus,
+  type Replay,
+  ReplayRecorder,
+  raceContentId,
   World,
   type WorldSnapshot,
 } from '@nvmc/core';
@@ -33,6 +36,8 @@ export interface LocalSessionOptions {
   countdownTicks?: number;
   /** The player's name in the standings (default "You"). */
   playerName?: string;
+  /** The strongest bot's skill in [0, 1] (default 0.9); the others spread down from it (`?botSkill=`). */
+  botSkill?: number;
 }
 
 /** Most bots a local race takes: the grid and a small CPU. */
@@ -41,9 +46,21 @@ export const maxLocalBots = 15;
 /** The player's car id; bots follow from 1. */
 export const localPlayerId = 0;
 
-/** Bot skills spread from good to fair, so the field strings out instead of driving in a queue. */
-function botSkill(index: number, count: number): number {
-  return count <= 1 ? 0.8 : 0.9 - (0.35 * index) / (count - 1);
+/** Each race's content id, computed once per race (a replay names the race it was recorded on). */
+const raceIds = new WeakMap<Race, string>();
+function raceIdOf(race: Race): string {
+  let id = raceIds.get(race);
+  if (id === undefined) {
+    id = raceContentId(race);
+    raceIds.set(race, id);
+  }
+  return id;
+}
+
+/** Bot skills spread from `top` down by 0.35, so the field strings out instead of driving in a queue. */
+function botSkill(index: number, count: number, top: number): number {
+  const skill = count <= 1 ? top - 0.1 : top - (0.35 * index) / (count - 1);
+  return Math.min(1, Math.max(0, skill));
 }
 
 /**
@@ -64,6 +81,8 @@ export class LocalSession implements Session {
   /** The world before the first tick, to seek backwards without rebuilding the race's indices. */
   private readonly initial: WorldSnapshot;
   private readonly events = new RaceEventHub();
+  /** The race from its grid as a replay (the results screen's Watch replay); restarted when the clock goes back. */
+  private recorder: ReplayRecorder;
   private input: CarInput = { ...neutralInput };
   private pendingSeconds = 0;
   private isPaused = false;
@@ -76,7 +95,10 @@ export class LocalSession implements Session {
     laps = 3,
     countdownTicks = 180,
     playerName = 'You',
+    botSkill: topSkill = 0.9,
   }: LocalSessionOptions) {
+    if (!(topSkill >= 0 && topSkill <= 1))
+      throw new Error(`session: botSkill must be a number in [0, 1], got ${topSkill}`);
     if (!Number.isInteger(bots) || bots < 0 || bots > maxLocalBots)
       throw new Error(`session: bots must be an integer in [0, ${maxLocalBots}], got ${bots}`);
     this.race = race;
@@ -86,8 +108,19 @@ export class LocalSession implements Session {
     this.botCount = bots;
     this.world = new World({ race, seed, laps, carModel, countdownTicks });
     this.world.addCar({ id: localPlayerId, name: playerName });
-    for (let k = 0; k < bots; k++) this.world.addCar({ id: k + 1, bot: { skill: botSkill(k, bots) } });
+    for (let k = 0; k < bots; k++)
+      this.world.addCar({ id: k + 1, bot: { skill: botSkill(k, bots, topSkill) } });
     this.initial = this.world.snapshot();
+    this.recorder = this.newRecorder();
+  }
+
+  private newRecorder(): ReplayRecorder {
+    return new ReplayRecorder(this.world, { raceId: raceIdOf(this.race) });
+  }
+
+  /** The race so far as a replay (core/replay): the player's inputs, the bots, a hash every second. */
+  replay(): Replay {
+    return this.recorder.finish();
   }
 
   get tick(): number {
@@ -133,6 +166,7 @@ export class LocalSession implements Session {
   /** Puts every car back on the grid at tick 0 (the input held stays held). */
   reset(): void {
     this.world.restore(this.initial);
+    this.recorder = this.newRecorder();
     this.world.setInput(localPlayerId, this.input);
     this.pendingSeconds = 0;
   }
@@ -140,6 +174,7 @@ export class LocalSession implements Session {
   /** Advances exactly one tick. */
   step(): void {
     this.world.step();
+    this.recorder.record();
     const events = this.world.drainEvents();
     if (events.length) this.events.emit(events);
   }
@@ -169,6 +204,7 @@ export class LocalSession implements Session {
       // Backwards: the reproducible state at that time is the one reached with no input.
       const held = this.input;
       this.world.restore(this.initial);
+      this.recorder = this.newRecorder();
       this.world.setInput(localPlayerId, neutralInput);
       while (this.world.tick < target) this.step();
       this.input = held;

@@ -5,13 +5,20 @@ export interface RaceChoice {
   race: string;
   laps: number;
   bots: number;
+  /** The strongest bot's skill (LocalSession's botSkill): the others spread down from it. */
+  botSkill: number;
   model: 'arcade' | 'classic';
 }
+
+/** The start screen's bot skills: the strongest bot's skill for each (the AI's speed, line and steadiness). */
+export const botSkillChoices = { easy: 0.6, medium: 0.9, hard: 1 } as const;
 
 export interface StartScreenActions {
   raceNow(choice: RaceChoice, profile: PlayerProfile): void;
   /** A race file picked or dropped on the page. */
   openRaceFile(file: File): void;
+  /** A replay file picked (the replay viewer plays it). */
+  openReplayFile(file: File): void;
   /** The name or colour changed (to remember them). */
   profileChanged(profile: PlayerProfile): void;
 }
@@ -30,6 +37,7 @@ export class StartScreen {
     race: HTMLSelectElement;
     laps: HTMLInputElement;
     bots: HTMLInputElement;
+    botSkill: HTMLSelectElement;
     model: HTMLSelectElement;
     name: HTMLInputElement;
     colour: HTMLInputElement;
@@ -78,6 +86,7 @@ export class StartScreen {
       race: field('Race', select(shippedRaceNames, 'city')),
       laps: field('Laps', number(3, 1, 99)),
       bots: field('Bots', number(3, 0, 15)),
+      botSkill: field('Bot skill', select(Object.keys(botSkillChoices), 'medium')),
       model: field('Car model', select(['arcade', 'classic'], 'arcade')),
     };
     const profileNow = (): PlayerProfile => ({ name: name.value, colour: colour.value });
@@ -101,9 +110,24 @@ export class StartScreen {
     open.textContent = 'Open a race file…';
     open.dataset.action = 'open-race-file';
     open.addEventListener('click', () => picker.click());
+    const replayPicker = doc.createElement('input');
+    replayPicker.type = 'file';
+    replayPicker.accept = '.nvrp';
+    replayPicker.hidden = true;
+    replayPicker.dataset.action = 'replay-file';
+    replayPicker.addEventListener('change', () => {
+      const file = replayPicker.files?.[0];
+      if (file) actions.openReplayFile(file);
+      replayPicker.value = '';
+    });
+    const openReplay = doc.createElement('button');
+    openReplay.type = 'button';
+    openReplay.textContent = 'Watch a replay…';
+    openReplay.dataset.action = 'open-replay';
+    openReplay.addEventListener('click', () => replayPicker.click());
     const buttons = doc.createElement('div');
     buttons.className = 'nvmc-screen-buttons';
-    buttons.append(raceNow, open, picker);
+    buttons.append(raceNow, open, openReplay, picker, replayPicker);
     form.append(buttons);
     form.addEventListener('submit', (event) => {
       event.preventDefault();
@@ -111,7 +135,7 @@ export class StartScreen {
     });
     const hint = doc.createElement('p');
     hint.className = 'start-hint';
-    hint.textContent = 'or drop a race file (book .js / .json, nvmc-race/2) on the page';
+    hint.textContent = 'or drop a race file (book .js / .json, nvmc-race/2) or a replay (.nvrp) on the page';
     this.problem = doc.createElement('pre');
     this.problem.className = 'start-problem';
     this.problem.hidden = true;
@@ -143,6 +167,8 @@ export class StartScreen {
       race: this.fields.race.value,
       laps: whole(this.fields.laps, 1, 99, 3),
       bots: whole(this.fields.bots, 0, 15, 3),
+      botSkill:
+        botSkillChoices[this.fields.botSkill.value as keyof typeof botSkillChoices] ?? botSkillChoices.medium,
       model: this.fields.model.value === 'classic' ? 'classic' : 'arcade',
     };
   }

@@ -13,3 +13,4 @@ export {
   type ReplayCar,
   type ReplayCheckpoint,
 } from './replay';
+export { ReplayTimeline, type ReplayTimelineOptions } from './timeline';
