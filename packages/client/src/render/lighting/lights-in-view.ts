@@ -48,7 +48,9 @@ export function lightsInView(lights: FrameLights, from: mat4, to: mat4): FrameLi
       return point(lights.areas.corners[o], lights.areas.corners[o + 1], lights.areas.corners[o + 2]);
     });
     const order = mirrored ? [0, 3, 2, 1] : [0, 1, 2, 3];
-    order.forEach((from, k) => corners.set(moved[from], 12 * i + 3 * k));
+    order.forEach((from, k) => {
+      corners.set(moved[from], 12 * i + 3 * k);
+    });
     side.set(direction(side[4 * i], side[4 * i + 1], side[4 * i + 2]), 4 * i);
   }
   return {

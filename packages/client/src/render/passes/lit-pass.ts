@@ -28,10 +28,10 @@ import {
   maxSpotLights,
 } from '../lighting/frame-lights';
 import { binLights, type LightTiles, tileTextureWidth } from '../lighting/light-tiles';
-import type { EnvironmentBinding, EnvironmentPass } from '../reflections/environment-pass';
 import { brdfOfItem } from '../lighting/material-class';
 import { MotionHistory } from '../post/motion-history';
 import { type SceneBuffers, sceneBuffers, sceneTargetWith, unwrittenVelocity } from '../post/scene-buffers';
+import type { EnvironmentBinding, EnvironmentPass } from '../reflections/environment-pass';
 import litFragmentShader from '../shaders/lit.frag.glsl?raw';
 import litVertexShader from '../shaders/lit.vert.glsl?raw';
 import type { ShadowSource, StencilShadowSource } from '../shadows/shadow-source';

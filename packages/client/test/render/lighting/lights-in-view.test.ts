@@ -25,7 +25,9 @@ const rectangle = [
 
 function rectangleIn(view: mat4) {
   const areas = emptyAreaLights();
-  rectangle.forEach((corner, k) => areas.corners.set(at(view, corner), 3 * k));
+  rectangle.forEach((corner, k) => {
+    areas.corners.set(at(view, corner), 3 * k);
+  });
   areas.side.set([...turn(view, [0, -1, 0]), 12]);
   areas.radiance.set([5, 5, 5]);
   areas.count = 1;
@@ -100,7 +102,11 @@ describe('the lights moved into another view (the mirror, a cube face)', () => {
       expectClose(moved.areas.side, built.areas.side);
       // The same corners; under the mirror two are swapped so the winding keeps its side.
       const corners = (a: FrameLights['areas']) =>
-        [0, 1, 2, 3].map((k) => [...a.corners.subarray(3 * k, 3 * k + 3)].map((x) => (Math.abs(x) < 5e-4 ? 0 : x).toFixed(3)).join());
+        [0, 1, 2, 3].map((k) =>
+          [...a.corners.subarray(3 * k, 3 * k + 3)]
+            .map((x) => (Math.abs(x) < 5e-4 ? 0 : x).toFixed(3))
+            .join(),
+        );
       expect(corners(moved.areas).sort()).toEqual(corners(built.areas).sort());
       expect(winding(moved.areas)).toBe(winding(lightsIn(camera).areas));
     }
