@@ -12,6 +12,7 @@ import {
   drawsMirror,
   framePasses,
   framePassNames,
+  plainerWhileLoading,
   frameViews,
   type PassRegistry,
   shadowViews,
@@ -127,6 +128,14 @@ export class ClientApp implements TestHookSource {
   /** The frame graph last described by `onFrameGraph` (its lines); null while the frame graph is off. */
   private describedPasses: string | null = null;
   private frameCount = 0;
+  /** True once a frame has been drawn with all of its passes; before, frames may go without some. */
+  private wholeFrameDrawn = false;
+  private onWholeFrame: () => void = () => {};
+  private onWholeFrameFailed: (error: unknown) => void = () => {};
+  private readonly wholeFramePromise = new Promise<void>((done, failed) => {
+    this.onWholeFrame = done;
+    this.onWholeFrameFailed = failed;
+  });
   private lastTimestamp: number | null = null;
   private dirty = true;
 
@@ -261,6 +270,7 @@ export class ClientApp implements TestHookSource {
         } catch (error) {
           // Programs compile on first use: a shader error shows up in the first frame that draws it.
           failed(error);
+          this.onWholeFrameFailed(error);
           throw error;
         }
         if (this.frameCount > 0) firstFrame();
@@ -272,6 +282,11 @@ export class ClientApp implements TestHookSource {
 
   frames(): number {
     return this.frameCount;
+  }
+
+  /** Resolves once a frame has been drawn with every pass its settings ask for (see `draw`). */
+  wholeFrame(): Promise<void> {
+    return this.wholeFramePromise;
   }
 
   setTime(time: number): void {
@@ -389,13 +404,24 @@ export class ClientApp implements TestHookSource {
   private draw(): boolean {
     const { context, renderer, cars } = this.options;
     if (context.isLost) return false;
-    const settings = this.currentSettings;
     const cameraName = this.options.cameras.current.name;
     // A pass is loaded the first time a frame needs it (render/frame-plan.ts): draw once it is here.
-    const loaded = this.options.passes.ready(framePassNames(settings, cameraName), () => {
+    const registry = this.options.passes;
+    const onLoaded = () => {
       this.dirty = true;
-    });
-    if (!loaded) return false;
+    };
+    let settings = this.currentSettings;
+    const wanted = framePassNames(settings, cameraName);
+    // At start-up the race shows before the passes that only embellish it are here: the first frame
+    // asks only for its plain picture's passes (what the page loads before it is the start bundle), the
+    // next ones for all, drawn plain until they are in.
+    const whole =
+      this.frameCount > 0 || wanted.every(registry.has) ? registry.ready(wanted, onLoaded) : false;
+    if (!whole) {
+      if (this.wholeFrameDrawn) return false;
+      settings = plainerWhileLoading(settings, registry.has);
+      if (!registry.ready(framePassNames(settings, cameraName), onLoaded)) return false;
+    }
     this.resizeCanvas();
     const { width, height } = context.canvas;
     const camera = this.options.tools?.cameraOverride(width / height) ?? this.cameraMatrices();
@@ -456,8 +482,13 @@ export class ClientApp implements TestHookSource {
       particles: particleCount(passes),
     });
     this.lastCamera = camera;
+    if (whole && !this.wholeFrameDrawn) {
+      this.wholeFrameDrawn = true;
+      this.onWholeFrame();
+    }
     this.frameCount++;
-    this.dirty = false;
+    // A plain start-up frame is drawn again until the whole one can be.
+    this.dirty = !whole;
     return true;
   }
 

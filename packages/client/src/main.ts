@@ -626,6 +626,8 @@ async function start(log: LogPanel): Promise<TestHookSource> {
   const { SettingsPanel: Panel } = await import('./settings/settings-panel');
   panel = new Panel(app.settings, { closed: true, onChange: (next) => applySettings(next) });
   await physics;
+  // Ready once the frame is whole: the first frames may go without the passes still loading.
+  await app.wholeFrame();
   // The start screen's Online part (lobby/online-lobby.ts): the rooms of the server that served the page.
   if (startScreen.visible) {
     const { OnlineLobby: Lobby } = await import('./lobby/online-lobby');

@@ -215,10 +215,38 @@ export class PassRegistry {
     return pass;
   };
 
+  /** True when this pass is made (loaded). */
+  readonly has = (name: PassName): boolean => this.made.has(name);
+
   /** The passes made so far. */
   names(): PassName[] {
     return [...this.made.keys()];
   }
+}
+
+/**
+ * The settings of a frame drawn at start-up while some of its passes still load: without the passes
+ * that only embellish the picture (the sky box — the scene's clear colour is the sky's —, the flares,
+ * the speedometer, the glow, the antialiasing, the particles; the trees' impostors, the trees drawn as
+ * their meshes meanwhile). The race shows as soon as the lit scene can draw and the rest joins a moment
+ * later (`App` draws such frames only until its first whole one; `window.nvmc.ready` waits for that).
+ */
+export function plainerWhileLoading(settings: Settings, loaded: (name: PassName) => boolean): Settings {
+  const impostors = (
+    settings.treeImpostors === 'billboard' || settings.treeImpostors === 'lod' ? ['billboardTrees'] : []
+  )
+    .concat(settings.treeImpostors === 'cloud' || settings.treeImpostors === 'lod' ? ['cloudTrees'] : [])
+    .every((name) => loaded(name as PassName));
+  return {
+    ...settings,
+    skybox: loaded('sky') ? settings.skybox : 'off',
+    lensFlares: settings.lensFlares && loaded('lensFlare'),
+    speedometer: loaded('speedometer') ? settings.speedometer : 'off',
+    bloom: settings.bloom && loaded('bloom'),
+    antialiasing: loaded('fxaa') ? settings.antialiasing : 'off',
+    particles: settings.particles && loaded('particles'),
+    treeImpostors: impostors ? settings.treeImpostors : 'mesh',
+  };
 }
 
 /** True when this frame shows the cockpit (book client 5.0): its switch is on and the driver's view is on. */

@@ -36,7 +36,7 @@ import litFragmentShader from '../shaders/lit.frag.glsl?raw';
 import litVertexShader from '../shaders/lit.vert.glsl?raw';
 import type { ShadowSource, StencilShadowSource } from '../shadows/shadow-source';
 import type { SurfaceTextures } from '../texturing/surface-textures';
-import { type LtcTablePass, ltcTableUnit } from './ltc-table-pass';
+import type { LtcTablePass } from './ltc-table-pass';
 
 /** Chapter 7's texturing for the lit pass: the textures and the lit shaders with its hooks in. */
 export interface LitTexturing {
@@ -414,8 +414,8 @@ export class LitPass implements Pass<{ camera: ViewRef; shadows: unknown }> {
     program.setFloatArray('uSpotColor', lights.spots.color, 4);
     program.setInt('uSpotCount', lights.spots.count);
     if (this.ltc && frame.settings.areaLights === 'ltc') {
-      this.ltc.bind(ltcTableUnit);
-      program.setInt('uLtcTable', ltcTableUnit);
+      this.ltc.bind(this.ltc.unit);
+      program.setInt('uLtcTable', this.ltc.unit);
       program.setInt('uLtcSize', this.ltc.table.size);
       program.setFloatArray('uAreaCorners', lights.areas.corners, 3);
       program.setFloatArray('uAreaSide', lights.areas.side, 4);

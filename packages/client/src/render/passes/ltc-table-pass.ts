@@ -22,6 +22,9 @@ export async function loadLtcTable(): Promise<LtcTable> {
  */
 export class LtcTablePass implements Pass<null> {
   readonly name = 'ltcTable';
+  /** The unit the lit pass binds the table to (the lit pass imports only this pass's type: its chunk
+   * loads when `areaLights=ltc` asks for it). */
+  readonly unit = ltcTableUnit;
   readonly table: LtcTable;
   private readonly texture: DataTexture;
 
