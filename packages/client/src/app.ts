@@ -12,9 +12,9 @@ import {
   drawsMirror,
   framePasses,
   framePassNames,
-  plainerWhileLoading,
   frameViews,
   type PassRegistry,
+  plainerWhileLoading,
   shadowViews,
 } from './render/frame-plan';
 import { FrameLightBuilder, type FrameLights, headlightsOn } from './render/lighting/frame-lights';
