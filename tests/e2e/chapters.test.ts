@@ -37,16 +37,20 @@ function scenePasses(passes: string[]): string[] {
 }
 
 describe("the book's clients, one chapter preset each", () => {
+  // Two of the views are drawn twice, in two pages, to see SwiftShader draw the same frame byte for byte
+  // (the tolerance then holds its run-to-run differences: there are none so far): the unlit chapter 4 and
+  // the game, which has every pass of the lit path. The others are drawn once (suite time).
+  const drawnTwice = new Set(['chapter-4', 'chapter-full']);
   for (const view of chapterViews) {
-    it(`${view.name} matches its golden image, drawn twice`, async () => {
-      // Two pages draw the same frame: both must match, so the tolerance is seen to hold SwiftShader's
-      // run-to-run differences (there are none so far: the two are compared byte for byte as well).
+    const twice = drawnTwice.has(view.name);
+    it(`${view.name} matches its golden image${twice ? ', drawn twice' : ''}`, async () => {
       const first = await openView(view);
       const state = await clientState(first);
       expect(state.settings.chapter).toBe(view.query.chapter);
       expect(state.canvas).toEqual({ width: 640, height: 360 });
       const once = await canvasPng(first);
       expectGolden(view.name, once);
+      if (!twice) return;
       const again = await canvasPng(await openView(view));
       expectGolden(view.name, again);
       expect(compareImages(readPng(once), readPng(again), exactTolerance).failures).toEqual([]);

@@ -56,7 +56,8 @@ describe("chapter 7's texture filtering and interpolation", () => {
   it('mipmaps leave less high-frequency energy than nearest on a grazing road; affine differs under perspective only', async () => {
     const { page } = await browser.open({
       ...size,
-      query: { chapter: 7, logPanel: 0, hud: 0, filtering: 'nearest', ...fixedTime },
+      // The rear mirror's inset would sit over the grazing road the energies are measured on.
+      query: { chapter: 7, logPanel: 0, hud: 0, filtering: 'nearest', mirror: 0, ...fixedTime },
     });
     expect((await clientState(page)).render.passes).toContain('sky');
     await page.locator('.lil-gui.lil-root > .lil-title').click();

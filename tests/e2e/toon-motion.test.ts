@@ -5,6 +5,7 @@ import type { ClientState } from '../../packages/client/src/test-hook';
 import { canvasPng, setClientTime } from './helpers/browser';
 import { useBrowser } from './helpers/browser-session';
 import { type RgbaImage, readPng } from './helpers/golden';
+import { leanPicture } from './helpers/lean-picture';
 
 // Chapter 10's toon client (10.1: quantised lighting, edges from the depth and normal buffers, bold
 // edges) and motion blur client (10.2: the velocity buffer) on the live race, judged by pixel regions.
@@ -90,7 +91,19 @@ describe('chapter 10: toon shading, edges and motion blur', () => {
     // One page driven through the settings panel (each page load costs seconds on SwiftShader).
     const { page } = await browser.open({
       ...size,
-      query: { chapter: 10, logPanel: 0, hud: 0, t: 19.2, paused: 1, unsharp: 0, depthOfField: 0 },
+      // Chapter 10 builds on 7–9: the regions are told apart by their flat colours (asphalt, sky), so
+      // the picture is drawn without textures, sky box, shadows, flares, speedometer and particles.
+      query: {
+        ...leanPicture,
+        chapter: 10,
+        logPanel: 0,
+        hud: 0,
+        t: 19.2,
+        paused: 1,
+        unsharp: 0,
+        depthOfField: 0,
+        particles: 0,
+      },
     });
     await page.locator('.lil-gui.lil-root > .lil-title').click();
     const control = (label: string) => page.locator('.lil-controller', { hasText: label });

@@ -19,9 +19,8 @@ export interface BookCameraOptions {
 
 /**
  * The book's cameras for a race, in `cameraNames` order: top (4.0), chase (4.1), photographer at
- * `photoPosition` and observer at `observerPosition` (4.2), the observer first looking at the race's
- * centre and the photographer locked onto the car (a trackside camera that shows the race from the
- * start; U frees its look, L locks it again), driver (5.0) and front (the chapter-4 exercise).
+ * `photoPosition` and observer at `observerPosition` (4.2), both first looking at the race's centre,
+ * driver (5.0) and front (the chapter-4 exercise).
  */
 export function createBookCameras(race: Race, { fovY }: BookCameraOptions = {}): Camera[] {
   const [minX, minY, minZ, maxX, , maxZ] = race.bbox;
@@ -29,7 +28,7 @@ export function createBookCameras(race: Race, { fovY }: BookCameraOptions = {}):
   const cameras: Camera[] = [
     new TopCamera(new TopOrthoCamera(race.bbox)),
     new ChaseCamera({ fovY }),
-    new PhotographerCamera({ position: [...race.photoPosition], lookAt: centre, locked: true, fovY }),
+    new PhotographerCamera({ position: [...race.photoPosition], lookAt: centre, fovY }),
     new ObserverCamera({ position: [...race.observerPosition], lookAt: centre, fovY }),
     new DriverCamera({ fovY }),
     new FrontCamera({ fovY }),

@@ -3,7 +3,6 @@ import { mat4, quat, vec3 } from 'gl-matrix';
 import { describe, expect, it } from 'vitest';
 import { cameraNames, createBookCameras } from '../../src/cameras/book-cameras';
 import { CameraRig } from '../../src/cameras/camera-rig';
-import type { PhotographerCamera } from '../../src/cameras/photographer-camera';
 import { TopOrthoCamera } from '../../src/cameras/top-ortho-camera';
 import { carAt, eyeOf, maxDifference } from './helpers';
 
@@ -25,16 +24,6 @@ describe('the book cameras', () => {
       Array.from(eyeOf(cameras[i].viewMatrix(mat4.create()))).map((x) => Math.round(x * 100) / 100 + 0);
     expect(eye(2)).toEqual([30, 1.7, 0]);
     expect(eye(3)).toEqual([0, 20, 40]);
-  });
-
-  it('the photographer starts locked onto the car, so its view shows the race from the first frame', () => {
-    const photographer = createBookCameras(race)[2] as PhotographerCamera;
-    const car = carAt(0, -20, 0);
-    photographer.update(1 / 60, car);
-    expect(photographer.focusDistance()).toBeCloseTo(Math.hypot(30, 1.7, 20), 1);
-    // The car is straight ahead: on the view's -z axis.
-    const inView = vec3.transformMat4(vec3.create(), [0, 0, -20], photographer.viewMatrix(mat4.create()));
-    expect(Math.hypot(inView[0], inView[1])).toBeLessThan(1e-3);
   });
 
   it('the top camera is the top orthographic view of the race', () => {

@@ -95,12 +95,20 @@ describe("chapter 10's screen-space buffers in the frame plan", () => {
     expect(sceneTargetWith(base, sceneBuffers(edges)).colors).toEqual(['rgba16f', 'rgba16f']);
     const motion = { ...plain, motionBlur: true };
     expect(sceneTargetWith(base, sceneBuffers(motion)).colors).toEqual(['rgba16f', 'rgba16f', 'rg16f']);
+    // Chapter 10 builds on 7–9 (textures, sky, shadows, impostors) and has its particles: the outlines
+    // and the blur come after them, before tone mapping.
     expect(framePassNames({ ...edges, motionBlur: true, depthOfField: false, unsharp: 0 }, 'chase')).toEqual([
-      'lit',
+      'shadowMap',
+      'litTextured',
+      'billboardTrees',
+      'sky',
+      'particles',
       'edgeMask',
       'edges',
       'motionBlur',
       'toneMap',
+      'lensFlare',
+      'speedometer',
     ]);
   });
 });
