@@ -64,6 +64,7 @@ export interface RaceMaterials {
   curbs: Material;
   buildings: Material;
   tunnels: Material;
+  tunnelLights: Material;
   treeTrunk: Material;
   treeCrown: Material;
   lampPole: Material;
@@ -83,6 +84,8 @@ export function raceMaterials(race: Race): RaceMaterials {
     curbs: surface('curbs', 'curb', { roughness: 0.7 }),
     buildings: material('buildings', [0.78, 0.7, 0.58], { roughness: 0.9 }),
     tunnels: material('tunnels', [0.52, 0.48, 0.44], { roughness: 0.95 }),
+    // The panels glow in the lights' warm white, bright enough to read as the source of the tunnels' light.
+    tunnelLights: material('tunnel.lights', [0.9, 0.88, 0.82], { roughness: 0.5, emission: [3.6, 3.4, 2.8] }),
     treeTrunk: material('tree.trunk', [0.4, 0.26, 0.14], { roughness: 1 }),
     treeCrown: material('tree.crown', [0.12, 0.38, 0.16], { roughness: 0.9 }),
     lampPole: material('lamp.pole', [0.55, 0.56, 0.6], { roughness: 0.4, metalness: 1 }),

@@ -91,6 +91,7 @@ export function raceDrawItems(
     item('curbs', meshes.curbs, materials.curbs),
     item('buildings', meshes.buildings, materials.buildings),
     item('tunnels', meshes.tunnels, materials.tunnels),
+    item('tunnel.lights', meshes.tunnelLights, materials.tunnelLights),
     item('tree.trunk', meshes.tree.trunk, materials.treeTrunk, splitInstances(meshes.tree.instances)),
     item('tree.crown', meshes.tree.crown, materials.treeCrown, splitInstances(meshes.tree.instances)),
     item('lamp.pole', meshes.lamp.pole, materials.lampPole, splitInstances(meshes.lamp.instances)),

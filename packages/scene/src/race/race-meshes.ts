@@ -8,6 +8,7 @@ import { groundMesh } from './ground';
 import { lampInstances, lampMesh } from './lamps';
 import { trackMesh } from './track';
 import { treeInstances, treeMesh } from './trees';
+import { tunnelLightsMesh } from './tunnel-lights';
 import type { TunnelOptions } from './tunnels';
 import { tunnelsMesh } from './tunnels';
 
@@ -26,6 +27,8 @@ export interface RaceMeshes {
   curbs: Mesh;
   buildings: Mesh;
   tunnels: Mesh;
+  /** The fittings of the race's area lights (the tunnels' lights), one merged mesh. */
+  tunnelLights: Mesh;
   tree: { trunk: Mesh; crown: Mesh; instances: Float32Array };
   lamp: { pole: Mesh; head: Mesh; instances: Float32Array };
 }
@@ -39,6 +42,7 @@ export function raceMeshes(race: Race, options: RaceMeshOptions = {}): RaceMeshe
     curbs: curbsMesh(race, options.curbs),
     buildings: buildingsMesh(race),
     tunnels: tunnelsMesh(race, options.tunnels),
+    tunnelLights: tunnelLightsMesh(race),
     tree: { ...treeMesh({ resolution }), instances: treeInstances(race) },
     lamp: { ...lampMesh({ resolution }), instances: lampInstances(race) },
   };
