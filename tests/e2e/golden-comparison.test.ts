@@ -186,11 +186,10 @@ describe('the golden comparison fails a regression it should see', () => {
   });
 
   for (const name of ['chapter-3', 'chapter-4', 'chapter-5', 'chapter-full', topViewCity.name]) {
-    it(`${name}: each car taken out of the golden on its own fails, the same view drawn again passes`, async () => {
+    // That the same view drawn again passes is the golden check of each view (chapters.test.ts, client.test.ts).
+    it(`${name}: each car taken out of the golden on its own fails`, async () => {
       const view = viewNamed(name);
       const golden = readGolden(name);
-      const again = await render(view);
-      expect(compareImages(golden, again.image, goldenTolerance).failures).toEqual([]);
       const { image: noBots } = await render(view, { bots: 0 });
       const difference = compareImages(golden, noBots, goldenTolerance);
       const cars = components(difference, golden.width, golden.height).filter(

@@ -97,7 +97,7 @@ describe('the HUD, camera menu, pause and inspector', () => {
   });
 
   it('shows the depth target picture-in-picture with I', async () => {
-    const page = await open({ chapter: 'full', paused: 1, t: 1 }, 480, 420);
+    const page = await open({ chapter: 'full', ...leanPicture, paused: 1, t: 1 }, 480, 420);
     await page.evaluate(() => {
       // The HUD overlay would cover pixels of the canvas screenshot: hide it for the comparison.
       document.getElementById('nvmc-hud')!.style.visibility = 'hidden';

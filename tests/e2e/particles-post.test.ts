@@ -5,6 +5,7 @@ import type { ClientState } from '../../packages/client/src/test-hook';
 import { canvasPng, clientState } from './helpers/browser';
 import { useBrowser } from './helpers/browser-session';
 import { type RgbaImage, readPng } from './helpers/golden';
+import { leanPicture } from './helpers/lean-picture';
 
 // Chapter 10's particles and the effects beyond the book (bloom, FXAA) on the live race, each judged
 // against the same frame without it. One small page at a time, each closed before the next opens.
@@ -20,6 +21,9 @@ async function shoot(
     ...size,
     query: {
       chapter: 10,
+      // Chapters 7–9's passes (textures, sky box, shadows, flares) are not what these tests read, and
+      // on SwiftShader they double each page's start; rain, bloom and FXAA work on the frame as it is.
+      ...leanPicture,
       logPanel: 0,
       t: 5,
       paused: 1,

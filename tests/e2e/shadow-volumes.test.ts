@@ -42,16 +42,12 @@ function groundDistance(state: ClientState, { x, y }: Pixel): number {
 /** Luminance of the scene target (linear, before tone mapping) at each pixel. */
 function luminances(page: Page, pixels: readonly Pixel[]): Promise<number[]> {
   return page.evaluate(
-    (list) =>
-      list.map(({ x, y }) => {
-        const [r, g, b] = window.nvmc!.readScenePixel(x, y);
-        return 0.2126 * r + 0.7152 * g + 0.0722 * b;
-      }),
+    (list) => window.nvmc!.readScenePixels(list).map(([r, g, b]) => 0.2126 * r + 0.7152 * g + 0.0722 * b),
     pixels as Pixel[],
   );
 }
 
-/** Every 8th pixel of the canvas both ways (880: each is one readPixels). */
+/** Every 8th pixel of the canvas both ways (880, read back at once). */
 const grid: Pixel[] = [];
 for (let y = 4; y < size.height; y += 8) for (let x = 4; x < size.width; x += 8) grid.push({ x, y });
 

@@ -39,11 +39,7 @@ function pixelOf(state: ClientState, p: readonly number[]): { x: number; y: numb
 /** Each pixel of the scene target: linear radiance before tone mapping. */
 async function radiances(page: Page, pixels: readonly { x: number; y: number }[]): Promise<V3[]> {
   return page.evaluate(
-    (list) =>
-      list.map(({ x, y }) => {
-        const [r, g, b] = window.nvmc!.readScenePixel(x, y);
-        return [r, g, b] as V3;
-      }),
+    (list) => window.nvmc!.readScenePixels(list).map(([r, g, b]) => [r, g, b] as V3),
     pixels as { x: number; y: number }[],
   );
 }

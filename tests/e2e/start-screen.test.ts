@@ -2,10 +2,13 @@ import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
 import { clientState } from './helpers/browser';
 import { useBrowser } from './helpers/browser-session';
+import { leanPicture } from './helpers/lean-picture';
 
 // The start screen (issue 18 item 1): a page opened with no parameters shows it over a live race;
 // Race now jumps into a race with a countdown; a race file is validated as `nvmc validate` does.
-const size = { width: 640, height: 480 };
+// The URL names no setting; the browser remembers the game's picture less chapters 7–9 (what this test
+// reads does not depend on them, and on SwiftShader they double every frame of the attract mode).
+const size = { width: 640, height: 480, rememberedSettings: leanPicture };
 const waits = { timeout: 60_000 };
 
 const browser = useBrowser({ timeoutMs: waits.timeout });

@@ -23,6 +23,7 @@ import type { FrameInput, Renderer } from './render/renderer';
 import { SceneCuller } from './render/scene-culler';
 import { type Session, ticksPerSecond } from './session/session';
 import type { Settings } from './settings/settings';
+import type { SceneImage } from './test-hook';
 import {
   type ClientState,
   type RenderFigures,
@@ -254,6 +255,26 @@ export class ClientApp implements TestHookSource {
     const texel = new Float32Array(4);
     gl.readPixels(x, scene.height - 1 - y, 1, 1, gl.RGBA, gl.FLOAT, texel);
     return [texel[0], texel[1], texel[2], texel[3]];
+  }
+
+  /** The whole scene target of the last frame, read back at once (rows from the top). */
+  readSceneImage(): SceneImage {
+    const { context, renderer } = this.options;
+    const scene = renderer.pool.get('scene');
+    if (!scene)
+      throw new Error(
+        'client: readScenePixels: the last frame had no lit scene target (chapter 6, lighting on)',
+      );
+    const { width, height } = scene;
+    const gl = context.gl;
+    context.state.bindFramebuffer(scene.framebuffer().framebuffer);
+    const bottomUp = new Float32Array(width * height * 4);
+    gl.readPixels(0, 0, width, height, gl.RGBA, gl.FLOAT, bottomUp);
+    const data = new Float32Array(bottomUp.length);
+    const row = width * 4;
+    for (let y = 0; y < height; y++)
+      data.set(bottomUp.subarray((height - 1 - y) * row, (height - y) * row), y * row);
+    return { width, height, data };
   }
 
   /** True when the headlights shone in the last frame (the F key switches them to the other state). */

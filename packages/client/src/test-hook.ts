@@ -33,6 +33,12 @@ export interface TestHook {
    * back from the half-float scene target before tone mapping (chapter 6's analytic tests).
    */
   readScenePixel(x: number, y: number): [number, number, number, number];
+  /**
+   * `readScenePixel` for many pixels at once: the scene target is read back once (one `readPixels`
+   * of the whole target, where each single pixel costs a round trip to the GPU) and each pixel picked
+   * from it, in the order given.
+   */
+  readScenePixels(pixels: readonly { x: number; y: number }[]): [number, number, number, number][];
   /** Flies a scripted camera from now on simulation time (benchmarks); null gives the view back. */
   setCameraPath(path: CameraPathSpec | null): void;
   /** Simulation seconds the scripted camera has flown, null when none flies. */
@@ -69,11 +75,42 @@ declare global {
   }
 }
 
+/** A read-back of the lit scene's target: `width × height` RGBA floats, the top row first. */
+export interface SceneImage {
+  width: number;
+  height: number;
+  data: Float32Array;
+}
+
+/** Picks pixels out of a scene image, each checked to lie inside it. */
+export function scenePixelsOf(
+  image: SceneImage,
+  pixels: readonly { x: number; y: number }[],
+): [number, number, number, number][] {
+  return pixels.map(({ x, y }) => {
+    if (
+      !Number.isInteger(x) ||
+      !Number.isInteger(y) ||
+      x < 0 ||
+      y < 0 ||
+      x >= image.width ||
+      y >= image.height
+    )
+      throw new Error(
+        `client: readScenePixels: (${x}, ${y}) is outside the ${image.width}×${image.height} scene`,
+      );
+    const i = (y * image.width + x) * 4;
+    return [image.data[i], image.data[i + 1], image.data[i + 2], image.data[i + 3]];
+  });
+}
+
 export interface TestHookSource {
   state(): ClientState;
   setTime(t: number): void;
   frames(): number;
   readScenePixel(x: number, y: number): [number, number, number, number];
+  /** The whole scene target of the last frame, rows from the top, RGBA floats (when the client has one). */
+  readSceneImage?(): SceneImage;
   /** The HUD and timing tools (ui/client-tools.ts), when the client has them. */
   readonly tools: ClientTools | null;
   /** Local/server switching, when the client has it. */
@@ -112,6 +149,11 @@ export function installTestHook(target: Window, ready: Promise<TestHookSource>):
     },
     frames: () => (source ? source.frames() : 0),
     readScenePixel: (x, y) => started().readScenePixel(x, y),
+    readScenePixels: (pixels) => {
+      const found = started();
+      if (!found.readSceneImage) return pixels.map(({ x, y }) => found.readScenePixel(x, y));
+      return scenePixelsOf(found.readSceneImage(), pixels);
+    },
     setCameraPath: (path) => {
       const problem = path === null ? null : cameraPathProblem(path);
       if (problem) throw new Error(`client: setCameraPath: ${problem}`);

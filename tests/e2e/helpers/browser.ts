@@ -1,4 +1,5 @@
 import { type Browser, chromium, type Page } from 'playwright-core';
+import { rememberedSettingsKey } from '../../../packages/client/src/settings/remembered-settings';
 import type { ClientState } from '../../../packages/client/src/test-hook';
 
 /** Headless WebGL2 on SwiftShader (the GPU emulated on the CPU): what Debian's Chromium can do here. */
@@ -30,6 +31,11 @@ export interface OpenClientOptions {
   waitReady?: boolean;
   /** Device pixels per CSS pixel (default 1: one CSS pixel is one canvas pixel). */
   deviceScaleFactor?: number;
+  /**
+   * Settings the browser remembers from an earlier visit (`localStorage`, as the settings panel keeps
+   * them), put there before every load of the page: what a page with no settings in its URL starts with.
+   */
+  rememberedSettings?: Record<string, string | number>;
 }
 
 export interface OpenedClient {
@@ -42,10 +48,26 @@ export interface OpenedClient {
 export async function openClient(
   browser: Browser,
   baseUrl: string,
-  { width, height, query = {}, waitReady = true, deviceScaleFactor = 1 }: OpenClientOptions,
+  {
+    width,
+    height,
+    query = {},
+    waitReady = true,
+    deviceScaleFactor = 1,
+    rememberedSettings,
+  }: OpenClientOptions,
 ): Promise<OpenedClient> {
   // deviceScaleFactor 1 by default: one CSS pixel is one canvas pixel, so screenshots have a known size.
   const page = await browser.newPage({ viewport: { width, height }, deviceScaleFactor });
+  if (rememberedSettings) {
+    const text = new URLSearchParams(
+      Object.entries(rememberedSettings).map(([key, value]) => [key, String(value)]),
+    ).toString();
+    await page.addInitScript(
+      ([key, stored]) => localStorage.setItem(key, stored),
+      [rememberedSettingsKey, text],
+    );
+  }
   const errors: string[] = [];
   page.on('console', (message) => {
     if (message.type() === 'error') errors.push(`console: ${message.text()}`);
