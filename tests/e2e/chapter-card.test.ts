@@ -4,6 +4,7 @@ import { presets } from '../../packages/client/src/settings/presets';
 import { settingsShownIn, specOf } from '../../packages/client/src/settings/settings';
 import { clientState } from './helpers/browser';
 import { useBrowser } from './helpers/browser-session';
+import { leanPicture } from './helpers/lean-picture';
 
 // The chapter card (packages/client/src/ui/chapter-card.ts): what the preset on screen is, shown the
 // first time a preset is opened, C to hide and show it. 480×360: the canvas is 480×240 above the log.
@@ -86,5 +87,17 @@ describe('the chapter card', () => {
     expect(text).toContain(`Chapter 5: ${presets['5'].title}`);
     expect(text).toContain('Cockpit');
     expect(text).not.toContain(presets['4'].title);
+  });
+
+  it('stays closed over the game (full) on a first visit, and C shows its card', async () => {
+    const { page } = await browser.open({
+      ...size,
+      query: { chapter: 'full', ...leanPicture, t: 5, paused: 1 },
+    });
+    expect(await card(page).isVisible()).toBe(false);
+    await page.locator('#nvmc-canvas').focus();
+    await page.keyboard.press('c');
+    expect(await card(page).isVisible()).toBe(true);
+    expect(await cardText(page)).toContain(`All chapters: ${presets.full.title}`);
   });
 });

@@ -167,7 +167,11 @@ describe('the golden comparison fails a regression it should see', () => {
       /differs from tests\/e2e\/goldens\/chapter-2\.png: \d+ pixels differ in the 16×16 window at .*See tests\/e2e\/goldens\/failed\/chapter-2\.mutation-test\.actual\.png and tests\/e2e\/goldens\/failed\/chapter-2\.mutation-test\.diff\.png/,
     );
     expect(files.map(existsSync)).toEqual([true, true]);
-    expect(readPng(readFileSync(files[0]))).toEqual(readPng(shifted));
+    // The pixels compared as bytes: toEqual walks a typed array element by element (a minute here).
+    const written = readPng(readFileSync(files[0]));
+    const expected = readPng(shifted);
+    expect([written.width, written.height]).toEqual([expected.width, expected.height]);
+    expect(Buffer.from(written.data).equals(Buffer.from(expected.data))).toBe(true);
     for (const file of files) rmSync(file);
   });
 

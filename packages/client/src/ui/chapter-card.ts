@@ -64,13 +64,15 @@ export class ChapterCard {
 
   /**
    * Shows this chapter's content (the page loaded a preset, or the panel changed the chapter); the card
-   * opens if this browser has not shown this preset's card before, and otherwise stays as it was.
+   * opens if this browser has not shown this preset's card before (a chapter's, not the game's), and
+   * otherwise stays as it was.
    */
   showChapter(chapter: Chapter): void {
     if (chapter === this.chapter) return;
     this.chapter = chapter;
     this.fill(chapterCardContent(chapter));
-    if (!this.seen(chapter)) {
+    // The game (`full`) is played, not studied: its card waits for C instead of covering the race.
+    if (chapter !== 'full' && !this.seen(chapter)) {
       this.visible = true;
       this.markSeen(chapter);
     }
