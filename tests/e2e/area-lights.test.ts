@@ -1,6 +1,6 @@
 import { readFileSync } from 'node:fs';
 import { decodeLtcTable, type P3, rectangleLightRadiance } from '@nvmc/scene';
-import { mat4, vec4 } from 'gl-matrix';
+import { type mat4, vec4 } from 'gl-matrix';
 import type { Page } from 'playwright-core';
 import { describe, expect, it } from 'vitest';
 import { patchEye } from '../../packages/client/src/lab/lab-scene';
@@ -8,6 +8,7 @@ import { areaLightCorners, areaLightRadiance } from '../../packages/client/src/r
 import type { ClientState } from '../../packages/client/src/test-hook';
 import { clientState } from './helpers/browser';
 import { useBrowser } from './helpers/browser-session';
+import { pointOnPlaneAt, readScenePixel } from './helpers/screen-space';
 
 // The lab's rectangle light (`areaLights=ltc`, issue 12; book chapter 6, area lights, eqs. 6.48–6.49): the
 // flat patch at z = 0 facing +z under a rectangle parallel to it, shining down on it, read back from the
@@ -37,23 +38,6 @@ async function openLab(query: Record<string, string>): Promise<{ page: Page; sta
   expect(state.render.lights.area).toHaveLength(1);
   expect(state.render.lights.point).toHaveLength(0);
   return { page, state };
-}
-
-const readPixel = (p: Page, x: number, y: number) =>
-  p.evaluate(([px, py]) => window.nvmc!.readScenePixel(px, py), [x, y] as const);
-
-/** The point of the patch's plane (z = 0) at the centre of canvas pixel (x, y), y down. */
-function patchPoint(state: ClientState, x: number, y: number): P3 {
-  const inverse = mat4.invert(mat4.create(), state.camera.viewProjection as unknown as mat4);
-  if (!inverse) throw new Error("e2e: the lab camera's view-projection is not invertible");
-  const ndc = [((x + 0.5) / state.canvas.width) * 2 - 1, 1 - ((y + 0.5) / state.canvas.height) * 2];
-  const at = (z: number) => {
-    const p = vec4.transformMat4(vec4.create(), [ndc[0], ndc[1], z, 1], inverse);
-    return [p[0] / p[3], p[1] / p[3], p[2] / p[3]];
-  };
-  const [a, b] = [at(-1), at(1)];
-  const t = a[2] / (a[2] - b[2]);
-  return [a[0] + (b[0] - a[0]) * t, a[1] + (b[1] - a[1]) * t, 0];
 }
 
 /** The form factor to a parallel rectangle a × b at height c over one corner (Howell's catalogue). */
@@ -112,10 +96,10 @@ describe('the lab: a rectangle light with linearly transformed cosines (areaLigh
     // The light's radiance as the lab made it from labArea.
     expect(areaLightRadiance(state.render.lights.area[0])[0]).toBeCloseTo(area.radiance, 5);
     for (const [x, y] of samplePixels(state)) {
-      const F = formFactorAt(patchPoint(state, x, y));
+      const F = formFactorAt(pointOnPlaneAt(state, x, y, 2, 0));
       expect(F).toBeGreaterThan(0.02);
       expectWithin1Percent(
-        await readPixel(page, x, y),
+        await readScenePixel(page, x, y),
         rho.map((r) => r * area.radiance * F),
         `Lambert at (${x}, ${y})`,
       );
@@ -133,7 +117,7 @@ describe('the lab: a rectangle light with linearly transformed cosines (areaLigh
     const corners = areaLightCorners(light) as unknown as readonly [P3, P3, P3, P3];
     const rectangle = { corners, normal: [0, 0, -1] as P3, range: 1000 + Math.hypot(...area.half) };
     for (const [x, y] of samplePixels(state)) {
-      const P = patchPoint(state, x, y);
+      const P = pointOnPlaneAt(state, x, y, 2, 0);
       const d = [patchEye[0] - P[0], patchEye[1] - P[1], patchEye[2] - P[2]];
       const l = Math.hypot(d[0], d[1], d[2]);
       const V: P3 = [d[0] / l, d[1] / l, d[2] / l];
@@ -154,7 +138,7 @@ describe('the lab: a rectangle light with linearly transformed cosines (areaLigh
           table,
         ),
       );
-      expectWithin1Percent(await readPixel(page, x, y), expected, `Cook–Torrance at (${x}, ${y})`);
+      expectWithin1Percent(await readScenePixel(page, x, y), expected, `Cook–Torrance at (${x}, ${y})`);
     }
   });
 });

@@ -3,7 +3,6 @@ import { join } from 'node:path';
 import { parseRace, type Race } from '@nvmc/core';
 import { type Material, raceMaterials } from '@nvmc/scene';
 import { racesDir } from '@nvmc/server';
-import { mat4, vec4 } from 'gl-matrix';
 import type { Page } from 'playwright-core';
 import { describe, expect, it } from 'vitest';
 import { litBaseColor } from '../../packages/client/src/render/lighting/colour-space';
@@ -11,6 +10,7 @@ import { skyAtHour } from '../../packages/client/src/render/lighting/time-of-day
 import type { ClientState } from '../../packages/client/src/test-hook';
 import { clientState } from './helpers/browser';
 import { useBrowser } from './helpers/browser-session';
+import { pixelOf, pointOnPlaneAt, readScenePixel } from './helpers/screen-space';
 
 // Chapter 6's lighting checked against the book's equations: the lit scene's linear radiance is read
 // back from the half-float scene target (before tone mapping) and compared with what the formulas
@@ -26,40 +26,10 @@ const sub = (a: readonly number[], b: readonly number[]): V3 => [a[0] - b[0], a[
 const dot = (a: readonly number[], b: readonly number[]) => a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
 const len = (a: readonly number[]) => Math.hypot(a[0], a[1], a[2]);
 
-/** The canvas pixel a world point lands on (y down from the top). */
-function pixelOf(state: ClientState, point: readonly number[]) {
-  const clip = vec4.transformMat4(
-    vec4.create(),
-    [point[0], point[1], point[2], 1],
-    state.camera.viewProjection,
-  );
-  return {
-    x: Math.floor(((clip[0] / clip[3] + 1) / 2) * state.canvas.width),
-    y: Math.floor(((1 - clip[1] / clip[3]) / 2) * state.canvas.height),
-  };
-}
-
-/** The world point at the centre of canvas pixel (x, y) on the horizontal plane y = h. */
-function groundAt(state: ClientState, x: number, y: number, h: number): V3 {
-  const inverse = mat4.invert(mat4.create(), state.camera.viewProjection as unknown as mat4);
-  if (!inverse) throw new Error("e2e: the camera's view-projection is not invertible");
-  const ndc = [((x + 0.5) / state.canvas.width) * 2 - 1, 1 - ((y + 0.5) / state.canvas.height) * 2];
-  const at = (z: number) => {
-    const p = vec4.transformMat4(vec4.create(), [ndc[0], ndc[1], z, 1], inverse);
-    return [p[0] / p[3], p[1] / p[3], p[2] / p[3]];
-  };
-  const [a, b] = [at(-1), at(1)];
-  const t = (h - a[1]) / (b[1] - a[1]);
-  return [a[0] + (b[0] - a[0]) * t, h, a[2] + (b[2] - a[2]) * t];
-}
-
 async function open(query: Record<string, string | number>): Promise<{ page: Page; state: ClientState }> {
   const { page } = await browser.open({ ...size, query: { t: 5, paused: 1, ...query } });
   return { page, state: await clientState(page) };
 }
-
-const readPixel = (page: Page, x: number, y: number) =>
-  page.evaluate(([px, py]) => window.nvmc!.readScenePixel(px, py), [x, y] as const);
 
 /** Lambert's ρ/π of a material's base colour, linear, per channel. */
 const lambert = (m: Material) => litBaseColor(m, false).map((c) => c / Math.PI);
@@ -111,8 +81,8 @@ describe('chapter 6 lighting, checked against the equations', () => {
     });
     expect(state.render.lights.directional.map((l) => l.name)).toEqual(['sun']);
     const { x, y } = openGround;
-    expect(groundAt(state, x, y, 0)[1]).toBe(0);
-    const value = await readPixel(page, x, y);
+    expect(pointOnPlaneAt(state, x, y, 1, 0)[1]).toBe(0);
+    const value = await readScenePixel(page, x, y);
     expectWithin1Percent(value, skyTerms(race, 10, materials.ground), 'ground at 10 h');
   });
 
@@ -161,12 +131,20 @@ describe('chapter 6 lighting, checked against the equations', () => {
     ] as const) {
       // The prediction is made for the centre of the pixel the point falls in.
       const { x, y } = pixelOf(state, point);
-      expectWithin1Percent(await readPixel(page, x, y), predicted(groundAt(state, x, y, 0.02)), what);
+      expectWithin1Percent(
+        await readScenePixel(page, x, y),
+        predicted(pointOnPlaneAt(state, x, y, 1, 0.02)),
+        what,
+      );
     }
     const behind = pixelOf(state, ahead(-4));
-    expectWithin1Percent(await readPixel(page, behind.x, behind.y), night, 'behind the car, no headlight');
+    expectWithin1Percent(
+      await readScenePixel(page, behind.x, behind.y),
+      night,
+      'behind the car, no headlight',
+    );
     const lit = pixelOf(state, ahead(6));
-    expect((await readPixel(page, lit.x, lit.y))[0]).toBeGreaterThan(night[0] * 3);
+    expect((await readScenePixel(page, lit.x, lit.y))[0]).toBeGreaterThan(night[0] * 3);
   });
 
   for (const raceName of ['city', 'countryside']) {
@@ -193,7 +171,7 @@ describe('chapter 6 lighting, checked against the equations', () => {
         const between = [(under[0] + nearest.position[0]) / 2, 0, (under[2] + nearest.position[2]) / 2];
         const p = pixelOf(state, under);
         const q = pixelOf(state, between);
-        const [bright, dim] = [await readPixel(page, p.x, p.y), await readPixel(page, q.x, q.y)];
+        const [bright, dim] = [await readScenePixel(page, p.x, p.y), await readScenePixel(page, q.x, q.y)];
         const luminance = (v: readonly number[]) => 0.2126 * v[0] + 0.7152 * v[1] + 0.0722 * v[2];
         expect(luminance(bright), `${lamp.name}: under it vs between it and the next`).toBeGreaterThan(
           1.5 * luminance(dim),

@@ -1,11 +1,11 @@
 import { type BrdfName, reflectedTimesCosine } from '@nvmc/scene';
-import { mat4, vec4 } from 'gl-matrix';
 import type { Page } from 'playwright-core';
 import { describe, expect, it } from 'vitest';
 import { patchEye } from '../../packages/client/src/lab/lab-scene';
 import type { ClientState } from '../../packages/client/src/test-hook';
 import { clientState } from './helpers/browser';
 import { useBrowser } from './helpers/browser-session';
+import { pixelOf, pointOnPlaneAt, readScenePixel } from './helpers/screen-space';
 
 // The material lab's analytic read-back tests (issue 12, "Tests"; book chapter 6, the reflection models):
 // a flat patch facing +z at z = 0, the eye on its axis, one point light at a known place and no ambient,
@@ -34,36 +34,6 @@ async function openLab(query: Record<string, string>): Promise<{ page: Page; sta
   return { page, state };
 }
 
-const readPixel = (p: Page, x: number, y: number) =>
-  p.evaluate(([px, py]) => window.nvmc!.readScenePixel(px, py), [x, y] as const);
-
-/** The point of the patch's plane (z = 0) at the centre of canvas pixel (x, y), y down. */
-function patchPoint(state: ClientState, x: number, y: number): V3 {
-  const inverse = mat4.invert(mat4.create(), state.camera.viewProjection as unknown as mat4);
-  if (!inverse) throw new Error("e2e: the lab camera's view-projection is not invertible");
-  const ndc = [((x + 0.5) / state.canvas.width) * 2 - 1, 1 - ((y + 0.5) / state.canvas.height) * 2];
-  const at = (z: number) => {
-    const p = vec4.transformMat4(vec4.create(), [ndc[0], ndc[1], z, 1], inverse);
-    return [p[0] / p[3], p[1] / p[3], p[2] / p[3]];
-  };
-  const [a, b] = [at(-1), at(1)];
-  const t = a[2] / (a[2] - b[2]);
-  return [a[0] + (b[0] - a[0]) * t, a[1] + (b[1] - a[1]) * t, 0];
-}
-
-/** The canvas pixel a point of the world lands on (y down). */
-function pixelOf(state: ClientState, point: readonly number[]) {
-  const clip = vec4.transformMat4(
-    vec4.create(),
-    [point[0], point[1], point[2], 1],
-    state.camera.viewProjection,
-  );
-  return {
-    x: Math.floor(((clip[0] / clip[3] + 1) / 2) * state.canvas.width),
-    y: Math.floor(((1 - clip[1] / clip[3]) / 2) * state.canvas.height),
-  };
-}
-
 /** The lab light's irradiance at P on a surface facing it (inverse square, the range's fade). */
 function irradianceAt(state: ClientState, P: readonly number[]): { E: number; L: V3 } {
   const light = state.render.lights.point[0];
@@ -75,7 +45,7 @@ function irradianceAt(state: ClientState, P: readonly number[]): { E: number; L:
 
 /** What the model predicts at pixel (x, y): E · f_r · cos θ_i, per channel. */
 function predicted(state: ClientState, model: BrdfName, x: number, y: number): V3 {
-  const P = patchPoint(state, x, y);
+  const P = pointOnPlaneAt(state, x, y, 2, 0);
   const { E, L } = irradianceAt(state, P);
   const V = unit(sub(patchEye, P));
   const m = state.lab!.patch!;
@@ -113,7 +83,7 @@ describe('the material lab: a flat patch read back against the equations (book c
       });
       // The pixel whose centre is nearest the patch's centre: E and cos θ written out, not from brdf.ts.
       const { x, y } = pixelOf(state, [0, 0, 0]);
-      const P = patchPoint(state, x, y);
+      const P = pointOnPlaneAt(state, x, y, 2, 0);
       const toLight = sub(state.render.lights.point[0].position, P);
       const d = len(toLight);
       const cosTheta = toLight[2] / d;
@@ -123,7 +93,7 @@ describe('the material lab: a flat patch read back against the equations (book c
         2,
       );
       expectWithin1Percent(
-        await readPixel(p, x, y),
+        await readScenePixel(p, x, y),
         rho.map((r) => (r / Math.PI) * E * cosTheta),
         `Lambert, ${what}`,
       );
@@ -147,8 +117,8 @@ describe('the material lab: a flat patch read back against the equations (book c
       // The BRDF itself (radiance over E cos θ_i) peaks there; the radiance leans towards the light.
       let peak = { x: -1, brdf: -1 };
       for (let x = centre - 12; x <= centre + 12; x++) {
-        const value = await readPixel(p, x, row);
-        const { E, L } = irradianceAt(state, patchPoint(state, x, row));
+        const value = await readScenePixel(p, x, row);
+        const { E, L } = irradianceAt(state, pointOnPlaneAt(state, x, row, 2, 0));
         const brdf = value[1] / (E * L[2]);
         if (brdf > peak.brdf) peak = { x, brdf };
         if ((x - centre) % 4 === 0)
@@ -171,10 +141,10 @@ describe('the material lab: a flat patch read back against the equations (book c
       labLight: '0,0,2,10',
     });
     const { x, y } = pixelOf(state, [0, 0, 0]);
-    const P = patchPoint(state, x, y);
+    const P = pointOnPlaneAt(state, x, y, 2, 0);
     const { E } = irradianceAt(state, P);
     const m = roughness * roughness;
-    const value = await readPixel(p, x, y);
+    const value = await readScenePixel(p, x, y);
     const eta = 1.5;
     const F0 = ((eta - 1) / (eta + 1)) ** 2;
     expect(F0).toBeCloseTo(0.04, 12);
@@ -186,7 +156,7 @@ describe('the material lab: a flat patch read back against the equations (book c
     }
     // And off the axis, the whole model as brdf.ts writes it.
     expectWithin1Percent(
-      await readPixel(p, x + 20, y),
+      await readScenePixel(p, x + 20, y),
       predicted(state, 'cook-torrance', x + 20, y),
       'Cook–Torrance off axis',
     );
