@@ -1,7 +1,8 @@
 import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
-import { clientState } from './helpers/browser';
+import { canvasPng, clientState } from './helpers/browser';
 import { useBrowser } from './helpers/browser-session';
+import { decodePng } from './helpers/golden';
 
 // The start screen (issue 18 item 1): a page opened with no parameters shows it over a live race;
 // Race now jumps into a race with a countdown; a race file is validated as `nvmc validate` does.
@@ -22,6 +23,18 @@ async function dropFile(page: import('playwright-core').Page, name: string, text
   );
 }
 
+/** Pixels of the canvas in the picked magenta's hue, lit or shaded: red and blue well over green. */
+async function magentaPixels(page: import('playwright-core').Page): Promise<number> {
+  const image = decodePng(await canvasPng(page));
+  let count = 0;
+  for (let y = 0; y < image.height; y++)
+    for (let x = 0; x < image.width; x++) {
+      const [r, g, b] = image.pixel(x, y);
+      if (r > 60 && b > 60 && g < 0.5 * Math.min(r, b)) count++;
+    }
+  return count;
+}
+
 describe('the start screen', () => {
   it('shows over the live race with no URL parameters; Race now starts a race with a countdown', async () => {
     const { page } = await browser.open({ ...size });
@@ -38,6 +51,10 @@ describe('the start screen', () => {
     await page.locator('#nvmc-start label', { hasText: 'Laps' }).locator('input').fill('1');
     await page.locator('#nvmc-start label', { hasText: 'Bots' }).locator('input').fill('2');
     await page.locator('#nvmc-start label', { hasText: 'Bot skill' }).locator('select').selectOption('hard');
+    // A colour no car or building of the city wears: the player's car is painted in it.
+    const colour = page.locator('#nvmc-start label', { hasText: 'Car colour' }).locator('input');
+    await colour.fill('#ff00ff');
+    await colour.dispatchEvent('change');
     // The Online part asks the server that served the page for its rooms. The tests' server has no
     // multiplayer (tests/integration/lobby.test.ts lists a real one's): the lobby says so, names the
     // address, and Race now still races locally.
@@ -58,6 +75,9 @@ describe('the start screen', () => {
     expect(race.cars.find((car) => car.id === race.session.playerCarId)!.name).toBe('Ada');
     await page.waitForFunction(() => window.nvmc!.state().ui!.countdown !== null, undefined, waits);
     expect(['3', '2', '1', 'GO']).toContain((await clientState(page)).ui!.countdown);
+    // The colour was remembered too: the car on the grid, seen by the chase camera, is magenta (the
+    // model's own paint is red, the bots' yellow and blue).
+    expect(await magentaPixels(page)).toBeGreaterThan(500);
   });
 
   it("refuses a broken race file with the validator's message, and races a good one dropped on the page", async () => {

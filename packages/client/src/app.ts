@@ -5,6 +5,7 @@ import type { CameraRig } from './cameras/camera-rig';
 import type { GLContext } from './gl/context';
 import type { PlayerInput } from './input/player-input';
 import type { CarDrawItems } from './render/car-hierarchy';
+import { pickedPaint } from './render/car-paint';
 import { nearFarFromBoxes } from './render/culling/near-far';
 import type { CameraMatrices, DrawItem, Pass } from './render/frame';
 import { describeFrame } from './render/frame-description';
@@ -427,7 +428,10 @@ export class ClientApp implements TestHookSource {
     const camera = this.options.tools?.cameraOverride(width / height) ?? this.cameraMatrices();
     const playerId = this.session.playerCarId;
     cars.place(
-      this.session.cars().map((car) => ({ ...car, player: car.id === playerId })),
+      this.session.cars().map((car) => {
+        const colour = this.session.carColour(car.id);
+        return { ...car, player: car.id === playerId, paint: colour ? pickedPaint(colour) : null };
+      }),
       { animateWheels: settings.carHierarchy },
     );
     const lit = settings.lighting && settings.scene === 'race';

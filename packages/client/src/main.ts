@@ -44,7 +44,7 @@ import { autopilotKey, isClientKey, logPanelKey, photoKey } from './ui/hotkeys';
 import { fillHudFigures } from './ui/hud-figures';
 import { InspectorCaption } from './ui/inspector-caption';
 import { LogPanel } from './ui/log-panel';
-import { readProfile, rememberProfile } from './ui/player-profile';
+import { pickedColour, readProfile, rememberProfile } from './ui/player-profile';
 import { RaceHud } from './ui/race-hud';
 import { ResultsScreen } from './ui/results-screen';
 import { screenshotFileName } from './ui/screenshot';
@@ -157,10 +157,12 @@ async function start(log: LogPanel): Promise<TestHookSource> {
     botSkill: params.botSkill,
     countdownTicks: params.countdown * 60,
     playerName: profile.name,
+    playerColour: pickedColour(storage),
   });
   const remoteOptions = () => ({
     // The name the start screen remembers (ui/player-profile.ts); the server cleans and cuts it.
     name: profile.name.trim() || 'Player',
+    colour: pickedColour(storage),
     netsim: params.netsim,
     storage: window.sessionStorage,
     log: (message: string) => log.log(message),
@@ -366,6 +368,8 @@ async function start(log: LogPanel): Promise<TestHookSource> {
     profileChanged: (changed) => {
       rememberProfile(storage, changed);
       profile = readProfile(storage);
+      // The car behind the start screen takes the colour at once.
+      if (session instanceof LocalSession) session.setPlayerColour(pickedColour(storage));
     },
   });
   startScreen.visible = startScreenFirst;

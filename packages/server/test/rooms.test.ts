@@ -45,7 +45,7 @@ describe('rooms over /ws (protocol v2)', () => {
   afterAll(() => server.close());
 
   it('welcomes, lists, creates, joins and leaves a room', async () => {
-    const { client, welcome } = await V2TestClient.hello(server.wsUrl, 'Ada <b>');
+    const { client, welcome } = await V2TestClient.hello(server.wsUrl, 'Ada <b>', undefined, '#1E90FF');
     expect(welcome.playerId).toBeGreaterThan(0);
     expect(welcome.token.length).toBe(16);
     expect(welcome.snapshotRate).toBe(20);
@@ -65,6 +65,9 @@ describe('rooms over /ws (protocol v2)', () => {
     // Cleaned name (no markup) and bots filling the empty places up to 2.
     expect(roster.cars.find((c) => c.carId === joined.carId)?.name).toBe('Ada b');
     expect(roster.cars.filter((c) => c.bot).length).toBe(2);
+    // The colour of the hello paints the player's car for everyone; bots wear their ids' paints.
+    expect(roster.cars.find((c) => c.carId === joined.carId)?.colour).toBe('#1e90ff');
+    expect(roster.cars.filter((c) => c.bot).map((c) => c.colour)).toEqual([undefined, undefined]);
     const full = await ticks.until(client.next('snapshot'), 3);
     expect(full.cars.map((c) => c.id)).toContain(joined.carId);
     // The race and car specs are fetched by the hashes joined named.

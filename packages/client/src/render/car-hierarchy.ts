@@ -2,7 +2,7 @@ import { aabb, type CarModel, type Mesh } from '@nvmc/scene';
 import { mat4, type ReadonlyMat4 } from 'gl-matrix';
 import type { GLContext } from '../gl/context';
 import { boxCarModel } from './box-car';
-import { carPaints, isPaint, paintIndex } from './car-paint';
+import { carPaints, isPaint, paintIndex, type Rgb } from './car-paint';
 import type { Box6, DrawItem } from './frame';
 import { uploadMesh } from './gpu-mesh';
 import { MatrixStack } from './math/matrix-stack';
@@ -73,12 +73,21 @@ export function meshBox(mesh: Mesh): Box6 {
   return [min[0], min[1], min[2], max[0], max[1], max[2]];
 }
 
-/** A car to draw: its id picks its paint (`car-paint.ts`); the player's own car is left out of the
- * driver's view, where the cockpit stands for it. */
+/** A car to draw: its id picks its paint (`car-paint.ts`) unless its driver picked one; the player's
+ * own car is left out of the driver's view, where the cockpit stands for it. */
 export interface PlacedCar extends CarPose {
   id: number;
   player: boolean;
+  /** The paint its driver picked (sRGB, `pickedPaint`), or null for the paint of its id. */
+  paint?: Rgb | null;
 }
+
+/**
+ * Paints picked by players that one frame can show, per owner (the player's car, the others): the
+ * culler is given the items once, so picked paints have items of their own, each recoloured on the
+ * frame it is used. Past these, a car wears the paint of its id.
+ */
+export const pickedPaintSlots = 8;
 
 /** A car item: its instances this frame, taken from a pool of matrices kept from frame to frame. */
 type MovingItem = DrawItem & { instances: Float32Array[]; pool: Float32Array[] };
@@ -96,6 +105,8 @@ interface OwnerItems {
   body: MovingItem[];
   /** The paint pieces, one item per paint of `carPaints` (its instances are the cars wearing it). */
   paints: MovingItem[][];
+  /** The paint pieces for paints players picked, `pickedPaintSlots` of them, recoloured per frame. */
+  picked: { items: MovingItem[]; colour: Rgb | null }[];
   /** Per wheel of the model: the items of the pieces it shares (the first wheel with the same meshes). */
   wheels: MovingItem[][];
 }
@@ -170,6 +181,20 @@ export class CarDrawItems {
             ),
           ),
       ),
+      picked: Array.from({ length: pickedPaintSlots }, (_, slot) => ({
+        colour: null,
+        items: model.body
+          .filter((piece) => isPaint(piece.material.name))
+          .map((piece) =>
+            item(
+              piece.key,
+              piece.mesh,
+              // Its own material object: `place` sets its colour to the paint this slot shows.
+              { ...piece.material, name: `${piece.material.name}.picked${slot}`, baseColorSpace: 'srgb' },
+              playerCar,
+            ),
+          ),
+      })),
       wheels: model.wheels.map((wheel, w) =>
         wheel.sharesPiecesWith === w
           ? wheel.pieces.map((piece) => item(piece.key, piece.mesh, piece.material, playerCar))
@@ -178,7 +203,12 @@ export class CarDrawItems {
     });
     this.player = owner(true);
     this.others = owner(false);
-    const flat = (o: OwnerItems) => [...o.body, ...o.paints.flat(), ...o.wheels.flat()];
+    const flat = (o: OwnerItems) => [
+      ...o.body,
+      ...o.paints.flat(),
+      ...o.picked.flatMap((slot) => slot.items),
+      ...o.wheels.flat(),
+    ];
     this.all = [...flat(this.player), ...flat(this.others)];
   }
 
@@ -197,9 +227,27 @@ export class CarDrawItems {
     mat4.copy(this.placedBodies[this.placedCount++], body);
   }
 
+  /** The paint items a car wears this frame: a slot showing its picked paint, else its id's paint. */
+  private paintItems(items: OwnerItems, car: PlacedCar): readonly MovingItem[] {
+    const paint = car.paint;
+    if (!paint) return items.paints[paintIndex(car.id)];
+    const same = (c: Rgb | null) => c !== null && c[0] === paint[0] && c[1] === paint[1] && c[2] === paint[2];
+    const slot = items.picked.find((s) => same(s.colour)) ?? items.picked.find((s) => s.colour === null);
+    if (!slot) return items.paints[paintIndex(car.id)];
+    if (slot.colour === null) {
+      slot.colour = paint;
+      for (const item of slot.items) {
+        item.material.baseColor = paint;
+        item.edgeColor = edgeShade(paint);
+      }
+    }
+    return slot.items;
+  }
+
   /** Places every car's body and wheels for this frame. */
   place(cars: readonly PlacedCar[], options: CarMatrixOptions): void {
     for (const item of this.all) item.instances.length = 0;
+    for (const slot of [...this.player.picked, ...this.others.picked]) slot.colour = null;
     this.placedCount = 0;
     for (const car of cars) {
       const items = car.player ? this.player : this.others;
@@ -213,7 +261,7 @@ export class CarDrawItems {
       );
       for (const item of items.body) append(item, this.body);
       this.keepBody(this.body);
-      for (const item of items.paints[paintIndex(car.id)]) append(item, this.body);
+      for (const item of this.paintItems(items, car)) append(item, this.body);
       this.model.wheels.forEach((wheel, w) => {
         for (const item of items.wheels[wheel.sharesPiecesWith]) append(item, this.wheelMatrices[w]);
       });

@@ -1,4 +1,4 @@
-type Rgb = readonly [number, number, number];
+export type Rgb = readonly [number, number, number];
 
 /**
  * The paints the cars of a race are sprayed in, linear RGB: each car wears the one of its id
@@ -24,4 +24,19 @@ export function paintIndex(carId: number): number {
 /** A material is the body's paint (what each car wears in its own colour) when its name says paint or body. */
 export function isPaint(materialName: string): boolean {
   return /paint|body/i.test(materialName);
+}
+
+/**
+ * The paint of a colour a player picked (`#rrggbb`, the start screen's colour input): its sRGB channels
+ * in [0, 1], a display colour, so the car's material says `baseColorSpace: 'srgb'` and lighting decodes
+ * it while the unlit chapters show it as picked. Throws on anything else.
+ */
+export function pickedPaint(colour: string): Rgb {
+  const match = /^#([0-9a-f]{2})([0-9a-f]{2})([0-9a-f]{2})$/i.exec(colour);
+  if (!match) throw new Error(`car paint: "${colour}" is not a colour of the form #rrggbb`);
+  return [
+    Number.parseInt(match[1], 16) / 255,
+    Number.parseInt(match[2], 16) / 255,
+    Number.parseInt(match[3], 16) / 255,
+  ];
 }

@@ -108,6 +108,11 @@ export class ReplaySession implements Session {
     return (this.timeline.world.car(carId)?.bot ?? null) !== null;
   }
 
+  /** A replay file carries inputs, not colours: every car wears the paint of its id. */
+  carColour(): string | null {
+    return null;
+  }
+
   raceStatus(): RaceStatus {
     return this.timeline.world.raceStatus();
   }

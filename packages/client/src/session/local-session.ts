@@ -36,6 +36,8 @@ export interface LocalSessionOptions {
   countdownTicks?: number;
   /** The player's name in the standings (default "You"). */
   playerName?: string;
+  /** The colour the player picked for their car (`#rrggbb`); null or absent: the paint of its id. */
+  playerColour?: string | null;
   /** The strongest bot's skill in [0, 1] (default 0.9); the others spread down from it (`?botSkill=`). */
   botSkill?: number;
 }
@@ -86,6 +88,7 @@ export class LocalSession implements Session {
   private input: CarInput = { ...neutralInput };
   private pendingSeconds = 0;
   private isPaused = false;
+  private playerColour: string | null;
 
   constructor({
     race,
@@ -95,8 +98,12 @@ export class LocalSession implements Session {
     laps = 3,
     countdownTicks = 180,
     playerName = 'You',
+    playerColour = null,
     botSkill: topSkill = 0.9,
   }: LocalSessionOptions) {
+    if (playerColour !== null && !/^#[0-9a-f]{6}$/i.test(playerColour))
+      throw new Error(`session: playerColour must be a colour of the form #rrggbb, got "${playerColour}"`);
+    this.playerColour = playerColour;
     if (!(topSkill >= 0 && topSkill <= 1))
       throw new Error(`session: botSkill must be a number in [0, 1], got ${topSkill}`);
     if (!Number.isInteger(bots) || bots < 0 || bots > maxLocalBots)
@@ -152,6 +159,17 @@ export class LocalSession implements Session {
 
   isBot(carId: number): boolean {
     return (this.world.car(carId)?.bot ?? null) !== null;
+  }
+
+  carColour(carId: number): string | null {
+    return carId === localPlayerId ? this.playerColour : null;
+  }
+
+  /** Repaints the player's car (the start screen's colour picked over the attract race). */
+  setPlayerColour(colour: string | null): void {
+    if (colour !== null && !/^#[0-9a-f]{6}$/i.test(colour))
+      throw new Error(`session: playerColour must be a colour of the form #rrggbb, got "${colour}"`);
+    this.playerColour = colour;
   }
 
   raceStatus(): RaceStatus {

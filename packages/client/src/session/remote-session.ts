@@ -69,6 +69,8 @@ export interface RemoteSessionOptions {
   /** The server's `/ws` address. */
   url: string;
   name?: string;
+  /** The car colour the player picked (`#rrggbb`), sent in the hello so the others see it; null: none. */
+  colour?: string | null;
   /** Room to join; 0 quick-joins (default). */
   roomId?: number;
   /** A room to create and join instead (the lobby's Create room); null: join `roomId`. */
@@ -219,6 +221,7 @@ export class RemoteSession implements Session {
   private constructor(options: RemoteSessionOptions) {
     this.options = {
       name: 'Player',
+      colour: null,
       roomId: 0,
       create: null,
       createSocket: (url) => new WebSocket(url) as unknown as SocketLike,
@@ -285,6 +288,13 @@ export class RemoteSession implements Session {
   /** Whether a car is driven by the server (bots), from the room's roster. */
   isBot(carId: number): boolean {
     return this.roster.get(carId)?.bot ?? false;
+  }
+
+  /** The colour the room's roster gives a car (its player's hello); the own car's before the roster comes. */
+  carColour(carId: number): string | null {
+    const listed = this.roster.get(carId);
+    if (listed) return listed.colour ?? null;
+    return carId === this.joined?.carId ? this.options.colour : null;
   }
 
   raceStatus(): RaceStatus {
@@ -436,7 +446,14 @@ export class RemoteSession implements Session {
     this.lastAckSent = -1;
     socket.onopen = () => {
       this.reconnects = 0;
-      this.send({ type: 'hello', protocol: PROTOCOL_VERSION, name: this.options.name, token: this.token });
+      const colour = this.options.colour;
+      this.send({
+        type: 'hello',
+        protocol: PROTOCOL_VERSION,
+        name: this.options.name,
+        token: this.token,
+        ...(colour ? { colour } : {}),
+      });
     };
     socket.onmessage = (event) => {
       const bytes = messageBytes(event.data);

@@ -34,6 +34,8 @@ export interface Session {
   readonly playerCar: CarState;
   /** Whether a car is driven by the world itself (a bot), not by a player. */
   isBot(carId: number): boolean;
+  /** The colour its driver picked for a car (`#rrggbb`, the start screen's), or null: the paint of its id. */
+  carColour(carId: number): string | null;
   /** Phase, standings and lap times. */
   raceStatus(): RaceStatus;
   /** The input the player's car drives with from the next tick on. */

@@ -39,6 +39,19 @@ export function readProfile(storage: Storage | null): PlayerProfile {
   }
 }
 
+/**
+ * The car colour the player picked on the start screen, or null while they never did: their car then
+ * wears the model's own paint (the pictures of the chapters and the goldens are of that car).
+ */
+export function pickedColour(storage: Storage | null): string | null {
+  try {
+    if (!storage?.getItem(storageKey)) return null;
+  } catch {
+    return null;
+  }
+  return readProfile(storage).colour;
+}
+
 /** Remembers the profile (a browser that refuses storage just forgets it). */
 export function rememberProfile(storage: Storage | null, profile: PlayerProfile): void {
   try {

@@ -5,8 +5,8 @@ import { carModelFromModel } from '@nvmc/scene';
 import { readGltf } from '@nvmc/scene/readers';
 import { type mat4, vec3 } from 'gl-matrix';
 import { describe, expect, it } from 'vitest';
-import { CarDrawItems, type PlacedCar } from '../../src/render/car-hierarchy';
-import { carPaints } from '../../src/render/car-paint';
+import { CarDrawItems, type PlacedCar, pickedPaintSlots } from '../../src/render/car-hierarchy';
+import { carPaints, pickedPaint } from '../../src/render/car-paint';
 import { recordingContext } from '../helpers/recording-gl';
 
 const glb = fileURLToPath(new URL('../../../../assets/cars/nvmc-car.glb', import.meta.url));
@@ -28,8 +28,8 @@ describe('CarDrawItems: the cars drawn from the built-in glTF car', () => {
   it('has, for the player and for the others, the five unpainted body pieces, a paint per colour and the two wheel pieces', async () => {
     const cars = await builtInCar();
     const names = cars.items.map((i) => i.material.name);
-    // 5 + 8 paints + 2 wheel pieces, twice.
-    expect(cars.items.length).toBe(2 * (5 + carPaints.length + 2));
+    // 5 + 8 paints + the picked paints' slots + 2 wheel pieces, twice.
+    expect(cars.items.length).toBe(2 * (5 + carPaints.length + pickedPaintSlots + 2));
     expect(names.slice(0, 5)).toEqual(['glass', 'headlight', 'tailLight', 'chrome', 'trim']);
     expect(cars.items.filter((i) => i.playerCar).length).toBe(cars.items.length / 2);
     // Uploaded once each: the player's items and the others' share the GPU meshes.
@@ -72,6 +72,46 @@ describe('CarDrawItems: the cars drawn from the built-in glTF car', () => {
     // The body of car 9 (the second wearing paint 1) is where that car is, 15 m along (model −x, book frame).
     const origin = vec3.transformMat4(vec3.create(), [0, 0, 0], paint1.instances[1] as mat4);
     expect(origin[0]).toBeCloseTo(15, 6);
+  });
+
+  it("paints a car in the colour its player picked, one slot per colour, the id's paint past the slots", async () => {
+    const cars = await builtInCar();
+    const blue = pickedPaint('#1e90ff');
+    const picked = (id: number, player: boolean, x: number, colour: string): PlacedCar => ({
+      ...at(id, player, x),
+      paint: pickedPaint(colour),
+    });
+    // Two others share blue; then more colours than slots.
+    const others = Array.from({ length: pickedPaintSlots }, (_, k) =>
+      picked(3 + k, false, 20 + k, `#0000${(k + 1).toString(16).padStart(2, '0')}`),
+    );
+    cars.place(
+      [
+        picked(0, true, 0, '#1e90ff'),
+        picked(1, false, 5, '#1e90ff'),
+        picked(2, false, 10, '#1e90ff'),
+        ...others,
+      ],
+      { animateWheels: false },
+    );
+    const paintsDrawn = cars.items
+      .filter((i) => i.instances.length > 0 && /paint/.test(i.material.name))
+      .map((i) => `${i.playerCar ? 'player' : 'other'} ${i.material.name} ×${i.instances.length}`);
+    expect(paintsDrawn).toEqual([
+      'player paint.picked0 ×1',
+      // The last other car finds no free slot: it wears the paint of its id, 3 + 7 = 10 → paint 2.
+      'other paint.2 ×1',
+      'other paint.picked0 ×2',
+      ...Array.from({ length: pickedPaintSlots - 1 }, (_, k) => `other paint.picked${k + 1} ×1`),
+    ]);
+    const playerPaint = cars.items.find((i) => i.playerCar && i.material.name === 'paint.picked0')!;
+    expect(playerPaint.material.baseColor).toEqual(blue);
+    expect(playerPaint.material.baseColorSpace).toBe('srgb');
+    expect(blue).toEqual([0x1e / 255, 0x90 / 255, 1]);
+    // Next frame without picked paints: the slots are free again and the cars wear their ids' paints.
+    cars.place([at(0, true, 0), at(1, false, 5)], { animateWheels: false });
+    expect(cars.items.filter((i) => i.instances.length > 0 && /picked/.test(i.material.name))).toEqual([]);
+    expect(() => pickedPaint('red')).toThrow(/"red" is not a colour of the form #rrggbb/);
   });
 
   it('puts the wheels on the hubs and steers the front ones only', async () => {

@@ -74,7 +74,8 @@ export interface NetInput {
 }
 
 export type ClientMessage =
-  | { type: 'hello'; protocol: number; name: string; token?: Uint8Array }
+  /** `colour`: the car colour the player picked, `#rrggbb` (optional, ours only: not in the book's protocol). */
+  | { type: 'hello'; protocol: number; name: string; token?: Uint8Array; colour?: string }
   | { type: 'listRooms' }
   | {
       type: 'createRoom';
@@ -113,6 +114,8 @@ export interface RosterEntry {
   bot: boolean;
   /** False while a dropped player's car waits for them to reconnect. */
   connected: boolean;
+  /** The car colour its player picked (`#rrggbb`, lower case); absent: the paint of its id. */
+  colour?: string;
 }
 
 /** One car as a snapshot carries it: every field an integer in the quantised units of quantise.ts. */

@@ -10,6 +10,7 @@ import {
   type NetSnapshotState,
   PROTOCOL_VERSION,
   protocolLimits,
+  type RosterEntry,
   raceEventCodes,
   resourceKindCodes,
   roomPhaseCodes,
@@ -68,6 +69,22 @@ function readToken(reader: ByteReader): Uint8Array | undefined {
   return token;
 }
 
+/** A picked car colour, `#rrggbb`, as three bytes r, g, b. */
+function writeColour(writer: ByteWriter, colour: string, what: string): void {
+  const match = /^#([0-9a-f]{2})([0-9a-f]{2})([0-9a-f]{2})$/i.exec(colour);
+  if (!match) throw new ProtocolError(`${what}: "${colour}" is not a colour of the form #rrggbb`);
+  for (const channel of match.slice(1)) writer.u8(Number.parseInt(channel, 16));
+}
+
+function readColour(reader: ByteReader, what: string): string {
+  let colour = '#';
+  for (let k = 0; k < 3; k++) colour += reader.u8(what).toString(16).padStart(2, '0');
+  return colour;
+}
+
+/** Roster flags: bit 0 bot, bit 1 connected, bit 2 a picked colour follows the flags. */
+const rosterColourBit = 4;
+
 function writeInput(writer: ByteWriter, input: NetInput): void {
   checkRange(input.throttle, 0, 255, 'input.throttle');
   checkRange(input.brake, 0, 255, 'input.brake');
@@ -105,6 +122,9 @@ export function encodeClientMessage(message: ClientMessage): Uint8Array {
       const writer = header(ClientMessageType.hello).u8(message.protocol);
       writer.string(message.name, protocolLimits.nameBytes);
       writeToken(writer, message.token);
+      // Length-prefixed as the token: 0 for none, 3 for r g b.
+      if (message.colour === undefined) writer.varuint(0);
+      else writeColour(writer.varuint(3), message.colour, 'hello.colour');
       return writer.finish();
     }
     case 'listRooms':
@@ -176,7 +196,14 @@ export function decodeClientMessage(bytes: Uint8Array): ClientMessage {
       const protocol = reader.u8('hello.protocol');
       const name = reader.string(protocolLimits.nameBytes, 'hello.name');
       const token = readToken(reader);
-      message = token ? { type: 'hello', protocol, name, token } : { type: 'hello', protocol, name };
+      const hello: ClientMessage & { type: 'hello' } = token
+        ? { type: 'hello', protocol, name, token }
+        : { type: 'hello', protocol, name };
+      const colourLength = reader.varuint('hello.colour');
+      if (colourLength === 3) hello.colour = readColour(reader, 'hello.colour');
+      else if (colourLength !== 0)
+        throw new ProtocolError(`hello.colour: must be 0 or 3 bytes, not ${colourLength}`);
+      message = hello;
       break;
     }
     case ClientMessageType.listRooms:
@@ -426,10 +453,12 @@ export function encodeServerMessage(message: ServerMessage, baseline?: NetSnapsh
       }
       const writer = header(ServerMessageType.roster).varuint(message.cars.length);
       for (const entry of message.cars) {
+        const painted = entry.colour !== undefined;
         writer
           .varuint(entry.carId)
           .string(entry.name, protocolLimits.nameBytes)
-          .u8((entry.bot ? 1 : 0) | (entry.connected ? 2 : 0));
+          .u8((entry.bot ? 1 : 0) | (entry.connected ? 2 : 0) | (painted ? rosterColourBit : 0));
+        if (entry.colour !== undefined) writeColour(writer, entry.colour, 'roster.colour');
       }
       return writer.finish();
     }
@@ -534,8 +563,10 @@ export function decodeServerMessage(
         const carId = reader.varuint('roster.carId');
         const name = reader.string(protocolLimits.nameBytes, 'roster.name');
         const flags = reader.u8('roster.flags');
-        if (flags > 3) throw new ProtocolError(`roster.flags: unknown bits ${flags}`);
-        cars.push({ carId, name, bot: (flags & 1) !== 0, connected: (flags & 2) !== 0 });
+        if (flags > 7) throw new ProtocolError(`roster.flags: unknown bits ${flags}`);
+        const entry: RosterEntry = { carId, name, bot: (flags & 1) !== 0, connected: (flags & 2) !== 0 };
+        if (flags & rosterColourBit) entry.colour = readColour(reader, 'roster.colour');
+        cars.push(entry);
       }
       message = { type: 'roster', cars };
       break;

@@ -259,7 +259,12 @@ describe('protocol v2 bytes written by hand from docs/protocol.md', () => {
     [
       'hello without a token',
       { type: 'hello', protocol: 2, name: 'Zoë' },
-      [0x02, 0x01, 0x02, 0x04, 0x5a, 0x6f, 0xc3, 0xab, 0x00], // ë is c3 ab; token length 0
+      [0x02, 0x01, 0x02, 0x04, 0x5a, 0x6f, 0xc3, 0xab, 0x00, 0x00], // ë is c3 ab; token, colour length 0
+    ],
+    [
+      'hello with a picked colour, no token',
+      { type: 'hello', protocol: 2, name: 'Al', colour: '#1e90ff' },
+      [0x02, 0x01, 0x02, 0x02, 0x41, 0x6c, 0x00, 0x03, 0x1e, 0x90, 0xff], // no token; colour length 3, r g b
     ],
     [
       'joinRoom 300 as a spectator',
@@ -298,6 +303,11 @@ describe('protocol v2 bytes written by hand from docs/protocol.md', () => {
       'roster of one connected player',
       { type: 'roster', cars: [{ carId: 1, name: 'Ada', bot: false, connected: true }] },
       [0x02, 0x85, 0x01, 0x01, 0x03, 0x41, 0x64, 0x61, 0x02], // flags: bit 1 connected
+    ],
+    [
+      'roster of one player with a picked colour',
+      { type: 'roster', cars: [{ carId: 1, name: 'Ada', bot: false, connected: true, colour: '#00ff80' }] },
+      [0x02, 0x85, 0x01, 0x01, 0x03, 0x41, 0x64, 0x61, 0x06, 0x00, 0xff, 0x80], // bit 2: r g b follow
     ],
     [
       'full snapshot of one car',

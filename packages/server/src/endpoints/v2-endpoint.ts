@@ -29,6 +29,8 @@ import { Connection } from './connection';
 export class V2Session implements RoomMember {
   private readonly connection: Connection;
   private player: Player | null = null;
+  /** The car colour this connection's hello carried (`#rrggbb`), null for none. */
+  private colour: string | null = null;
   private room: Room | null = null;
   private carId: number | null = null;
   /** Newest snapshot tick the client has acknowledged in this room (null: send in full). */
@@ -123,6 +125,8 @@ export class V2Session implements RoomMember {
   private handle(message: ClientMessage): void {
     switch (message.type) {
       case 'hello': {
+        // The picked colour belongs to this connection: a reconnection or a redirect says hello again.
+        this.colour = message.colour?.toLowerCase() ?? null;
         this.hello(message.protocol, message.name, message.token);
         return;
       }
@@ -439,7 +443,7 @@ export class V2Session implements RoomMember {
       this.error(errorCodes.roomFull, `room ${room.id} has no place for another spectator`);
       return;
     }
-    const carId = room.join(this, spectate ? undefined : { name: player.name });
+    const carId = room.join(this, spectate ? undefined : { name: player.name, colour: this.colour });
     if (!spectate && carId === null) {
       this.error(errorCodes.roomFull, `room ${room.id} is full`);
       return;

@@ -98,6 +98,8 @@ export interface RoomOptions {
 interface CarSlot {
   carId: number;
   name: string;
+  /** The car colour its player picked (`#rrggbb`, from their hello); null: the paint of its id. */
+  colour: string | null;
   bot: boolean;
   connected: boolean;
   /** Inputs received and not applied yet, in sequence order. */
@@ -252,14 +254,14 @@ export class Room {
    * Adds a member that receives snapshots; with a name, also gives it a car (returns its id). Atomic:
    * when adding the car or rebalancing the bots throws, the room is as before and the error goes on.
    */
-  join(member: RoomMember, driver?: { name: string }): number | null {
+  join(member: RoomMember, driver?: { name: string; colour?: string | null }): number | null {
     if (this.disposed) throw new Error(`room ${this.id} is closed`);
     if (this.members.has(member)) throw new Error(`room ${this.id}: this member is in the room already`);
     if (driver && !this.hasPlace()) return null;
     let carId: number | null = null;
     try {
       if (driver) {
-        carId = this.addCarSlot(driver.name, false);
+        carId = this.addCarSlot(driver.name, false, driver.colour ?? null);
         this.balanceBots();
       } else {
         this.spectators++;
@@ -324,6 +326,7 @@ export class Room {
       name: slot.name,
       bot: slot.bot,
       connected: slot.connected,
+      ...(slot.colour === null ? {} : { colour: slot.colour }),
     }));
   }
 
@@ -488,12 +491,13 @@ export class Room {
     return createWorld({ race, seed: (seed + this.raceNumber * 7919) >>> 0, laps, carModel });
   }
 
-  private addCarSlot(name: string, bot: boolean): number {
+  private addCarSlot(name: string, bot: boolean, colour: string | null = null): number {
     const carId = this.nextCarId++;
     this.world.addCar(bot ? { id: carId, name, bot: { skill: this.botSkill } } : { id: carId, name });
     this.slots.set(carId, {
       carId,
       name,
+      colour,
       bot,
       connected: true,
       queue: [],

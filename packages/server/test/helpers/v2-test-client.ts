@@ -43,10 +43,16 @@ export class V2TestClient {
     });
   }
 
-  /** Connects and says hello; resolves with the welcome. */
-  static async hello(url: string, name = 'Tester', token?: Uint8Array) {
+  /** Connects and says hello (with a picked car colour if given); resolves with the welcome. */
+  static async hello(url: string, name = 'Tester', token?: Uint8Array, colour?: string) {
     const client = await V2TestClient.connect(url);
-    client.send({ type: 'hello', protocol: 2, name, ...(token ? { token } : {}) });
+    client.send({
+      type: 'hello',
+      protocol: 2,
+      name,
+      ...(token ? { token } : {}),
+      ...(colour ? { colour } : {}),
+    });
     const welcome = await client.next('welcome');
     return { client, welcome };
   }

@@ -59,6 +59,7 @@ export const sampleBaseline: NetSnapshotState = {
 export const sampleClientMessages: Record<string, ClientMessage> = {
   hello: { type: 'hello', protocol: 2, name: 'Ada', token: sampleToken },
   helloWithoutToken: { type: 'hello', protocol: 2, name: 'Zoë' },
+  helloWithColour: { type: 'hello', protocol: 2, name: 'Ada', token: sampleToken, colour: '#1e90ff' },
   listRooms: { type: 'listRooms' },
   createRoom: {
     type: 'createRoom',
@@ -141,6 +142,13 @@ export const sampleServerMessages: Record<string, ServerMessage> = {
       { carId: 1, name: 'Ada', bot: false, connected: true },
       { carId: 2, name: 'Bot 2', bot: true, connected: true },
       { carId: 3, name: 'Grace', bot: false, connected: false },
+    ],
+  },
+  rosterWithColours: {
+    type: 'roster',
+    cars: [
+      { carId: 1, name: 'Ada', bot: false, connected: true, colour: '#ffd54f' },
+      { carId: 2, name: 'Bot 2', bot: true, connected: true },
     ],
   },
   fullSnapshot: {
