@@ -6,7 +6,8 @@ import { clientState } from './helpers/browser';
 import { useBrowser } from './helpers/browser-session';
 
 // Ghost laps (issue 18, item 4): a lap raced on autopilot is recorded, kept as the best in
-// localStorage, and from the next lap on drawn as a translucent car that follows the recorded path.
+// localStorage, and from the next lap on drawn as a translucent car in the 3D scene that follows the
+// recorded path.
 // A paused race moved by setTime in half-second steps, one animation frame after each (the recorder
 // samples once a frame), so nothing depends on the wall clock.
 const waits = { timeout: 60_000 };
@@ -78,31 +79,17 @@ describe('the ghost', () => {
       expect(pose.x).toBeCloseTo(expected.x, 6);
       expect(pose.z).toBeCloseTo(expected.z, 6);
     }
-    const drawnPixels = () =>
-      page.evaluate(() => {
-        const overlay = document.getElementById('nvmc-ghost') as HTMLCanvasElement;
-        const pixels = overlay.getContext('2d')!.getImageData(0, 0, overlay.width, overlay.height).data;
-        let drawn = 0;
-        for (let i = 3; i < pixels.length; i += 4) if (pixels[i] > 0) drawn++;
-        return drawn;
-      });
-    // Chapter 3's top view shows the whole city: the ghost's box covers a few pixels of the overlay.
-    expect(await drawnPixels()).toBeGreaterThan(0);
-    // G hides it (remembered), and the overlay is cleared.
+    // The ghost is a car of the 3D scene: the camera's view draws the car model's pieces once more
+    // (the built-in car: 6 body pieces, and 2 wheel pieces on each of 4 wheels).
+    const drawn = (s: ClientState) => s.render.views.find((view) => view.name === 'camera')!.objectsDrawn;
+    const withGhost = state;
+    // G hides it (remembered); the same tick drawn again has no ghost.
     await page.keyboard.press('KeyG');
-    state = await stepTo(t + 0.5);
+    state = await stepTo(t);
     expect(state.ui!.ghost).toMatchObject({ shown: false, pose: null });
     expect(errors).toEqual([]);
-    // The overlay is cleared by the ghost's next animation frame.
-    await page.waitForFunction(
-      () => {
-        const overlay = document.getElementById('nvmc-ghost') as HTMLCanvasElement;
-        const pixels = overlay.getContext('2d')!.getImageData(0, 0, overlay.width, overlay.height).data;
-        return pixels.every((value) => value === 0);
-      },
-      undefined,
-      waits,
-    );
+    expect(drawn(withGhost) - drawn(state)).toBe(6 + 2 * 4);
+    expect(withGhost.render.drawCalls).toBeGreaterThan(state.render.drawCalls);
     expect(await page.evaluate(() => localStorage.getItem('nvmc:ghost-shown'))).toBe('0');
 
     // The start screen's Export ghost saves the stored lap as a file; Load ghost checks a file.

@@ -4,7 +4,7 @@ import { mat4 } from 'gl-matrix';
 import type { CameraRig } from './cameras/camera-rig';
 import type { GLContext } from './gl/context';
 import type { PlayerInput } from './input/player-input';
-import type { CarDrawItems } from './render/car-hierarchy';
+import type { CarDrawItems, CarPose } from './render/car-hierarchy';
 import { pickedPaint } from './render/car-paint';
 import { nearFarFromBoxes } from './render/culling/near-far';
 import type { CameraMatrices, DrawItem, Pass } from './render/frame';
@@ -139,6 +139,8 @@ export class ClientApp implements TestHookSource {
   });
   private lastTimestamp: number | null = null;
   private dirty = true;
+  /** Where the ghost car is drawn (ghost/ghosts.ts), null for none. */
+  private ghost: CarPose | null = null;
 
   constructor(options: ClientAppOptions) {
     this.options = {
@@ -401,6 +403,18 @@ export class ClientApp implements TestHookSource {
     return this.options.cameras.matrices(width / height, (view) => nearFarFromBoxes(view, [sceneBox]));
   }
 
+  /**
+   * Shows the ghost car there (a translucent car in the scene: blended after the opaque, depth-tested,
+   * casting no shadow), or none; the next animation frame draws it, paused or not.
+   */
+  setGhost(pose: CarPose | null): void {
+    const same = (a: CarPose | null, b: CarPose | null) =>
+      a === b || (a !== null && b !== null && Array.from(a.frame).every((v, i) => v === b.frame[i]));
+    if (same(pose, this.ghost)) return;
+    this.ghost = pose;
+    this.dirty = true;
+  }
+
   /** Draws the frame; false when it could not (context lost, or its passes still loading). */
   private draw(): boolean {
     const { context, renderer, cars } = this.options;
@@ -433,6 +447,7 @@ export class ClientApp implements TestHookSource {
         return { ...car, player: car.id === playerId, paint: colour ? pickedPaint(colour) : null };
       }),
       { animateWheels: settings.carHierarchy },
+      this.ghost,
     );
     const lit = settings.lighting && settings.scene === 'race';
     const lights = lit

@@ -39,8 +39,7 @@ export function installGameExtras(host: GameHost): GameExtras {
     window,
     storage,
     session: host.session,
-    viewProjection: () => host.app.state().camera.viewProjection,
-    canvas: document.getElementById('nvmc-canvas') as HTMLCanvasElement,
+    showGhost: (pose) => host.app.setGhost(pose),
     controlsParent: startScreen,
   });
   return { ui: () => ({ ...sound.ui(), ...ghosts.ui() }) };

@@ -1,9 +1,8 @@
-import { raceContentId } from '@nvmc/core';
+import { carFrame, raceContentId } from '@nvmc/core';
 import type { UiState } from '../client-state';
 import type { Session } from '../session/session';
 import { isClientKey } from '../ui/hotkeys';
 import { type GhostLap, type GhostPose, ghostPoseAt, readGhostFile, writeGhostFile } from './ghost-lap';
-import { GhostOverlay } from './ghost-overlay';
 import { bestGhost, ghostKey, keepIfBest } from './ghost-store';
 import { LapRecorder } from './lap-recorder';
 
@@ -17,12 +16,25 @@ export interface GhostHost {
   window: Window;
   storage: Storage | null;
   session(): Session;
-  /** The last frame's view-projection matrix (the app's current camera). */
-  viewProjection(): ArrayLike<number>;
-  /** The race's canvas the overlay lies over. */
-  canvas: HTMLCanvasElement;
+  /**
+   * Shows the ghost car at this pose in the 3D scene (the app's `setGhost`: a translucent car, blended
+   * after the opaque, depth-tested, no shadow), or none.
+   */
+  showGhost(pose: GhostCarPose | null): void;
   /** Where the ghost's switch and its Export / Load buttons go (the start screen), or null. */
   controlsParent: HTMLElement | null;
+}
+
+/** The ghost as the car hierarchy places it: the book's car frame, wheels still. */
+export interface GhostCarPose {
+  frame: number[];
+  steerAngle: number;
+  wheelSpin: number;
+}
+
+/** The car frame of a ghost's pose, on the ground. */
+export function ghostCarPose(pose: GhostPose): GhostCarPose {
+  return { frame: Array.from(carFrame([pose.x, 0, pose.z], pose.yaw)), steerAngle: 0, wheelSpin: 0 };
 }
 
 export interface Ghosts {
@@ -40,7 +52,7 @@ interface SessionGhostKey {
 /**
  * Ghost laps (issue 18, item 4) in a local race: every lap of the player is recorded
  * (ghost/lap-recorder.ts) and the best per race and car model kept (ghost/ghost-store.ts); from then on
- * that lap is drawn as a translucent car (ghost/ghost-overlay.ts) at the same time into the player's
+ * that lap is drawn as a translucent car in the 3D scene (`GhostHost.showGhost`) at the same time into the player's
  * lap. G and the start screen's box turn it off and on (remembered). Export saves the best lap as a
  * file; Load races a ghost file instead (kept for this tab: `sessionStorage`).
  */
@@ -51,7 +63,6 @@ export function installGhosts(host: GhostHost): Ghosts {
   let recorder: LapRecorder | null = null;
   let ghost: { lap: GhostLap; source: 'best' | 'file' } | null = null;
   let pose: GhostPose | null = null;
-  const overlay = new GhostOverlay(host.canvas);
   const loaded = (): Storage | null => {
     try {
       return page.sessionStorage;
@@ -143,12 +154,8 @@ export function installGhosts(host: GhostHost): Ghosts {
         ghost = { lap, source: 'best' };
       if (ghost && car.finishTick < 0 && !car.dnf)
         pose = ghostPoseAt(ghost.lap, session.tick - car.lapStartTick);
-      overlay.draw(
-        shown ? pose : null,
-        { length: car.spec.length, width: car.spec.width, height: 1.4 },
-        host.viewProjection(),
-      );
-    } else overlay.draw(null, { length: 0, width: 0, height: 0 }, host.viewProjection());
+      host.showGhost(shown && pose ? ghostCarPose(pose) : null);
+    } else host.showGhost(null);
   };
   page.requestAnimationFrame(frame);
   page.addEventListener('keydown', (event) => {

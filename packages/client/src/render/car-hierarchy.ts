@@ -89,6 +89,9 @@ export interface PlacedCar extends CarPose {
  */
 export const pickedPaintSlots = 8;
 
+/** The ghost car's look: a pale blue glass of a car, see-through (blended over the opaque scene). */
+export const ghostLook = { baseColor: [0.59, 0.88, 1] as Rgb, opacity: 0.35 };
+
 /** A car item: its instances this frame, taken from a pool of matrices kept from frame to frame. */
 type MovingItem = DrawItem & { instances: Float32Array[]; pool: Float32Array[] };
 
@@ -124,6 +127,8 @@ export class CarDrawItems {
   readonly steers: readonly boolean[];
   private readonly player: OwnerItems;
   private readonly others: OwnerItems;
+  /** The ghost car's items (a best lap raced again, ghost/ghosts.ts): the body and the wheels. */
+  private readonly ghost: { body: MovingItem[]; wheels: MovingItem[][] };
   private readonly all: MovingItem[];
   private readonly stack = new MatrixStack();
   private readonly body = mat4.create();
@@ -203,13 +208,35 @@ export class CarDrawItems {
     });
     this.player = owner(true);
     this.others = owner(false);
+    // The ghost: every piece once more in the ghost's see-through material, casting no shadow.
+    const ghostItem = (piece: { key: string; mesh: Mesh; material: DrawItem['material'] }): MovingItem => ({
+      ...item(piece.key, piece.mesh, piece.material, false),
+      material: {
+        ...piece.material,
+        name: `${piece.material.name}.ghost`,
+        baseColor: ghostLook.baseColor,
+        baseColorSpace: 'srgb',
+        alphaMode: 'blend',
+        opacity: ghostLook.opacity,
+        textures: {},
+        emission: [0, 0, 0],
+      },
+      edgeColor: edgeShade(ghostLook.baseColor),
+      castsShadow: false,
+    });
+    this.ghost = {
+      body: model.body.map(ghostItem),
+      wheels: model.wheels.map((wheel, w) =>
+        wheel.sharesPiecesWith === w ? wheel.pieces.map(ghostItem) : [],
+      ),
+    };
     const flat = (o: OwnerItems) => [
       ...o.body,
       ...o.paints.flat(),
       ...o.picked.flatMap((slot) => slot.items),
       ...o.wheels.flat(),
     ];
-    this.all = [...flat(this.player), ...flat(this.others)];
+    this.all = [...flat(this.player), ...flat(this.others), ...this.ghost.body, ...this.ghost.wheels.flat()];
   }
 
   /** The draw items, for the culler. */
@@ -244,8 +271,8 @@ export class CarDrawItems {
     return slot.items;
   }
 
-  /** Places every car's body and wheels for this frame. */
-  place(cars: readonly PlacedCar[], options: CarMatrixOptions): void {
+  /** Places every car's body and wheels for this frame, and the ghost car where given. */
+  place(cars: readonly PlacedCar[], options: CarMatrixOptions, ghost: CarPose | null = null): void {
     for (const item of this.all) item.instances.length = 0;
     for (const slot of [...this.player.picked, ...this.others.picked]) slot.colour = null;
     this.placedCount = 0;
@@ -264,6 +291,21 @@ export class CarDrawItems {
       for (const item of this.paintItems(items, car)) append(item, this.body);
       this.model.wheels.forEach((wheel, w) => {
         for (const item of items.wheels[wheel.sharesPiecesWith]) append(item, this.wheelMatrices[w]);
+      });
+    }
+    if (ghost) {
+      // Not kept in `bodyMatrices`: the ghost has no headlights.
+      carPartMatrices(
+        this.stack,
+        ghost,
+        this.hubs,
+        { steers: this.steers, ...options },
+        this.body,
+        this.wheelMatrices,
+      );
+      for (const item of this.ghost.body) append(item, this.body);
+      this.model.wheels.forEach((wheel, w) => {
+        for (const item of this.ghost.wheels[wheel.sharesPiecesWith]) append(item, this.wheelMatrices[w]);
       });
     }
   }

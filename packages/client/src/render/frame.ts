@@ -38,6 +38,8 @@ export interface DrawItem {
   /** Which group of the scene it belongs to, for the settings that switch groups off (chapter 3's trees
    * and lamps). */
   group?: 'scenery' | 'treesAndLamps' | 'cars';
+  /** False for what casts no shadow (the ghost car, see-through and not there); absent: it casts. */
+  castsShadow?: boolean;
   /** Part of the player's own car: the driver's view, from inside it, leaves it out (the cockpit stands
    * for it, book client 5.0). */
   playerCar?: boolean;

@@ -5,7 +5,7 @@ import { carModelFromModel } from '@nvmc/scene';
 import { readGltf } from '@nvmc/scene/readers';
 import { type mat4, vec3 } from 'gl-matrix';
 import { describe, expect, it } from 'vitest';
-import { CarDrawItems, type PlacedCar, pickedPaintSlots } from '../../src/render/car-hierarchy';
+import { CarDrawItems, ghostLook, type PlacedCar, pickedPaintSlots } from '../../src/render/car-hierarchy';
 import { carPaints, pickedPaint } from '../../src/render/car-paint';
 import { recordingContext } from '../helpers/recording-gl';
 
@@ -28,10 +28,11 @@ describe('CarDrawItems: the cars drawn from the built-in glTF car', () => {
   it('has, for the player and for the others, the five unpainted body pieces, a paint per colour and the two wheel pieces', async () => {
     const cars = await builtInCar();
     const names = cars.items.map((i) => i.material.name);
-    // 5 + 8 paints + the picked paints' slots + 2 wheel pieces, twice.
-    expect(cars.items.length).toBe(2 * (5 + carPaints.length + pickedPaintSlots + 2));
+    // 5 + 8 paints + the picked paints' slots + 2 wheel pieces, twice; then the ghost's 6 body pieces
+    // (the paint among them) and 2 wheel pieces.
+    expect(cars.items.length).toBe(2 * (5 + carPaints.length + pickedPaintSlots + 2) + 6 + 2);
     expect(names.slice(0, 5)).toEqual(['glass', 'headlight', 'tailLight', 'chrome', 'trim']);
-    expect(cars.items.filter((i) => i.playerCar).length).toBe(cars.items.length / 2);
+    expect(cars.items.filter((i) => i.playerCar).length).toBe((cars.items.length - 8) / 2);
     // Uploaded once each: the player's items and the others' share the GPU meshes.
     expect(new Set(cars.items.map((i) => i.mesh)).size).toBe(6 + 2);
     // No wireframe on a smooth model.
@@ -112,6 +113,40 @@ describe('CarDrawItems: the cars drawn from the built-in glTF car', () => {
     cars.place([at(0, true, 0), at(1, false, 5)], { animateWheels: false });
     expect(cars.items.filter((i) => i.instances.length > 0 && /picked/.test(i.material.name))).toEqual([]);
     expect(() => pickedPaint('red')).toThrow(/"red" is not a colour of the form #rrggbb/);
+  });
+
+  it('draws the ghost as a see-through car that casts no shadow, only when given a pose', async () => {
+    const cars = await builtInCar();
+    const ghosts = () => cars.items.filter((i) => i.material.name.endsWith('.ghost'));
+    expect(ghosts().length).toBe(8);
+    for (const item of ghosts()) {
+      expect(item.material).toMatchObject({
+        alphaMode: 'blend',
+        opacity: ghostLook.opacity,
+        baseColor: ghostLook.baseColor,
+      });
+      expect(item.castsShadow).toBe(false);
+    }
+    // Every other car item casts.
+    expect(cars.items.filter((i) => i.castsShadow === false).length).toBe(8);
+    cars.place([at(0, true, 0)], { animateWheels: true }, at(0, false, 30));
+    const drawn = ghosts().map((i) => `${i.material.name} ×${i.instances.length}`);
+    expect(drawn).toEqual([
+      'paint.ghost ×1',
+      'glass.ghost ×1',
+      'headlight.ghost ×1',
+      'tailLight.ghost ×1',
+      'chrome.ghost ×1',
+      'trim.ghost ×1',
+      'tyre.ghost ×4',
+      'rim.ghost ×4',
+    ]);
+    const body = ghosts().find((i) => i.material.name === 'paint.ghost')!;
+    expect(vec3.transformMat4(vec3.create(), [0, 0, 0], body.instances[0] as mat4)[0]).toBeCloseTo(30, 6);
+    // No headlights of its own: the bodies kept are the cars'.
+    expect(cars.bodyMatrices.length).toBe(1);
+    cars.place([at(0, true, 0)], { animateWheels: true });
+    expect(ghosts().every((i) => i.instances.length === 0)).toBe(true);
   });
 
   it('puts the wheels on the hubs and steers the front ones only', async () => {

@@ -99,8 +99,9 @@ export class ShadowMapPass implements Pass<ShadowMapResources>, ShadowSource {
     );
     this.cameraView = mat4.clone(camera.view as mat4);
     // Every item casts, the player's own car too (its shadow shows in the driver's view); trees and lamps
-    // only when they are drawn.
-    const include = settings.treesAndLamps ? undefined : (item: DrawItem) => item.group !== 'treesAndLamps';
+    // only when they are drawn; never the ghost car (`castsShadow: false`).
+    const include = (item: DrawItem) =>
+      item.castsShadow !== false && (settings.treesAndLamps || item.group !== 'treesAndLamps');
     return this.cascades.map((cascade, i) => ({
       name: sunShadowViewName(i),
       camera: cascade.camera,

@@ -25,6 +25,7 @@ const nearOffset = 0.1;
 
 /** The cars' and the buildings' volumes (and the tunnels'): the casters the issue names. Not the trees. */
 export function castsVolume(item: DrawItem): boolean {
+  if (item.castsShadow === false) return false;
   return item.group === 'cars' || item.mesh.name === 'buildings' || item.mesh.name === 'tunnels';
 }
 
