@@ -88,4 +88,59 @@ describe('the photo mode', () => {
     expect(await page.evaluate(() => window.nvmc!.state().paused)).toBe(true);
     expect(await page.locator('.nvmc-photo-picture').count()).toBe(0);
   });
+
+  it('bakes the radiosity of the race in a worker (?radiosity=1) and draws it as the ambient light', async () => {
+    // Chapter 11's radiosity in the game: coarse patches so the city bakes in a few seconds; the race
+    // paused, so the frames before and after the bake differ only by it.
+    const { page } = await browser.open({
+      width: 320,
+      height: 180,
+      query: {
+        chapter: 'full',
+        t: 6,
+        paused: 1,
+        logPanel: 0,
+        textures: 0,
+        skybox: 'off',
+        speedometer: 'off',
+        lensFlares: 0,
+        radiosity: 1,
+        radiosityPatchArea: 256,
+      },
+    });
+    const luma = () =>
+      page.evaluate(() => {
+        const from = document.querySelector('#nvmc-canvas') as HTMLCanvasElement;
+        const small = document.createElement('canvas');
+        small.width = 160;
+        small.height = 90;
+        const context = small.getContext('2d')!;
+        context.drawImage(from, 0, 0, 160, 90);
+        const { data } = context.getImageData(0, 0, 160, 90);
+        const out: number[] = [];
+        for (let i = 0; i < data.length; i += 4)
+          out.push(0.2126 * data[i] + 0.7152 * data[i + 1] + 0.0722 * data[i + 2]);
+        return out;
+      });
+    const radiosity = () => page.evaluate(() => window.nvmc!.state().render.radiosity!);
+    const before = await luma();
+    expect((await radiosity()).status).not.toBe('off');
+    await page.waitForFunction(() => window.nvmc!.state().render.radiosity?.status === 'ready', undefined, {
+      timeout: 60_000,
+    });
+    // Two frames for the baked meshes to be drawn.
+    await page.evaluate(
+      () => new Promise((done) => requestAnimationFrame(() => requestAnimationFrame(done))),
+    );
+    const bake = await radiosity();
+    expect(bake.patches).toBeGreaterThan(1000);
+    expect(bake.iterations).toBeGreaterThan(0);
+    const after = await luma();
+    const mean = (v: number[]) => v.reduce((s, x) => s + x, 0) / v.length;
+    const changed = mean(after.map((x, i) => Math.abs(x - before[i])));
+    // The bake replaces the ambient term: the picture changes where the sun does not reach (a bake
+    // not drawn leaves it as it was), and stays lit (colours read as black would darken it).
+    expect(changed, `mean change of the luminance: ${changed.toFixed(2)}`).toBeGreaterThan(1);
+    expect(mean(after)).toBeGreaterThan(0.6 * mean(before));
+  });
 });

@@ -2,6 +2,7 @@ import type { Race } from '@nvmc/core';
 import { carHeadlights, type SpotLight } from '@nvmc/scene';
 import { mat4 } from 'gl-matrix';
 import type { CameraRig } from './cameras/camera-rig';
+import type { RadiosityFigures } from './client-state';
 import type { GLContext } from './gl/context';
 import type { PlayerInput } from './input/player-input';
 import type { CarDrawItems } from './render/car-hierarchy';
@@ -125,6 +126,14 @@ export class ClientApp implements TestHookSource {
     impostors: { billboards: 0, clouds: 0, meshes: 0, refreshedThisFrame: 0 },
     particles: 0,
   };
+  /** Where chapter 11's radiosity bake stands (main.ts sets it when the `radiosity` setting loads it). */
+  radiosity: () => RadiosityFigures = () => ({
+    status: 'off',
+    patches: 0,
+    iterations: 0,
+    residual: 0,
+    ms: 0,
+  });
   /** The frame graph last described by `onFrameGraph` (its lines); null while the frame graph is off. */
   private describedPasses: string | null = null;
   private frameCount = 0;
@@ -313,6 +322,7 @@ export class ClientApp implements TestHookSource {
   renderFigures(): RenderFigures {
     return {
       ...this.figures,
+      radiosity: this.radiosity(),
       passes: [...this.figures.passes],
       targets: this.figures.targets.map((t) => ({ ...t, formats: [...t.formats] })),
       views: this.figures.views.map((v) => ({ ...v })),

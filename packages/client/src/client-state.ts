@@ -246,4 +246,15 @@ export interface RenderFigures {
   /** Particles alive in the last frame (chapter 10: raindrops and their splashes, smoke, sparks,
    * confetti); 0 without the `particles` setting (the app only). */
   particles?: number;
+  /** Chapter 11's radiosity bake (`?radiosity=1`, radiosity/radiosity-bake.ts; the app only). */
+  radiosity?: RadiosityFigures;
+}
+
+/** The radiosity bake: off, solving in its worker, or drawn; its patches, sweeps, last residual and time. */
+export interface RadiosityFigures {
+  status: 'off' | 'baking' | 'ready';
+  patches: number;
+  iterations: number;
+  residual: number;
+  ms: number;
 }

@@ -23,6 +23,7 @@ import type { OnlineLobby } from './lobby/online-lobby';
 import type { PhotoMode } from './photo/photo-mode';
 import { readRaceFile } from './race/read-race-file';
 import { CarDrawItems } from './render/car-hierarchy';
+import type { DrawItem } from './render/frame';
 import { PassRegistry } from './render/frame-plan';
 import { InspectorPass } from './render/passes/inspector-pass';
 import { type RaceNormals, raceDrawItems } from './render/race-draw-items';
@@ -474,9 +475,45 @@ async function start(log: LogPanel): Promise<TestHookSource> {
     if (s.textures)
       void import('./render/texturing/textured-lit-pass').then(({ texturedRaceItems }) => {
         if (session.race === race && app.settings.textures)
-          app.replaceRaceItems(texturedRaceItems(context, race, items));
+          app.replaceRaceItems(withBake(race, texturedRaceItems(context, race, items), app.settings));
       });
-    return items;
+    return withBake(race, items, s);
+  }
+  // Chapter 11's radiosity bake (`?radiosity=1`): its code and worker load only with the setting on.
+  let bake: import('./radiosity/radiosity-bake').RadiosityBake | null = null;
+  let bakeRequest = 0;
+  /** The items with the bake's meshes once it is ready (and for this race and the radiosity on). */
+  function withBake(race: typeof session.race, items: DrawItem[], s: Settings): DrawItem[] {
+    return bake && s.radiosity && bake.input.race === race ? bake.apply(items, s.radiosityView) : items;
+  }
+  /** Starts, restarts or stops the bake as the settings and the race ask. */
+  async function followRadiosity(s: Settings): Promise<void> {
+    const request = ++bakeRequest;
+    const input = { race: session.race, timeOfDay: s.timeOfDay, maxPatchArea: s.radiosityPatchArea };
+    if (bake && s.radiosity && bake.matches(input) && !bake.error) return;
+    const had = bake !== null;
+    bake?.stop();
+    bake = null;
+    if (had) app.replaceRaceItems(raceItemsFor(session.race, app.settings));
+    if (!s.radiosity) return;
+    const { RadiosityBake } = await import('./radiosity/radiosity-bake');
+    if (request !== bakeRequest) return;
+    const started: import('./radiosity/radiosity-bake').RadiosityBake = new RadiosityBake(
+      context,
+      input,
+      () => {
+        if (bake !== started) return;
+        const f = started.figures;
+        log.log(
+          `radiosity: ${f.patches} patches baked in ${(f.ms / 1000).toFixed(1)} s (${f.iterations} sweeps)`,
+        );
+        app.replaceRaceItems(raceItemsFor(session.race, app.settings));
+      },
+      (message) => log.log(message, 'error'),
+    );
+    bake = started;
+    app.radiosity = () => bake?.figures ?? { status: 'off', patches: 0, iterations: 0, residual: 0, ms: 0 };
+    log.log(`radiosity: baking the race's static scene in a worker (patches ≤ ${input.maxPatchArea} m²)`);
   }
   // Sound, ghosts and the replay viewer (game/game-extras.ts): a chunk of its own, loaded after the first frame.
   let extras: GameExtras | undefined;
@@ -517,6 +554,7 @@ async function start(log: LogPanel): Promise<TestHookSource> {
             },
       );
       session = next;
+      if (!sameRace && app.settings.radiosity) void followRadiosity(app.settings);
     },
     log: (message) => log.log(message),
   });
@@ -539,10 +577,17 @@ async function start(log: LogPanel): Promise<TestHookSource> {
     if (
       before.normals !== next.normals ||
       before.creaseAngle !== next.creaseAngle ||
-      before.textures !== next.textures
+      before.textures !== next.textures ||
+      before.radiosityView !== next.radiosityView
     )
       app.replaceRaceItems(raceItemsFor(session.race, next));
     app.setSettings(next);
+    if (
+      before.radiosity !== next.radiosity ||
+      (next.radiosity &&
+        (before.radiosityPatchArea !== next.radiosityPatchArea || before.timeOfDay !== next.timeOfDay))
+    )
+      void followRadiosity(next);
     tools.hud.visible = next.hud;
     log.element.hidden = !next.logPanel;
     panel?.set(next);
@@ -613,6 +658,7 @@ async function start(log: LogPanel): Promise<TestHookSource> {
   photoButton.addEventListener('click', () => void togglePhoto());
   document.body.append(photoButton);
   await app.start();
+  if (settings.radiosity) void followRadiosity(settings);
   // What the page requested before this mark is the start bundle (bench/bundle.bench.ts measures it).
   performance.mark(firstFrameMark);
   log.log('first frame drawn; drive with W/A/S/D or the arrow keys');

@@ -63,7 +63,13 @@ export class SettingsPanel {
   private build(closed = this.options.closed ?? false): GUI {
     const { container, title = 'Settings' } = this.options;
     const gui = new GUI({ title, ...(container ? { container } : {}) });
-    for (const name of settingsShownIn(this.values.chapter)) this.addControl(gui, name);
+    // Settings with a group go into a folder of that name, in the order they come.
+    const folders = new Map<string, GUI>();
+    for (const name of settingsShownIn(this.values.chapter)) {
+      const group = specOf(name).group;
+      if (group && !folders.has(group)) folders.set(group, gui.addFolder(group));
+      this.addControl(group ? (folders.get(group) as GUI) : gui, name);
+    }
     if (closed) gui.close();
     return gui;
   }

@@ -33,6 +33,8 @@ interface SettingCommon {
   help: string;
   /** The chapter whose client first has this switch; earlier chapters use `before`. */
   introducedIn: Chapter;
+  /** A folder of the settings panel to put it in (the book chapters past the clients': "Chapter 11"). */
+  group?: string;
 }
 
 export interface BooleanSpec extends SettingCommon {
@@ -669,6 +671,32 @@ export const settingsSpec = {
     help: 'Turned about the vertical, parallel to the screen, or facing the eye (9.2 Billboarding).',
     introducedIn: '9',
     default: 'axis',
+  }),
+  // Chapter 11, global illumination: the radiosity of the race's static scene, baked in a Web Worker and
+  // drawn as vertex colours (radiosity/radiosity-bake.ts). Off in the game: the bake takes seconds.
+  radiosity: toggle({
+    label: 'Radiosity (baked light)',
+    help: "The race's static scene cut into patches and solved by radiosity in a worker (chapter 11, Global Illumination: radiosity); the bake replaces the ambient light.",
+    introducedIn: 'full',
+    group: 'Chapter 11',
+    default: false,
+  }),
+  radiosityPatchArea: range({
+    label: 'Patch area (m²)',
+    help: 'The largest radiosity patch: smaller patches show finer light and take longer to bake (chapter 11, radiosity).',
+    introducedIn: 'full',
+    group: 'Chapter 11',
+    default: 64,
+    min: 1,
+    max: 1024,
+    step: 1,
+  }),
+  radiosityView: toggle({
+    label: 'Radiosity view',
+    help: 'The baked surfaces show their radiosity B/π alone, the classic radiosity picture (chapter 11, radiosity).',
+    introducedIn: 'full',
+    group: 'Chapter 11',
+    default: false,
   }),
 } satisfies Record<string, SettingSpec>;
 

@@ -19,6 +19,13 @@ export interface HudRenderSource {
   camera: string;
   postTapsPerPixel?: number;
   impostors?: { meshes: number; clouds: number; billboards: number };
+  radiosity?: {
+    status: 'off' | 'baking' | 'ready';
+    patches: number;
+    iterations: number;
+    residual: number;
+    ms: number;
+  };
 }
 
 /**
@@ -43,6 +50,7 @@ export function fillHudFigures(
         billboards: render.impostors.billboards,
       }
     : null;
+  figures.radiosity = radiosityLine(render.radiosity);
   figures.speedKmh = session.playerCar.speed * 3.6;
   const status = session.raceStatus();
   const own = status.standings.find((standing) => standing.carId === session.playerCarId);
@@ -51,4 +59,12 @@ export function fillHudFigures(
   figures.position = own ? own.rank : null;
   figures.cars = own ? status.standings.length : null;
   figures.net = session.stats();
+}
+
+/** The radiosity bake's HUD line (chapter 11): baking with its sweeps so far, or ready; null when off. */
+export function radiosityLine(bake: HudRenderSource['radiosity']): string | null {
+  if (!bake || bake.status === 'off') return null;
+  const sweeps = `${bake.iterations} sweep${bake.iterations === 1 ? '' : 's'}`;
+  const residual = bake.iterations > 0 ? ` · residual ${bake.residual.toExponential(1)}` : '';
+  return `${bake.status} · ${bake.patches.toLocaleString('en')} patches · ${sweeps}${residual} · ${(bake.ms / 1000).toFixed(1)} s`;
 }

@@ -29,6 +29,8 @@ export interface HudFigures {
   postTaps: number;
   /** Chapter 9's trees drawn as meshes, billboard clouds and billboards; null (hidden) without impostors. */
   trees?: { meshes: number; clouds: number; billboards: number } | null;
+  /** Chapter 11's radiosity bake as one line (patches, sweeps, residual, time); null (hidden) when off. */
+  radiosity?: string | null;
 }
 
 /** Figures before the first frame. */
@@ -60,7 +62,17 @@ export interface HudOptions {
   textIntervalMs?: number;
 }
 
-type RowName = 'frame' | 'draws' | 'objects' | 'camera' | 'speed' | 'race' | 'net' | 'netRates' | 'paused';
+type RowName =
+  | 'frame'
+  | 'draws'
+  | 'objects'
+  | 'camera'
+  | 'speed'
+  | 'race'
+  | 'net'
+  | 'netRates'
+  | 'radiosity'
+  | 'paused';
 
 const rowLabels: Record<RowName, string> = {
   frame: 'frame',
@@ -71,6 +83,7 @@ const rowLabels: Record<RowName, string> = {
   race: 'race',
   net: 'net',
   netRates: 'net',
+  radiosity: 'radiosity',
   paused: '',
 };
 
@@ -233,6 +246,7 @@ export class Hud {
         ? `${fixed(net.snapshotsPerSecond, 0)} snap/s · in ${count(net.bytesInPerSecond)} B/s · out ${count(net.bytesOutPerSecond)} B/s`
         : null,
     );
+    this.set('radiosity', figures.radiosity ?? null);
     this.set('paused', figures.paused ? 'PAUSED (Esc resumes)' : null);
   }
 

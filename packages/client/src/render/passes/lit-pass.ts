@@ -286,6 +286,10 @@ export class LitPass implements Pass<{ camera: ViewRef; shadows: unknown }> {
     // (and without instancing every item is, its last matrix set with its own).
     const oneByOne = velocity && (batch.item.dynamic === true || !settings.instancing);
     const instanced = settings.instancing && !oneByOne;
+    // Chapter 11's radiosity bake: its meshes carry the baked light as vertex colours (radiosity-bake.ts);
+    // lit per pixel, it replaces the hemisphere ambient, or with the radiosity view is all that shows.
+    const baked =
+      settings.radiosity && settings.shading !== 'gouraud' && batch.item.mesh.layout.includes('colors');
     const program = frame.programs.get({
       name: texturing ? 'lit.textured' : 'lit',
       vertex: texturing?.vertex ?? litVertexShader,
@@ -310,6 +314,8 @@ export class LitPass implements Pass<{ camera: ViewRef; shadows: unknown }> {
         TOON: settings.toon && settings.shading !== 'gouraud',
         NORMAL_BUFFER: normals,
         VELOCITY_BUFFER: velocity,
+        BAKED_LIGHT: baked,
+        RADIOSITY_VIEW: baked && settings.radiosityView,
       },
     });
     program.use();

@@ -84,7 +84,13 @@ vec3 reflectedRadiance(vec3 P, vec3 N, vec3 V, Surface s, vec2 pixel) {
   // Shadow volumes (8.5): the sun's share alone, added where the stencil says no volume covers the point.
   return uDirectionalIrradiance[0] * reflectedTimesCosine(N, V, uDirectionalDirection[0], s);
 #endif
+#if defined(BAKED_LIGHT) && !defined(VERTEX_LIGHTING)
+  // Chapter 11's radiosity bake: the sky this point sees and the light the other surfaces send it
+  // (colour bleeding), from the radiosity solution, in place of the hemisphere light's guess.
+  vec3 ambient = vBaked;
+#else
   vec3 ambient = mix(uAmbientGround, uAmbient, 0.5 + 0.5 * dot(N, uUp));
+#endif
   vec3 sum = ambient * (diffuseColor(s) + 0.5 * specularColor(s)) / PI;
   for (int i = 0; i < uDirectionalCount; i++) {
     vec3 e = uDirectionalIrradiance[i] * reflectedTimesCosine(N, V, uDirectionalDirection[i], s);

@@ -13,6 +13,10 @@ uniform vec3 uEmission;
 uniform float uOpacity;
 in vec3 vViewPosition;
 in vec3 vViewNormal;
+#ifdef BAKED_LIGHT
+// Chapter 11's radiosity bake (lighting.glsl takes it for the ambient term).
+in vec3 vBaked;
+#endif
 #ifdef GOURAUD
 in vec3 vRadiance;
 #else
@@ -105,6 +109,11 @@ void main() {
 #endif
   vec3 emission = uEmission;
   finishHook(radiance, emission);
+#ifdef RADIOSITY_VIEW
+  // The classic radiosity picture: the solution's radiance B/π alone, as the vertices carry it.
+  radiance = vBaked;
+  emission = vec3(0.0);
+#endif
 #ifdef SUN_ONLY
   // Shadow volumes' sun pass (8.5) adds the sun alone: the emission is in the scene already.
   emission = vec3(0.0);

@@ -13,6 +13,11 @@ uniform mat4 uViewMatrix;
 uniform mat4 uProjectionMatrix;
 out vec3 vViewPosition;
 out vec3 vViewNormal;
+#ifdef BAKED_LIGHT
+// Chapter 11's radiosity bake: per vertex, the baked irradiance (or B/π for the radiosity view).
+layout(location = 8) in vec3 aColor;
+out vec3 vBaked;
+#endif
 #ifdef VELOCITY_BUFFER
 // Motion blur (book chapter 10, "Motion blur"): where the vertex was on the screen last frame, from the
 // last frame's model and view-projection matrices (the book's previous_transform). Instanced items are
@@ -47,6 +52,9 @@ void main() {
   vViewPosition = viewPosition.xyz;
   vViewNormal = transpose(inverse(mat3(modelView))) * aNormal;
   gl_Position = uProjectionMatrix * viewPosition;
+#ifdef BAKED_LIGHT
+  vBaked = aColor;
+#endif
 #ifdef VELOCITY_BUFFER
 #ifdef INSTANCED
   mat4 previousModel = model;
