@@ -16,6 +16,7 @@ import {
   radiosityMap,
   solveRadiosity,
 } from '@nvmc/trace';
+import { srgbToLinear } from '../render/lighting/colour-space';
 import {
   type BakedPart,
   type BakeReply,
@@ -41,7 +42,24 @@ worker.onmessage = (event: MessageEvent<unknown>) => {
 
 function bake({ race, sun, sky, maxPatchArea }: BakeRequest): void {
   const started = performance.now();
-  const scene = buildTraceScene(raceScene(race, { car: false, sun, sky }), 'bvh');
+  // The scene is raceParts' meshes one after the other (raceScene keeps their order), then the tunnels'
+  // area lights. The trees and the lamps are left out: drawn instanced, they cannot take per-vertex
+  // colours, and their thousands of small triangles (7 in 10 of the city's) would triple the bake.
+  const description = raceScene(race, { car: false, sun, sky });
+  const partNames = raceParts(race).map((part) => part.name);
+  const kept = (name: string | undefined) =>
+    name === undefined || (bakedPartNames as readonly string[]).includes(name);
+  description.objects = description.objects.filter((_, k) => kept(partNames[k]));
+  // The race's colours are picked as sRGB and the raster frame lights with them decoded to linear
+  // (litBaseColor): the bounces must use the same reflectances, or the bake over-lights every shadow.
+  description.materials = description.materials.map((m) =>
+    m.kind === 'diffuse'
+      ? { ...m, albedo: linear(m.albedo) }
+      : m.kind === 'conductor'
+        ? { ...m, f0: linear(m.f0) }
+        : m,
+  );
+  const scene = buildTraceScene(description, 'bvh');
   const patches = cutIntoPatches(scene, { maxPatchArea });
   worker.postMessage({
     kind: 'progress',
@@ -84,11 +102,11 @@ function bake({ race, sun, sky, maxPatchArea }: BakeRequest): void {
     patches.area,
     B.map((x) => x / Math.PI),
   );
-  // The scene's triangles are raceParts' meshes one after the other (raceScene keeps their order).
   const firstTriangle = new Map<string, number>();
   let triangles = 0;
   for (const part of raceParts(race)) {
-    if (!firstTriangle.has(part.name)) firstTriangle.set(part.name, triangles);
+    if (!kept(part.name)) continue;
+    firstTriangle.set(part.name, triangles);
     triangles += part.mesh.indices.length / 3;
   }
   const meshes = raceMeshes(race);
@@ -114,4 +132,8 @@ function bake({ race, sun, sky, maxPatchArea }: BakeRequest): void {
     } satisfies BakeReply,
     transfer,
   );
+}
+
+function linear([r, g, b]: readonly number[]): [number, number, number] {
+  return [srgbToLinear(r), srgbToLinear(g), srgbToLinear(b)];
 }

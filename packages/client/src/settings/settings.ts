@@ -686,7 +686,7 @@ export const settingsSpec = {
     help: 'The largest radiosity patch: smaller patches show finer light and take longer to bake (chapter 11, radiosity).',
     introducedIn: 'full',
     group: 'Chapter 11',
-    default: 64,
+    default: 16,
     min: 1,
     max: 1024,
     step: 1,
