@@ -89,9 +89,10 @@ describe('the photo mode', () => {
     expect(await page.locator('.nvmc-photo-picture').count()).toBe(0);
   });
 
-  it('bakes the radiosity of the race in a worker (?radiosity=1) and draws it as the ambient light', async () => {
+  it('bakes the radiosity of the race in a worker when the setting goes on, and draws it as the ambient light', async () => {
     // Chapter 11's radiosity in the game: coarse patches so the city bakes in a few seconds; the race
-    // paused, so the frames before and after the bake differ only by it.
+    // paused, so the frames before and after the bake differ only by it. The bake starts from the
+    // settings panel (as `?radiosity=1` would at load), so the frame without it is certainly drawn first.
     const { page } = await browser.open({
       width: 320,
       height: 180,
@@ -104,7 +105,6 @@ describe('the photo mode', () => {
         skybox: 'off',
         speedometer: 'off',
         lensFlares: 0,
-        radiosity: 1,
         radiosityPatchArea: 256,
       },
     });
@@ -123,8 +123,13 @@ describe('the photo mode', () => {
         return out;
       });
     const radiosity = () => page.evaluate(() => window.nvmc!.state().render.radiosity!);
+    expect((await radiosity()).status).toBe('off');
     const before = await luma();
-    expect((await radiosity()).status).not.toBe('off');
+    await page.locator('.lil-gui.lil-root > .lil-title').click();
+    await page
+      .locator('.lil-controller', { hasText: 'Radiosity (baked light)' })
+      .locator('input[type=checkbox]')
+      .check();
     await page.waitForFunction(() => window.nvmc!.state().render.radiosity?.status === 'ready', undefined, {
       timeout: 60_000,
     });
