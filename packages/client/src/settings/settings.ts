@@ -676,14 +676,14 @@ export const settingsSpec = {
   // drawn as vertex colours (radiosity/radiosity-bake.ts). Off in the game: the bake takes seconds.
   radiosity: toggle({
     label: 'Radiosity (baked light)',
-    help: "The race's static scene cut into patches and solved by radiosity in a worker (chapter 11, Global Illumination: radiosity); the bake replaces the ambient light.",
+    help: "The static scene's radiosity, baked in a worker, as the ambient light (chapter 11, radiosity).",
     introducedIn: 'full',
     group: 'Chapter 11',
     default: false,
   }),
   radiosityPatchArea: range({
     label: 'Patch area (m²)',
-    help: 'The largest radiosity patch: smaller patches show finer light and take longer to bake (chapter 11, radiosity).',
+    help: 'The largest radiosity patch (chapter 11, radiosity).',
     introducedIn: 'full',
     group: 'Chapter 11',
     default: 16,
@@ -693,7 +693,7 @@ export const settingsSpec = {
   }),
   radiosityView: toggle({
     label: 'Radiosity view',
-    help: 'The baked surfaces show their radiosity B/π alone, the classic radiosity picture (chapter 11, radiosity).',
+    help: 'The baked surfaces show their radiosity B/π alone (chapter 11, radiosity).',
     introducedIn: 'full',
     group: 'Chapter 11',
     default: false,

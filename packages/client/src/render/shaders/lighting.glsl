@@ -85,8 +85,7 @@ vec3 reflectedRadiance(vec3 P, vec3 N, vec3 V, Surface s, vec2 pixel) {
   return uDirectionalIrradiance[0] * reflectedTimesCosine(N, V, uDirectionalDirection[0], s);
 #endif
 #if defined(BAKED_LIGHT) && !defined(VERTEX_LIGHTING)
-  // Chapter 11's radiosity bake: the sky this point sees and the light the other surfaces send it
-  // (colour bleeding), from the radiosity solution, in place of the hemisphere light's guess.
+  // Chapter 11: the baked radiosity's sky and bounced light (radiosity/baked-light.ts).
   vec3 ambient = vBaked;
 #else
   vec3 ambient = mix(uAmbientGround, uAmbient, 0.5 + 0.5 * dot(N, uUp));

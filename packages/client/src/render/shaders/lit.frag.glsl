@@ -14,7 +14,6 @@ uniform float uOpacity;
 in vec3 vViewPosition;
 in vec3 vViewNormal;
 #ifdef BAKED_LIGHT
-// Chapter 11's radiosity bake (lighting.glsl takes it for the ambient term).
 in vec3 vBaked;
 #endif
 #ifdef GOURAUD
@@ -110,7 +109,7 @@ void main() {
   vec3 emission = uEmission;
   finishHook(radiance, emission);
 #ifdef RADIOSITY_VIEW
-  // The classic radiosity picture: the solution's radiance B/π alone, as the vertices carry it.
+  // The radiosity B/π alone.
   radiance = vBaked;
   emission = vec3(0.0);
 #endif

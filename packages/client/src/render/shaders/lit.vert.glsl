@@ -14,7 +14,7 @@ uniform mat4 uProjectionMatrix;
 out vec3 vViewPosition;
 out vec3 vViewNormal;
 #ifdef BAKED_LIGHT
-// Chapter 11's radiosity bake: per vertex, the baked irradiance (or B/π for the radiosity view).
+// Chapter 11's bake: irradiance, or B/π for the radiosity view.
 layout(location = 8) in vec3 aColor;
 out vec3 vBaked;
 #endif
