@@ -480,40 +480,17 @@ async function start(log: LogPanel): Promise<TestHookSource> {
     return withBake(race, items, s);
   }
   // Chapter 11's radiosity bake (`?radiosity=1`): its code and worker load only with the setting on.
-  let bake: import('./radiosity/radiosity-bake').RadiosityBake | null = null;
-  let bakeRequest = 0;
-  /** The items with the bake's meshes once it is ready (and for this race and the radiosity on). */
+  let radiosity: import('./radiosity/radiosity-bake').RadiosityFollower | null = null;
   function withBake(race: typeof session.race, items: DrawItem[], s: Settings): DrawItem[] {
-    return bake && s.radiosity && bake.input.race === race ? bake.apply(items, s.radiosityView) : items;
+    return radiosity ? radiosity.apply(race, items, s) : items;
   }
-  /** Starts, restarts or stops the bake as the settings and the race ask. */
   async function followRadiosity(s: Settings): Promise<void> {
-    const request = ++bakeRequest;
-    const input = { race: session.race, timeOfDay: s.timeOfDay, maxPatchArea: s.radiosityPatchArea };
-    if (bake && s.radiosity && bake.matches(input) && !bake.error) return;
-    const had = bake !== null;
-    bake?.stop();
-    bake = null;
-    if (had) app.replaceRaceItems(raceItemsFor(session.race, app.settings));
-    if (!s.radiosity) return;
-    const { RadiosityBake } = await import('./radiosity/radiosity-bake');
-    if (request !== bakeRequest) return;
-    const started: import('./radiosity/radiosity-bake').RadiosityBake = new RadiosityBake(
-      context,
-      input,
-      () => {
-        if (bake !== started) return;
-        const f = started.figures;
-        log.log(
-          `radiosity: ${f.patches} patches baked in ${(f.ms / 1000).toFixed(1)} s (${f.iterations} sweeps)`,
-        );
-        app.replaceRaceItems(raceItemsFor(session.race, app.settings));
-      },
-      (message) => log.log(message, 'error'),
-    );
-    bake = started;
-    app.radiosity = () => bake?.figures ?? { status: 'off', patches: 0, iterations: 0, residual: 0, ms: 0 };
-    log.log(`radiosity: baking the race's static scene in a worker (patches ≤ ${input.maxPatchArea} m²)`);
+    if (!radiosity && !s.radiosity) return;
+    if (!radiosity) {
+      const { RadiosityFollower } = await import('./radiosity/radiosity-bake');
+      radiosity ??= new RadiosityFollower(context, app, log, () => raceItemsFor(session.race, app.settings));
+    }
+    radiosity.follow(session.race, app.settings);
   }
   // Sound, ghosts and the replay viewer (game/game-extras.ts): a chunk of its own, loaded after the first frame.
   let extras: GameExtras | undefined;

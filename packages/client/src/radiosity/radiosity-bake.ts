@@ -1,10 +1,13 @@
 import type { Race, Vec3 } from '@nvmc/core';
+import type { ClientApp } from '../app';
 import type { RadiosityFigures } from '../client-state';
 import type { GLContext } from '../gl/context';
 import { photoLighting } from '../photo/photo-job';
 import type { DrawItem } from '../render/frame';
 import { GpuMesh } from '../render/gpu-mesh';
 import { skyAtHour } from '../render/lighting/time-of-day';
+import type { Settings } from '../settings/settings';
+import type { LogPanel } from '../ui/log-panel';
 import { type BakedPart, type BakeRequest, readBakeReply } from './bake-protocol';
 
 /** What a bake is of: the race, the hour (its sun and sky) and the patch size. */
@@ -124,5 +127,60 @@ export class RadiosityBake {
   /** Stops a bake still running (the setting went off, or a new bake replaces this one). */
   stop(): void {
     this.worker.terminate();
+  }
+}
+
+const off: RadiosityFigures = { status: 'off', patches: 0, iterations: 0, residual: 0, ms: 0 };
+
+/**
+ * The page's bake as the settings ask (main.ts calls `follow` when `radiosity`, the patch area, the hour
+ * or the race change): starts, restarts or stops it, and gives the race its baked items when it is ready.
+ */
+export class RadiosityFollower {
+  private bake: RadiosityBake | null = null;
+
+  constructor(
+    private readonly context: GLContext,
+    private readonly app: Pick<ClientApp, 'replaceRaceItems' | 'radiosity'>,
+    private readonly log: Pick<LogPanel, 'log'>,
+    /** The race's items as they are drawn now (with the bake applied by `apply`). */
+    private readonly raceItems: () => DrawItem[],
+  ) {
+    app.radiosity = () => this.bake?.figures ?? off;
+  }
+
+  /** The items with the bake's meshes once it is ready (for this race, with the radiosity on). */
+  apply(race: Race, items: DrawItem[], settings: Settings): DrawItem[] {
+    const bake = this.bake;
+    return bake && settings.radiosity && bake.input.race === race
+      ? bake.apply(items, settings.radiosityView)
+      : items;
+  }
+
+  follow(race: Race, settings: Settings): void {
+    const input = { race, timeOfDay: settings.timeOfDay, maxPatchArea: settings.radiosityPatchArea };
+    const bake = this.bake;
+    if (bake && settings.radiosity && bake.matches(input) && !bake.error) return;
+    bake?.stop();
+    this.bake = null;
+    if (bake) this.app.replaceRaceItems(this.raceItems());
+    if (!settings.radiosity) return;
+    const started: RadiosityBake = new RadiosityBake(
+      this.context,
+      input,
+      () => {
+        if (this.bake !== started) return;
+        const f = started.figures;
+        this.log.log(
+          `radiosity: ${f.patches} patches baked in ${(f.ms / 1000).toFixed(1)} s (${f.iterations} sweeps)`,
+        );
+        this.app.replaceRaceItems(this.raceItems());
+      },
+      (message) => this.log.log(message, 'error'),
+    );
+    this.bake = started;
+    this.log.log(
+      `radiosity: baking the race's static scene in a worker (patches ≤ ${input.maxPatchArea} m²)`,
+    );
   }
 }
