@@ -23,6 +23,7 @@ import type { OnlineLobby } from './lobby/online-lobby';
 import type { PhotoMode } from './photo/photo-mode';
 import { readRaceFile } from './race/read-race-file';
 import { CarDrawItems } from './render/car-hierarchy';
+import type { DrawItem } from './render/frame';
 import { PassRegistry } from './render/frame-plan';
 import { InspectorPass } from './render/passes/inspector-pass';
 import { type RaceNormals, raceDrawItems } from './render/race-draw-items';
@@ -478,9 +479,22 @@ async function start(log: LogPanel): Promise<TestHookSource> {
     if (s.textures)
       void import('./render/texturing/textured-lit-pass').then(({ texturedRaceItems }) => {
         if (session.race === race && app.settings.textures)
-          app.replaceRaceItems(texturedRaceItems(context, race, items));
+          app.replaceRaceItems(withBake(race, texturedRaceItems(context, race, items), app.settings));
       });
-    return items;
+    return withBake(race, items, s);
+  }
+  // Chapter 11's radiosity bake (`?radiosity=1`): its code and worker load only with the setting on.
+  let radiosity: import('./radiosity/radiosity-bake').RadiosityFollower | null = null;
+  function withBake(race: typeof session.race, items: DrawItem[], s: Settings): DrawItem[] {
+    return radiosity ? radiosity.apply(race, items, s) : items;
+  }
+  async function followRadiosity(s: Settings): Promise<void> {
+    if (!radiosity && !s.radiosity) return;
+    if (!radiosity) {
+      const { RadiosityFollower } = await import('./radiosity/radiosity-bake');
+      radiosity ??= new RadiosityFollower(context, app, log, () => raceItemsFor(session.race, app.settings));
+    }
+    radiosity.follow(session.race, app.settings);
   }
   // Sound, ghosts and the replay viewer (game/game-extras.ts): a chunk of its own, loaded after the first frame.
   let extras: GameExtras | undefined;
@@ -521,6 +535,7 @@ async function start(log: LogPanel): Promise<TestHookSource> {
             },
       );
       session = next;
+      if (!sameRace && app.settings.radiosity) void followRadiosity(app.settings);
     },
     log: (message) => log.log(message),
   });
@@ -543,10 +558,17 @@ async function start(log: LogPanel): Promise<TestHookSource> {
     if (
       before.normals !== next.normals ||
       before.creaseAngle !== next.creaseAngle ||
-      before.textures !== next.textures
+      before.textures !== next.textures ||
+      before.radiosityView !== next.radiosityView
     )
       app.replaceRaceItems(raceItemsFor(session.race, next));
     app.setSettings(next);
+    if (
+      before.radiosity !== next.radiosity ||
+      (next.radiosity &&
+        (before.radiosityPatchArea !== next.radiosityPatchArea || before.timeOfDay !== next.timeOfDay))
+    )
+      void followRadiosity(next);
     tools.hud.visible = next.hud;
     log.element.hidden = !next.logPanel;
     panel?.set(next);
@@ -617,6 +639,7 @@ async function start(log: LogPanel): Promise<TestHookSource> {
   photoButton.addEventListener('click', () => void togglePhoto());
   document.body.append(photoButton);
   await app.start();
+  if (settings.radiosity) void followRadiosity(settings);
   // What the page requested before this mark is the start bundle (bench/bundle.bench.ts measures it).
   performance.mark(firstFrameMark);
   log.log('first frame drawn; drive with W/A/S/D or the arrow keys');

@@ -13,6 +13,9 @@ uniform vec3 uEmission;
 uniform float uOpacity;
 in vec3 vViewPosition;
 in vec3 vViewNormal;
+#ifdef BAKED_LIGHT
+in vec3 vBaked;
+#endif
 #ifdef GOURAUD
 in vec3 vRadiance;
 #else
@@ -105,6 +108,11 @@ void main() {
 #endif
   vec3 emission = uEmission;
   finishHook(radiance, emission);
+#ifdef RADIOSITY_VIEW
+  // The radiosity B/π alone.
+  radiance = vBaked;
+  emission = vec3(0.0);
+#endif
 #ifdef SUN_ONLY
   // Shadow volumes' sun pass (8.5) adds the sun alone: the emission is in the scene already.
   emission = vec3(0.0);
