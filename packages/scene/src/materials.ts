@@ -107,3 +107,18 @@ export function carMaterials(): CarMaterials {
     wheel: material('car.wheel', [0.1, 0.1, 0.1], { roughness: 0.95 }),
   };
 }
+
+/** One sRGB-encoded channel in [0, 1] to linear (the sRGB standard's piecewise curve). */
+export function srgbToLinear(value: number): number {
+  return value <= 0.04045 ? value / 12.92 : ((value + 0.055) / 1.055) ** 2.4;
+}
+
+/**
+ * A material's base colour as light reflects it: linear, decoded from sRGB when the material says it was
+ * picked as a display colour (the race's scenery), as it is otherwise (glTF's factors).
+ */
+export function linearBaseColor(material: Pick<Material, 'baseColor' | 'baseColorSpace'>): Rgb {
+  const c = material.baseColor;
+  if (material.baseColorSpace !== 'srgb') return [c[0], c[1], c[2]];
+  return [srgbToLinear(c[0]), srgbToLinear(c[1]), srgbToLinear(c[2])];
+}

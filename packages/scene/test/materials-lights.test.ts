@@ -14,9 +14,14 @@ describe('materials and lights as plain data, built from the race and the car', 
     expect(materials.curbs.baseColor).toEqual(race.materials.curb.color);
     for (const m of [...Object.values(materials), ...Object.values(carMaterials())]) {
       expect(m.alphaMode).toBe('opaque');
-      for (const v of [m.roughness, m.metalness, m.specular, ...m.baseColor, ...m.emission]) {
+      for (const v of [m.roughness, m.metalness, m.specular, ...m.baseColor]) {
         expect(v).toBeGreaterThanOrEqual(0);
         expect(v).toBeLessThanOrEqual(1);
+      }
+      // Emission is linear radiance: a light fitting may glow above 1 (the tunnels' panels), nothing below 0.
+      for (const v of m.emission) {
+        expect(v).toBeGreaterThanOrEqual(0);
+        expect(v).toBeLessThanOrEqual(m.name === 'tunnel.lights' ? 4 : 1);
       }
     }
     // The lamp's head glows; the player's and the rivals' paints differ.

@@ -1,6 +1,14 @@
 import { readFileSync } from 'node:fs';
 import { defaultArcadeSpec, parseRace } from '@nvmc/core';
-import { aabb, carMaterials, carModelFromModel, mergeAabbs, raceLights, raceMaterials } from '@nvmc/scene';
+import {
+  aabb,
+  carMaterials,
+  carModelFromModel,
+  mergeAabbs,
+  raceLights,
+  raceMaterials,
+  srgbToLinear,
+} from '@nvmc/scene';
 import { readGltf } from '@nvmc/scene/readers';
 import { describe, expect, it } from 'vitest';
 import { raceParts } from '../src/scene/race-geometry';
@@ -25,11 +33,13 @@ describe('race scene', () => {
       if (material)
         expect(description.materials[description.objects[i].material]).toEqual(traceMaterial(material));
     });
-    // The lamp poles are metal in the shared data: a conductor of that colour and roughness here.
+    // The lamp poles are metal in the shared data: a conductor of that colour (picked as sRGB, so
+    // decoded to the linear reflectance the raster frame lights with too) and roughness here.
     const pole = raceMaterials(race).lampPole;
+    expect(pole.baseColorSpace).toBe('srgb');
     expect(traceMaterial(pole)).toEqual({
       kind: 'conductor',
-      f0: [...pole.baseColor],
+      f0: pole.baseColor.map(srgbToLinear),
       roughness: pole.roughness,
     });
     // The car's paint is the shared car body.

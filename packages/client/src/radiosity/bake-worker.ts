@@ -16,7 +16,6 @@ import {
   radiosityMap,
   solveRadiosity,
 } from '@nvmc/trace';
-import { srgbToLinear } from '../render/lighting/colour-space';
 import {
   type BakedPart,
   type BakeReply,
@@ -50,15 +49,7 @@ function bake({ race, sun, sky, maxPatchArea }: BakeRequest): void {
   const kept = (name: string | undefined) =>
     name === undefined || (bakedPartNames as readonly string[]).includes(name);
   description.objects = description.objects.filter((_, k) => kept(partNames[k]));
-  // The race's colours are picked as sRGB and the raster frame lights with them decoded to linear
-  // (litBaseColor): the bounces must use the same reflectances, or the bake over-lights every shadow.
-  description.materials = description.materials.map((m) =>
-    m.kind === 'diffuse'
-      ? { ...m, albedo: linear(m.albedo) }
-      : m.kind === 'conductor'
-        ? { ...m, f0: linear(m.f0) }
-        : m,
-  );
+  // raceScene's materials are linear reflectances (sRGB colours decoded), as the raster frame lights them.
   const scene = buildTraceScene(description, 'bvh');
   const patches = cutIntoPatches(scene, { maxPatchArea });
   worker.postMessage({
@@ -132,8 +123,4 @@ function bake({ race, sun, sky, maxPatchArea }: BakeRequest): void {
     } satisfies BakeReply,
     transfer,
   );
-}
-
-function linear([r, g, b]: readonly number[]): [number, number, number] {
-  return [srgbToLinear(r), srgbToLinear(g), srgbToLinear(b)];
 }

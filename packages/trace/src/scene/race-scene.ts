@@ -5,6 +5,7 @@ import {
   carMaterials,
   carParts,
   type DirectionalLight,
+  linearBaseColor,
   type Mesh,
   mergeMeshes,
   quad,
@@ -54,11 +55,11 @@ export function traceMaterial(m: SceneMaterial): Material {
   if (m.metalness >= 0.5)
     return {
       kind: 'conductor',
-      f0: [...m.baseColor] as Rgb,
+      f0: [...linearBaseColor(m)] as Rgb,
       roughness: m.roughness,
       ...(emission ? { emission } : {}),
     };
-  return { kind: 'diffuse', albedo: [...m.baseColor] as Rgb, ...(emission ? { emission } : {}) };
+  return { kind: 'diffuse', albedo: [...linearBaseColor(m)] as Rgb, ...(emission ? { emission } : {}) };
 }
 
 export interface RaceSceneOptions {
@@ -137,7 +138,7 @@ export function raceScene(race: Race, options: RaceSceneOptions = {}): SceneDesc
       const body = paint
         ? material(
             `${box.body.name}.${paint.join(',')}`,
-            traceMaterial({ ...box.body, baseColor: [...paint] }),
+            traceMaterial({ ...box.body, baseColor: [...paint], baseColorSpace: 'linear' }),
           )
         : shared(box.body);
       objects.push(...carObjects(place, body, shared(box.wheel)));

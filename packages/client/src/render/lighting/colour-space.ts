@@ -1,11 +1,8 @@
-import type { Material } from '@nvmc/scene';
+import { linearBaseColor, type Material, srgbToLinear } from '@nvmc/scene';
+
+export { srgbToLinear };
 
 type Rgb = readonly [number, number, number];
-
-/** One sRGB-encoded channel in [0, 1] to linear (the sRGB standard's piecewise curve). */
-export function srgbToLinear(value: number): number {
-  return value <= 0.04045 ? value / 12.92 : ((value + 0.055) / 1.055) ** 2.4;
-}
 
 /**
  * A material's base colour as lighting wants it: linear, decoded from sRGB when the material says it
@@ -13,7 +10,5 @@ export function srgbToLinear(value: number): number {
  * the colours as they are.
  */
 export function litBaseColor(material: Material, displaySpace: boolean): Rgb {
-  const c = material.baseColor;
-  if (displaySpace || material.baseColorSpace !== 'srgb') return c;
-  return [srgbToLinear(c[0]), srgbToLinear(c[1]), srgbToLinear(c[2])];
+  return displaySpace ? material.baseColor : linearBaseColor(material);
 }
