@@ -93,13 +93,13 @@ async function look(page: Page, eye: V3, target: V3) {
 }
 
 describe('the lens flares of client 9.1', () => {
-  it('appear with the sun in view and vanish, the frame unchanged, when a building hides it', async () => {
+  it('appear with the sun in view and vanish, the frame unchanged, when a building hides it (and far cars are pictures)', async () => {
     const views: Record<string, Image>[] = [];
     for (const lensFlares of [1, 0]) {
       const { page } = await browser.open({
         width: 320,
         height: 180,
-        query: { ...chapter9, t: 5, speedometer: 'off', lensFlares },
+        query: { ...chapter9, t: 5, speedometer: 'off', lensFlares, carImpostor: 'debug' },
       });
       const state = await setClientTime(page, 5);
       const sun = state.render.lights.directional.find((light) => light.name === 'sun')!.direction;
@@ -114,6 +114,11 @@ describe('the lens flares of client 9.1', () => {
       const images = { open: openImage, hidden: await pixels(page, `flares-hidden-${lensFlares}`) };
       expect(openView.render.passes.includes('lens-flare')).toBe(lensFlares === 1);
       views.push(images);
+      if (lensFlares === 0) {
+        const started = performance.now();
+        await checkCarImpostors(page);
+        console.log(`car impostor check: ${((performance.now() - started) / 1000).toFixed(1)} s`);
+      }
     }
     const [withFlares, without] = views;
     let brighter = 0;
@@ -218,3 +223,37 @@ describe('the tree billboards of client 9.2 and the forest LOD', () => {
     expect(alike / (width * height)).toBeLessThan(0.05);
   });
 });
+
+/** The debug colour of the car impostor (car-cloud.frag.glsl mixes 60 % magenta in). */
+const isMagenta = ([r, g, b]: number[]) => r > 90 && b > 90 && g < 0.6 * Math.min(r, b);
+
+/** Magenta pixels within `radius` of the image's centre. */
+function magentaNearCentre(image: Image, radius: number): number {
+  let count = 0;
+  const [cx, cy] = [Math.floor(image.width / 2), Math.floor(image.height / 2)];
+  for (let y = cy - radius; y <= cy + radius; y++)
+    for (let x = cx - radius; x <= cx + radius; x++) if (isMagenta(image.pixel(x, y))) count++;
+  return count;
+}
+
+/**
+ * The car's billboard cloud (exercise 9.4.2 #2), on the flare test's page without flares (its views
+ * drawn with `carImpostor=debug` on both pages alike): 8 m away the player's car spans far more than
+ * `carImpostorPixels` (40): its mesh; 60 m away about 13 px: its picture, in the debug colour.
+ */
+async function checkCarImpostors(page: Page) {
+  const start = await setClientTime(page, 5);
+  const [x, , z] = start.car.position;
+  const centre: V3 = [x, 0.7, z];
+  const near = await look(page, [x + 5, 4, z + 6], centre);
+  const nearImage = await pixels(page, 'car-impostor-near');
+  const far = await look(page, [x + 30, 20, z + 45], centre);
+  const farImage = await pixels(page, 'car-impostor-far');
+  console.log(
+    `car impostor: ${near.render.impostors.cars} near, ${far.render.impostors.cars} far of ${start.cars.length} cars; magenta at the centre ${magentaNearCentre(nearImage, 8)} → ${magentaNearCentre(farImage, 8)} px`,
+  );
+  expect(far.render.passes).toContain('car-impostors');
+  expect(far.render.impostors.cars).toBeGreaterThan(near.render.impostors.cars);
+  expect(magentaNearCentre(nearImage, 8)).toBe(0);
+  expect(magentaNearCentre(farImage, 8)).toBeGreaterThan(10);
+}

@@ -72,7 +72,9 @@ function impostorCounts(passes: readonly Pass[]): RenderFigures['impostors'] {
   let billboards = 0;
   let clouds = 0;
   let meshes = 0;
+  let cars = 0;
   for (const pass of passes) {
+    if (pass.name === 'car-impostors') cars += (pass as Pass & { carsDrawn: number }).carsDrawn;
     if (pass.name === 'billboard-trees')
       billboards += (pass as Pass & { impostorsDrawn: number }).impostorsDrawn;
     if (pass.name === 'cloud-trees') {
@@ -81,7 +83,7 @@ function impostorCounts(passes: readonly Pass[]): RenderFigures['impostors'] {
       meshes += cloudPass.meshesDrawn;
     }
   }
-  return { billboards, clouds, meshes, refreshedThisFrame: 0 };
+  return { billboards, clouds, meshes, cars, refreshedThisFrame: 0 };
 }
 
 /** Particles alive in the frame's particle pass (chapter 10), 0 without one. */
@@ -122,7 +124,7 @@ export class ClientApp implements TestHookSource {
     inspectorCaption: null,
     postTapsPerPixel: 0,
     lights: { directional: [], point: [], spot: [], area: [] },
-    impostors: { billboards: 0, clouds: 0, meshes: 0, refreshedThisFrame: 0 },
+    impostors: { billboards: 0, clouds: 0, meshes: 0, cars: 0, refreshedThisFrame: 0 },
     particles: 0,
   };
   /** The frame graph last described by `onFrameGraph` (its lines); null while the frame graph is off. */
@@ -454,6 +456,7 @@ export class ClientApp implements TestHookSource {
           ...frameViews(settings, cameraName, camera, {
             mirror: this.mirrorViews(settings),
             carPosition: this.session.playerCar.frame.slice(12, 15),
+            cars: { bodies: cars.bodyMatrices, box: cars.model.box, heightPixels: height },
           }),
           ...shadowViews(passes, settings, camera, lights, this.culler.sceneBounds),
         ],

@@ -125,7 +125,7 @@ function bookClientState(page: BookClientPage, frames: number): ClientState {
       inspectorDrawCalls: 0,
       inspectorCaption: null,
       lights: { directional: [], point: [], spot: [], area: [] },
-      impostors: { billboards: 0, clouds: 0, meshes: 0, refreshedThisFrame: 0 },
+      impostors: { billboards: 0, clouds: 0, meshes: 0, cars: 0, refreshedThisFrame: 0 },
     },
   };
 }

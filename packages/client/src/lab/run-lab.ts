@@ -206,7 +206,7 @@ class Lab implements TestHookSource {
         programs: [...figures.programs],
         inspectorDrawCalls: 0,
         inspectorCaption: null,
-        impostors: { billboards: 0, clouds: 0, meshes: 0, refreshedThisFrame: 0 },
+        impostors: { billboards: 0, clouds: 0, meshes: 0, cars: 0, refreshedThisFrame: 0 },
       },
       lab: {
         mode: this.params.patch ? 'patch' : 'samples',

@@ -141,6 +141,7 @@ export class CarDrawItems {
       mesh: Mesh,
       material: DrawItem['material'],
       playerCar: boolean,
+      carPart: NonNullable<DrawItem['carPart']>,
     ): MovingItem => ({
       mesh: upload(key, mesh),
       instances: [],
@@ -151,11 +152,12 @@ export class CarDrawItems {
       dynamic: true,
       group: 'cars',
       playerCar,
+      carPart,
     });
     const owner = (playerCar: boolean): OwnerItems => ({
       body: model.body
         .filter((piece) => !isPaint(piece.material.name))
-        .map((piece) => item(piece.key, piece.mesh, piece.material, playerCar)),
+        .map((piece) => item(piece.key, piece.mesh, piece.material, playerCar, 'body')),
       paints: carPaints.map((paint, p) =>
         model.body
           .filter((piece) => isPaint(piece.material.name))
@@ -167,12 +169,13 @@ export class CarDrawItems {
                 ? piece.material
                 : { ...piece.material, name: `${piece.material.name}.${p}`, baseColor: paint },
               playerCar,
+              'paint',
             ),
           ),
       ),
       wheels: model.wheels.map((wheel, w) =>
         wheel.sharesPiecesWith === w
-          ? wheel.pieces.map((piece) => item(piece.key, piece.mesh, piece.material, playerCar))
+          ? wheel.pieces.map((piece) => item(piece.key, piece.mesh, piece.material, playerCar, 'wheel'))
           : [],
       ),
     });

@@ -1,6 +1,7 @@
 import type { GLContext } from '../gl/context';
 import type { Settings } from '../settings/settings';
 import type { Box6, CameraMatrices, DrawItem, Pass } from './frame';
+import { drawsCarImpostor } from './impostors/car-impostor-rule';
 import { lodViewer, treeLevel } from './impostors/forest-lod';
 import type { FrameLights } from './lighting/frame-lights';
 import type { MirrorPass } from './mirror/mirror-pass';
@@ -160,6 +161,10 @@ const passModules = {
     const { SpeedometerPass } = await impostorPasses();
     return (context: GLContext) => new SpeedometerPass(context);
   },
+  carImpostors: async () => {
+    const { CarImpostorPass } = await impostorPasses();
+    return (context: GLContext) => new CarImpostorPass(context);
+  },
 } satisfies Record<string, () => Promise<(context: GLContext) => Pass>>;
 
 export type PassName = keyof typeof passModules;
@@ -246,6 +251,7 @@ export function plainerWhileLoading(settings: Settings, loaded: (name: PassName)
     antialiasing: loaded('fxaa') ? settings.antialiasing : 'off',
     particles: settings.particles && loaded('particles'),
     treeImpostors: impostors ? settings.treeImpostors : 'mesh',
+    carImpostor: loaded('carImpostors') ? settings.carImpostor : 'off',
   };
 }
 
@@ -320,6 +326,7 @@ export function framePassNames(settings: Settings, cameraName: string): PassName
     list.push(settings.textures ? 'litTextured' : 'lit');
     if (drawsTreeBillboards(settings)) list.push('billboardTrees');
     if (drawsTreeClouds(settings)) list.push('cloudTrees');
+    if (drawsCarImpostors(settings)) list.push('carImpostors');
     if (settings.skybox === 'procedural') list.push('sky');
     if (drawsMirror(settings)) list.push('mirror');
     list.push(...withComparison(postPassNames(settings), settings), 'toneMap');
@@ -454,11 +461,20 @@ export function frameViews(
   settings: Settings,
   cameraName: string,
   camera: CameraMatrices,
-  around: { mirror?: MirrorViews | null; carPosition?: ArrayLike<number> | null } = {},
+  around: {
+    mirror?: MirrorViews | null;
+    carPosition?: ArrayLike<number> | null;
+    /** The cars this frame, for chapter 9's car impostor: their body matrices, the model's box, the
+     * canvas's height in pixels. */
+    cars?: CarsInView | null;
+  } = {},
 ): ViewDefinition[] {
   const mirror = around.mirror ?? null;
   if (settings.scene !== 'race') return [];
   const lodOn = drawsTreeImpostors(settings) && settings.treeImpostors === 'lod';
+  const trees = lodOn ? treeCopies(settings, camera, true) : undefined;
+  const carsAsImpostors =
+    drawsCarImpostors(settings) && around.cars ? carImpostorCopies(settings, camera, around.cars) : null;
   const views: ViewDefinition[] = [
     {
       name: 'camera',
@@ -466,10 +482,22 @@ export function frameViews(
       frustumCulling: settings.frustumCulling,
       instancing: settings.instancing,
       include: viewIncludes(settings, cameraName),
-      includeInstance: lodOn ? treeCopies(settings, camera, true) : undefined,
+      includeInstance: both(trees, carsAsImpostors && ((item, model) => !carsAsImpostors(item, model))),
       options: { cockpitMask: showsCockpit(settings, cameraName) },
     },
   ];
+  // The cars far enough to be drawn as their billboard clouds (render/passes/car-impostor-pass.ts).
+  if (drawsCarImpostors(settings)) {
+    const include = viewIncludes(settings, cameraName);
+    views.push({
+      name: 'carImpostors',
+      camera,
+      frustumCulling: settings.frustumCulling,
+      instancing: false,
+      include: (item) => item.group === 'cars' && (!include || include(item)),
+      includeInstance: carsAsImpostors ?? (() => false),
+    });
+  }
   // The trees the billboards of chapter 9 stand for, culled by the same camera (render/passes/billboard-tree-pass.ts).
   if (drawsTreeImpostors(settings))
     views.push({
@@ -507,6 +535,64 @@ export function frameViews(
     });
   }
   return views;
+}
+
+/** What chapter 9's car impostor needs of the cars: each body's matrix, the model's box, the canvas height. */
+export interface CarsInView {
+  bodies: readonly ArrayLike<number>[];
+  box: { min: readonly number[]; max: readonly number[] };
+  heightPixels: number;
+}
+
+/** Both instance filters (either may be absent). */
+function both(
+  a: ((item: DrawItem, model: Float32Array) => boolean) | null | undefined,
+  b: ((item: DrawItem, model: Float32Array) => boolean) | null | undefined,
+): ((item: DrawItem, model: Float32Array) => boolean) | undefined {
+  if (!a) return b ?? undefined;
+  if (!b) return a;
+  return (item, model) => a(item, model) && b(item, model);
+}
+
+/** True when far cars are drawn as their billboard clouds (chapter 9, 9.4.2 #2): the race, lit. */
+export function drawsCarImpostors(settings: Settings): boolean {
+  return settings.scene === 'race' && settings.lighting && settings.carImpostor !== 'off';
+}
+
+/**
+ * The copies of the cars' pieces that belong to a car drawn as its impostor (the screen-space diagonal
+ * rule, render/impostors/car-impostor-rule.ts, decided once a car from its box's centre): a piece
+ * belongs to the car whose body is nearest it.
+ */
+function carImpostorCopies(settings: Settings, camera: CameraMatrices, cars: CarsInView) {
+  const { min, max } = cars.box;
+  const local = [0, 1, 2].map((k) => (min[k] + max[k]) / 2);
+  const diagonal = Math.hypot(max[0] - min[0], max[1] - min[1], max[2] - min[2]);
+  const far = cars.bodies.map((b) => {
+    const centre = [0, 1, 2].map(
+      (r) => b[r] * local[0] + b[4 + r] * local[1] + b[8 + r] * local[2] + b[12 + r],
+    );
+    // The book's rule measures the segment at the depth of the box's centre in the view (9.4.2 #2 hint).
+    const v = camera.view;
+    const depth = -(v[2] * centre[0] + v[6] * centre[1] + v[10] * centre[2] + v[14]);
+    return drawsCarImpostor(
+      depth,
+      diagonal,
+      camera.projection,
+      cars.heightPixels,
+      settings.carImpostorPixels,
+    );
+  });
+  return (item: DrawItem, model: Float32Array): boolean => {
+    if (item.group !== 'cars') return false;
+    let nearest = -1;
+    let best = Number.POSITIVE_INFINITY;
+    cars.bodies.forEach((b, i) => {
+      const d = (b[12] - model[12]) ** 2 + (b[13] - model[13]) ** 2 + (b[14] - model[14]) ** 2;
+      if (d < best) [best, nearest] = [d, i];
+    });
+    return nearest >= 0 && far[nearest];
+  };
 }
 
 /** The light views of the frame's shadow passes (the sun's cascades, chapter 8; the shadow volumes' casters,

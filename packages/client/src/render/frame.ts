@@ -41,6 +41,9 @@ export interface DrawItem {
   /** Part of the player's own car: the driver's view, from inside it, leaves it out (the cockpit stands
    * for it, book client 5.0). */
   playerCar?: boolean;
+  /** Which piece of a car it is: its body (not paint), its paint, a wheel (chapter 9's car impostor
+   * finds each car by its body and its paint by the paint's material). */
+  carPart?: 'body' | 'paint' | 'wheel';
   /**
    * How many times the usual polygon offset pushes this item back: the ground shares the road's
    * plane, so it is pushed back further and the road always wins the depth test.

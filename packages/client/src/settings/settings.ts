@@ -670,6 +670,23 @@ export const settingsSpec = {
     introducedIn: '9',
     default: 'axis',
   }),
+  // Chapter 9's exercise 9.4.2 #2: the car's billboard cloud far away.
+  carImpostor: choice(['off', 'on', 'debug'] as const, {
+    label: 'Car impostor',
+    help: 'A far car as the five faces of its box, each a picture of the car (9.4.2 #2); debug tints them.',
+    introducedIn: '9',
+    // Off in the game until the lead wires it in (the chapter 9 preset turns it on).
+    default: 'off',
+  }),
+  carImpostorPixels: range({
+    label: 'Car impostor below (px)',
+    help: "The car is its impostor when its box's diagonal spans fewer pixels on the screen (9.4.2 #2).",
+    introducedIn: '9',
+    default: 40,
+    min: 4,
+    max: 400,
+    step: 1,
+  }),
 } satisfies Record<string, SettingSpec>;
 
 export type SettingName = keyof typeof settingsSpec;
