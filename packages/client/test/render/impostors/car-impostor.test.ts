@@ -100,7 +100,7 @@ describe("the car's billboard cloud: five faces of its box", () => {
   it('lies on the box of the pieces as placed, without a bottom face', () => {
     expect(cloud.box).toEqual([-1, 1, -2, 1, 2.5, 2]);
     expect(cloud.indices.length).toBe(5 * 6);
-    const ys = [];
+    const ys: number[] = [];
     for (let i = 0; i < cloud.positions.length; i += 3) {
       const [x, y, z] = [cloud.positions[i], cloud.positions[i + 1], cloud.positions[i + 2]];
       expect(Math.abs(x) === 1 || y === 2.5 || Math.abs(z) === 2).toBe(true);
