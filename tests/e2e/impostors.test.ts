@@ -117,7 +117,10 @@ describe('the lens flares of client 9.1', () => {
       if (lensFlares === 0) {
         const started = performance.now();
         await checkCarImpostors(page);
-        console.log(`car impostor check: ${((performance.now() - started) / 1000).toFixed(1)} s`);
+        await checkOnTheFlyImpostors(page);
+        console.log(
+          `car and on-the-fly impostor checks: ${((performance.now() - started) / 1000).toFixed(1)} s`,
+        );
       }
     }
     const [withFlares, without] = views;
@@ -167,6 +170,8 @@ describe('the tree billboards of client 9.2 and the forest LOD', () => {
           speedometer: 'off',
           lensFlares: 0,
           treeImpostors,
+          // Every tree its billboard, cloud or mesh here: no far group as one picture.
+          impostorRefreshAngle: 0,
         },
       });
       // The race's top view (the whole forest), then over the countryside's forest, looking down across it.
@@ -234,6 +239,26 @@ function magentaNearCentre(image: Image, radius: number): number {
   for (let y = cy - radius; y <= cy + radius; y++)
     for (let x = cx - radius; x <= cx + radius; x++) if (isMagenta(image.pixel(x, y))) count++;
   return count;
+}
+
+/**
+ * On-the-fly impostors (chapter 9, on-the-fly billboarding), on the same page (`impostorRefreshAngle` 4°
+ * in the chapter 9 preset): high over the city's south, the far tree groups are pictures; the same view
+ * drawn again takes none, the eye moved 40 m sideways (the groups 160–400 m away turn by 6–14°) takes some.
+ */
+async function checkOnTheFlyImpostors(page: Page) {
+  const target: V3 = [0, 0, -60];
+  const first = await look(page, [0, 60, 260], target);
+  const groups = first.render.views.find((view) => view.name === 'treeGroups');
+  expect(groups?.objectsDrawn ?? 0, 'trees in far groups').toBeGreaterThan(0);
+  const still = await look(page, [0, 60, 260], target);
+  const moved = await look(page, [40, 60, 260], target);
+  console.log(
+    `on-the-fly impostors: ${groups?.objectsDrawn} trees' pieces in far groups; refreshed ${first.render.impostors.refreshedThisFrame}, still ${still.render.impostors.refreshedThisFrame}, moved ${moved.render.impostors.refreshedThisFrame}`,
+  );
+  expect(still.render.impostors.refreshedThisFrame).toBe(0);
+  expect(moved.render.impostors.refreshedThisFrame).toBeGreaterThanOrEqual(1);
+  await pixels(page, 'on-the-fly-moved');
 }
 
 /**

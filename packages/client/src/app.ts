@@ -73,7 +73,10 @@ function impostorCounts(passes: readonly Pass[]): RenderFigures['impostors'] {
   let clouds = 0;
   let meshes = 0;
   let cars = 0;
+  let refreshedThisFrame = 0;
   for (const pass of passes) {
+    if (pass.name === 'tree-groups')
+      refreshedThisFrame += (pass as Pass & { refreshedThisFrame: number }).refreshedThisFrame;
     if (pass.name === 'car-impostors') cars += (pass as Pass & { carsDrawn: number }).carsDrawn;
     if (pass.name === 'billboard-trees')
       billboards += (pass as Pass & { impostorsDrawn: number }).impostorsDrawn;
@@ -83,7 +86,7 @@ function impostorCounts(passes: readonly Pass[]): RenderFigures['impostors'] {
       meshes += cloudPass.meshesDrawn;
     }
   }
-  return { billboards, clouds, meshes, cars, refreshedThisFrame: 0 };
+  return { billboards, clouds, meshes, cars, refreshedThisFrame };
 }
 
 /** Particles alive in the frame's particle pass (chapter 10), 0 without one. */

@@ -241,7 +241,7 @@ export interface RenderFigures {
   inspectorCaption: string | null;
   /** Chapter 9's impostors in the last frame: tree billboards and billboard clouds drawn, the trees drawn
    * as meshes beside clouds (the forest's level of detail; counted by the cloud pass, 0 without it), and
-   * impostors re-rendered this frame (on-the-fly impostors are not built yet: 0), and the cars drawn as
+   * pictures of far tree groups taken this frame (on-the-fly impostors, `impostorRefreshAngle`), and the cars drawn as
    * their billboard clouds (9.4.2 #2, `carImpostor`). */
   impostors: { billboards: number; clouds: number; meshes: number; cars: number; refreshedThisFrame: number };
   /** Particles alive in the last frame (chapter 10: raindrops and their splashes, smoke, sparks,

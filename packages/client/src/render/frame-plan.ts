@@ -3,6 +3,7 @@ import type { Settings } from '../settings/settings';
 import type { Box6, CameraMatrices, DrawItem, Pass } from './frame';
 import { drawsCarImpostor } from './impostors/car-impostor-rule';
 import { lodViewer, treeLevel } from './impostors/forest-lod';
+import { isFarTreeGroup } from './impostors/tree-groups';
 import type { FrameLights } from './lighting/frame-lights';
 import type { MirrorPass } from './mirror/mirror-pass';
 import type { MirrorViews } from './mirror/rear-mirror';
@@ -161,6 +162,10 @@ const passModules = {
     const { SpeedometerPass } = await impostorPasses();
     return (context: GLContext) => new SpeedometerPass(context);
   },
+  treeGroups: async () => {
+    const { TreeGroupPass } = await impostorPasses();
+    return (context: GLContext) => new TreeGroupPass(context);
+  },
   carImpostors: async () => {
     const { CarImpostorPass } = await impostorPasses();
     return (context: GLContext) => new CarImpostorPass(context);
@@ -252,6 +257,7 @@ export function plainerWhileLoading(settings: Settings, loaded: (name: PassName)
     particles: settings.particles && loaded('particles'),
     treeImpostors: impostors ? settings.treeImpostors : 'mesh',
     carImpostor: loaded('carImpostors') ? settings.carImpostor : 'off',
+    impostorRefreshAngle: loaded('treeGroups') ? settings.impostorRefreshAngle : 0,
   };
 }
 
@@ -327,6 +333,7 @@ export function framePassNames(settings: Settings, cameraName: string): PassName
     if (drawsTreeBillboards(settings)) list.push('billboardTrees');
     if (drawsTreeClouds(settings)) list.push('cloudTrees');
     if (drawsCarImpostors(settings)) list.push('carImpostors');
+    if (drawsTreeGroups(settings)) list.push('treeGroups');
     if (settings.skybox === 'procedural') list.push('sky');
     if (drawsMirror(settings)) list.push('mirror');
     list.push(...withComparison(postPassNames(settings), settings), 'toneMap');
@@ -472,7 +479,13 @@ export function frameViews(
   const mirror = around.mirror ?? null;
   if (settings.scene !== 'race') return [];
   const lodOn = drawsTreeImpostors(settings) && settings.treeImpostors === 'lod';
-  const trees = lodOn ? treeCopies(settings, camera, true) : undefined;
+  // On-the-fly impostors (chapter 9): the trees of far groups are the tree-group pass's, in no other view.
+  const groupsOn = drawsTreeGroups(settings);
+  const eye = lodViewer(camera.view).eye;
+  const inFarGroup = (item: DrawItem, model: Float32Array) =>
+    isTreeMesh(item) && isFarTreeGroup(model[12], model[14], eye);
+  const nearGroups = groupsOn ? (item: DrawItem, model: Float32Array) => !inFarGroup(item, model) : undefined;
+  const trees = both(lodOn ? treeCopies(settings, camera, true) : undefined, nearGroups);
   const carsAsImpostors =
     drawsCarImpostors(settings) && around.cars ? carImpostorCopies(settings, camera, around.cars) : null;
   const views: ViewDefinition[] = [
@@ -506,7 +519,17 @@ export function frameViews(
       frustumCulling: settings.frustumCulling,
       instancing: false,
       include: isTreeMesh,
-      includeInstance: lodOn ? treeCopies(settings, camera, false) : undefined,
+      includeInstance: both(lodOn ? treeCopies(settings, camera, false) : undefined, nearGroups),
+    });
+  // The far groups' trees, every one (a group's picture holds all its trees, in view or not).
+  if (groupsOn)
+    views.push({
+      name: 'treeGroups',
+      camera,
+      frustumCulling: false,
+      instancing: false,
+      include: isTreeMesh,
+      includeInstance: inFarGroup,
     });
   // The rear mirror's view (book 7.6): what the driver sees in the glass, without the player's own car
   // (the eye is inside it), or the plain rear camera of the later book clients.
@@ -552,6 +575,16 @@ function both(
   if (!a) return b ?? undefined;
   if (!b) return a;
   return (item, model) => a(item, model) && b(item, model);
+}
+
+/** True when far tree groups are on-the-fly impostors (chapter 9): the race, lit, trees on, an angle > 0. */
+export function drawsTreeGroups(settings: Settings): boolean {
+  return (
+    settings.scene === 'race' &&
+    settings.lighting &&
+    settings.treesAndLamps &&
+    settings.impostorRefreshAngle > 0
+  );
 }
 
 /** True when far cars are drawn as their billboard clouds (chapter 9, 9.4.2 #2): the race, lit. */

@@ -287,7 +287,7 @@ export const presets: Readonly<Record<Chapter, Preset>> = {
     title: 'Image-based impostors: speedometer, lens flares, billboard trees',
     bookClients: '9.0 the speedometer; 9.1 lens flares; 9.2 trees as billboards',
     ...chapter9,
-    values: { wireframe: false, logPanel: true, carImpostor: 'on' },
+    values: { wireframe: false, logPanel: true, carImpostor: 'on', impostorRefreshAngle: 4 },
   },
   full: {
     title: 'The game: everything of chapters 2–10 that a race wants on',

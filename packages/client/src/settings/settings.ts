@@ -687,6 +687,17 @@ export const settingsSpec = {
     max: 400,
     step: 1,
   }),
+  // Chapter 9's on-the-fly billboarding: far tree groups as pictures taken from the current view.
+  impostorRefreshAngle: range({
+    label: 'Impostor refresh angle (°)',
+    help: 'Far tree groups as pictures taken on the fly, taken again past this angle; 0: off (chapter 9, on-the-fly billboarding).',
+    introducedIn: '9',
+    // Off in the game until the lead wires it in (the chapter 9 preset turns it on).
+    default: 0,
+    min: 0,
+    max: 45,
+    step: 0.5,
+  }),
 } satisfies Record<string, SettingSpec>;
 
 export type SettingName = keyof typeof settingsSpec;

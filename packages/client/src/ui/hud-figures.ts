@@ -18,7 +18,13 @@ export interface HudRenderSource {
   objectsCulled: number;
   camera: string;
   postTapsPerPixel?: number;
-  impostors?: { meshes: number; clouds: number; billboards: number };
+  impostors?: {
+    meshes: number;
+    clouds: number;
+    billboards: number;
+    cars?: number;
+    refreshedThisFrame?: number;
+  };
 }
 
 /**
@@ -41,6 +47,8 @@ export function fillHudFigures(
         meshes: render.impostors.meshes,
         clouds: render.impostors.clouds,
         billboards: render.impostors.billboards,
+        cars: render.impostors.cars ?? 0,
+        refreshed: render.impostors.refreshedThisFrame ?? 0,
       }
     : null;
   figures.speedKmh = session.playerCar.speed * 3.6;

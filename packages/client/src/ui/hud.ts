@@ -27,8 +27,9 @@ export interface HudFigures {
   paused: boolean;
   /** Texture reads per pixel of the post-processing (chapter 10), 0 without. */
   postTaps: number;
-  /** Chapter 9's trees drawn as meshes, billboard clouds and billboards; null (hidden) without impostors. */
-  trees?: { meshes: number; clouds: number; billboards: number } | null;
+  /** Chapter 9's trees drawn as meshes, billboard clouds and billboards, the cars drawn as their clouds,
+   * the on-the-fly pictures taken this frame; null (hidden) without impostors. */
+  trees?: { meshes: number; clouds: number; billboards: number; cars?: number; refreshed?: number } | null;
 }
 
 /** Figures before the first frame. */
@@ -255,6 +256,14 @@ export class Hud {
 /** The forest's levels for the HUD's objects row (chapter 9), empty without impostors. */
 function treeLevels(figures: HudFigures): string {
   const trees = figures.trees;
-  if (!trees || trees.clouds + trees.billboards === 0) return '';
-  return ` · trees ${trees.meshes} meshes, ${trees.clouds} clouds, ${trees.billboards} billboards`;
+  if (!trees) return '';
+  const forest =
+    trees.clouds + trees.billboards === 0
+      ? ''
+      : ` · trees ${trees.meshes} meshes, ${trees.clouds} clouds, ${trees.billboards} billboards`;
+  // The car impostors (9.4.2 #2) and the on-the-fly pictures taken this frame, when there are any.
+  const cars = trees.cars ? ` · ${trees.cars} car impostors` : '';
+  const refreshed =
+    trees.refreshed !== undefined && trees.refreshed > 0 ? ` · ${trees.refreshed} impostors refreshed` : '';
+  return forest + cars + refreshed;
 }

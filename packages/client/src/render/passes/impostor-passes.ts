@@ -4,3 +4,4 @@ export { CarImpostorPass } from './car-impostor-pass';
 export { CloudTreePass } from './cloud-tree-pass';
 export { LensFlarePass } from './lens-flare-pass';
 export { SpeedometerPass } from './speedometer-pass';
+export { TreeGroupPass } from './tree-group-pass';
