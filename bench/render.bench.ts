@@ -18,6 +18,10 @@
  * `10~depthOfField=0~unsharp=0` (no post-processing), `10~unsharp=0` (depth of field alone),
  * `10~depthOfField=0~unsharp=0~blur=gaussian`.
  *
+ * Chapter 9's impostors run the same way, e.g. `9~treeImpostors=mesh~carImpostor=off~impostorRefreshAngle=0`
+ * (every tree and car its mesh) against `9` (billboards, car clouds, on-the-fly tree groups) or
+ * `9~treeImpostors=cloud`, `9~treeImpostors=lod`.
+ *
  * Options: --seconds=N (default 10), --presets=2,3,4,5,6,6-night,full, --width=1280 --height=720.
  */
 import { mkdtempSync, readFileSync, rmSync } from 'node:fs';

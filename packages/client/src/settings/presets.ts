@@ -210,6 +210,8 @@ const chapter9: Omit<Preset, 'title' | 'bookClients' | 'values'> = {
   sections: [
     '9.2 Billboarding: the speedometer (client 9.0), the trees (9.2), their frames (Figure 9.9)',
     'chapter 9, the lens flare (9.2.4): hidden by the depth of the scene (client 9.1)',
+    'chapter 9, self-exercise 9.4.2 #2: the billboard cloud of the car, far cars drawn as it',
+    'chapter 9, on-the-fly billboarding: far tree groups as pictures taken from the current view',
   ],
   sources: [`${client}/render/impostors/`, `${client}/render/passes/`, `${client}/render/shaders/`],
 };

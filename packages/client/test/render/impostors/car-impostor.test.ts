@@ -57,8 +57,8 @@ describe("the car impostor's screen-space diagonal rule (9.4.2 #2)", () => {
     const views = frameViews(settings, 'chase', camera, { cars: { bodies, box, heightPixels: height } });
     const cameraView = views.find((v) => v.name === 'camera')!;
     const impostors = views.find((v) => v.name === 'carImpostors')!;
-    const car = { group: 'cars', carPart: 'paint' } as DrawItem;
-    const wheel = { group: 'cars', carPart: 'wheel' } as DrawItem;
+    const car = { group: 'cars', carPart: 'paint', mesh: { name: 'car.body' } } as DrawItem;
+    const wheel = { group: 'cars', carPart: 'wheel', mesh: { name: 'car.wheel' } } as DrawItem;
     const wheelOf = (b: Float32Array) => mat4.translate(mat4.create(), b, [0.8, 0.3, 1.3]) as Float32Array;
     const asImpostor = bodies.map((b) => impostors.includeInstance!(car, b));
     expect(asImpostor).toEqual([false, false, true, true]);
@@ -66,7 +66,9 @@ describe("the car impostor's screen-space diagonal rule (9.4.2 #2)", () => {
     // A wheel goes with its own car, the box's centre deciding for all of it.
     expect(bodies.map((b) => impostors.includeInstance!(wheel, wheelOf(b)))).toEqual(asImpostor);
     // Scenery is never an impostor; with the switch off there is no impostor view.
-    expect(cameraView.includeInstance!({ group: 'scenery' } as DrawItem, bodies[3])).toBe(true);
+    expect(
+      cameraView.includeInstance!({ group: 'scenery', mesh: { name: 'buildings' } } as DrawItem, bodies[3]),
+    ).toBe(true);
     const off = frameViews({ ...settings, carImpostor: 'off' }, 'chase', camera, {
       cars: { bodies, box, heightPixels: height },
     });
