@@ -157,6 +157,8 @@ export class CarDrawItems {
       mesh: Mesh,
       material: DrawItem['material'],
       playerCar: boolean,
+      // The ghost's pieces are no part of a car the impostors picture (car-impostor-pass.ts).
+      carPart?: DrawItem['carPart'],
     ): MovingItem => ({
       mesh: upload(key, mesh),
       instances: [],
@@ -167,11 +169,12 @@ export class CarDrawItems {
       dynamic: true,
       group: 'cars',
       playerCar,
+      ...(carPart ? { carPart } : {}),
     });
     const owner = (playerCar: boolean): OwnerItems => ({
       body: model.body
         .filter((piece) => !isPaint(piece.material.name))
-        .map((piece) => item(piece.key, piece.mesh, piece.material, playerCar)),
+        .map((piece) => item(piece.key, piece.mesh, piece.material, playerCar, 'body')),
       paints: carPaints.map((paint, p) =>
         model.body
           .filter((piece) => isPaint(piece.material.name))
@@ -183,6 +186,7 @@ export class CarDrawItems {
                 ? piece.material
                 : { ...piece.material, name: `${piece.material.name}.${p}`, baseColor: paint },
               playerCar,
+              'paint',
             ),
           ),
       ),
@@ -197,12 +201,13 @@ export class CarDrawItems {
               // Its own material object: `place` sets its colour to the paint this slot shows.
               { ...piece.material, name: `${piece.material.name}.picked${slot}`, baseColorSpace: 'srgb' },
               playerCar,
+              'paint',
             ),
           ),
       })),
       wheels: model.wheels.map((wheel, w) =>
         wheel.sharesPiecesWith === w
-          ? wheel.pieces.map((piece) => item(piece.key, piece.mesh, piece.material, playerCar))
+          ? wheel.pieces.map((piece) => item(piece.key, piece.mesh, piece.material, playerCar, 'wheel'))
           : [],
       ),
     });

@@ -210,6 +210,8 @@ const chapter9: Omit<Preset, 'title' | 'bookClients' | 'values'> = {
   sections: [
     '9.2 Billboarding: the speedometer (client 9.0), the trees (9.2), their frames (Figure 9.9)',
     'chapter 9, the lens flare (9.2.4): hidden by the depth of the scene (client 9.1)',
+    'chapter 9, self-exercise 9.4.2 #2: the billboard cloud of the car, far cars drawn as it',
+    'chapter 9, on-the-fly billboarding: far tree groups as pictures taken from the current view',
   ],
   sources: [`${client}/render/impostors/`, `${client}/render/passes/`, `${client}/render/shaders/`],
 };
@@ -287,7 +289,7 @@ export const presets: Readonly<Record<Chapter, Preset>> = {
     title: 'Image-based impostors: speedometer, lens flares, billboard trees',
     bookClients: '9.0 the speedometer; 9.1 lens flares; 9.2 trees as billboards',
     ...chapter9,
-    values: { wireframe: false, logPanel: true },
+    values: { wireframe: false, logPanel: true, carImpostor: 'on', impostorRefreshAngle: 4 },
   },
   full: {
     title: 'The game: everything of chapters 2–10 that a race wants on',

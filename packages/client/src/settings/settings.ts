@@ -698,6 +698,34 @@ export const settingsSpec = {
     group: 'Chapter 11',
     default: false,
   }),
+  // Chapter 9's exercise 9.4.2 #2: the car's billboard cloud far away.
+  carImpostor: choice(['off', 'on', 'debug'] as const, {
+    label: 'Car impostor',
+    help: 'A far car as the five faces of its box, each a picture of the car (9.4.2 #2); debug tints them.',
+    introducedIn: '9',
+    // Off in the game until the lead wires it in (the chapter 9 preset turns it on).
+    default: 'off',
+  }),
+  carImpostorPixels: range({
+    label: 'Car impostor below (px)',
+    help: "The car is its impostor when its box's diagonal spans fewer pixels on the screen (9.4.2 #2).",
+    introducedIn: '9',
+    default: 40,
+    min: 4,
+    max: 400,
+    step: 1,
+  }),
+  // Chapter 9's on-the-fly billboarding: far tree groups as pictures taken from the current view.
+  impostorRefreshAngle: range({
+    label: 'Impostor refresh angle (°)',
+    help: 'Far tree groups as pictures taken on the fly, taken again past this angle; 0: off (chapter 9, on-the-fly billboarding).',
+    introducedIn: '9',
+    // Off in the game until the lead wires it in (the chapter 9 preset turns it on).
+    default: 0,
+    min: 0,
+    max: 45,
+    step: 0.5,
+  }),
 } satisfies Record<string, SettingSpec>;
 
 export type SettingName = keyof typeof settingsSpec;
