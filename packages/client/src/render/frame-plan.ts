@@ -1,6 +1,7 @@
 import type { GLContext } from '../gl/context';
 import type { Settings } from '../settings/settings';
 import type { Box6, CameraMatrices, DrawItem, Pass } from './frame';
+import type { IblPass } from './ibl/ibl-pass';
 import { lodViewer, treeLevel } from './impostors/forest-lod';
 import type { FrameLights } from './lighting/frame-lights';
 import type { MirrorPass } from './mirror/mirror-pass';
@@ -60,6 +61,11 @@ const passModules = {
   environment: async () => {
     const { EnvironmentPass } = await import('./reflections/environment-pass');
     return (context: GLContext) => new EnvironmentPass(context);
+  },
+  // Chapter 7's image-based light (`ibl`): the sky's irradiance and pre-filtered cube, before the lit scene.
+  ibl: async () => {
+    const { IblPass } = await import('./ibl/ibl-pass');
+    return (context: GLContext) => new IblPass(context);
   },
   rearMirror: async () => {
     const { RearMirrorPass } = await import('./mirror/rear-mirror-pass');
@@ -292,6 +298,10 @@ export function framePasses(passes: PassLookup, settings: Settings, cameraName: 
     environment.lit = lit ?? null;
     environment.sky = sky;
   }
+  // The image-based light is made from the sky pass's cube and lights the lit pass's materials.
+  const ibl = list.find((pass) => pass.name === 'ibl') as IblPass | undefined;
+  if (lit) lit.ibl = ibl ?? null;
+  if (ibl) ibl.sky = sky;
   // The rear mirror draws its scene with the lit pass's programs and the sky pass's cube (book 7.6).
   const mirror = list.find((pass) => pass.name === 'mirror') as MirrorPass | undefined;
   if (mirror) {
@@ -316,6 +326,7 @@ export function framePassNames(settings: Settings, cameraName: string): PassName
     if (drawsShadowMaps(settings)) list.push('shadowMap');
     if (drawsShadowVolumes(settings)) list.push('shadowVolumes');
     if (drawsReflections(settings)) list.push('environment');
+    if (drawsImageBasedLight(settings)) list.push('ibl');
     if (settings.areaLights === 'ltc') list.push('ltcTable');
     list.push(settings.textures ? 'litTextured' : 'lit');
     if (drawsTreeBillboards(settings)) list.push('billboardTrees');
@@ -383,6 +394,11 @@ export function drawsReflections(settings: Settings): boolean {
     settings.reflections !== 'off' &&
     settings.shading !== 'gouraud'
   );
+}
+
+/** True when the sky lights the PBR materials (chapter 7, `ibl`): lit per pixel. */
+export function drawsImageBasedLight(settings: Settings): boolean {
+  return settings.scene !== 'triangle' && settings.lighting && settings.ibl && settings.shading !== 'gouraud';
 }
 
 /** True when some trees are drawn as impostors (chapter 9) instead of their meshes: lit frames only. */

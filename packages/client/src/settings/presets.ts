@@ -135,6 +135,7 @@ const chapter7: Omit<Preset, 'title' | 'bookClients' | 'values'> = {
     '7.7.4 Upgrade Your Client: Add Reflections to the Car (client 7.4)',
     '7.8.3 Upgrade Your Client: Add the Asphalt (client 7.2)',
     '7.8.4 Tangent Space Normal Mapping',
+    'chapter 7 beyond the book: image-based lighting from the sky cube map (spherical harmonics, split sum)',
   ],
   sources: [
     'scripts/assets/make-textures.ts',
@@ -144,6 +145,8 @@ const chapter7: Omit<Preset, 'title' | 'bookClients' | 'values'> = {
     `${client}/render/shaders/texturing.vert.glsl`,
     `${client}/render/mirror/`,
     `${client}/render/reflections/`,
+    `${client}/render/ibl/`,
+    `${client}/render/shaders/ibl-prefilter.frag.glsl`,
   ],
 };
 
@@ -256,7 +259,7 @@ export const presets: Readonly<Record<Chapter, Preset>> = {
       'the affine artefact); 7.1 the rear mirror (mirrorView=rear: a rear camera); 7.2 normal maps ' +
       '(normalMap=off|object|tangent); 7.3 the skybox (a Preetham sky); 7.4 reflections=static|dynamic|spheremap',
     ...chapter7,
-    values: { wireframe: false, logPanel: true, mirror: true, reflections: 'dynamic' },
+    values: { wireframe: false, logPanel: true, mirror: true, reflections: 'dynamic', ibl: true },
   },
   '10': {
     title: 'Screen-space effects: depth of field for the photographer, blur, sharpening',

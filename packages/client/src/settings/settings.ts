@@ -489,6 +489,12 @@ export const settingsSpec = {
     max: 6,
     step: 1,
   }),
+  ibl: toggle({
+    label: 'Image-based light',
+    help: "The ambient light of the Cook–Torrance materials from the sky's cube map instead of the hemisphere term: irradiance from nine spherical harmonics, specular from a pre-filtered cube map and the split-sum table (chapter 7 beyond the book 7.7.4, environment mapping).",
+    introducedIn: '7',
+    default: false,
+  }),
   logPanel: toggle({
     label: 'Log panel',
     help: "The book's NVMC.log under the canvas: what the client does, key by key (the ` key shows and hides it).",

@@ -112,6 +112,7 @@ describe("chapter 7's mirror and reflections in the frame", () => {
   it('draws the environment before the lit scene, the mirror after the sky, its glass after the cockpit', () => {
     expect(names(framePasses(passes, seven, 'driver'))).toEqual([
       'environment',
+      'ibl',
       'litTextured',
       'sky',
       'mirror',
@@ -120,8 +121,18 @@ describe("chapter 7's mirror and reflections in the frame", () => {
       'cockpit',
       'rearMirror',
     ]);
-    const off = { ...seven, mirror: false, reflections: 'off' as const };
+    const off = { ...seven, mirror: false, reflections: 'off' as const, ibl: false };
     expect(names(framePasses(passes, off, 'chase'))).toEqual(['litTextured', 'sky', 'toneMap']);
+  });
+
+  it("makes the image-based light before the lit scene, from the sky pass's cube, for the lit pass", () => {
+    const list = framePasses(passes, { ...seven, mirror: false, reflections: 'off' as const }, 'chase');
+    expect(names(list)).toEqual(['ibl', 'litTextured', 'sky', 'toneMap']);
+    const ibl = list[0] as unknown as { sky: unknown };
+    expect(ibl.sky).toBe(list[2]);
+    expect(names(framePasses(passes, { ...seven, shading: 'gouraud' as const }, 'chase'))).not.toContain(
+      'ibl',
+    );
   });
 
   it("defines the mirror's view and the cube's six faces, each without the player's car", () => {

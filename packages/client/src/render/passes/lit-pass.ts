@@ -19,6 +19,7 @@ import type {
 } from '../frame';
 import type { ViewRef } from '../frame-graph';
 import type { TargetDescription } from '../frame-resources';
+import type { IblPass } from '../ibl/ibl-pass';
 import { brdfDefine } from '../lighting/brdf-models';
 import { litBaseColor } from '../lighting/colour-space';
 import {
@@ -88,6 +89,9 @@ export class LitPass implements Pass<{ camera: ViewRef; shadows: unknown }> {
   environment: EnvironmentPass | null = null;
   /** This frame's environment while the pass draws the camera's view (null: no reflections). */
   private reflecting: EnvironmentBinding | null = null;
+
+  /** The sky's image-based light (chapter 7, `ibl`), handed over by the frame plan; null: the hemisphere. */
+  ibl: IblPass | null = null;
 
   /** Chapter 7's textures, when this pass was made with them (the `textures` setting draws with them). */
   private readonly texturing: LitTexturing | null;
@@ -305,6 +309,7 @@ export class LitPass implements Pass<{ camera: ViewRef; shadows: unknown }> {
         BOOK_ATTENUATION: lights.bookAttenuation,
         MAX_SPOTS: maxSpotLights,
         AREA_LTC: this.ltc !== null && settings.areaLights === 'ltc',
+        IBL: this.ibl !== null && settings.ibl && settings.shading !== 'gouraud',
         MAX_AREA_LIGHTS: maxAreaLights,
         SUN_ONLY: sun,
         TOON: settings.toon && settings.shading !== 'gouraud',
@@ -422,6 +427,11 @@ export class LitPass implements Pass<{ camera: ViewRef; shadows: unknown }> {
       program.setFloatArray('uAreaRadiance', lights.areas.radiance, 3);
       program.setInt('uAreaCount', lights.areas.count);
     }
+    if (this.ibl && frame.settings.ibl && frame.settings.shading !== 'gouraud')
+      this.ibl.bind(
+        program,
+        mat3.transpose(mat3.create(), mat3.fromMat4(mat3.create(), camera.view as mat4)) as Float32Array,
+      );
     program.setMat4('uViewMatrix', camera.view as Float32Array);
     program.setMat4('uProjectionMatrix', camera.projection as Float32Array);
   }

@@ -30,6 +30,38 @@ float sunVisibility(vec3 P, vec3 N);
 vec3 shadowDebug(vec3 P, vec3 N, vec3 radiance);
 #endif
 
+#if defined(IBL) && BRDF == 3 && !defined(VERTEX_LIGHTING)
+// Image-based lighting (chapter 7 beyond the book; render/ibl/ibl-pass.ts) for Cook–Torrance: the sky's
+// irradiance from nine spherical harmonics (each already times its band's cosine lobe, so E(n) is their
+// polynomial) and the specular from the pre-filtered cube, one roughness per level, times the split-sum
+// table's F0·A + B. Directions are world space (uIblWorldFromView).
+uniform vec3 uIblIrradiance[9];
+uniform samplerCube uIblSpecular;
+uniform sampler2D uIblBrdf;
+uniform float uIblMaxLevel;
+uniform mat3 uIblWorldFromView;
+
+vec3 iblIrradiance(vec3 n) {
+  return uIblIrradiance[0] * 0.282094792 + uIblIrradiance[1] * (0.488602512 * n.y) +
+    uIblIrradiance[2] * (0.488602512 * n.z) + uIblIrradiance[3] * (0.488602512 * n.x) +
+    uIblIrradiance[4] * (1.092548431 * n.x * n.y) + uIblIrradiance[5] * (1.092548431 * n.y * n.z) +
+    uIblIrradiance[6] * (0.315391565 * (3.0 * n.z * n.z - 1.0)) +
+    uIblIrradiance[7] * (1.092548431 * n.x * n.z) + uIblIrradiance[8] * (0.546274215 * (n.x * n.x - n.y * n.y));
+}
+
+vec3 imageBasedAmbient(vec3 N, vec3 V, Surface s) {
+  float NdotV = clamp(dot(N, V), 1e-4, 1.0);
+  vec3 F0 = specularColor(s);
+  vec2 ab = texture(uIblBrdf, vec2(NdotV, s.roughness)).rg;
+  vec3 specularPart = F0 * ab.x + ab.y;
+  vec3 R = uIblWorldFromView * reflect(-V, N);
+  vec3 prefiltered = textureLod(uIblSpecular, R, s.roughness * uIblMaxLevel).rgb;
+  vec3 E = max(iblIrradiance(uIblWorldFromView * N), vec3(0.0));
+  // The diffuse base gets what the specular lobe does not reflect, as in reflectedTimesCosine.
+  return (1.0 - specularPart) * diffuseColor(s) * E / PI + specularPart * prefiltered;
+}
+#endif
+
 vec4 texelAt(highp sampler2D data, int i) {
   return texelFetch(data, ivec2(i % 1024, i / 1024), 0);
 }
@@ -84,8 +116,12 @@ vec3 reflectedRadiance(vec3 P, vec3 N, vec3 V, Surface s, vec2 pixel) {
   // Shadow volumes (8.5): the sun's share alone, added where the stencil says no volume covers the point.
   return uDirectionalIrradiance[0] * reflectedTimesCosine(N, V, uDirectionalDirection[0], s);
 #endif
+#if defined(IBL) && BRDF == 3 && !defined(VERTEX_LIGHTING)
+  vec3 sum = imageBasedAmbient(N, V, s);
+#else
   vec3 ambient = mix(uAmbientGround, uAmbient, 0.5 + 0.5 * dot(N, uUp));
   vec3 sum = ambient * (diffuseColor(s) + 0.5 * specularColor(s)) / PI;
+#endif
   for (int i = 0; i < uDirectionalCount; i++) {
     vec3 e = uDirectionalIrradiance[i] * reflectedTimesCosine(N, V, uDirectionalDirection[i], s);
 #if defined(SHADOWS) && !defined(VERTEX_LIGHTING)

@@ -39,6 +39,11 @@ export class SkyCube implements Restorable {
     this.upload();
   }
 
+  /** The faces last filled (CPU texels: the image-based lighting projects them), null before the first. */
+  get texels(): readonly Float32Array[] | null {
+    return this.faces;
+  }
+
   bind(unit: number): void {
     this.context.state.bindTexture(unit, this.context.gl.TEXTURE_CUBE_MAP, this.handle);
   }
