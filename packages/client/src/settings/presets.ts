@@ -259,7 +259,14 @@ export const presets: Readonly<Record<Chapter, Preset>> = {
       'the affine artefact); 7.1 the rear mirror (mirrorView=rear: a rear camera); 7.2 normal maps ' +
       '(normalMap=off|object|tangent); 7.3 the skybox (a Preetham sky); 7.4 reflections=static|dynamic|spheremap',
     ...chapter7,
-    values: { wireframe: false, logPanel: true, mirror: true, reflections: 'dynamic', ibl: true },
+    values: {
+      wireframe: false,
+      logPanel: true,
+      mirror: true,
+      reflections: 'dynamic',
+      ibl: true,
+      projectiveHeadlights: true,
+    },
   },
   '10': {
     title: 'Screen-space effects: depth of field for the photographer, blur, sharpening',

@@ -495,6 +495,12 @@ export const settingsSpec = {
     introducedIn: '7',
     default: false,
   }),
+  projectiveHeadlights: toggle({
+    label: 'Projected headlights',
+    help: "The headlights project a low beam's picture onto what they light, through each spotlight's view-projection (7.7.5 Projective Texture Mapping, the chapter's exercise).",
+    introducedIn: '7',
+    default: false,
+  }),
   logPanel: toggle({
     label: 'Log panel',
     help: "The book's NVMC.log under the canvas: what the client does, key by key (the ` key shows and hides it).",

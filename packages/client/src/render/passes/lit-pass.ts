@@ -4,6 +4,7 @@ import type { GLContext } from '../../gl/context';
 import { DataTexture } from '../../gl/data-texture';
 import { blendModes } from '../../gl/gl-state';
 import type { Program } from '../../gl/program';
+import { Texture } from '../../gl/texture';
 import type { Settings } from '../../settings/settings';
 import { isPaint } from '../car-paint';
 import { drawBatch } from '../draw-batch';
@@ -28,8 +29,10 @@ import {
   maxAreaLights,
   maxSpotLights,
 } from '../lighting/frame-lights';
+import { headlightPattern, headlightPatternSize } from '../lighting/headlight-pattern';
 import { binLights, type LightTiles, tileTextureWidth } from '../lighting/light-tiles';
 import { brdfOfItem } from '../lighting/material-class';
+import { spotProjectors } from '../lighting/spot-projectors';
 import { MotionHistory } from '../post/motion-history';
 import { type SceneBuffers, sceneBuffers, sceneTargetWith, unwrittenVelocity } from '../post/scene-buffers';
 import type { EnvironmentBinding, EnvironmentPass } from '../reflections/environment-pass';
@@ -89,6 +92,10 @@ export class LitPass implements Pass<{ camera: ViewRef; shadows: unknown }> {
   environment: EnvironmentPass | null = null;
   /** This frame's environment while the pass draws the camera's view (null: no reflections). */
   private reflecting: EnvironmentBinding | null = null;
+
+  /** Each spotlight's projector this frame (16 floats a spot) and the headlights' pattern (7.7.5). */
+  private readonly projectors = new Float32Array(maxProjectedSpots * 16);
+  private headlightPattern: Texture | null = null;
 
   /** The sky's image-based light (chapter 7, `ibl`), handed over by the frame plan; null: the hemisphere. */
   ibl: IblPass | null = null;
@@ -309,6 +316,8 @@ export class LitPass implements Pass<{ camera: ViewRef; shadows: unknown }> {
         BOOK_ATTENUATION: lights.bookAttenuation,
         MAX_SPOTS: maxSpotLights,
         AREA_LTC: this.ltc !== null && settings.areaLights === 'ltc',
+        PROJECTIVE_HEADLIGHTS: settings.projectiveHeadlights && settings.shading !== 'gouraud',
+        MAX_PROJECTED: maxProjectedSpots,
         IBL: this.ibl !== null && settings.ibl && settings.shading !== 'gouraud',
         MAX_AREA_LIGHTS: maxAreaLights,
         SUN_ONLY: sun,
@@ -418,6 +427,24 @@ export class LitPass implements Pass<{ camera: ViewRef; shadows: unknown }> {
     program.setFloatArray('uSpotAxis', lights.spots.axis, 4);
     program.setFloatArray('uSpotColor', lights.spots.color, 4);
     program.setInt('uSpotCount', lights.spots.count);
+    if (frame.settings.projectiveHeadlights && frame.settings.shading !== 'gouraud') {
+      // Chapter 7's exercise (7.7.5): the pattern projected from each spotlight's view-projection.
+      spotProjectors(
+        lights.spots.position,
+        lights.spots.axis,
+        Math.min(lights.spots.count, maxProjectedSpots),
+        lights.up,
+        this.projectors,
+      );
+      program.setMat4Array('uSpotProjector', this.projectors);
+      this.headlightPattern ??= new Texture(frame.context, {
+        width: headlightPatternSize,
+        height: headlightPatternSize,
+        data: headlightPattern(),
+      });
+      this.headlightPattern.bind(headlightPatternUnit);
+      program.setInt('uHeadlightPattern', headlightPatternUnit);
+    }
     if (this.ltc && frame.settings.areaLights === 'ltc') {
       this.ltc.bind(this.ltc.unit);
       program.setInt('uLtcTable', this.ltc.unit);
@@ -436,6 +463,13 @@ export class LitPass implements Pass<{ camera: ViewRef; shadows: unknown }> {
     program.setMat4('uProjectionMatrix', camera.projection as Float32Array);
   }
 }
+
+/** The spotlights that project the pattern: the player's car's and the next car's headlights (listed
+ * first); a projector's matrix takes four uniform vectors, the others keep their smooth fall-off. */
+const maxProjectedSpots = 4;
+
+/** The texture unit of the headlights' projected pattern (11–12: the image-based light). */
+const headlightPatternUnit = 13;
 
 /** The texture unit of the environment the cars reflect (0–1 light lists, 2–4 surface maps, 5… shadows). */
 const environmentUnit = 10;

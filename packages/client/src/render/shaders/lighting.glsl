@@ -24,6 +24,21 @@ uniform vec4 uSpotPosition[MAX_SPOTS];
 uniform vec4 uSpotAxis[MAX_SPOTS];
 uniform vec4 uSpotColor[MAX_SPOTS];
 uniform int uSpotCount;
+#if defined(PROJECTIVE_HEADLIGHTS) && !defined(VERTEX_LIGHTING)
+// Chapter 7's projective headlights (7.7.5, projective texture mapping): each spotlight's view-projection
+// (render/lighting/spot-projectors.ts) takes the point to the light's clip space, where the pattern's
+// picture (render/lighting/headlight-pattern.ts) is looked up like a slide in a projector.
+// The first MAX_PROJECTED spots only (the player's car first): a matrix each costs four uniform vectors.
+uniform mat4 uSpotProjector[MAX_PROJECTED];
+uniform sampler2D uHeadlightPattern;
+float projectedPattern(int i, vec3 P) {
+  vec4 clip = uSpotProjector[i] * vec4(P, 1.0);
+  if (clip.w <= 0.0) return 0.0;
+  vec2 uv = clip.xy / clip.w * 0.5 + 0.5;
+  if (any(lessThan(uv, vec2(0.0))) || any(greaterThan(uv, vec2(1.0)))) return 0.0;
+  return texture(uHeadlightPattern, uv).r;
+}
+#endif
 #if defined(SHADOWS) && !defined(VERTEX_LIGHTING)
 // The sun's shadow (chapter 8; shadow-receive.glsl, appended to the fragment shader).
 float sunVisibility(vec3 P, vec3 N);
@@ -103,8 +118,13 @@ vec3 spotLight(int i, vec3 P, vec3 N, vec3 V, Surface s) {
   vec3 L = toLight / d;
   float cosAlpha = dot(axis.xyz, -L);
   if (cosAlpha <= axis.w) return vec3(0.0);
-  return colour.rgb * pow(cosAlpha, colour.w) * distanceFalloff(d, place.w, 0.009) *
-    reflectedTimesCosine(N, V, L, s);
+  float shape = pow(cosAlpha, colour.w);
+#if defined(PROJECTIVE_HEADLIGHTS) && !defined(VERTEX_LIGHTING)
+  // The projected picture shapes the beam instead of the smooth fall-off (twice as bright at its core:
+  // the pattern puts the light where the road is).
+  if (i < MAX_PROJECTED) shape = 2.0 * projectedPattern(i, P);
+#endif
+  return colour.rgb * shape * distanceFalloff(d, place.w, 0.009) * reflectedTimesCosine(N, V, L, s);
 }
 
 // The radiance a point reflects towards the eye: the hemisphere light (the sky's colour from above, the
