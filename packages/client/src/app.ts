@@ -449,7 +449,8 @@ export class ClientApp implements TestHookSource {
         lights,
         focusDistance: this.options.cameras.current.focusDistance?.() ?? undefined,
         player: { speedKmh: Math.hypot(...this.session.playerCar.linearVelocity) * 3.6, cameraName },
-        effects: settings.particles ? this.particleInput(settings) : null,
+        // The running text (chapter 7) scrolls by the race's clock, which comes with the effects' input.
+        effects: settings.particles || settings.runningText ? this.particleInput(settings) : null,
         views: [
           ...frameViews(settings, cameraName, camera, {
             mirror: this.mirrorViews(settings),

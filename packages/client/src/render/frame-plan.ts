@@ -67,6 +67,11 @@ const passModules = {
     const { IblPass } = await import('./ibl/ibl-pass');
     return (context: GLContext) => new IblPass(context);
   },
+  // Chapter 7's running text (a self-exercise of 7.11.2 Client): a sign floating over the player's car.
+  runningText: async () => {
+    const { RunningTextPass } = await import('./running-text/running-text-pass');
+    return (context: GLContext) => new RunningTextPass(context);
+  },
   rearMirror: async () => {
     const { RearMirrorPass } = await import('./mirror/rear-mirror-pass');
     return (context: GLContext) => new RearMirrorPass(context);
@@ -332,6 +337,7 @@ export function framePassNames(settings: Settings, cameraName: string): PassName
     if (drawsTreeBillboards(settings)) list.push('billboardTrees');
     if (drawsTreeClouds(settings)) list.push('cloudTrees');
     if (settings.skybox === 'procedural') list.push('sky');
+    if (settings.runningText && settings.scene === 'race') list.push('runningText');
     if (drawsMirror(settings)) list.push('mirror');
     list.push(...withComparison(postPassNames(settings), settings), 'toneMap');
     if (cockpit) list.push('cockpitMask');

@@ -136,6 +136,8 @@ const chapter7: Omit<Preset, 'title' | 'bookClients' | 'values'> = {
     '7.8.3 Upgrade Your Client: Add the Asphalt (client 7.2)',
     '7.8.4 Tangent Space Normal Mapping',
     'chapter 7 beyond the book: image-based lighting from the sky cube map (spherical harmonics, split sum)',
+    '7.7.5 Projective Texture Mapping: the headlights (the exercise)',
+    '7.11.2 Self-Exercises, Client: the running text over the car',
   ],
   sources: [
     'scripts/assets/make-textures.ts',
@@ -147,6 +149,8 @@ const chapter7: Omit<Preset, 'title' | 'bookClients' | 'values'> = {
     `${client}/render/reflections/`,
     `${client}/render/ibl/`,
     `${client}/render/shaders/ibl-prefilter.frag.glsl`,
+    `${client}/render/lighting/spot-projectors.ts`,
+    `${client}/render/running-text/`,
   ],
 };
 

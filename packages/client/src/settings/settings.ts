@@ -501,6 +501,12 @@ export const settingsSpec = {
     introducedIn: '7',
     default: false,
   }),
+  runningText: toggle({
+    label: 'Running text',
+    help: "A sign floating over the player's car with a text scrolling on it, drawn with the canvas's 2D text into a texture (a self-exercise of 7.11.2 Client).",
+    introducedIn: '7',
+    default: false,
+  }),
   logPanel: toggle({
     label: 'Log panel',
     help: "The book's NVMC.log under the canvas: what the client does, key by key (the ` key shows and hides it).",
