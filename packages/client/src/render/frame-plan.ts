@@ -1,6 +1,7 @@
 import type { GLContext } from '../gl/context';
 import type { Settings } from '../settings/settings';
 import type { Box6, CameraMatrices, DrawItem, Pass } from './frame';
+import type { IblPass } from './ibl/ibl-pass';
 import { drawsCarImpostor } from './impostors/car-impostor-rule';
 import { lodViewer, treeLevel } from './impostors/forest-lod';
 import { isFarTreeGroup } from './impostors/tree-groups';
@@ -62,6 +63,16 @@ const passModules = {
   environment: async () => {
     const { EnvironmentPass } = await import('./reflections/environment-pass');
     return (context: GLContext) => new EnvironmentPass(context);
+  },
+  // Chapter 7's image-based light (`ibl`): the sky's irradiance and pre-filtered cube, before the lit scene.
+  ibl: async () => {
+    const { IblPass } = await import('./ibl/ibl-pass');
+    return (context: GLContext) => new IblPass(context);
+  },
+  // Chapter 7's running text (a self-exercise of 7.11.2 Client): a sign floating over the player's car.
+  runningText: async () => {
+    const { RunningTextPass } = await import('./running-text/running-text-pass');
+    return (context: GLContext) => new RunningTextPass(context);
   },
   rearMirror: async () => {
     const { RearMirrorPass } = await import('./mirror/rear-mirror-pass');
@@ -304,6 +315,10 @@ export function framePasses(passes: PassLookup, settings: Settings, cameraName: 
     environment.lit = lit ?? null;
     environment.sky = sky;
   }
+  // The image-based light is made from the sky pass's cube and lights the lit pass's materials.
+  const ibl = list.find((pass) => pass.name === 'ibl') as IblPass | undefined;
+  if (lit) lit.ibl = ibl ?? null;
+  if (ibl) ibl.sky = sky;
   // The rear mirror draws its scene with the lit pass's programs and the sky pass's cube (book 7.6).
   const mirror = list.find((pass) => pass.name === 'mirror') as MirrorPass | undefined;
   if (mirror) {
@@ -328,6 +343,7 @@ export function framePassNames(settings: Settings, cameraName: string): PassName
     if (drawsShadowMaps(settings)) list.push('shadowMap');
     if (drawsShadowVolumes(settings)) list.push('shadowVolumes');
     if (drawsReflections(settings)) list.push('environment');
+    if (drawsImageBasedLight(settings)) list.push('ibl');
     if (settings.areaLights === 'ltc') list.push('ltcTable');
     list.push(settings.textures ? 'litTextured' : 'lit');
     if (drawsTreeBillboards(settings)) list.push('billboardTrees');
@@ -335,6 +351,7 @@ export function framePassNames(settings: Settings, cameraName: string): PassName
     if (drawsCarImpostors(settings)) list.push('carImpostors');
     if (drawsTreeGroups(settings)) list.push('treeGroups');
     if (settings.skybox === 'procedural') list.push('sky');
+    if (settings.runningText && settings.scene === 'race') list.push('runningText');
     if (drawsMirror(settings)) list.push('mirror');
     list.push(...withComparison(postPassNames(settings), settings), 'toneMap');
     if (cockpit) list.push('cockpitMask');
@@ -397,6 +414,11 @@ export function drawsReflections(settings: Settings): boolean {
     settings.reflections !== 'off' &&
     settings.shading !== 'gouraud'
   );
+}
+
+/** True when the sky lights the PBR materials (chapter 7, `ibl`): lit per pixel. */
+export function drawsImageBasedLight(settings: Settings): boolean {
+  return settings.scene !== 'triangle' && settings.lighting && settings.ibl && settings.shading !== 'gouraud';
 }
 
 /** True when some trees are drawn as impostors (chapter 9) instead of their meshes: lit frames only. */

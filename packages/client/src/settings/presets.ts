@@ -135,6 +135,9 @@ const chapter7: Omit<Preset, 'title' | 'bookClients' | 'values'> = {
     '7.7.4 Upgrade Your Client: Add Reflections to the Car (client 7.4)',
     '7.8.3 Upgrade Your Client: Add the Asphalt (client 7.2)',
     '7.8.4 Tangent Space Normal Mapping',
+    'chapter 7 beyond the book: image-based lighting from the sky cube map (spherical harmonics, split sum)',
+    '7.7.5 Projective Texture Mapping: the headlights (the exercise)',
+    '7.11.2 Self-Exercises, Client: the running text over the car',
   ],
   sources: [
     'scripts/assets/make-textures.ts',
@@ -144,6 +147,10 @@ const chapter7: Omit<Preset, 'title' | 'bookClients' | 'values'> = {
     `${client}/render/shaders/texturing.vert.glsl`,
     `${client}/render/mirror/`,
     `${client}/render/reflections/`,
+    `${client}/render/ibl/`,
+    `${client}/render/shaders/ibl-prefilter.frag.glsl`,
+    `${client}/render/lighting/spot-projectors.ts`,
+    `${client}/render/running-text/`,
   ],
 };
 
@@ -258,7 +265,14 @@ export const presets: Readonly<Record<Chapter, Preset>> = {
       'the affine artefact); 7.1 the rear mirror (mirrorView=rear: a rear camera); 7.2 normal maps ' +
       '(normalMap=off|object|tangent); 7.3 the skybox (a Preetham sky); 7.4 reflections=static|dynamic|spheremap',
     ...chapter7,
-    values: { wireframe: false, logPanel: true, mirror: true, reflections: 'dynamic' },
+    values: {
+      wireframe: false,
+      logPanel: true,
+      mirror: true,
+      reflections: 'dynamic',
+      ibl: true,
+      projectiveHeadlights: true,
+    },
   },
   '10': {
     title: 'Screen-space effects: depth of field for the photographer, blur, sharpening',

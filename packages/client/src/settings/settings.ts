@@ -491,6 +491,24 @@ export const settingsSpec = {
     max: 6,
     step: 1,
   }),
+  ibl: toggle({
+    label: 'Image-based light',
+    help: "The ambient light of the Cook–Torrance materials from the sky's cube map instead of the hemisphere term: irradiance from nine spherical harmonics, specular from a pre-filtered cube map and the split-sum table (chapter 7 beyond the book 7.7.4, environment mapping).",
+    introducedIn: '7',
+    default: false,
+  }),
+  projectiveHeadlights: toggle({
+    label: 'Projected headlights',
+    help: "The headlights project a low beam's picture onto what they light, through each spotlight's view-projection (7.7.5 Projective Texture Mapping, the chapter's exercise).",
+    introducedIn: '7',
+    default: false,
+  }),
+  runningText: toggle({
+    label: 'Running text',
+    help: "A sign floating over the player's car with a text scrolling on it, drawn with the canvas's 2D text into a texture (a self-exercise of 7.11.2 Client).",
+    introducedIn: '7',
+    default: false,
+  }),
   logPanel: toggle({
     label: 'Log panel',
     help: "The book's NVMC.log under the canvas: what the client does, key by key (the ` key shows and hides it).",

@@ -4,6 +4,7 @@ import type { GLContext } from '../../gl/context';
 import { DataTexture } from '../../gl/data-texture';
 import { blendModes } from '../../gl/gl-state';
 import type { Program } from '../../gl/program';
+import { Texture } from '../../gl/texture';
 import type { Settings } from '../../settings/settings';
 import { isPaint } from '../car-paint';
 import { drawBatch } from '../draw-batch';
@@ -19,6 +20,7 @@ import type {
 } from '../frame';
 import type { ViewRef } from '../frame-graph';
 import type { TargetDescription } from '../frame-resources';
+import type { IblPass } from '../ibl/ibl-pass';
 import { brdfDefine } from '../lighting/brdf-models';
 import { litBaseColor } from '../lighting/colour-space';
 import {
@@ -27,14 +29,17 @@ import {
   maxAreaLights,
   maxSpotLights,
 } from '../lighting/frame-lights';
+import { headlightPattern, headlightPatternSize } from '../lighting/headlight-pattern';
 import { binLights, type LightTiles, tileTextureWidth } from '../lighting/light-tiles';
 import { brdfOfItem } from '../lighting/material-class';
+import { spotProjectors } from '../lighting/spot-projectors';
 import { MotionHistory } from '../post/motion-history';
 import { type SceneBuffers, sceneBuffers, sceneTargetWith, unwrittenVelocity } from '../post/scene-buffers';
 import type { EnvironmentBinding, EnvironmentPass } from '../reflections/environment-pass';
 import litFragmentShader from '../shaders/lit.frag.glsl?raw';
 import litVertexShader from '../shaders/lit.vert.glsl?raw';
 import type { ShadowSource, StencilShadowSource } from '../shadows/shadow-source';
+import { litTextureUnits } from '../texture-units';
 import type { SurfaceTextures } from '../texturing/surface-textures';
 import type { LtcTablePass } from './ltc-table-pass';
 
@@ -88,6 +93,13 @@ export class LitPass implements Pass<{ camera: ViewRef; shadows: unknown }> {
   environment: EnvironmentPass | null = null;
   /** This frame's environment while the pass draws the camera's view (null: no reflections). */
   private reflecting: EnvironmentBinding | null = null;
+
+  /** Each spotlight's projector this frame (16 floats a spot) and the headlights' pattern (7.7.5). */
+  private readonly projectors = new Float32Array(maxProjectedSpots * 16);
+  private headlightPattern: Texture | null = null;
+
+  /** The sky's image-based light (chapter 7, `ibl`), handed over by the frame plan; null: the hemisphere. */
+  ibl: IblPass | null = null;
 
   /** Chapter 7's textures, when this pass was made with them (the `textures` setting draws with them). */
   private readonly texturing: LitTexturing | null;
@@ -309,6 +321,9 @@ export class LitPass implements Pass<{ camera: ViewRef; shadows: unknown }> {
         BOOK_ATTENUATION: lights.bookAttenuation,
         MAX_SPOTS: maxSpotLights,
         AREA_LTC: this.ltc !== null && settings.areaLights === 'ltc',
+        PROJECTIVE_HEADLIGHTS: settings.projectiveHeadlights && settings.shading !== 'gouraud',
+        MAX_PROJECTED: maxProjectedSpots,
+        IBL: this.ibl !== null && settings.ibl && settings.shading !== 'gouraud',
         MAX_AREA_LIGHTS: maxAreaLights,
         SUN_ONLY: sun,
         TOON: settings.toon && settings.shading !== 'gouraud',
@@ -419,6 +434,24 @@ export class LitPass implements Pass<{ camera: ViewRef; shadows: unknown }> {
     program.setFloatArray('uSpotAxis', lights.spots.axis, 4);
     program.setFloatArray('uSpotColor', lights.spots.color, 4);
     program.setInt('uSpotCount', lights.spots.count);
+    if (frame.settings.projectiveHeadlights && frame.settings.shading !== 'gouraud') {
+      // Chapter 7's exercise (7.7.5): the pattern projected from each spotlight's view-projection.
+      spotProjectors(
+        lights.spots.position,
+        lights.spots.axis,
+        Math.min(lights.spots.count, maxProjectedSpots),
+        lights.up,
+        this.projectors,
+      );
+      program.setMat4Array('uSpotProjector', this.projectors);
+      this.headlightPattern ??= new Texture(frame.context, {
+        width: headlightPatternSize,
+        height: headlightPatternSize,
+        data: headlightPattern(),
+      });
+      this.headlightPattern.bind(headlightPatternUnit);
+      program.setInt('uHeadlightPattern', headlightPatternUnit);
+    }
     if (this.ltc && frame.settings.areaLights === 'ltc') {
       this.ltc.bind(this.ltc.unit);
       program.setInt('uLtcTable', this.ltc.unit);
@@ -428,13 +461,22 @@ export class LitPass implements Pass<{ camera: ViewRef; shadows: unknown }> {
       program.setFloatArray('uAreaRadiance', lights.areas.radiance, 3);
       program.setInt('uAreaCount', lights.areas.count);
     }
+    if (this.ibl && frame.settings.ibl && frame.settings.shading !== 'gouraud')
+      this.ibl.bind(
+        program,
+        mat3.transpose(mat3.create(), mat3.fromMat4(mat3.create(), camera.view as mat4)) as Float32Array,
+      );
     program.setMat4('uViewMatrix', camera.view as Float32Array);
     program.setMat4('uProjectionMatrix', camera.projection as Float32Array);
   }
 }
 
-/** The texture unit of the environment the cars reflect (0–1 light lists, 2–4 surface maps, 5… shadows). */
-const environmentUnit = 10;
+/** The spotlights that project the pattern: the player's car's and the next car's headlights (listed
+ * first); a projector's matrix takes four uniform vectors, the others keep their smooth fall-off. */
+const maxProjectedSpots = 4;
+
+const headlightPatternUnit = litTextureUnits.headlightPattern;
+const environmentUnit = litTextureUnits.environment;
 
 /**
  * How much of the environment a surface reflects head-on (Schlick's F0; more at grazing angles): the cars'

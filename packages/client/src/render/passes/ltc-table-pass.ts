@@ -3,9 +3,10 @@ import ltcTableUrl from '../../../../../assets/ltc/cook-torrance.ltc?url';
 import type { GLContext } from '../../gl/context';
 import { DataTexture } from '../../gl/data-texture';
 import type { Pass } from '../frame';
+import { litTextureUnits } from '../texture-units';
 
-/** The texture unit of the table in the lit pass (0, 1: light lists; 2–4: maps; 5–8: shadow maps). */
-export const ltcTableUnit = 12;
+/** The texture unit of the table in the lit pass. */
+export const ltcTableUnit = litTextureUnits.ltcTable;
 
 /** Fetches the fitted LTC table (npm run assets:ltc) the `areaLights=ltc` mode needs. */
 export async function loadLtcTable(): Promise<LtcTable> {

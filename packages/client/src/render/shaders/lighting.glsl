@@ -24,10 +24,57 @@ uniform vec4 uSpotPosition[MAX_SPOTS];
 uniform vec4 uSpotAxis[MAX_SPOTS];
 uniform vec4 uSpotColor[MAX_SPOTS];
 uniform int uSpotCount;
+#if defined(PROJECTIVE_HEADLIGHTS) && !defined(VERTEX_LIGHTING)
+// Chapter 7's projective headlights (7.7.5, projective texture mapping): each spotlight's view-projection
+// (render/lighting/spot-projectors.ts) takes the point to the light's clip space, where the pattern's
+// picture (render/lighting/headlight-pattern.ts) is looked up like a slide in a projector.
+// The first MAX_PROJECTED spots only (the player's car first): a matrix each costs four uniform vectors.
+uniform mat4 uSpotProjector[MAX_PROJECTED];
+uniform sampler2D uHeadlightPattern;
+float projectedPattern(int i, vec3 P) {
+  vec4 clip = uSpotProjector[i] * vec4(P, 1.0);
+  if (clip.w <= 0.0) return 0.0;
+  vec2 uv = clip.xy / clip.w * 0.5 + 0.5;
+  if (any(lessThan(uv, vec2(0.0))) || any(greaterThan(uv, vec2(1.0)))) return 0.0;
+  return texture(uHeadlightPattern, uv).r;
+}
+#endif
 #if defined(SHADOWS) && !defined(VERTEX_LIGHTING)
 // The sun's shadow (chapter 8; shadow-receive.glsl, appended to the fragment shader).
 float sunVisibility(vec3 P, vec3 N);
 vec3 shadowDebug(vec3 P, vec3 N, vec3 radiance);
+#endif
+
+#if defined(IBL) && BRDF == 3 && !defined(VERTEX_LIGHTING)
+// Image-based lighting (chapter 7 beyond the book; render/ibl/ibl-pass.ts) for Cook–Torrance: the sky's
+// irradiance from nine spherical harmonics (each already times its band's cosine lobe, so E(n) is their
+// polynomial) and the specular from the pre-filtered cube, one roughness per level, times the split-sum
+// table's F0·A + B. Directions are world space (uIblWorldFromView).
+uniform vec3 uIblIrradiance[9];
+uniform samplerCube uIblSpecular;
+uniform sampler2D uIblBrdf;
+uniform float uIblMaxLevel;
+uniform mat3 uIblWorldFromView;
+
+vec3 iblIrradiance(vec3 n) {
+  return uIblIrradiance[0] * 0.282094792 + uIblIrradiance[1] * (0.488602512 * n.y) +
+    uIblIrradiance[2] * (0.488602512 * n.z) + uIblIrradiance[3] * (0.488602512 * n.x) +
+    uIblIrradiance[4] * (1.092548431 * n.x * n.y) + uIblIrradiance[5] * (1.092548431 * n.y * n.z) +
+    uIblIrradiance[6] * (0.315391565 * (3.0 * n.z * n.z - 1.0)) +
+    uIblIrradiance[7] * (1.092548431 * n.x * n.z) + uIblIrradiance[8] * (0.546274215 * (n.x * n.x - n.y * n.y));
+}
+
+vec3 imageBasedAmbient(vec3 N, vec3 V, Surface s) {
+  float NdotV = clamp(dot(N, V), 1e-4, 1.0);
+  vec3 F0 = specularColor(s);
+  vec2 ab = texture(uIblBrdf, vec2(NdotV, s.roughness)).rg;
+  vec3 specularPart = F0 * ab.x + ab.y;
+  vec3 R = uIblWorldFromView * reflect(-V, N);
+  vec3 prefiltered = textureLod(uIblSpecular, R, s.roughness * uIblMaxLevel).rgb;
+  vec3 E = max(iblIrradiance(uIblWorldFromView * N), vec3(0.0));
+  // The diffuse base gets what the specular lobe does not reflect, as in reflectedTimesCosine.
+  return (1.0 - specularPart) * diffuseColor(s) * E / PI + specularPart * prefiltered;
+}
 #endif
 
 vec4 texelAt(highp sampler2D data, int i) {
@@ -71,8 +118,13 @@ vec3 spotLight(int i, vec3 P, vec3 N, vec3 V, Surface s) {
   vec3 L = toLight / d;
   float cosAlpha = dot(axis.xyz, -L);
   if (cosAlpha <= axis.w) return vec3(0.0);
-  return colour.rgb * pow(cosAlpha, colour.w) * distanceFalloff(d, place.w, 0.009) *
-    reflectedTimesCosine(N, V, L, s);
+  float shape = pow(cosAlpha, colour.w);
+#if defined(PROJECTIVE_HEADLIGHTS) && !defined(VERTEX_LIGHTING)
+  // The projected picture shapes the beam instead of the smooth fall-off (twice as bright at its core:
+  // the pattern puts the light where the road is).
+  if (i < MAX_PROJECTED) shape = 2.0 * projectedPattern(i, P);
+#endif
+  return colour.rgb * shape * distanceFalloff(d, place.w, 0.009) * reflectedTimesCosine(N, V, L, s);
 }
 
 // The radiance a point reflects towards the eye: the hemisphere light (the sky's colour from above, the
@@ -84,6 +136,9 @@ vec3 reflectedRadiance(vec3 P, vec3 N, vec3 V, Surface s, vec2 pixel) {
   // Shadow volumes (8.5): the sun's share alone, added where the stencil says no volume covers the point.
   return uDirectionalIrradiance[0] * reflectedTimesCosine(N, V, uDirectionalDirection[0], s);
 #endif
+#if defined(IBL) && BRDF == 3 && !defined(VERTEX_LIGHTING) && !defined(BAKED_LIGHT)
+  vec3 sum = imageBasedAmbient(N, V, s);
+#else
 #if defined(BAKED_LIGHT) && !defined(VERTEX_LIGHTING)
   // Chapter 11: the baked radiosity's sky and bounced light (radiosity/baked-light.ts).
   vec3 ambient = vBaked;
@@ -91,6 +146,7 @@ vec3 reflectedRadiance(vec3 P, vec3 N, vec3 V, Surface s, vec2 pixel) {
   vec3 ambient = mix(uAmbientGround, uAmbient, 0.5 + 0.5 * dot(N, uUp));
 #endif
   vec3 sum = ambient * (diffuseColor(s) + 0.5 * specularColor(s)) / PI;
+#endif
   for (int i = 0; i < uDirectionalCount; i++) {
     vec3 e = uDirectionalIrradiance[i] * reflectedTimesCosine(N, V, uDirectionalDirection[i], s);
 #if defined(SHADOWS) && !defined(VERTEX_LIGHTING)

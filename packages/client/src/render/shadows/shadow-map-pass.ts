@@ -7,6 +7,7 @@ import type { TargetRef, ViewRef } from '../frame-graph';
 import type { TargetDescription } from '../frame-resources';
 import shadowMapFragment from '../shaders/shadow-map.frag.glsl?raw';
 import shadowReceiveShader from '../shaders/shadow-receive.glsl?raw';
+import { litTextureUnits } from '../texture-units';
 import type { ViewDefinition } from '../views';
 import type { ShadowSource } from './shadow-source';
 import { type SunCascade, sunCascades } from './sun-cascades';
@@ -14,9 +15,8 @@ import { type SunCascade, sunCascades } from './sun-cascades';
 /** Farthest the sun's shadows reach from the camera, metres: beyond it the maps' texels are too coarse. */
 export const sunShadowDistance = 240;
 
-/** Texture units of the maps in the lit pass (0 and 1 hold its light lists). */
-// After the light lists (0, 1) and chapter 7's maps (2–4, texturing/surface-textures.ts).
-const firstShadowUnit = 5;
+/** Texture units of the cascades' maps in the lit pass, one after the other. */
+const firstShadowUnit = litTextureUnits.firstSunShadow;
 
 /** Fraction of each slice, at its far end, blended into the next cascade. */
 const blendFraction = 0.15;

@@ -3,6 +3,7 @@ import type { GLContext } from '../../gl/context';
 import { MipChainTexture } from '../../gl/mip-chain-texture';
 import type { Program } from '../../gl/program';
 import { Sampler, type SamplerOptions } from '../../gl/sampler';
+import { litTextureUnits } from '../texture-units';
 import { type RaceTextureImages, type RaceTextureName, raceTextures } from './race-textures';
 
 /**
@@ -28,7 +29,11 @@ const samplings: Record<TextureFiltering, SamplerOptions> = {
 };
 
 /** The texture units the lit pass's maps take (0 and 1 hold its light lists). */
-const units = { albedo: 2, normal: 3, emissive: 4 } as const;
+const units = {
+  albedo: litTextureUnits.albedo,
+  normal: litTextureUnits.normal,
+  emissive: litTextureUnits.emissive,
+} as const;
 
 /** How bright a lit window is at full night, linear radiance (the façades' night maps scale it). */
 const windowGlow = 2.5;
