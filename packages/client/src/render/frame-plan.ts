@@ -12,6 +12,7 @@ import type { SkyPass } from './passes/sky-pass';
 import { withComparison } from './post/post-compare';
 import { cubeFaceCamera, cubeFaceViewNames } from './reflections/cube-faces';
 import type { EnvironmentPass } from './reflections/environment-pass';
+import type { LocalShadowPass } from './shadows/local-shadow-pass';
 import type { ShadowMapPass } from './shadows/shadow-map-pass';
 import type { ShadowVolumePass } from './shadows/shadow-volume-pass';
 import type { ViewDefinition } from './views';
@@ -142,6 +143,11 @@ const passModules = {
   shadowVolumes: async () => {
     const { ShadowVolumePass } = await import('./shadows/shadow-volume-pass');
     return () => new ShadowVolumePass();
+  },
+  // The headlights' and the nearest lamps' shadow maps (chapter 8, spot and point lights).
+  localShadows: async () => {
+    const { LocalShadowPass } = await import('./shadows/local-shadow-pass');
+    return () => new LocalShadowPass();
   },
   // Chapter 9's passes share one chunk (one import: the start bundle carries one loader, not three).
   lensFlare: async () => {
@@ -283,6 +289,8 @@ export function framePasses(passes: PassLookup, settings: Settings, cameraName: 
     lit.ltc = (list.find((pass) => pass.name === 'ltcTable') as LtcTablePass | undefined) ?? null;
     lit.volumes =
       (list.find((pass) => pass.name === 'shadowVolumes') as ShadowVolumePass | undefined) ?? null;
+    lit.localShadows =
+      (list.find((pass) => pass.name === 'localShadows') as LocalShadowPass | undefined) ?? null;
   }
   const sky = (list.find((pass) => pass.name === 'sky') as SkyPass | undefined) ?? null;
   // The cars' environment (book 7.7.4) is drawn with the lit pass's programs and sampled by it.
@@ -315,6 +323,7 @@ export function framePassNames(settings: Settings, cameraName: string): PassName
   if (settings.lighting) {
     if (drawsShadowMaps(settings)) list.push('shadowMap');
     if (drawsShadowVolumes(settings)) list.push('shadowVolumes');
+    if (drawsLocalShadows(settings)) list.push('localShadows');
     if (drawsReflections(settings)) list.push('environment');
     if (settings.areaLights === 'ltc') list.push('ltcTable');
     list.push(settings.textures ? 'litTextured' : 'lit');
@@ -343,6 +352,15 @@ export function framePassNames(settings: Settings, cameraName: string): PassName
 /** True when the sun's shadow maps are drawn (chapter 8): a map mode, or either mode with `shadowCompare`. */
 export function drawsShadowMaps(settings: Settings): boolean {
   return settings.shadows !== 'off' && (settings.shadows !== 'volumes' || settings.shadowCompare);
+}
+
+/** True when the headlights or the nearest lamps may cast shadows (chapter 8): the race, lit per pixel. */
+export function drawsLocalShadows(settings: Settings): boolean {
+  return (
+    settings.scene === 'race' &&
+    settings.shading !== 'gouraud' &&
+    (settings.headlightShadows || settings.lampShadows > 0)
+  );
 }
 
 /** True when the sun's shadow volumes are drawn (8.5): `shadows=volumes`, or any mode with `shadowCompare`. */
@@ -510,7 +528,7 @@ export function frameViews(
 }
 
 /** The light views of the frame's shadow passes (the sun's cascades, chapter 8; the shadow volumes' casters,
- * 8.5), or none without them. */
+ * 8.5; the headlights' and lamps' maps), or none without them. */
 export function shadowViews(
   passes: readonly Pass[],
   settings: Settings,
@@ -520,10 +538,12 @@ export function shadowViews(
 ): ViewDefinition[] {
   const shadowMap = passes.find((pass) => pass.name === 'shadowMap') as ShadowMapPass | undefined;
   const volumes = passes.find((pass) => pass.name === 'shadowVolumes') as ShadowVolumePass | undefined;
+  const local = passes.find((pass) => pass.name === 'localShadows') as LocalShadowPass | undefined;
   const sun = lights?.list.directional[0];
   const towardsSun = sun ? sun.direction : null;
   return [
     ...(shadowMap ? shadowMap.views(settings, camera, towardsSun, sceneBox) : []),
     ...(volumes ? volumes.views(settings, camera, towardsSun, sceneBox) : []),
+    ...(local ? local.views(settings, camera, lights?.list.spot ?? [], lights?.list.point ?? []) : []),
   ];
 }

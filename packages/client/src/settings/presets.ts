@@ -203,6 +203,9 @@ const chapter8: Omit<Preset, 'title' | 'bookClients' | 'values'> = {
     `${client}/render/shadows/shadow-volume-mesh.ts`,
     `${client}/render/shadows/shadow-volume-pass.ts`,
     `${client}/render/shaders/shadow-volume.vert.glsl`,
+    `${client}/render/shadows/local-lights.ts`,
+    `${client}/render/shadows/local-shadow-pass.ts`,
+    `${client}/render/shaders/local-shadow-receive.glsl`,
   ],
 };
 
@@ -281,7 +284,7 @@ export const presets: Readonly<Record<Chapter, Preset>> = {
       '(shadows=pcf&pcfTaps=2); 8.5 shadow volumes (shadows=volumes, shadowVolumeMethod=zpass|zfail, ' +
       'shadowCompare=1 beside the maps); beyond the book: PCSS, Poisson-disc PCF, cascades, depth textures',
     ...chapter8,
-    values: { wireframe: false, logPanel: true, shadows: 'pcss' },
+    values: { wireframe: false, logPanel: true, shadows: 'pcss', headlightShadows: true, lampShadows: 4 },
   },
   '9': {
     title: 'Image-based impostors: speedometer, lens flares, billboard trees',

@@ -427,6 +427,22 @@ export const settingsSpec = {
     introducedIn: '8',
     default: 'none',
   }),
+  // Chapter 8's spot and point lights' shadows (the chapter 8 preset turns them on; the game, not yet).
+  headlightShadows: toggle({
+    label: 'Headlight shadows',
+    help: 'Each headlight casts shadows from a perspective shadow map along its axis (8.2 Shadow Mapping for a spotlight), while the headlights are on.',
+    introducedIn: '8',
+    default: false,
+  }),
+  lampShadows: range({
+    label: 'Lamp shadows',
+    help: 'The N street lamps nearest the camera each cast shadows from a cube shadow map (five faces drawn: a lamp lights only below it) while they are on (8.2 Shadow Mapping for a point light).',
+    introducedIn: '8',
+    default: 0,
+    min: 0,
+    max: 8,
+    step: 1,
+  }),
   // Chapter 7, texturing: on in the game and from chapter 7; earlier chapters are flat colours.
   textures: toggle({
     label: 'Textures',

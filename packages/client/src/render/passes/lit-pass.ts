@@ -66,7 +66,7 @@ export const lightTileSize = 16;
  * reflection model (`brdf`) and shading frequency (`shading`) of the settings, into the `scene` target,
  * which it creates and clears to the sky.
  */
-export class LitPass implements Pass<{ camera: ViewRef; shadows: unknown }> {
+export class LitPass implements Pass<{ camera: ViewRef; shadows: unknown; local: unknown }> {
   readonly name = 'lit';
   private readonly lightTexture: DataTexture;
   private readonly tileTexture: DataTexture;
@@ -81,6 +81,10 @@ export class LitPass implements Pass<{ camera: ViewRef; shadows: unknown }> {
   /** The sun's shadow volumes (chapter 8, 8.5), handed over by the frame plan; null: none. With `shadows`
    * too (the `shadowCompare` split screen), the maps shade the left half and the volumes the right. */
   volumes: StencilShadowSource | null = null;
+  /** The headlights' and lamps' shadow maps (chapter 8), handed over by the frame plan; null: none. */
+  localShadows: ShadowSource | null = null;
+  /** This frame's headlight and lamp maps as the pass reads them, while it draws the camera's view. */
+  private localShadowing: { source: ShadowSource; reads: unknown } | null = null;
   /** This frame's shadow maps as the pass reads them, while it draws (null: drawn without shadows). */
   private shadowing: { source: ShadowSource; reads: unknown } | null = null;
 
@@ -119,13 +123,17 @@ export class LitPass implements Pass<{ camera: ViewRef; shadows: unknown }> {
       depth: 1,
     });
     const shadows = this.shadows?.active ? this.shadows.declareReads(b, frame) : null;
+    const local = this.localShadows?.active ? this.localShadows.declareReads(b, frame) : null;
     // The dynamic cube map and the sphere map are drawn earlier in the frame (the environment pass).
     if (this.environment && frame.settings.reflections === 'dynamic') b.read('environment.color');
     if (this.environment && frame.settings.reflections === 'spheremap') b.read('sphereMap.color');
-    return { camera: b.view('camera'), shadows };
+    return { camera: b.view('camera'), shadows, local };
   }
 
-  execute(frame: Frame, { camera, shadows }: { camera: ViewRef; shadows: unknown }): void {
+  execute(
+    frame: Frame,
+    { camera, shadows, local }: { camera: ViewRef; shadows: unknown; local: unknown },
+  ): void {
     const lights = frame.lights;
     if (!lights) throw new Error('render: pass "lit" needs the frame\'s lights (FrameInput.lights)');
     const { settings } = frame;
@@ -141,6 +149,10 @@ export class LitPass implements Pass<{ camera: ViewRef; shadows: unknown }> {
     this.shadowing =
       shadows !== null && this.shadows && settings.shading !== 'gouraud'
         ? { source: this.shadows, reads: shadows }
+        : null;
+    this.localShadowing =
+      local !== null && this.localShadows && settings.shading !== 'gouraud'
+        ? { source: this.localShadows, reads: local }
         : null;
     this.frameTexturing = settings.textures ? this.texturing : null;
     this.reflecting =
@@ -197,6 +209,8 @@ export class LitPass implements Pass<{ camera: ViewRef; shadows: unknown }> {
     this.shadowing = mapped;
     this.shadowing?.source.release(frame, this.shadowing.reads);
     this.shadowing = null;
+    this.localShadowing?.source.release(frame, this.localShadowing.reads);
+    this.localShadowing = null;
     this.frameTexturing?.textures.endFrame();
     this.frameTexturing = null;
     this.reflecting = null;
@@ -215,6 +229,7 @@ export class LitPass implements Pass<{ camera: ViewRef; shadows: unknown }> {
     const buffers = this.buffers;
     this.buffers = { normals: false, velocity: false };
     this.shadowing = null;
+    this.localShadowing = null;
     // Without reflections: a cube face must not sample the cube it is drawn into.
     this.reflecting = null;
     this.frameTexturing = frame.settings.textures ? this.texturing : null;
@@ -279,8 +294,10 @@ export class LitPass implements Pass<{ camera: ViewRef; shadows: unknown }> {
     const m = batch.item.material;
     const brdf = splitBrdf === null || splitBrdf === 'classes' ? brdfOfItem(batch.item, settings) : splitBrdf;
     const shadowing = this.shadowing;
+    const local = this.localShadowing;
     const texturing = this.frameTexturing;
-    const fragment = texturing?.fragment ?? litFragmentShader;
+    const litFragment = texturing?.fragment ?? litFragmentShader;
+    const fragment = local ? litFragment + local.source.receiverShader : litFragment;
     const { normals, velocity } = this.buffers;
     // Moving items are drawn one by one while velocities are written: each copy has its own last matrix
     // (and without instancing every item is, its last matrix set with its own).
@@ -292,6 +309,7 @@ export class LitPass implements Pass<{ camera: ViewRef; shadows: unknown }> {
       fragment: shadowing ? fragment + shadowing.source.receiverShader : fragment,
       defines: {
         ...shadowing?.source.defines(frame),
+        ...local?.source.defines(frame),
         TEXTURED: texturing !== null,
         REFLECTIONS: this.reflecting !== null,
         SPHERE_MAP: this.reflecting?.mode === 'sphere',
@@ -317,6 +335,7 @@ export class LitPass implements Pass<{ camera: ViewRef; shadows: unknown }> {
     if (!this.lit.has(program)) {
       this.setLights(program, frame, camera, lights, tiled);
       shadowing?.source.bind(program, frame, shadowing.reads);
+      local?.source.bind(program, frame, local.reads);
       texturing?.textures.beginFrame(
         program,
         settings.filtering,

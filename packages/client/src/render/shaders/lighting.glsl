@@ -29,6 +29,11 @@ uniform int uSpotCount;
 float sunVisibility(vec3 P, vec3 N);
 vec3 shadowDebug(vec3 P, vec3 N, vec3 radiance);
 #endif
+#if defined(LOCAL_SHADOWS) && !defined(VERTEX_LIGHTING)
+// The headlights' and the lamps' shadow maps (chapter 8; local-shadow-receive.glsl, appended).
+float spotVisibility(int i, vec3 P, vec3 N);
+float lampVisibility(int light, vec3 P, vec3 N);
+#endif
 
 vec4 texelAt(highp sampler2D data, int i) {
   return texelFetch(data, ivec2(i % 1024, i / 1024), 0);
@@ -57,7 +62,11 @@ vec3 pointLight(int i, vec3 P, vec3 N, vec3 V, Surface s) {
   vec3 L = toLight / d;
   // One-sided: a lamp lights only the half space below it, an area light's sample only its front.
   if (colour.w > 0.5 && dot(-L, side.xyz) <= 0.0) return vec3(0.0);
-  return colour.rgb * distanceFalloff(d, place.w, side.w) * reflectedTimesCosine(N, V, L, s);
+  vec3 e = colour.rgb * distanceFalloff(d, place.w, side.w) * reflectedTimesCosine(N, V, L, s);
+#if defined(LOCAL_SHADOWS) && !defined(VERTEX_LIGHTING)
+  e *= lampVisibility(i, P, N);
+#endif
+  return e;
 }
 
 // A spotlight (6.7.5): I_0 (cos α)^f inside the cut-off (eq. 6.41), nothing outside it.
@@ -71,8 +80,12 @@ vec3 spotLight(int i, vec3 P, vec3 N, vec3 V, Surface s) {
   vec3 L = toLight / d;
   float cosAlpha = dot(axis.xyz, -L);
   if (cosAlpha <= axis.w) return vec3(0.0);
-  return colour.rgb * pow(cosAlpha, colour.w) * distanceFalloff(d, place.w, 0.009) *
+  vec3 e = colour.rgb * pow(cosAlpha, colour.w) * distanceFalloff(d, place.w, 0.009) *
     reflectedTimesCosine(N, V, L, s);
+#if defined(LOCAL_SHADOWS) && !defined(VERTEX_LIGHTING)
+  e *= spotVisibility(i, P, N);
+#endif
+  return e;
 }
 
 // The radiance a point reflects towards the eye: the hemisphere light (the sky's colour from above, the

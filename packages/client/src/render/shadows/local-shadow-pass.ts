@@ -1,0 +1,290 @@
+import type { PointLight, SpotLight } from '@nvmc/scene';
+import { mat4 } from 'gl-matrix';
+import type { Program } from '../../gl/program';
+import type { Settings } from '../../settings/settings';
+import { drawBatch, sceneProgram } from '../draw-batch';
+import type { CameraMatrices, DrawItem, Frame, FrameSetup, Pass, PassBuilder } from '../frame';
+import type { TargetRef, ViewRef } from '../frame-graph';
+import type { TargetDescription } from '../frame-resources';
+import { cubeFaceAxes } from '../reflections/cube-faces';
+import localShadowReceiveShader from '../shaders/local-shadow-receive.glsl?raw';
+import shadowMapFragment from '../shaders/shadow-map.frag.glsl?raw';
+import type { ViewDefinition } from '../views';
+import {
+  closestLamps,
+  eyeOf,
+  lampFaceCamera,
+  lampFaces,
+  lampFaceTexels,
+  lampShadowNear,
+  lampShadowViewName,
+  maxLampShadows,
+  maxSpotShadows,
+  spotShadowAngle,
+  spotShadowCamera,
+  spotShadowTexels,
+  spotShadowViewName,
+} from './local-lights';
+
+/** The atlases' targets, as `state().render.targets` and the inspector name them. */
+export const spotShadowTarget = 'shadow.headlights';
+export const lampShadowTarget = 'shadow.lamps';
+
+/** Spotlights' maps per row of their atlas; a lamp's six faces make one row of its atlas (+y left empty). */
+const spotColumns = 4;
+const lampColumns = 6;
+
+/** Texture units in the lit pass: after the sun's maps (5–8), the environment (10). */
+const spotUnit = 11;
+const lampUnit = 12;
+
+/** Depth slope and constant offsets while drawing the maps (with the receiver's normal offset: no acne). */
+const drawOffset: [number, number] = [2, 2];
+
+interface LocalShadowResources {
+  spots: TargetRef | null;
+  lamps: TargetRef | null;
+  spotViews: ViewRef[];
+  lampViews: ViewRef[][];
+}
+
+interface LocalShadowReads {
+  spots: TargetRef | null;
+  lamps: TargetRef | null;
+}
+
+/** A chosen lamp this frame: its index among the point lights and the light. */
+interface ChosenLamp {
+  index: number;
+  lamp: PointLight;
+}
+
+/** One depth atlas of `columns` × `rows` square tiles of `texels` each. */
+function atlasTarget(columns: number, rows: number, texels: number): TargetDescription {
+  return { size: [columns * texels, rows * texels], depth: 'depth24', filter: 'nearest' };
+}
+
+/** The view matrix's rotation, world → a cube face's eye, for face `face` (the lookAt of `cubeFaceAxes`). */
+function faceRotations(): Float32Array {
+  const out = new Float32Array(16 * 6);
+  cubeFaceAxes.forEach((axis, face) => {
+    out.set(mat4.lookAt(mat4.create(), [0, 0, 0], axis.forward, axis.up), face * 16);
+  });
+  return out;
+}
+
+/**
+ * The headlights' and the street lamps' shadow maps (8.2 Shadow Mapping, for the spot and point lights
+ * of 6.7.5 and 6.7.4; issue 14 item 3): each headlight gets a perspective map along its axis
+ * (`headlightShadows`), each of the `lampShadows` lamps nearest the camera a cube map of five drawn faces
+ * (`lampShadows`); every map is a view of the frame graph (culled per light) drawn into a tile of one
+ * of two depth atlases, and the lit pass samples them (`ShadowSource`) for the spot and point lights.
+ */
+export class LocalShadowPass implements Pass<LocalShadowResources> {
+  readonly name = 'localShadows';
+  readonly receiverShader = localShadowReceiveShader;
+  private spots: SpotLight[] = [];
+  private lamps: ChosenLamp[] = [];
+  private cameraView: mat4 = mat4.create();
+  private readonly rotations = faceRotations();
+  private readonly spotMatrices = new Float32Array(16 * maxSpotShadows);
+  private readonly spotShapes = new Float32Array(4 * maxSpotShadows);
+  private readonly lampFigures = new Float32Array(4 * maxLampShadows);
+  private readonly lampRanges = new Float32Array(2 * maxLampShadows);
+
+  get active(): boolean {
+    return this.spots.length > 0 || this.lamps.length > 0;
+  }
+
+  /** The lights given maps in the last frame: the spotlights' names and the lamps' indices, for state(). */
+  get lastChoice(): { spots: string[]; lamps: number[] } {
+    return { spots: this.spots.map((s) => s.name), lamps: this.lamps.map((l) => l.index) };
+  }
+
+  /**
+   * The light views of this frame: one per headlight (the first `maxSpotShadows` spotlights, the
+   * player's car first), five per chosen lamp. `spots` and `points` are the frame's world-space lists
+   * (`FrameLights.list`): the lamps are the first point lights, as the light texture holds them.
+   */
+  views(
+    settings: Settings,
+    camera: CameraMatrices,
+    spots: readonly SpotLight[],
+    points: readonly PointLight[],
+  ): ViewDefinition[] {
+    this.cameraView = mat4.clone(camera.view as mat4);
+    this.spots = settings.headlightShadows ? spots.slice(0, maxSpotShadows) : [];
+    const lamps = points.filter((p) => p.name.startsWith('lamp.'));
+    this.lamps = closestLamps(lamps, eyeOf(camera.view), settings.lampShadows).map((index) => ({
+      index,
+      lamp: lamps[index],
+    }));
+    const casts = (item: DrawItem) => settings.treesAndLamps || item.group !== 'treesAndLamps';
+    const views: ViewDefinition[] = this.spots.map((spot, i) => ({
+      name: spotShadowViewName(i),
+      camera: spotShadowCamera(spot),
+      frustumCulling: settings.frustumCulling,
+      instancing: settings.instancing,
+      include: casts,
+    }));
+    // The lamp's head hangs over its light: left out of its own cube (and the other lamps').
+    const lampCasts = (item: DrawItem) => casts(item) && item.mesh.name !== 'lamp.head';
+    this.lamps.forEach(({ lamp }, k) => {
+      for (const face of lampFaces)
+        views.push({
+          name: lampShadowViewName(k, face),
+          camera: lampFaceCamera(lamp, face),
+          frustumCulling: settings.frustumCulling,
+          instancing: settings.instancing,
+          include: lampCasts,
+        });
+    });
+    return views;
+  }
+
+  setup(b: PassBuilder): LocalShadowResources {
+    const spotRows = Math.ceil(this.spots.length / spotColumns);
+    const spots =
+      this.spots.length > 0
+        ? b.create(spotShadowTarget, atlasTarget(spotColumns, spotRows, spotShadowTexels), { depth: 1 })
+        : null;
+    const lamps =
+      this.lamps.length > 0
+        ? b.create(lampShadowTarget, atlasTarget(lampColumns, this.lamps.length, lampFaceTexels), {
+            depth: 1,
+          })
+        : null;
+    return {
+      spots,
+      lamps,
+      spotViews: this.spots.map((_, i) => b.view(spotShadowViewName(i))),
+      lampViews: this.lamps.map((_, k) => lampFaces.map((face) => b.view(lampShadowViewName(k, face)))),
+    };
+  }
+
+  execute(frame: Frame, resources: LocalShadowResources): void {
+    const { settings } = frame;
+    const { state } = frame.context;
+    const program = frame.programs.get(
+      sceneProgram('shadowMap', shadowMapFragment, settings.instancing, { PACKED: false, PACK_BASE: 255 }),
+    );
+    program.use();
+    const drawTile = (target: TargetRef, view: ViewRef, column: number, row: number, texels: number) => {
+      target.target.bind();
+      state.setViewport({ x: column * texels, y: row * texels, width: texels, height: texels });
+      program.setMat4('uViewProjectionMatrix', view.view.camera.viewProjection as Float32Array);
+      for (const batch of view.view.batches) {
+        if (batch.count === 0) continue;
+        state.applyPipeline({
+          depthTest: true,
+          depthWrite: true,
+          depthFunc: 'less',
+          cullFace: settings.backFaceCulling ? 'back' : 'none',
+          polygonOffset: drawOffset,
+          stencil: null,
+        });
+        drawBatch(program, batch, 'triangles', settings.instancing);
+      }
+    };
+    if (resources.spots)
+      resources.spotViews.forEach((view, i) => {
+        drawTile(resources.spots!, view, i % spotColumns, Math.floor(i / spotColumns), spotShadowTexels);
+      });
+    if (resources.lamps)
+      resources.lampViews.forEach((faces, k) => {
+        faces.forEach((view, j) => {
+          drawTile(resources.lamps!, view, lampFaces[j], k, lampFaceTexels);
+        });
+      });
+  }
+
+  // THE RECEIVING HALF (ShadowSource), for the lit pass.
+
+  declareReads(b: PassBuilder): LocalShadowReads {
+    return {
+      spots: this.spots.length > 0 ? b.read(`${spotShadowTarget}.depth`) : null,
+      lamps: this.lamps.length > 0 ? b.read(`${lampShadowTarget}.depth`) : null,
+    };
+  }
+
+  defines(): Record<string, boolean | number> {
+    return { LOCAL_SHADOWS: true, MAX_SPOT_SHADOWS: maxSpotShadows, MAX_LAMP_SHADOWS: maxLampShadows };
+  }
+
+  bind(program: Program, frame: Frame, reads: unknown): void {
+    const { spots, lamps } = reads as LocalShadowReads;
+    const inverseView = mat4.invert(mat4.create(), this.cameraView);
+    if (!inverseView) throw new Error("render: the camera's view matrix cannot be inverted");
+    // View space → world → the light's clip space → [0, 1]³.
+    const toUnit = mat4.fromValues(0.5, 0, 0, 0, 0, 0.5, 0, 0, 0, 0, 0.5, 0, 0.5, 0.5, 0.5, 1);
+    const m = mat4.create();
+    this.spots.forEach((spot, i) => {
+      mat4.multiply(m, spotShadowCamera(spot).viewProjection as mat4, inverseView);
+      mat4.multiply(m, toUnit, m);
+      this.spotMatrices.set(m, i * 16);
+      this.spotShapes.set([Math.tan(spotShadowAngle(spot)), 0, 0, 0], i * 4);
+    });
+    const view = this.cameraView;
+    this.lamps.forEach(({ index, lamp }, k) => {
+      const [x, y, z] = lamp.position;
+      this.lampFigures.set(
+        [
+          view[0] * x + view[4] * y + view[8] * z + view[12],
+          view[1] * x + view[5] * y + view[9] * z + view[13],
+          view[2] * x + view[6] * y + view[10] * z + view[14],
+          index,
+        ],
+        k * 4,
+      );
+      this.lampRanges.set([lampShadowNear, lamp.range], k * 2);
+    });
+    // Both samplers are always bound (a sampler2DShadow must read a depth texture): an atlas not drawn
+    // this frame is stood in for by the other.
+    const spotTexture = (spots ?? lamps)!.target.depth!;
+    const lampTexture = (lamps ?? spots)!.target.depth!;
+    compareOn(frame, spotTexture, spotUnit);
+    compareOn(frame, lampTexture, lampUnit);
+    program.setInt('uSpotShadowAtlas', spotUnit);
+    program.setInt('uLampShadowAtlas', lampUnit);
+    program.setMat4Array('uSpotShadowMatrix', this.spotMatrices);
+    program.setFloatArray('uSpotShadowShape', this.spotShapes, 4);
+    program.setInt('uSpotShadowCount', this.spots.length);
+    program.setFloatArray(
+      'uSpotAtlasTiles',
+      [spotColumns, Math.max(1, Math.ceil(this.spots.length / spotColumns))],
+      2,
+    );
+    program.setFloatArray('uLampShadow', this.lampFigures, 4);
+    program.setFloatArray('uLampShadowRange', this.lampRanges, 2);
+    program.setInt('uLampShadowCount', this.lamps.length);
+    program.setFloatArray('uLampAtlasTiles', [lampColumns, Math.max(1, this.lamps.length)], 2);
+    program.setMat4('uLocalWorldFromView', inverseView as Float32Array);
+    program.setMat4Array('uLampFaceRotation', this.rotations);
+    program.setFloatArray('uLocalTexels', [spotShadowTexels, lampFaceTexels], 2);
+  }
+
+  release(frame: Frame, reads: unknown): void {
+    const { spots, lamps } = reads as LocalShadowReads;
+    const { gl } = frame.context;
+    for (const [ref, unit] of [
+      [spots, spotUnit],
+      [lamps, lampUnit],
+    ] as const) {
+      if (!ref) continue;
+      ref.target.depth!.bind(unit);
+      gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_COMPARE_MODE, gl.NONE);
+      gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.NEAREST);
+      gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, gl.NEAREST);
+    }
+  }
+}
+
+/** A depth texture bound on `unit`, compared in hardware and filtered linearly (four tests blended). */
+function compareOn(frame: Frame, texture: { bind(unit: number): void }, unit: number): void {
+  const { gl } = frame.context;
+  texture.bind(unit);
+  gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_COMPARE_MODE, gl.COMPARE_REF_TO_TEXTURE);
+  gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_COMPARE_FUNC, gl.LEQUAL);
+  gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.LINEAR);
+  gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, gl.LINEAR);
+}
