@@ -231,3 +231,153 @@ describe("chapter 8: the sun's shadow map", () => {
     );
   });
 });
+
+// The headlights' shadow maps (issue 14, item 3): at night on the starting grid (t = 1 s, the cars still),
+// the rear row's headlights shine on the front row's cars. A ground point whose every segment to a
+// headlight that reaches it passes through another car is darkened with `headlightShadows` on, against
+// the same frame with it off; a point that every headlight sees unobstructed keeps its light (no acne).
+// The street lamps and area lights are off: what lights the ground is the headlights, the moon and the sky.
+describe("chapter 8: the headlights' shadow maps", () => {
+  /** Half length, half width and height of a car's body, metres, generously round (grown or shrunk). */
+  const body = { halfLength: 2.1, halfWidth: 0.9, height: 1.3, clearance: 0.2 };
+
+  /** True when the segment a→b crosses car c's box grown by `margin` (negative: shrunk). */
+  function crossesCar(a: V3, b: V3, car: ClientState['cars'][number], margin: number): boolean {
+    const f = [Math.sin(car.orientation), Math.cos(car.orientation)];
+    const local = (p: V3): V3 => {
+      const dx = p[0] - car.position[0];
+      const dz = p[2] - car.position[2];
+      return [dx * f[0] + dz * f[1], p[1], -dx * f[1] + dz * f[0]];
+    };
+    const p = local(a);
+    const q = local(b);
+    // Shrunk, the box starts above the wheels' gap under the body (a low ray passes under it).
+    const lo = [-body.halfLength - margin, margin < 0 ? body.clearance : -margin, -body.halfWidth - margin];
+    const hi = [body.halfLength + margin, body.height + margin, body.halfWidth + margin];
+    let t0 = 0;
+    let t1 = 1;
+    for (let k = 0; k < 3; k++) {
+      const d = q[k] - p[k];
+      if (Math.abs(d) < 1e-9) {
+        if (p[k] < lo[k] || p[k] > hi[k]) return false;
+        continue;
+      }
+      const ta = (lo[k] - p[k]) / d;
+      const tb = (hi[k] - p[k]) / d;
+      t0 = Math.max(t0, Math.min(ta, tb));
+      t1 = Math.min(t1, Math.max(ta, tb));
+      if (t0 > t1) return false;
+    }
+    return true;
+  }
+
+  it('a car in front of the headlights darkens the ground behind it, and nowhere else', async () => {
+    const night = {
+      timeOfDay: 21,
+      t: 1,
+      bots: 3,
+      streetLamps: 0,
+      areaLights: 'off',
+      lampShadows: 0,
+      camera: 'front',
+    };
+    const on = await open({ ...night, headlightShadows: 1 });
+    const state = on.state;
+    const spots = state.render.lights.spot;
+    expect(spots.length).toBeGreaterThanOrEqual(8);
+    expect(state.render.targets.map((t) => t.name)).toContain('shadow.headlights');
+    expect(state.render.views.map((v) => v.name)).toEqual(
+      expect.arrayContaining(['headlight0', 'headlight7']),
+    );
+    // Each headlight belongs to the car whose body it is nearest.
+    const ownerOf = (p: readonly number[]) =>
+      state.cars.reduce((best, car) =>
+        Math.hypot(car.position[0] - p[0], car.position[2] - p[2]) <
+        Math.hypot(best.position[0] - p[0], best.position[2] - p[2])
+          ? car
+          : best,
+      );
+    /** The canvas pixel of a world point in front of the camera, else null. */
+    const visiblePixel = (p: readonly number[]): Pixel | null => {
+      const c = vec4.transformMat4(vec4.create(), [p[0], p[1], p[2], 1], state.camera.viewProjection);
+      if (c[3] <= 0.1) return null;
+      const q = pixelOf(state, p);
+      return q.x >= 0 && q.y >= 0 && q.x < state.canvas.width && q.y < state.canvas.height ? q : null;
+    };
+    const rects = state.cars.map((car) => {
+      const xs: number[] = [];
+      const ys: number[] = [];
+      const f = [Math.sin(car.orientation), Math.cos(car.orientation)];
+      for (const along of [-2.6, 2.6])
+        for (const across of [-1.3, 1.3])
+          for (const y of [0, 1.6]) {
+            const world = [
+              car.position[0] + f[0] * along - f[1] * across,
+              y,
+              car.position[2] + f[1] * along + f[0] * across,
+            ];
+            const c = vec4.transformMat4(
+              vec4.create(),
+              [world[0], world[1], world[2], 1],
+              state.camera.viewProjection,
+            );
+            // A car (partly) behind the camera hides nothing in front of it that the others do not.
+            if (c[3] <= 0.1) continue;
+            const p = pixelOf(state, world);
+            xs.push(p.x);
+            ys.push(p.y);
+          }
+      if (xs.length < 8) return { x0: 1, x1: 0, y0: 1, y1: 0 };
+      return { x0: Math.min(...xs), x1: Math.max(...xs), y0: Math.min(...ys), y1: Math.max(...ys) };
+    });
+    const blocked: Pixel[] = [];
+    const clear: Pixel[] = [];
+    const seen = new Set<string>();
+    const [cx, , cz] = state.car.position;
+    const reach = (spot: (typeof spots)[number], ground: V3, cosine: number, range: number) => {
+      const d: V3 = [ground[0] - spot.position[0], -spot.position[1], ground[2] - spot.position[2]];
+      const l = Math.hypot(...d);
+      return (
+        l < range &&
+        (d[0] * spot.direction[0] + d[1] * spot.direction[1] + d[2] * spot.direction[2]) / l > cosine
+      );
+    };
+    for (let dx = -20; dx <= 20; dx += 0.4)
+      for (let dz = -20; dz <= 20; dz += 0.4) {
+        const ground: V3 = [cx + dx, 0, cz + dz];
+        const pixel = visiblePixel(ground);
+        if (!pixel) continue;
+        const key = `${pixel.x},${pixel.y}`;
+        if (seen.has(key)) continue;
+        if (rects.some((r) => pixel.x >= r.x0 && pixel.x <= r.x1 && pixel.y >= r.y0 && pixel.y <= r.y1))
+          continue;
+        seen.add(key);
+        const hidden = (spot: (typeof spots)[number], margin: number) =>
+          state.cars.some(
+            (car) => car !== ownerOf(spot.position) && crossesCar(spot.position as V3, ground, car, margin),
+          );
+        // Hidden from a headlight that shines on it well (within 30° of its axis, 15 m), or from none
+        // that reaches it at all (its cut-off, 60 m).
+        if (spots.some((spot) => reach(spot, ground, Math.cos(Math.PI / 6), 15) && hidden(spot, -0.3)))
+          blocked.push(pixel);
+        else if (
+          spots.every((spot) => !reach(spot, ground, Math.cos(spot.cutoff), spot.range) || !hidden(spot, 0.6))
+        )
+          clear.push(pixel);
+      }
+    expect(blocked.length, 'ground hidden from a headlight, seen by the camera').toBeGreaterThan(20);
+    expect(clear.length, 'ground every headlight sees').toBeGreaterThan(100);
+    const shadowed = { blocked: await luminances(on.page, blocked), clear: await luminances(on.page, clear) };
+    const off = await open({ ...night, headlightShadows: 0 });
+    expect(off.state.render.targets.map((t) => t.name)).not.toContain('shadow.headlights');
+    const lit = { blocked: await luminances(off.page, blocked), clear: await luminances(off.page, clear) };
+    // The hidden headlight's share goes (the others' stays: a few per cent where the blocker's own
+    // headlights shine on the same ground).
+    const darker = shadowed.blocked.filter((v, i) => v < 0.985 * lit.blocked[i]).length;
+    expect(darker / blocked.length, 'hidden ground darkened').toBeGreaterThan(0.8);
+    const kept = shadowed.clear.filter(
+      (v, i) => Math.abs(v - lit.clear[i]) <= 0.01 * lit.clear[i] + 1e-5,
+    ).length;
+    expect(kept / clear.length, 'unobstructed ground keeps its light').toBeGreaterThan(0.97);
+  });
+});

@@ -6,9 +6,8 @@ import { cubeFaceAxes } from '../reflections/cube-faces';
 
 /**
  * The light cameras of the headlights' and the street lamps' shadow maps (8.2 Shadow Mapping: the map
- * is the scene's depth seen from the light; for a spotlight a perspective camera along its axis, for a
- * point light the six faces of a cube round it, 8.2.1 "Point light sources" in the book's words: one
- * shadow map per face).
+ * is the scene's depth seen from the light; 8.2.1.3 Spotlights: a perspective camera along the spot's
+ * axis; 8.2.1.2 Point Light: the six faces of a cube round it, one map per face).
  */
 
 /** Headlight shadow maps per frame at most (the first spotlights listed: the player's car first). */

@@ -74,8 +74,8 @@ function faceRotations(): Float32Array {
 }
 
 /**
- * The headlights' and the street lamps' shadow maps (8.2 Shadow Mapping, for the spot and point lights
- * of 6.7.5 and 6.7.4; issue 14 item 3): each headlight gets a perspective map along its axis
+ * The headlights' and the street lamps' shadow maps (8.2.1.3 Spotlights, 8.2.1.2 Point Light; issue 14,
+ * build item 3): each headlight gets a perspective map along its axis
  * (`headlightShadows`), each of the `lampShadows` lamps nearest the camera a cube map of five drawn faces
  * (`lampShadows`); every map is a view of the frame graph (culled per light) drawn into a tile of one
  * of two depth atlases, and the lit pass samples them (`ShadowSource`) for the spot and point lights.
