@@ -47,7 +47,7 @@ describe("the book's clients, one chapter preset each", () => {
       const first = await openView(view);
       const state = await clientState(first);
       expect(state.settings.chapter).toBe(view.query.chapter);
-      expect(state.canvas).toEqual({ width: 640, height: 360 });
+      expect(state.canvas).toEqual(view.canvas ?? { width: 640, height: 360 });
       const once = await canvasPng(first);
       expectGolden(view.name, once);
       if (!twice) return;

@@ -14,6 +14,8 @@ export interface GoldenView {
   width: number;
   height: number;
   query: Record<string, string | number>;
+  /** The canvas's size, where it is not 640×360. */
+  canvas?: { width: number; height: number };
 }
 
 /** At t = 5 s the countdown (3 s) is over and the bots are on their way, so wheels spin and steer. */
@@ -33,6 +35,14 @@ export const chapterViews: readonly GoldenView[] = [
   },
   // Chapter 7: the textured race from the chase camera (asphalt, kerbs, grass, façades, roofs).
   { name: 'chapter-7', width: 640, height: 480, query: { chapter: '7', ...chapterFrame } },
+  // Chapter 8 at night: the headlights' and the nearest lamps' shadow maps (small: the suite's time).
+  {
+    name: 'chapter-8-night',
+    width: 320,
+    height: 300,
+    canvas: { width: 320, height: 180 },
+    query: { chapter: '8', timeOfDay: 21, ...chapterFrame },
+  },
   {
     // The full preset opens without the log panel: the whole page is the 640×360 canvas.
     name: 'chapter-full',
