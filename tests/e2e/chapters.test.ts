@@ -6,7 +6,7 @@ import { compareImages, decodePng, exactTolerance, expectGolden, readPng } from 
 import { chapterViews, type GoldenView } from './helpers/golden-views';
 
 // The book's clients, one preset each (docs/chapters.md), on a 640×360 canvas (the page's log panel
-// takes the 120 pixels below it) at a fixed time of a paused race (helpers/golden-views.ts).
+// takes the 120 pixels below it; chapter 8 at night on 320×180) at a fixed time of a paused race (helpers/golden-views.ts).
 const size = { width: 640, height: 480 };
 const fixedTime = { t: 5, paused: 1 };
 /** Only to catch a hang: a wait that is not met in this long has failed. */

@@ -3,7 +3,8 @@
  * steps the simulation at fixed ticks, so the frame is the same on every run). Every view shows
  * something no other one does: the triangle of chapter 2, the top view of chapter 3 (no shading, no
  * car hierarchy), the chase camera of chapter 4, the cockpit of chapter 5, chapter 6's lighting by day
- * and at 21 h (lamps, headlights, the tunnel's lights), the full preset from the
+ * and at 21 h (lamps, headlights, the tunnel's lights), chapter 8 at 21 h (the headlights' and the
+ * lamps' shadow maps, small), the full preset from the
  * front camera (the player's car from ahead, a bot beside it) with the colour inspector's
  * picture-in-picture, and the top camera of chapter 4 early in the race, at another size.
  */
