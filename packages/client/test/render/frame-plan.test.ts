@@ -31,6 +31,24 @@ describe('the frame as passes chosen by the settings', () => {
     expect(plan({ shadows: 'off', shadowCompare: true })).toEqual([lit]);
   });
 
+  it("chapter 8's headlight and lamp shadows: their pass before the lit scene, when lit per pixel", () => {
+    const chapter8 = presetSettings('8');
+    expect(chapter8.headlightShadows).toBe(true);
+    expect(chapter8.lampShadows).toBe(4);
+    expect(presetSettings('full').headlightShadows).toBe(false);
+    const plan = (values: Partial<typeof chapter8>) =>
+      names(framePasses(passes, { ...chapter8, ...values }, 'chase')).filter((n) =>
+        ['shadowMap', 'localShadows', 'lit', 'litTextured'].includes(n),
+      );
+    const lit = chapter8.textures ? 'litTextured' : 'lit';
+    expect(plan({})).toEqual(['shadowMap', 'localShadows', lit]);
+    expect(plan({ shadows: 'off' })).toEqual(['localShadows', lit]);
+    expect(plan({ headlightShadows: false })).toEqual(['shadowMap', 'localShadows', lit]);
+    expect(plan({ headlightShadows: false, lampShadows: 0 })).toEqual(['shadowMap', lit]);
+    // Lit per vertex (Gouraud), nothing samples a map.
+    expect(plan({ shading: 'gouraud' })).toEqual(['shadowMap', lit]);
+  });
+
   it('chapter 2 draws the triangle alone, and asks the registry for no other pass', () => {
     made.length = 0;
     expect(names(framePasses(passes, presetSettings('2'), 'top'))).toEqual(['triangle']);

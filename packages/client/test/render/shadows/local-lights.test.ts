@@ -13,6 +13,8 @@ import {
   spotShadowNear,
 } from '../../../src/render/shadows/local-lights';
 
+type V3 = [number, number, number];
+
 /** A world point in a camera's normalised device coordinates (null behind the eye). */
 function ndc(camera: CameraMatrices, p: readonly number[]): [number, number, number] | null {
   const c = vec4.transformMat4(vec4.create(), [p[0], p[1], p[2], 1], camera.viewProjection as mat4);
@@ -81,7 +83,13 @@ describe("the headlights' shadow cameras (8.2 Shadow Mapping for a spotlight)", 
   });
 
   it("covers a narrow spotlight's whole cut-off cone", () => {
-    const spot = { position: [1, 2, 3], direction: [0, -0.6, 0.8], cutoff: 0.3, exponent: 2, range: 25 };
+    const spot = {
+      position: [1, 2, 3] as V3,
+      direction: [0, -0.6, 0.8] as V3,
+      cutoff: 0.3,
+      exponent: 2,
+      range: 25,
+    };
     expect(spotShadowAngle(spot)).toBe(0.3);
     const camera = spotShadowCamera(spot);
     for (const p of conePoints(spot.position, spot.direction, 0.3, spotShadowNear, 25))
@@ -93,7 +101,7 @@ describe("the headlights' shadow cameras (8.2 Shadow Mapping for a spotlight)", 
 });
 
 describe("the street lamps' cube shadow maps (8.2 Shadow Mapping for a point light)", () => {
-  const lamps = [
+  const lamps: { position: V3 }[] = [
     { position: [0, 6, 0] },
     { position: [10, 6, 0] },
     { position: [-4, 6, 0] },
@@ -121,7 +129,7 @@ describe("the street lamps' cube shadow maps (8.2 Shadow Mapping for a point lig
   });
 
   it('the five faces drawn see every point below the lamp within its range', () => {
-    const lamp = { position: [3, 6, -2], range: 24 };
+    const lamp = { position: [3, 6, -2] as V3, range: 24 };
     const cameras = lampFaces.map((face) => lampFaceCamera(lamp, face));
     for (let i = 0; i < 400; i++) {
       // Directions over the lower hemisphere (a golden spiral), at distances up to the range.
