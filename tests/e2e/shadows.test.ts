@@ -215,6 +215,23 @@ describe("chapter 8: the sun's shadow map", () => {
     expect(acne, 'pixels of the patch shadowing themselves without bias').toBeGreaterThan(patch.length / 10);
   });
 
+  it('the 1-bit map (exercise 8.6.2 #1): the car still shadows the ground, and without any bias no acne', async () => {
+    const { patch, patchLit, band, bandLit } = reference;
+    const { page, state } = await open({
+      shadows: 'map',
+      shadowPacking: '1bit',
+      shadowBias: 0,
+      slopeBias: 0,
+      normalOffset: 0,
+    });
+    expect(state.render.targets.find((t) => t.name === 'shadow.sun0')?.formats).toEqual(['r8', 'depth24']);
+    // Only the cars are in the map: the ground cannot shadow itself, whatever the bias.
+    const sunny = (await luminances(page, patch)).map((v, i) => v / patchLit[i]);
+    expect(Math.min(...sunny), 'darkest pixel of the lit patch, no bias').toBeGreaterThan(0.99);
+    const round = (await luminances(page, band)).map((v, i) => v / bandLit[i]);
+    expect(round.filter((r) => r < 0.8).length, 'ground samples in the car shadow').toBeGreaterThanOrEqual(5);
+  });
+
   it("PCF widens the penumbra: more pixels between the car shadow's umbra and full light", async () => {
     const { band, bandLit: lit } = reference;
     const penumbra = async (query: Record<string, string | number>) => {

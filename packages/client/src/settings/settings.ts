@@ -339,9 +339,9 @@ export const settingsSpec = {
     default: 'pcf',
     before: 'off',
   }),
-  shadowPacking: choice(['depth', 'rgba8', 'rgba8-book'] as const, {
+  shadowPacking: choice(['depth', 'rgba8', 'rgba8-book', '1bit'] as const, {
     label: 'Shadow depth',
-    help: "A depth texture compared in hardware (sampler2DShadow), or depth packed into RGBA8 (8.3.1) with base 255, or with the book's base 256 (about 9 bits survive).",
+    help: "A depth texture compared in hardware (sampler2DShadow), or depth packed into RGBA8 (8.3.1) with base 255, or with the book's base 256 (about 9 bits survive); or no depth at all, one bit per texel, 'covered by a car or not' (exercise 8.6.2 #1: casters always nearer the sun than anything else).",
     introducedIn: '8',
     default: 'depth',
   }),

@@ -378,6 +378,9 @@ export class LitPass implements Pass<{ camera: ViewRef; shadows: unknown; local:
     program.setFloat('uSpecular', m.specular);
     program.setVec3('uEmission', [m.emission[0] * k, m.emission[1] * k, m.emission[2] * k]);
     if (this.reflecting) program.setFloat('uReflectance', reflectance(batch.item));
+    // The 1-bit sun map's casters, the cars (shadow-map-pass.ts, `oneBitCaster`), receive none from it.
+    if (shadowing && settings.shadowPacking === '1bit')
+      program.setFloat('uShadowReceiver', batch.item.group === 'cars' ? 0 : 1);
     if (velocity) program.setMat4('uPreviousViewProjection', this.motion.cameraBefore);
     if (oneByOne) this.drawMoving(program, batch);
     else drawBatch(program, batch, 'triangles', instanced);

@@ -14,8 +14,15 @@ vec4 packDepth(float d) {
   return shifted - shifted.yzww * vec4(1.0 / B, 1.0 / B, 1.0 / B, 0.0);
 }
 #endif
+#ifdef ONE_BIT
+// Exercise 8.6.2 #1: a caster covers the texel (0), the clear colour (1) is "nothing between it and the sun".
+out vec4 oColor;
+#endif
 void main() {
 #ifdef PACKED
   oColor = packDepth(gl_FragCoord.z);
+#endif
+#ifdef ONE_BIT
+  oColor = vec4(0.0);
 #endif
 }

@@ -45,6 +45,9 @@ float storedDepth(SHADOW_SAMPLER map, vec2 uv) {
 float shadowTest(SHADOW_SAMPLER map, vec3 coord) {
 #ifdef SHADOW_COMPARE
   return texture(map, coord);
+#elif defined(ONE_BIT)
+  // Exercise 8.6.2 #1: no depth to compare, only whether a caster covers the texel (filtered).
+  return texture(map, coord.xy).r;
 #else
   return coord.z <= storedDepth(map, coord.xy) ? 1.0 : 0.0;
 #endif
@@ -155,7 +158,14 @@ int cascadeOf(vec3 P) {
 }
 
 // How much of the sun reaches P (0–1), blended into the next cascade near the end of a slice.
+#ifdef ONE_BIT
+// 0 for the 1-bit map's own casters (the cars), which it cannot tell from what they shadow.
+uniform float uShadowReceiver;
+#endif
 float sunVisibility(vec3 P, vec3 N) {
+#ifdef ONE_BIT
+  if (uShadowReceiver < 0.5) return 1.0;
+#endif
   float cosTheta = dot(N, uDirectionalDirection[0]);
 #ifdef CULL_FRONT
   // With back faces in the map, a surface turned from the sun would read itself as lit (8.4.1.1):

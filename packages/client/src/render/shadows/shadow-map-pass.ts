@@ -37,6 +37,10 @@ export function shadowMapTarget(
   settings: Pick<Settings, 'shadowPacking' | 'shadowMapSize'>,
 ): TargetDescription {
   const size = Number(settings.shadowMapSize);
+  // One bit (exercise 8.6.2 #1): covered or not, in an 8-bit channel (WebGL has no 1-bit colour format);
+  // unlike packed digits, coverage may be filtered: linear, a soft edge for free.
+  if (settings.shadowPacking === '1bit')
+    return { size: [size, size], colors: ['r8'], depth: 'depth24', filter: 'linear' };
   return settings.shadowPacking === 'depth'
     ? { size: [size, size], depth: 'depth24', filter: 'nearest' }
     : { size: [size, size], colors: ['rgba8'], depth: 'depth24', filter: 'nearest' };
@@ -100,7 +104,12 @@ export class ShadowMapPass implements Pass<ShadowMapResources>, ShadowSource {
     this.cameraView = mat4.clone(camera.view as mat4);
     // Every item casts, the player's own car too (its shadow shows in the driver's view); trees and lamps
     // only when they are drawn.
-    const include = settings.treesAndLamps ? undefined : (item: DrawItem) => item.group !== 'treesAndLamps';
+    const include =
+      settings.shadowPacking === '1bit'
+        ? oneBitCaster
+        : settings.treesAndLamps
+          ? undefined
+          : (item: DrawItem) => item.group !== 'treesAndLamps';
     return this.cascades.map((cascade, i) => ({
       name: sunShadowViewName(i),
       camera: cascade.camera,
@@ -128,8 +137,9 @@ export class ShadowMapPass implements Pass<ShadowMapResources>, ShadowSource {
     const packing = settings.shadowPacking;
     const program = frame.programs.get(
       sceneProgram('shadowMap', shadowMapFragment, settings.instancing, {
-        PACKED: packing !== 'depth',
+        PACKED: packing === 'rgba8' || packing === 'rgba8-book',
         PACK_BASE: packing === 'rgba8-book' ? 256 : 255,
+        ONE_BIT: packing === '1bit',
       }),
     );
     program.use();
@@ -161,12 +171,15 @@ export class ShadowMapPass implements Pass<ShadowMapResources>, ShadowSource {
 
   defines({ settings }: FrameSetup): Record<string, boolean | number> {
     // With volumes (the `shadowCompare` split screen's map half): PCF.
-    const filter = { off: 0, map: 0, pcf: 1, pcss: 2, volumes: 1 }[settings.shadows];
-    const debug = { none: 0, cascades: 1, depthError: 2 }[settings.shadowDebug];
+    const oneBit = settings.shadowPacking === '1bit';
+    // One bit has no depths: no blocker search (PCSS is PCF), no depth error to show.
+    const filter = { off: 0, map: 0, pcf: 1, pcss: oneBit ? 1 : 2, volumes: 1 }[settings.shadows];
+    const debug = { none: 0, cascades: 1, depthError: oneBit ? 0 : 2 }[settings.shadowDebug];
     return {
       SHADOWS: true,
       CASCADES: this.cascades.length,
-      SHADOW_PACKED: settings.shadowPacking !== 'depth',
+      ONE_BIT: oneBit,
+      SHADOW_PACKED: settings.shadowPacking === 'rgba8' || settings.shadowPacking === 'rgba8-book',
       PACK_BASE: settings.shadowPacking === 'rgba8-book' ? 256 : 255,
       SHADOW_COMPARE: usesHardwareCompare(settings),
       SHADOW_FILTER: filter,
@@ -222,6 +235,15 @@ export class ShadowMapPass implements Pass<ShadowMapResources>, ShadowSource {
       gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, gl.NEAREST);
     });
   }
+}
+
+/**
+ * The casters of the 1-bit map (exercise 8.6.2 #1, the book's UFOs "always closer to the sun than anything
+ * else"): the cars. Everything else only receives, and the cars receive none (lit-pass.ts,
+ * `uShadowReceiver`): with coverage alone a caster would shadow itself wherever the sun sees it.
+ */
+export function oneBitCaster(item: DrawItem): boolean {
+  return item.group === 'cars';
 }
 
 /** A depth texture is compared in hardware unless the shader must read raw depths (PCSS's blocker search,
