@@ -3,7 +3,7 @@ import { mat4 } from 'gl-matrix';
 import type { Program } from '../../gl/program';
 import type { Settings } from '../../settings/settings';
 import { drawBatch, sceneProgram } from '../draw-batch';
-import type { CameraMatrices, DrawItem, Frame, FrameSetup, Pass, PassBuilder } from '../frame';
+import type { CameraMatrices, DrawItem, Frame, Pass, PassBuilder } from '../frame';
 import type { TargetRef, ViewRef } from '../frame-graph';
 import type { TargetDescription } from '../frame-resources';
 import { cubeFaceAxes } from '../reflections/cube-faces';
