@@ -289,6 +289,7 @@ describe("chapter 8: the headlights' shadow maps", () => {
   }
 
   it('a car in front of the headlights darkens the ground behind it, and nowhere else', async () => {
+    // The moon's maps off too: the headlights alone differ between the two frames.
     const night = {
       timeOfDay: 21,
       t: 1,
@@ -296,6 +297,7 @@ describe("chapter 8: the headlights' shadow maps", () => {
       streetLamps: 0,
       areaLights: 'off',
       lampShadows: 0,
+      shadows: 'off',
       camera: 'front',
     };
     const on = await open({ ...night, headlightShadows: 1 });
@@ -384,6 +386,10 @@ describe("chapter 8: the headlights' shadow maps", () => {
       }
     expect(blocked.length, 'ground hidden from a headlight, seen by the camera').toBeGreaterThan(20);
     expect(clear.length, 'ground every headlight sees').toBeGreaterThan(100);
+    // Every read-back waits for the GPU: at most 120 of each, spread over the sets.
+    const spread = (list: Pixel[]) => list.filter((_, i) => i % Math.ceil(list.length / 120) === 0);
+    blocked.splice(0, blocked.length, ...spread(blocked));
+    clear.splice(0, clear.length, ...spread(clear));
     const shadowed = { blocked: await luminances(on.page, blocked), clear: await luminances(on.page, clear) };
     const off = await open({ ...night, headlightShadows: 0 });
     expect(off.state.render.targets.map((t) => t.name)).not.toContain('shadow.headlights');
