@@ -3,7 +3,8 @@
  * steps the simulation at fixed ticks, so the frame is the same on every run). Every view shows
  * something no other one does: the triangle of chapter 2, the top view of chapter 3 (no shading, no
  * car hierarchy), the chase camera of chapter 4, the cockpit of chapter 5, chapter 6's lighting by day
- * and at 21 h (lamps, headlights, the tunnel's lights), the full preset from the
+ * and at 21 h (lamps, headlights, the tunnel's lights), chapter 8 at 21 h (the headlights' and the
+ * lamps' shadow maps, small), the full preset from the
  * front camera (the player's car from ahead, a bot beside it) with the colour inspector's
  * picture-in-picture, and the top camera of chapter 4 early in the race, at another size.
  */
@@ -14,6 +15,8 @@ export interface GoldenView {
   width: number;
   height: number;
   query: Record<string, string | number>;
+  /** The canvas's size, where it is not 640×360. */
+  canvas?: { width: number; height: number };
 }
 
 /** At t = 5 s the countdown (3 s) is over and the bots are on their way, so wheels spin and steer. */
@@ -33,6 +36,14 @@ export const chapterViews: readonly GoldenView[] = [
   },
   // Chapter 7: the textured race from the chase camera (asphalt, kerbs, grass, façades, roofs).
   { name: 'chapter-7', width: 640, height: 480, query: { chapter: '7', ...chapterFrame } },
+  // Chapter 8 at night: the headlights' and the nearest lamps' shadow maps (small: the suite's time).
+  {
+    name: 'chapter-8-night',
+    width: 320,
+    height: 300,
+    canvas: { width: 320, height: 180 },
+    query: { chapter: '8', timeOfDay: 21, ...chapterFrame },
+  },
   {
     // The full preset opens without the log panel: the whole page is the 640×360 canvas.
     name: 'chapter-full',

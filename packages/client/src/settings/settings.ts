@@ -341,9 +341,9 @@ export const settingsSpec = {
     default: 'pcf',
     before: 'off',
   }),
-  shadowPacking: choice(['depth', 'rgba8', 'rgba8-book'] as const, {
+  shadowPacking: choice(['depth', 'rgba8', 'rgba8-book', '1bit'] as const, {
     label: 'Shadow depth',
-    help: "A depth texture compared in hardware (sampler2DShadow), or depth packed into RGBA8 (8.3.1) with base 255, or with the book's base 256 (about 9 bits survive).",
+    help: "A depth texture compared in hardware (sampler2DShadow), or depth packed into RGBA8 (8.3.1) with base 255, or with the book's base 256 (about 9 bits survive); or no depth at all, one bit per texel, 'covered by a car or not' (exercise 8.6.2 #1: casters always nearer the sun than anything else).",
     introducedIn: '8',
     default: 'depth',
   }),
@@ -428,6 +428,22 @@ export const settingsSpec = {
     help: "Tint each cascade's pixels, or show the map's depth error (|stored − own light depth|, log scale 0.1 mm–1 m) as a heat map (8.3.1, 8.4.1).",
     introducedIn: '8',
     default: 'none',
+  }),
+  // Chapter 8's spot and point lights' shadows (the chapter 8 preset turns them on; the game, not yet).
+  headlightShadows: toggle({
+    label: 'Headlight shadows',
+    help: 'Each headlight casts shadows from a perspective shadow map along its axis (8.2 Shadow Mapping for a spotlight), while the headlights are on.',
+    introducedIn: '8',
+    default: false,
+  }),
+  lampShadows: range({
+    label: 'Lamp shadows',
+    help: 'The N street lamps nearest the camera each cast shadows from a cube shadow map (five faces drawn: a lamp lights only below it) while they are on (8.2 Shadow Mapping for a point light).',
+    introducedIn: '8',
+    default: 0,
+    min: 0,
+    max: 8,
+    step: 1,
   }),
   // Chapter 7, texturing: on in the game and from chapter 7; earlier chapters are flat colours.
   textures: toggle({
