@@ -2,7 +2,7 @@ import { writeFileSync } from 'node:fs';
 import type { Page } from 'playwright-core';
 import { describe, expect, it } from 'vitest';
 import type { ClientState } from '../../packages/client/src/test-hook';
-import { canvasPng, clientState } from './helpers/browser';
+import { canvasPng, clientState, setClientTime } from './helpers/browser';
 import { useBrowser } from './helpers/browser-session';
 import { type RgbaImage, readPng } from './helpers/golden';
 
@@ -119,5 +119,45 @@ describe('chapter 10: screen-space effects', () => {
     const whole = [0, 0, size.width, size.height] as const;
     expect(gradientEnergy(blurred.image, ...whole)).toBeLessThan(0.3 * gradientEnergy(sharp.image, ...whole));
     expect(gradientEnergy(blurred.image, ...around)).toBeLessThan(0.3 * carBefore);
+  });
+
+  it('ambient occlusion darkens the foot of a building and not the open ground in front of it', async () => {
+    // A fixed view of a building's wall of the countryside race from 12 m, the grass in front of it:
+    // the wall meets the ground about rows 122–136 of the 180, the grass below row 150 is open.
+    const wallView = async (ssao: number) => {
+      const { page } = await browser.open({
+        ...size,
+        query: { chapter: 10, logPanel: 0, t: 5, paused: 1, unsharp: 0, depthOfField: 0, particles: 0, ssao },
+      });
+      await page.evaluate(() =>
+        window.nvmc!.setCameraPath({ keys: [{ t: 0, eye: [19.74, 3, 8.86], target: [12.7, 1, 18.58] }] }),
+      );
+      const state = await setClientTime(page, 5);
+      const png = await canvasPng(page);
+      if (shots) writeFileSync(`${shots}/ssao-${ssao}.png`, png);
+      return { state, image: readPng(png) };
+    };
+    const plain = await wallView(0);
+    const occluded = await wallView(1);
+    expect(occluded.state.render.passes).toEqual(
+      expect.arrayContaining(['ssao', 'ssao-blur-x', 'ssao-blur-y', 'ssao-apply']),
+    );
+    // The AO buffer is a target of the frame (the inspector's I key shows it).
+    expect(occluded.state.render.targets.map((t) => t.name)).toEqual(
+      expect.arrayContaining(['ssao', 'ssao-blur']),
+    );
+    /** How much darker the occluded picture is in the rows [y0, y1), grey levels (mean over x 40–300). */
+    const darkening = (y0: number, y1: number) => {
+      let sum = 0;
+      for (let y = y0; y < y1; y++)
+        for (let x = 40; x < 300; x++) {
+          const i = (y * size.width + x) * 4;
+          for (let c = 0; c < 3; c++) sum += (plain.image.data[i + c] - occluded.image.data[i + c]) / 3;
+        }
+      return sum / ((y1 - y0) * 260);
+    };
+    // 3.6 grey levels at the foot (the grass's ambient share is small beside the sun's), 0.00 in the open.
+    expect(darkening(122, 136)).toBeGreaterThan(2);
+    expect(Math.abs(darkening(155, 180))).toBeLessThan(0.2);
   });
 });

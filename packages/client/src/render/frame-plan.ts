@@ -122,6 +122,23 @@ const passModules = {
     const { PostComparePass } = await import('./passes/post-compare-pass');
     return () => new PostComparePass();
   },
+  // Chapter 10's screen-space ambient occlusion: the horizon in the depth, its bilateral blur, applied.
+  ssao: async () => {
+    const { SsaoPass } = await import('./passes/ssao-pass');
+    return () => new SsaoPass();
+  },
+  ssaoBlurX: async () => {
+    const { SsaoBlurPass } = await import('./passes/ssao-blur-pass');
+    return () => new SsaoBlurPass('x');
+  },
+  ssaoBlurY: async () => {
+    const { SsaoBlurPass } = await import('./passes/ssao-blur-pass');
+    return () => new SsaoBlurPass('y');
+  },
+  ssaoApply: async () => {
+    const { SsaoApplyPass } = await import('./passes/ssao-apply-pass');
+    return () => new SsaoApplyPass();
+  },
   // Chapter 10's toon edges (client 10.1) and motion blur (client 10.2).
   edgeMask: async () => {
     const { EdgeMaskPass } = await import('./passes/edge-mask-pass');
@@ -351,12 +368,15 @@ export function drawsShadowVolumes(settings: Settings): boolean {
 }
 
 /**
- * Chapter 10's steps on the lit scene's linear picture, in order: the toon client's edges (10.1), motion
+ * Chapter 10's steps on the lit scene's linear picture, in order: ambient occlusion (screen-space AO),
+ * the particles, the toon client's edges (10.1), motion
  * blur along the velocity buffer (client 10.2), the photographer's depth of field
  * (10.1.2, client 10.0), the blur (10.1.1), unsharp masking (its own Gaussian, then the sum).
  */
 export function postPassNames(settings: Settings): PassName[] {
   const list: PassName[] = [];
+  // Ambient occlusion darkens the lit scene's own ambient light, before anything is drawn over it.
+  if (settings.ssao) list.push('ssao', 'ssaoBlurX', 'ssaoBlurY', 'ssaoApply');
   // The particles first: rain and smoke are part of the scene the lens and the blurs see (book chapter 10, particle systems).
   if (settings.particles && settings.scene === 'race') list.push('particles');
   // The outlines first (from the scene's own depth and normals), then the blur along each pixel's motion.

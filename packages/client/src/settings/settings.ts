@@ -562,6 +562,31 @@ export const settingsSpec = {
     max: 1,
     step: 0.05,
   }),
+  // Chapter 10, ambient occlusion (text only in the book): off in the game until it is wired in.
+  ssao: toggle({
+    label: 'Ambient occlusion',
+    help: 'Screen-space AO: the horizon round each pixel in the depth buffer darkens the ambient light in corners and at the foot of walls, blurred without crossing edges (book chapter 10, HBAO).',
+    introducedIn: '10',
+    default: false,
+  }),
+  ssaoRadius: range({
+    label: 'AO radius (m)',
+    help: 'How far round a point occluders count (R; they fade out as 1 − r²/R²).',
+    introducedIn: '10',
+    default: 1.5,
+    min: 0.1,
+    max: 5,
+    step: 0.1,
+  }),
+  ssaoIntensity: range({
+    label: 'AO intensity',
+    help: 'The ambient factor is 1 − intensity · A (A: the occluded share of the hemisphere).',
+    introducedIn: '10',
+    default: 1,
+    min: 0,
+    max: 3,
+    step: 0.05,
+  }),
   // Beyond the book (chapter 10's post-processing): off in the game until it is wired in.
   bloom: toggle({
     label: 'Bloom',

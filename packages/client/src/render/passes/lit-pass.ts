@@ -30,7 +30,13 @@ import {
 import { binLights, type LightTiles, tileTextureWidth } from '../lighting/light-tiles';
 import { brdfOfItem } from '../lighting/material-class';
 import { MotionHistory } from '../post/motion-history';
-import { type SceneBuffers, sceneBuffers, sceneTargetWith, unwrittenVelocity } from '../post/scene-buffers';
+import {
+  ambientLocation,
+  type SceneBuffers,
+  sceneBuffers,
+  sceneClears,
+  sceneTargetWith,
+} from '../post/scene-buffers';
 import type { EnvironmentBinding, EnvironmentPass } from '../reflections/environment-pass';
 import litFragmentShader from '../shaders/lit.frag.glsl?raw';
 import litVertexShader from '../shaders/lit.vert.glsl?raw';
@@ -113,9 +119,10 @@ export class LitPass implements Pass<{ camera: ViewRef; shadows: unknown }> {
     const sky = frame.lights?.sky ?? [0, 0, 0];
     // Chapter 10's normal and velocity buffers ride along as more colours when a step needs them
     // (render/post/scene-buffers.ts): no normal where nothing was drawn, no velocity written there.
-    b.create('scene', sceneTargetWith(sceneTarget, sceneBuffers(frame.settings)), {
+    const buffers = sceneBuffers(frame.settings);
+    b.create('scene', sceneTargetWith(sceneTarget, buffers), {
       color: [sky[0], sky[1], sky[2], 1],
-      colors: [undefined, [0, 0, 0, 0], [unwrittenVelocity, 0, 0, 0]],
+      colors: sceneClears(buffers),
       depth: 1,
     });
     const shadows = this.shadows?.active ? this.shadows.declareReads(b, frame) : null;
@@ -281,7 +288,7 @@ export class LitPass implements Pass<{ camera: ViewRef; shadows: unknown }> {
     const shadowing = this.shadowing;
     const texturing = this.frameTexturing;
     const fragment = texturing?.fragment ?? litFragmentShader;
-    const { normals, velocity } = this.buffers;
+    const { normals, velocity, ambient } = this.buffers;
     // Moving items are drawn one by one while velocities are written: each copy has its own last matrix
     // (and without instancing every item is, its last matrix set with its own).
     const oneByOne = velocity && (batch.item.dynamic === true || !settings.instancing);
@@ -310,6 +317,8 @@ export class LitPass implements Pass<{ camera: ViewRef; shadows: unknown }> {
         TOON: settings.toon && settings.shading !== 'gouraud',
         NORMAL_BUFFER: normals,
         VELOCITY_BUFFER: velocity,
+        // SSAO's share of the light to darken (chapter 10), at the location after the others.
+        AMBIENT_BUFFER: ambient ? ambientLocation(this.buffers) : false,
       },
     });
     program.use();

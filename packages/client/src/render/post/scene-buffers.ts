@@ -5,18 +5,36 @@ import type { TargetDescription } from '../frame-resources';
  * The screen-space buffers chapter 10's steps read, written by the lit pass with the colour in one
  * pass through multiple render targets (the book draws the scene once more per buffer: WebGL 1 had no
  * MRT). `scene.color0` is the radiance, `scene.color1` the view-space normal (xyz, w = 1 on a surface,
- * 0 where nothing was drawn), `scene.color2` the velocity (texture units per frame). Without any of
+ * 0 where nothing was drawn), `scene.color2` the velocity (texture units per frame), then the ambient
+ * light's share of the radiance (what ambient occlusion darkens: `ambientLocation`). Without any of
  * them the scene keeps its one colour, `scene.color`.
  */
 export interface SceneBuffers {
   normals: boolean;
   velocity: boolean;
+  /** The hemisphere light's share of the radiance (rgb; a = opacity), for SSAO. */
+  ambient?: boolean;
 }
 
-/** What the settings' steps need: edges and motion blur (the velocity sits at location 2, after the normal). */
+/** What the settings' steps need: edges, motion blur, SSAO (the velocity sits at location 2, after the normal). */
 export function sceneBuffers(settings: Settings): SceneBuffers {
   const velocity = settings.motionBlur;
-  return { normals: velocity || settings.edges !== 'off', velocity };
+  const ambient = settings.ssao;
+  return { normals: velocity || ambient || settings.edges !== 'off', velocity, ambient };
+}
+
+/** The colour attachment the ambient share is written to: after the normal and the velocity, if any. */
+export function ambientLocation(buffers: SceneBuffers): number {
+  return buffers.velocity ? 3 : 2;
+}
+
+/** The scene's clear values per colour attachment (nothing written: no normal, no velocity, no ambient). */
+export function sceneClears(buffers: SceneBuffers): ([number, number, number, number] | undefined)[] {
+  if (!buffers.normals) return [];
+  const clears: ([number, number, number, number] | undefined)[] = [undefined, [0, 0, 0, 0]];
+  if (buffers.velocity) clears.push([unwrittenVelocity, 0, 0, 0]);
+  if (buffers.ambient) clears.push([0, 0, 0, 0]);
+  return clears;
 }
 
 /**
@@ -30,6 +48,11 @@ export function sceneTargetWith(base: TargetDescription, buffers: SceneBuffers):
   if (!buffers.normals) return base;
   return {
     ...base,
-    colors: [...(base.colors ?? []), 'rgba16f', ...(buffers.velocity ? (['rg16f'] as const) : [])],
+    colors: [
+      ...(base.colors ?? []),
+      'rgba16f',
+      ...(buffers.velocity ? (['rg16f'] as const) : []),
+      ...(buffers.ambient ? (['rgba16f'] as const) : []),
+    ],
   };
 }

@@ -79,13 +79,18 @@ vec3 spotLight(int i, vec3 P, vec3 N, vec3 V, Surface s) {
 // ground's bounce from below, mixed by how far N faces up: the car's flanks and the walls are not black
 // at night), the sun (and moon), every point light that may reach it, every spotlight. `pixel` is
 // gl_FragCoord.xy (the tile it falls in).
+// The hemisphere light's share of the radiance (what ambient occlusion darkens, chapter 10's SSAO).
+vec3 ambientRadiance(vec3 N, Surface s) {
+  vec3 ambient = mix(uAmbientGround, uAmbient, 0.5 + 0.5 * dot(N, uUp));
+  return ambient * (diffuseColor(s) + 0.5 * specularColor(s)) / PI;
+}
+
 vec3 reflectedRadiance(vec3 P, vec3 N, vec3 V, Surface s, vec2 pixel) {
 #ifdef SUN_ONLY
   // Shadow volumes (8.5): the sun's share alone, added where the stencil says no volume covers the point.
   return uDirectionalIrradiance[0] * reflectedTimesCosine(N, V, uDirectionalDirection[0], s);
 #endif
-  vec3 ambient = mix(uAmbientGround, uAmbient, 0.5 + 0.5 * dot(N, uUp));
-  vec3 sum = ambient * (diffuseColor(s) + 0.5 * specularColor(s)) / PI;
+  vec3 sum = ambientRadiance(N, s);
   for (int i = 0; i < uDirectionalCount; i++) {
     vec3 e = uDirectionalIrradiance[i] * reflectedTimesCosine(N, V, uDirectionalDirection[i], s);
 #if defined(SHADOWS) && !defined(VERTEX_LIGHTING)

@@ -57,6 +57,10 @@ in vec4 vCurrentClip;
 in vec4 vPreviousClip;
 layout(location = 2) out vec2 oVelocity;
 #endif
+#ifdef AMBIENT_BUFFER
+// The ambient light's share of the radiance, which SSAO darkens (render/passes/ssao-apply-pass.ts).
+layout(location = AMBIENT_BUFFER) out vec4 oAmbient;
+#endif
 #ifdef TOON
 // Toon shading (book chapter 10, "Upgrade: toon shading", client 10.1): three levels, dark, normal and
 // light (the book's 0.3, 0.7, 0.9, switching at 0.3 and 0.7), of the light the surface gets as a fraction
@@ -73,6 +77,7 @@ vec3 toonRadiance(vec3 radiance, vec3 baseColor) {
 #endif
 void main() {
   vec3 toonBase = uBaseColor;
+  vec3 ambientShare = vec3(0.0);
 #ifdef GOURAUD
   vec3 radiance = vRadiance;
   vec3 N = normalize(vViewNormal);
@@ -93,6 +98,9 @@ void main() {
   Surface s = Surface(baseColor, uRoughness, uMetalness, uSpecular);
   toonBase = baseColor;
   vec3 radiance = reflectedRadiance(vViewPosition, N, V, s, gl_FragCoord.xy);
+#if defined(AMBIENT_BUFFER) && !defined(SUN_ONLY)
+  ambientShare = ambientRadiance(N, s);
+#endif
 #ifdef REFLECTIONS
   radiance = reflectEnvironment(radiance, N, V);
 #endif
@@ -112,6 +120,9 @@ void main() {
   oColor = vec4(radiance + emission, uOpacity);
 #ifdef NORMAL_BUFFER
   oNormal = vec4(N, 1.0);
+#endif
+#ifdef AMBIENT_BUFFER
+  oAmbient = vec4(ambientShare, uOpacity);
 #endif
 #ifdef VELOCITY_BUFFER
   // How far the point moved on the screen since the last frame, in texture units (half the NDC
