@@ -19,6 +19,7 @@ import {
 } from './render/frame-plan';
 import { FrameLightBuilder, type FrameLights, headlightsOn } from './render/lighting/frame-lights';
 import { type MirrorViews, mirrorViews } from './render/mirror/rear-mirror';
+import { carFocusDistance } from './render/post/car-focus';
 import type { FrameInput, Renderer } from './render/renderer';
 import { SceneCuller } from './render/scene-culler';
 import { type Session, ticksPerSecond } from './session/session';
@@ -447,7 +448,12 @@ export class ClientApp implements TestHookSource {
         settings,
         clearColor: this.options.clearColor,
         lights,
-        focusDistance: this.options.cameras.current.focusDistance?.() ?? undefined,
+        // Depth of field keeps the player's car sharp in every camera (book 10.1.2); the setting's
+        // distance in the driver's seat.
+        focusDistance:
+          carFocusDistance(camera.view, this.session.playerCar.frame) ??
+          this.options.cameras.current.focusDistance?.() ??
+          undefined,
         player: { speedKmh: Math.hypot(...this.session.playerCar.linearVelocity) * 3.6, cameraName },
         effects: settings.particles ? this.particleInput(settings) : null,
         views: [

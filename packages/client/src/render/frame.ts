@@ -71,8 +71,8 @@ export interface FrameSetup {
   viewNames: readonly string[];
   /** The frame's lights in view space (chapter 6); null when the frame is not lit. */
   lights: FrameLights | null;
-  /** Depth of field's focus distance, metres, when something sets it (the photographer locked on the
-   * car, book 10.1.2); absent, the `focusDistance` setting. */
+  /** Depth of field's focus distance, metres, when something sets it (the player's car's depth in
+   * every camera, book 10.1.2: render/post/car-focus.ts); absent, the `focusDistance` setting. */
   focusDistance?: number;
   /**
    * The material lab's split screen: the left half lit with the first model, the right with the second;

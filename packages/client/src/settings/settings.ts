@@ -506,7 +506,7 @@ export const settingsSpec = {
   }),
   focusDistance: range({
     label: 'Focus distance (m)',
-    help: 'Where the lens is sharp; locked on the car (L), the photographer focuses on it.',
+    help: "Where the lens is sharp when the player's car is not in front of the camera (the driver's seat); otherwise every camera focuses on the car.",
     introducedIn: '10',
     default: 20,
     min: 1,

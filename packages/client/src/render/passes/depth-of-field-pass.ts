@@ -18,8 +18,8 @@ interface Resources {
  * One axis of the photographer's depth of field (book 10.1.2, client 10.0): the book renders depth and
  * colour in two passes of the scene and blurs with a 15×15 box in one; we read the lit scene's own depth
  * (WebGL2 depth textures) and gather separably, x then y, with the depth-aware rule of
- * `post/circle-of-confusion.ts`. The focus distance is the setting's, or the locked photographer's
- * distance to the car (`FrameSetup.focusDistance`).
+ * `post/circle-of-confusion.ts`. The focus distance is the player's car's depth in every camera
+ * (`FrameSetup.focusDistance`, `post/car-focus.ts`), or the setting's where the car is not in front.
  */
 export class DepthOfFieldPass implements Pass<Resources> {
   readonly name: string;
