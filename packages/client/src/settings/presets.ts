@@ -157,6 +157,7 @@ const chapter10: Omit<Preset, 'title' | 'bookClients' | 'values'> = {
     'chapter 10, beyond the book: bloom, FXAA, a before/after split of one effect (postCompare)',
     'chapter 10, edge detection and Upgrade Your Client: toon shading (client 10.1)',
     'chapter 10, motion blur and Upgrade Your Client: a better photographer with panning (client 10.2)',
+    'chapter 10, ambient occlusion and screen-space AO (text only): horizon-based SSAO on the ambient light',
   ],
   sources: [
     `${client}/render/post/`,
@@ -182,6 +183,12 @@ const chapter10: Omit<Preset, 'title' | 'bookClients' | 'values'> = {
     `${client}/render/shaders/edge-mask.frag.glsl`,
     `${client}/render/shaders/edges.frag.glsl`,
     `${client}/render/shaders/motion-blur.frag.glsl`,
+    `${client}/render/passes/ssao-pass.ts`,
+    `${client}/render/passes/ssao-blur-pass.ts`,
+    `${client}/render/passes/ssao-apply-pass.ts`,
+    `${client}/render/shaders/ssao.frag.glsl`,
+    `${client}/render/shaders/ssao-blur.frag.glsl`,
+    `${client}/render/shaders/ssao-apply.frag.glsl`,
   ],
 };
 
