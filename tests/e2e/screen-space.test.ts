@@ -2,7 +2,7 @@ import { writeFileSync } from 'node:fs';
 import type { Page } from 'playwright-core';
 import { describe, expect, it } from 'vitest';
 import type { ClientState } from '../../packages/client/src/test-hook';
-import { canvasPng, clientState, setClientTime } from './helpers/browser';
+import { canvasPng, clientState, setClientTime, waitFrames } from './helpers/browser';
 import { useBrowser } from './helpers/browser-session';
 import { type RgbaImage, readPng } from './helpers/golden';
 
@@ -160,4 +160,60 @@ describe('chapter 10: screen-space effects', () => {
     expect(darkening(122, 136)).toBeGreaterThan(2);
     expect(Math.abs(darkening(155, 180))).toBeLessThan(0.2);
   });
+
+  it('TAA brings the still chase view nearer a 2 × 2 supersampled picture than no antialiasing', async () => {
+    const still = {
+      chapter: 10,
+      logPanel: 0,
+      t: 5,
+      paused: 1,
+      camera: 'chase',
+      unsharp: 0,
+      depthOfField: 0,
+      particles: 0,
+      speedometer: 'off',
+      lensFlares: 0,
+    };
+    const picture = async (antialiasing: string, deviceScaleFactor: number) => {
+      const { page } = await browser.open({ ...size, deviceScaleFactor, query: { ...still, antialiasing } });
+      // TAA's average: 16 jittered frames of the paused race (2 cycles of the 8 offsets).
+      if (antialiasing === 'taa') await waitFrames(page, 16);
+      const state = await clientState(page);
+      const png = await canvasPng(page);
+      if (shots) writeFileSync(`${shots}/antialiasing-${antialiasing}-${deviceScaleFactor}.png`, png);
+      return { state, image: readPng(png) };
+    };
+    const fine = await picture('off', 2);
+    const plain = await picture('off', 1);
+    const taa = await picture('taa', 1);
+    expect(taa.state.render.passes).toContain('taa');
+    expect(fine.image.width).toBe(2 * size.width);
+    /** Mean absolute difference, grey levels, from the supersampled picture's 2 × 2 means. */
+    const error = (image: RgbaImage) => {
+      let sum = 0;
+      for (let y = 0; y < size.height; y++)
+        for (let x = 0; x < size.width; x++)
+          for (let c = 0; c < 3; c++) {
+            let reference = 0;
+            for (const [dx, dy] of [
+              [0, 0],
+              [1, 0],
+              [0, 1],
+              [1, 1],
+            ])
+              reference += fine.image.data[((2 * y + dy) * fine.image.width + 2 * x + dx) * 4 + c] / 4;
+            sum += Math.abs(image.data[(y * size.width + x) * 4 + c] - reference);
+          }
+      return sum / (size.width * size.height * 3);
+    };
+    const plainError = error(plain.image);
+    const taaError = error(taa.image);
+    console.log(
+      `TAA: mean difference from 2 × 2 supersampling ${taaError.toFixed(2)}, without ${plainError.toFixed(2)}`,
+    );
+    // 3.09 against 3.38 grey levels here (the grass's and the asphalt's texture detail, which neither
+    // resolves, dominates the mean; the edges are where TAA gains).
+    expect(taaError).toBeLessThan(0.95 * plainError);
+    // Three pages and 16 frames drawn on the CPU: a generous bound, only against a hang.
+  }, 300_000);
 });

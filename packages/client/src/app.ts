@@ -20,6 +20,7 @@ import {
 import { FrameLightBuilder, type FrameLights, headlightsOn } from './render/lighting/frame-lights';
 import { type MirrorViews, mirrorViews } from './render/mirror/rear-mirror';
 import { carFocusDistance } from './render/post/car-focus';
+import { jitteredCamera, taaJitter } from './render/post/taa-jitter';
 import type { FrameInput, Renderer } from './render/renderer';
 import { SceneCuller } from './render/scene-culler';
 import { type Session, ticksPerSecond } from './session/session';
@@ -131,6 +132,8 @@ export class ClientApp implements TestHookSource {
   private frameCount = 0;
   /** True once a frame has been drawn with all of its passes; before, frames may go without some. */
   private wholeFrameDrawn = false;
+  /** Frames drawn with TAA so far: the index of the next jitter offset. */
+  private taaFrame = 0;
   private onWholeFrame: () => void = () => {};
   private onWholeFrameFailed: (error: unknown) => void = () => {};
   private readonly wholeFramePromise = new Promise<void>((done, failed) => {
@@ -371,6 +374,8 @@ export class ClientApp implements TestHookSource {
     const wasGliding = rig.transitioning;
     rig.update(elapsed / 1000, this.cameraTarget());
     if (wasGliding || rig.transitioning) this.dirty = true;
+    // TAA's picture changes every frame (another jitter, one more frame in its average), paused or not.
+    if (this.currentSettings.antialiasing === 'taa') this.dirty = true;
     // Paused, the picture only changes on resize, input or setTime: don't redraw the same frame.
     const drew = this.dirty && this.draw();
     this.options.screens?.update(this.session, this.lastCamera?.viewProjection ?? null);
@@ -426,6 +431,9 @@ export class ClientApp implements TestHookSource {
     this.resizeCanvas();
     const { width, height } = context.canvas;
     const camera = this.options.tools?.cameraOverride(width / height) ?? this.cameraMatrices();
+    // TAA (beyond the book): the scene's camera shifted by a sub-pixel Halton offset, another each frame.
+    const jitter = settings.antialiasing === 'taa' && settings.lighting ? taaJitter(this.taaFrame++) : null;
+    const drawn = jitter ? jitteredCamera(camera, jitter, width, height) : camera;
     const playerId = this.session.playerCarId;
     cars.place(
       this.session.cars().map((car) => ({ ...car, player: car.id === playerId })),
@@ -450,6 +458,7 @@ export class ClientApp implements TestHookSource {
         lights,
         // Depth of field keeps the player's car sharp in every camera (book 10.1.2); the setting's
         // distance in the driver's seat.
+        jitter: jitter ?? undefined,
         focusDistance:
           carFocusDistance(camera.view, this.session.playerCar.frame) ??
           this.options.cameras.current.focusDistance?.() ??
@@ -457,7 +466,7 @@ export class ClientApp implements TestHookSource {
         player: { speedKmh: Math.hypot(...this.session.playerCar.linearVelocity) * 3.6, cameraName },
         effects: settings.particles ? this.particleInput(settings) : null,
         views: [
-          ...frameViews(settings, cameraName, camera, {
+          ...frameViews(settings, cameraName, drawn, {
             mirror: this.mirrorViews(settings),
             carPosition: this.session.playerCar.frame.slice(12, 15),
           }),

@@ -9,6 +9,7 @@ import type { LitPass } from './passes/lit-pass';
 import type { LtcTablePass } from './passes/ltc-table-pass';
 import type { MotionBlurPass } from './passes/motion-blur-pass';
 import type { SkyPass } from './passes/sky-pass';
+import type { TaaPass } from './passes/taa-pass';
 import { withComparison } from './post/post-compare';
 import { cubeFaceCamera, cubeFaceViewNames } from './reflections/cube-faces';
 import type { EnvironmentPass } from './reflections/environment-pass';
@@ -139,6 +140,11 @@ const passModules = {
     const { SsaoApplyPass } = await import('./passes/ssao-apply-pass');
     return () => new SsaoApplyPass();
   },
+  // Temporal antialiasing (beyond the book): the jittered frames averaged along the velocity buffer.
+  taa: async () => {
+    const { TaaPass } = await import('./passes/taa-pass');
+    return () => new TaaPass();
+  },
   // Chapter 10's toon edges (client 10.1) and motion blur (client 10.2).
   edgeMask: async () => {
     const { EdgeMaskPass } = await import('./passes/edge-mask-pass');
@@ -260,7 +266,7 @@ export function plainerWhileLoading(settings: Settings, loaded: (name: PassName)
     lensFlares: settings.lensFlares && loaded('lensFlare'),
     speedometer: loaded('speedometer') ? settings.speedometer : 'off',
     bloom: settings.bloom && loaded('bloom'),
-    antialiasing: loaded('fxaa') ? settings.antialiasing : 'off',
+    antialiasing: loaded(settings.antialiasing === 'taa' ? 'taa' : 'fxaa') ? settings.antialiasing : 'off',
     particles: settings.particles && loaded('particles'),
     treeImpostors: impostors ? settings.treeImpostors : 'mesh',
   };
@@ -318,6 +324,8 @@ export function framePasses(passes: PassLookup, settings: Settings, cameraName: 
   // Motion blur reprojects the sky with the camera the lit pass's velocities were measured from.
   const motionBlur = list.find((pass) => pass.name === 'motion-blur') as MotionBlurPass | undefined;
   if (motionBlur) motionBlur.history = lit?.motion ?? null;
+  const taa = list.find((pass) => pass.name === 'taa') as TaaPass | undefined;
+  if (taa) taa.history = lit?.motion ?? null;
   return list;
 }
 
@@ -377,6 +385,8 @@ export function postPassNames(settings: Settings): PassName[] {
   const list: PassName[] = [];
   // Ambient occlusion darkens the lit scene's own ambient light, before anything is drawn over it.
   if (settings.ssao) list.push('ssao', 'ssaoBlurX', 'ssaoBlurY', 'ssaoApply');
+  // TAA on the scene's own picture, before the particles (which write no velocity) and the lens effects.
+  if (settings.antialiasing === 'taa') list.push('taa');
   // The particles first: rain and smoke are part of the scene the lens and the blurs see (book chapter 10, particle systems).
   if (settings.particles && settings.scene === 'race') list.push('particles');
   // The outlines first (from the scene's own depth and normals), then the blur along each pixel's motion.

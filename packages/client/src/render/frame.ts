@@ -74,6 +74,8 @@ export interface FrameSetup {
   /** Depth of field's focus distance, metres, when something sets it (the player's car's depth in
    * every camera, book 10.1.2: render/post/car-focus.ts); absent, the `focusDistance` setting. */
   focusDistance?: number;
+  /** The camera's sub-pixel jitter this frame, pixels (`antialiasing=taa`: render/post/taa-jitter.ts). */
+  jitter?: readonly [number, number];
   /**
    * The material lab's split screen: the left half lit with the first model, the right with the second;
    * `classes`: that half lights each material with its class's model (`brdfPaint`, …; material-class.ts).

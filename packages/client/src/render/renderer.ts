@@ -91,6 +91,7 @@ export class Renderer {
       viewNames: input.views.map((v) => v.name),
       lights: input.lights ?? null,
       focusDistance: input.focusDistance,
+      jitter: input.jitter,
       split: input.split ?? null,
       player: input.player ?? null,
       effects: input.effects ?? null,

@@ -612,9 +612,9 @@ export const settingsSpec = {
     max: 3,
     step: 0.05,
   }),
-  antialiasing: choice(['off', 'fxaa'] as const, {
+  antialiasing: choice(['off', 'fxaa', 'taa'] as const, {
     label: 'Antialiasing',
-    help: "FXAA on the finished picture: the off-screen scene has no MSAA (chapter 5's aliasing; not in the book).",
+    help: "FXAA on the finished picture, or TAA: the projection jittered by a Halton sequence and the frames averaged along the velocity buffer; the off-screen scene has no MSAA (chapter 5's aliasing; not in the book).",
     introducedIn: '10',
     default: 'off',
   }),

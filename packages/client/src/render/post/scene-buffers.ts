@@ -18,7 +18,8 @@ export interface SceneBuffers {
 
 /** What the settings' steps need: edges, motion blur, SSAO (the velocity sits at location 2, after the normal). */
 export function sceneBuffers(settings: Settings): SceneBuffers {
-  const velocity = settings.motionBlur;
+  // TAA reprojects its history along the velocity too.
+  const velocity = settings.motionBlur || settings.antialiasing === 'taa';
   const ambient = settings.ssao;
   return { normals: velocity || ambient || settings.edges !== 'off', velocity, ambient };
 }
