@@ -542,7 +542,7 @@ export const settingsSpec = {
   }),
   focusDistance: range({
     label: 'Focus distance (m)',
-    help: 'Where the lens is sharp; locked on the car (L), the photographer focuses on it.',
+    help: "Where the lens is sharp when the player's car is not in front of the camera (the driver's seat); otherwise every camera focuses on the car.",
     introducedIn: '10',
     default: 20,
     min: 1,
@@ -598,6 +598,31 @@ export const settingsSpec = {
     max: 1,
     step: 0.05,
   }),
+  // Chapter 10, ambient occlusion (text only in the book): off in the game until it is wired in.
+  ssao: toggle({
+    label: 'Ambient occlusion',
+    help: 'Screen-space AO: the horizon round each pixel in the depth buffer darkens the ambient light in corners and at the foot of walls, blurred without crossing edges (book chapter 10, HBAO).',
+    introducedIn: '10',
+    default: false,
+  }),
+  ssaoRadius: range({
+    label: 'AO radius (m)',
+    help: 'How far round a point occluders count (R; they fade out as 1 − r²/R²).',
+    introducedIn: '10',
+    default: 1.5,
+    min: 0.1,
+    max: 5,
+    step: 0.1,
+  }),
+  ssaoIntensity: range({
+    label: 'AO intensity',
+    help: 'The ambient factor is 1 − intensity · A (A: the occluded share of the hemisphere).',
+    introducedIn: '10',
+    default: 1,
+    min: 0,
+    max: 3,
+    step: 0.05,
+  }),
   // Beyond the book (chapter 10's post-processing): off in the game until it is wired in.
   bloom: toggle({
     label: 'Bloom',
@@ -623,9 +648,9 @@ export const settingsSpec = {
     max: 3,
     step: 0.05,
   }),
-  antialiasing: choice(['off', 'fxaa'] as const, {
+  antialiasing: choice(['off', 'fxaa', 'taa'] as const, {
     label: 'Antialiasing',
-    help: "FXAA on the finished picture: the off-screen scene has no MSAA (chapter 5's aliasing; not in the book).",
+    help: "FXAA on the finished picture, or TAA: the projection jittered by a Halton sequence and the frames averaged along the velocity buffer; the off-screen scene has no MSAA (chapter 5's aliasing; not in the book).",
     introducedIn: '10',
     default: 'off',
   }),

@@ -144,13 +144,11 @@ vec3 spotLight(int i, vec3 P, vec3 N, vec3 V, Surface s) {
 // ground's bounce from below, mixed by how far N faces up: the car's flanks and the walls are not black
 // at night), the sun (and moon), every point light that may reach it, every spotlight. `pixel` is
 // gl_FragCoord.xy (the tile it falls in).
-vec3 reflectedRadiance(vec3 P, vec3 N, vec3 V, Surface s, vec2 pixel) {
-#ifdef SUN_ONLY
-  // Shadow volumes (8.5): the sun's share alone, added where the stencil says no volume covers the point.
-  return uDirectionalIrradiance[0] * reflectedTimesCosine(N, V, uDirectionalDirection[0], s);
-#endif
+// The ambient light's share of the radiance (what ambient occlusion darkens, chapter 10's SSAO): the
+// sky's image-based light (chapter 7, Cook–Torrance), the baked radiosity (chapter 11), or the hemisphere.
+vec3 ambientRadiance(vec3 N, vec3 V, Surface s) {
 #if defined(IBL) && BRDF == 3 && !defined(VERTEX_LIGHTING) && !defined(BAKED_LIGHT)
-  vec3 sum = imageBasedAmbient(N, V, s);
+  return imageBasedAmbient(N, V, s);
 #else
 #if defined(BAKED_LIGHT) && !defined(VERTEX_LIGHTING)
   // Chapter 11: the baked radiosity's sky and bounced light (radiosity/baked-light.ts).
@@ -158,8 +156,16 @@ vec3 reflectedRadiance(vec3 P, vec3 N, vec3 V, Surface s, vec2 pixel) {
 #else
   vec3 ambient = mix(uAmbientGround, uAmbient, 0.5 + 0.5 * dot(N, uUp));
 #endif
-  vec3 sum = ambient * (diffuseColor(s) + 0.5 * specularColor(s)) / PI;
+  return ambient * (diffuseColor(s) + 0.5 * specularColor(s)) / PI;
 #endif
+}
+
+vec3 reflectedRadiance(vec3 P, vec3 N, vec3 V, Surface s, vec2 pixel) {
+#ifdef SUN_ONLY
+  // Shadow volumes (8.5): the sun's share alone, added where the stencil says no volume covers the point.
+  return uDirectionalIrradiance[0] * reflectedTimesCosine(N, V, uDirectionalDirection[0], s);
+#endif
+  vec3 sum = ambientRadiance(N, V, s);
   for (int i = 0; i < uDirectionalCount; i++) {
     vec3 e = uDirectionalIrradiance[i] * reflectedTimesCosine(N, V, uDirectionalDirection[i], s);
 #if defined(SHADOWS) && !defined(VERTEX_LIGHTING)
