@@ -53,30 +53,3 @@ describe.each(['city', 'countryside'])('bots on the shipped race %s', (id) => {
     expect(slow.lapTicks[0]).toBeGreaterThan(fast.lapTicks[1] * 1.05);
   });
 });
-
-// Issue 18 item 9: a pack of eight bots of the client's local race's skills (0.9, spread 0.35 below it)
-// finishes three laps with the default DNF timeout (30 s after the winner) on both shipped races. Before,
-// bots side by side leaned on each other for seconds until one was pushed off the road, and a car stuck
-// off the road tried to reverse out twice before it asked for a reset: some lost more than the timeout.
-// Each race runs once (8 × 3 laps is ~9000 ticks); its standings serve both checks.
-const packSkills = Array.from({ length: 8 }, (_, k) => 0.9 - (0.35 * k) / 7);
-describe.each(['city', 'countryside'])('a pack of eight bots on %s', (id) => {
-  it.each([1, 2, 3])(
-    'seed %i: all finish three laps within the default DNF timeout, skill orders lap times',
-    (seed) => {
-      const world = new World({ race: shippedRace(id), seed, laps: 3 });
-      expect(world.dnfTimeoutTicks).toBe(30 * TICK_RATE);
-      for (const [k, skill] of packSkills.entries()) world.addCar({ id: k + 1, bot: { skill } });
-      while (world.raceStatus().phase !== 'finished' && world.tick < 60 * 60 * 6) world.step();
-      const standings = world.raceStatus().standings;
-      expect(standings.filter((s) => s.dnf).map((s) => s.carId)).toEqual([]);
-      expect(standings.every((s) => s.finished && s.lap === 3)).toBe(true);
-      // Skill still tells: the strongest bot's best lap beats the weakest's, and the stronger half's
-      // best laps are faster on average than the weaker half's (an incident can spoil one bot's laps).
-      const bestLap = (carId: number) => standings.find((s) => s.carId === carId)!.bestLapTicks;
-      const mean = (carIds: number[]) => carIds.reduce((sum, c) => sum + bestLap(c), 0) / carIds.length;
-      expect(bestLap(1)).toBeLessThan(bestLap(8));
-      expect(mean([1, 2, 3, 4])).toBeLessThan(mean([5, 6, 7, 8]));
-    },
-  );
-});

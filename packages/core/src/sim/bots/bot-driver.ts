@@ -43,8 +43,6 @@ const REVERSE_TICKS = 50;
 const RECOVERIES_BEFORE_RESET = 2;
 /** Centre-to-centre distance a bot keeps from a car beside it, metres. */
 const ALONGSIDE_GAP = 3.2;
-/** Centre-to-centre distance across at which two cars side by side touch (or nearly), metres. */
-const TOUCHING_SIDE = 2.6;
 
 interface LinePoint {
   x: number;
@@ -107,12 +105,6 @@ function avoidance(
       nearest = Math.abs(ahead);
       const pass = side > 0 ? -ALONGSIDE_GAP : ALONGSIDE_GAP;
       shift = other.lateralOffset + pass - ctx.line.offset[other.trackSegment];
-      // Side by side and touching, the car behind yields: it drops back to pass later rather than
-      // lean on the other, which pushed one of the two off the road in a bend.
-      if (ahead > 0 && Math.abs(side) < TOUCHING_SIDE) {
-        const theirs = other.linearVelocity[0] * sin + other.linearVelocity[2] * cos;
-        speedCap = Math.min(speedCap, Math.max(0, theirs - 1));
-      }
       continue;
     }
     if (ahead <= 0 || ahead > 25) continue;
@@ -188,8 +180,6 @@ export function botInput(ctx: BotContext, car: CarState, bot: BotState): CarInpu
   const soon = pointAhead(ctx, car, Math.abs(u) * 0.35 + 2, { x: 0, z: 0, index: 0, speed: 0 });
   let targetSpeed = Math.min(here.speed, soon.speed) * skillSpeedFactor(skill);
   if (finished) targetSpeed *= 0.6;
-  // The line's speeds are for the line: a path shifted off it to pass is tighter through a bend.
-  targetSpeed *= Math.max(0.7, 1 - 0.05 * Math.abs(bot.avoidOffset));
   targetSpeed = Math.min(targetSpeed, speedCap);
   // Off the road the line's speed is not safe: slow down to rejoin.
   if (car.surface === 'ground') targetSpeed = Math.min(targetSpeed, 18);
@@ -215,8 +205,7 @@ export function botInput(ctx: BotContext, car: CarState, bot: BotState): CarInpu
   if (bot.stuckTicks > STUCK_TICKS || (car.wrongWay && car.wrongWayTicks >= 45 && !finished)) {
     bot.stuckTicks = 0;
     bot.recoveries++;
-    // Stuck off the road (against a fence, in a ditch), reversing rarely helps: reset at once.
-    if (bot.recoveries > RECOVERIES_BEFORE_RESET || car.wrongWay || car.surface === 'ground') {
+    if (bot.recoveries > RECOVERIES_BEFORE_RESET || car.wrongWay) {
       reset = true;
       bot.recoveries = 0;
     } else {
