@@ -1,5 +1,6 @@
 import { fileURLToPath } from 'node:url';
 import { defineConfig } from 'vite';
+import { glslWithoutComments } from './build/glsl-comments';
 
 const clientRoot = fileURLToPath(new URL('.', import.meta.url));
 
@@ -8,6 +9,7 @@ const clientRoot = fileURLToPath(new URL('.', import.meta.url));
 export default defineConfig({
   root: clientRoot,
   publicDir: 'public',
+  plugins: [glslWithoutComments()],
   base: './',
   define: {
     // A repository viewer's address (ending in /) the chapter card links the source files to;
