@@ -1,6 +1,6 @@
 import type { AreaLight } from '@nvmc/core';
 import { describe, expect, it } from 'vitest';
-import { triangleCount } from '../src/mesh';
+import { type Mesh, triangleCount } from '../src/mesh';
 import { tunnelLightMesh, tunnelLightsMesh, tunnelLightThickness } from '../src/race/tunnel-lights';
 import { openEdges, triangleNormal } from './helpers/mesh-checks';
 import { bookExampleRace } from './helpers/races';
@@ -13,6 +13,17 @@ const light: AreaLight = {
   size: [1, 0.5],
   color: [1, 1, 1],
 };
+
+/** Every face's normal points away from the fitting's centre (10, 4 + thickness / 2, −3). */
+function expectOutward(mesh: Mesh): void {
+  const centre = [10, 4 + tunnelLightThickness / 2, -3];
+  for (let t = 0; t < triangleCount(mesh); t++) {
+    const n = triangleNormal(mesh, t);
+    const v = mesh.indices[t * 3];
+    const d = [0, 1, 2].map((k) => mesh.positions[v * 3 + k] - centre[k]);
+    expect(n[0] * d[0] + n[1] * d[1] + n[2] * d[2]).toBeGreaterThan(0);
+  }
+}
 
 describe('the tunnels’ light fittings', () => {
   it('is a closed box whose underside is the light’s rectangle and whose faces look outwards', () => {
@@ -34,26 +45,12 @@ describe('the tunnels’ light fittings', () => {
     expect([...under].sort()).toEqual(
       [corner(-1, -0.5), corner(1, -0.5), corner(1, 0.5), corner(-1, 0.5)].sort(),
     );
-    // Outward: every face's normal points away from the box's centre.
-    const centre = [10, 4 + tunnelLightThickness / 2, -3];
-    for (let t = 0; t < triangleCount(mesh); t++) {
-      const n = triangleNormal(mesh, t);
-      const v = mesh.indices[t * 3];
-      const d = [0, 1, 2].map((k) => mesh.positions[v * 3 + k] - centre[k]);
-      expect(n[0] * d[0] + n[1] * d[1] + n[2] * d[2]).toBeGreaterThan(0);
-    }
+    expectOutward(tunnelLightMesh(light));
   });
 
   it('stays outward under a mirroring frame', () => {
     const mirrored: AreaLight = { ...light, frame: [-c, 0, s, 0, 0, 1, 0, 0, s, 0, c, 0, 10, 4, -3, 1] };
-    const mesh = tunnelLightMesh(mirrored);
-    const centre = [10, 4 + tunnelLightThickness / 2, -3];
-    for (let t = 0; t < triangleCount(mesh); t++) {
-      const n = triangleNormal(mesh, t);
-      const v = mesh.indices[t * 3];
-      const d = [0, 1, 2].map((k) => mesh.positions[v * 3 + k] - centre[k]);
-      expect(n[0] * d[0] + n[1] * d[1] + n[2] * d[2]).toBeGreaterThan(0);
-    }
+    expectOutward(tunnelLightMesh(mirrored));
   });
 
   it('gives every area light of the race a fitting', () => {
