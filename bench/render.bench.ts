@@ -22,7 +22,11 @@
  * (every tree and car its mesh) against `9` (billboards, car clouds, on-the-fly tree groups) or
  * `9~treeImpostors=cloud`, `9~treeImpostors=lod`.
  *
- * Options: --seconds=N (default 10), --presets=2,3,4,5,6,6-night,full, --width=1280 --height=720.
+ * Options: --seconds=N (default 10), --presets=2,3,4,5,6,6-night,full, --width=1280 --height=720,
+ * --client=DIR (serve a client already built there, e.g. main's, instead of building this checkout's),
+ * --gl-calls (count the WebGL calls by name: the bench page alone wraps every method of the context's
+ * prototype before the app starts, and each line gains `glCallsPerFrame` and the ten most frequent calls
+ * per frame, `glTop`; the wrapping costs time, so that run's cpuMs is not comparable with a plain run's).
  */
 import { mkdtempSync, readFileSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
@@ -49,6 +53,8 @@ const seconds = positiveNumber('seconds', 10);
 const width = positiveNumber('width', 1280);
 const height = positiveNumber('height', 720);
 const presets = option('presets', '2,3,4,5,6,6-night,full').split(',');
+const countGlCalls = process.argv.includes('--gl-calls');
+const prebuiltClient = option('client', '');
 
 /** The URL of a bench case: a chapter preset, or chapter 6 at night or with a light sweep. */
 function caseQuery(name: string): { chapter: string; query: Record<string, string> } {
@@ -68,14 +74,36 @@ const raceName = 'city';
 const race = parseRace(readFileSync(join(racesDir, `${raceName}.json`), 'utf8'), { fileName: raceName }).race;
 const path = orbitPath(race.bbox, seconds);
 
-const clientDir = mkdtempSync(join(tmpdir(), 'nvmc-bench-render-'));
-const { build } = await import('vite');
-await build({
-  configFile: fileURLToPath(new URL('../packages/client/vite.config.ts', import.meta.url)),
-  // stdout carries only the JSON lines.
-  logLevel: 'error',
-  build: { outDir: clientDir, emptyOutDir: true, sourcemap: false },
-});
+const clientDir = prebuiltClient || mkdtempSync(join(tmpdir(), 'nvmc-bench-render-'));
+if (!prebuiltClient) {
+  const { build } = await import('vite');
+  await build({
+    configFile: fileURLToPath(new URL('../packages/client/vite.config.ts', import.meta.url)),
+    // stdout carries only the JSON lines.
+    logLevel: 'error',
+    build: { outDir: clientDir, emptyOutDir: true, sourcemap: false },
+  });
+}
+
+/**
+ * Runs in the bench page before the app (never in the shipped client): every method of
+ * WebGL2RenderingContext's prototype counts its calls by name in `window.nvmcGlCalls`.
+ */
+function countWebGlCalls(): void {
+  const counts: Record<string, number> = {};
+  (window as unknown as { nvmcGlCalls: Record<string, number> }).nvmcGlCalls = counts;
+  const prototype = WebGL2RenderingContext.prototype as unknown as Record<string, unknown>;
+  for (const name of Object.getOwnPropertyNames(prototype)) {
+    const descriptor = Object.getOwnPropertyDescriptor(prototype, name);
+    const original = descriptor?.value;
+    if (typeof original !== 'function' || name === 'constructor') continue;
+    counts[name] = 0;
+    prototype[name] = function (this: unknown, ...args: unknown[]) {
+      counts[name]++;
+      return (original as (...a: unknown[]) => unknown).apply(this, args);
+    };
+  }
+}
 const server = await createGameServer({ port: 0, clientDir, racesDir });
 const browser = await launchChromium();
 try {
@@ -83,6 +111,7 @@ try {
     const page = await browser.newPage({ viewport: { width, height }, deviceScaleFactor: 1 });
     const errors: string[] = [];
     page.on('pageerror', (error) => errors.push(error.message));
+    if (countGlCalls) await page.addInitScript(countWebGlCalls);
     const url = new URL(server.url);
     url.searchParams.set('race', raceName);
     const { chapter, query } = caseQuery(preset);
@@ -107,12 +136,18 @@ try {
     await page.evaluate((spec) => {
       window.nvmc!.setCameraPath(spec);
       window.nvmc!.clearRenderStats();
+      const counts = (window as unknown as { nvmcGlCalls?: Record<string, number> }).nvmcGlCalls;
+      for (const name of Object.keys(counts ?? {})) counts![name] = 0;
     }, path);
     await page.waitForFunction((duration) => (window.nvmc!.cameraPathTime() ?? 0) >= duration, seconds, {
       timeout: (seconds * 4 + 30) * 1000,
       polling: 250,
     });
-    const stats = await page.evaluate(() => window.nvmc!.renderStats());
+    // Read together, so the calls and the frames cover the same frames.
+    const { stats, glCalls } = await page.evaluate(() => ({
+      stats: window.nvmc!.renderStats(),
+      glCalls: { ...(window as unknown as { nvmcGlCalls?: Record<string, number> }).nvmcGlCalls },
+    }));
     const state = await page.evaluate(() => window.nvmc!.state());
     await page.close();
     if (errors.length > 0)
@@ -137,11 +172,23 @@ try {
         gpuMsP50: round(stats.gpuMsP50),
         drawCalls: stats.drawCalls,
         triangles: stats.triangles,
+        ...(countGlCalls ? glCallFigures(glCalls, stats.frames) : {}),
       }),
     );
   }
 } finally {
   await browser.close();
   await server.close();
-  rmSync(clientDir, { recursive: true, force: true });
+  if (!prebuiltClient) rmSync(clientDir, { recursive: true, force: true });
+}
+
+/** WebGL calls per frame drawn: in all, and the ten most frequent by name. */
+function glCallFigures(counts: Record<string, number>, frames: number) {
+  const perFrame = (n: number) => Math.round((n / Math.max(1, frames)) * 10) / 10;
+  const named = Object.entries(counts).filter(([, n]) => n > 0);
+  named.sort((a, b) => b[1] - a[1]);
+  return {
+    glCallsPerFrame: perFrame(named.reduce((sum, [, n]) => sum + n, 0)),
+    glTop: Object.fromEntries(named.slice(0, 10).map(([name, n]) => [name, perFrame(n)])),
+  };
 }
