@@ -72,6 +72,21 @@ export class Buffer implements Restorable {
     gl.bindBuffer(this.target, null);
   }
 
+  /**
+   * Uploads the first `length` elements of the CPU copy, which the caller has filled in place (`data`):
+   * one bufferSubData for many writes (a view's instance matrices, render/views.ts). Nothing for 0.
+   */
+  flush(length: number): void {
+    if (length > this.cpuData.length)
+      throw new Error(`gl: buffer: flush of ${length} elements from a buffer of ${this.cpuData.length}`);
+    if (length <= 0) return;
+    const gl = this.context.gl;
+    if (this.kind === 'indices') this.context.state.bindVertexArray(null);
+    gl.bindBuffer(this.target, this.handle);
+    gl.bufferSubData(this.target, 0, this.cpuData, 0, length);
+    gl.bindBuffer(this.target, null);
+  }
+
   dispose(): void {
     this.context.gl.deleteBuffer(this.handle);
     this.context.untrack(this);

@@ -164,12 +164,19 @@ export class GLState {
   private depthMask: boolean | undefined;
   private cullFaceMode: number | undefined;
   private frontFace: number | undefined;
-  private polygonOffset: string | undefined;
+  private offsetFactor: number | undefined;
+  private offsetUnits: number | undefined;
   private colorMask: boolean | undefined;
   private activeUnit: number | undefined;
   private textures = new Map<number, WebGLTexture | null>();
+  /** The full stencil state's key (front and back faces), or undefined when the shorthand holds. */
   private stencil: string | undefined;
+  /** The stencil shorthand last set (undefined: unknown, or the full state holds). */
+  private stencilMode: StencilShorthand['mode'] | undefined;
+  private stencilRef: number | undefined;
   private blend: string | undefined;
+  /** The blend mode object last applied (its key is `blend`). */
+  private blendMode: BlendMode | undefined;
   private samplers = new Map<number, WebGLSampler | null>();
   /** Draw calls and triangles since the last `resetCounters` (the renderer resets them every frame). */
   readonly counters: DrawCounters = { drawCalls: 0, triangles: 0 };
@@ -190,12 +197,16 @@ export class GLState {
     this.depthMask = undefined;
     this.cullFaceMode = undefined;
     this.frontFace = undefined;
-    this.polygonOffset = undefined;
+    this.offsetFactor = undefined;
+    this.offsetUnits = undefined;
     this.colorMask = undefined;
     this.activeUnit = undefined;
     this.textures.clear();
     this.stencil = undefined;
+    this.stencilMode = undefined;
+    this.stencilRef = undefined;
     this.blend = undefined;
+    this.blendMode = undefined;
     this.samplers.clear();
   }
 
@@ -268,6 +279,7 @@ export class GLState {
     this.applyPipeline({ depthTest: false, depthWrite: true, colorWrite: true });
     this.gl.stencilMask(0xff);
     this.stencil = undefined;
+    this.stencilMode = undefined;
   }
 
   /** Copies the colour of `from` (a framebuffer of this size) onto the canvas, texel for texel. */
@@ -321,56 +333,77 @@ export class GLState {
     this.clearColor = key;
   }
 
-  /** Sets every fixed-function switch a draw depends on, defaults for those not given. */
-  applyPipeline(state: PipelineState = {}): void {
+  /**
+   * Sets every fixed-function switch a draw depends on, defaults for those not given. Called once per
+   * draw, so it allocates nothing: each field is compared with what the cache holds, and only a change
+   * reaches GL.
+   */
+  applyPipeline(state: PipelineState = defaultPipeline): void {
     const gl = this.gl;
-    const s = { ...defaultPipeline, ...state };
-    this.setCapability(gl.DEPTH_TEST, s.depthTest);
-    if (s.depthTest) {
-      const func = { less: gl.LESS, lequal: gl.LEQUAL, equal: gl.EQUAL, always: gl.ALWAYS }[s.depthFunc];
+    const depthTest = state.depthTest ?? defaultPipeline.depthTest;
+    this.setCapability(gl.DEPTH_TEST, depthTest);
+    if (depthTest) {
+      const depthFunc = state.depthFunc ?? defaultPipeline.depthFunc;
+      const func =
+        depthFunc === 'less'
+          ? gl.LESS
+          : depthFunc === 'lequal'
+            ? gl.LEQUAL
+            : depthFunc === 'equal'
+              ? gl.EQUAL
+              : gl.ALWAYS;
       if (this.depthFunc !== func) {
         gl.depthFunc(func);
         this.depthFunc = func;
       }
     }
-    if (this.depthMask !== s.depthWrite) {
-      gl.depthMask(s.depthWrite);
-      this.depthMask = s.depthWrite;
+    const depthWrite = state.depthWrite ?? defaultPipeline.depthWrite;
+    if (this.depthMask !== depthWrite) {
+      gl.depthMask(depthWrite);
+      this.depthMask = depthWrite;
     }
-    this.setCapability(gl.CULL_FACE, s.cullFace !== 'none');
-    if (s.cullFace !== 'none') {
-      const mode = s.cullFace === 'back' ? gl.BACK : gl.FRONT;
+    const cullFace = state.cullFace ?? defaultPipeline.cullFace;
+    this.setCapability(gl.CULL_FACE, cullFace !== 'none');
+    if (cullFace !== 'none') {
+      const mode = cullFace === 'back' ? gl.BACK : gl.FRONT;
       if (this.cullFaceMode !== mode) {
         gl.cullFace(mode);
         this.cullFaceMode = mode;
       }
     }
-    const frontFace = s.frontFace === 'cw' ? gl.CW : gl.CCW;
+    const frontFace = (state.frontFace ?? defaultPipeline.frontFace) === 'cw' ? gl.CW : gl.CCW;
     if (this.frontFace !== frontFace) {
       gl.frontFace(frontFace);
       this.frontFace = frontFace;
     }
-    this.setCapability(gl.POLYGON_OFFSET_FILL, s.polygonOffset !== null);
-    if (s.polygonOffset !== null) {
-      const key = s.polygonOffset.join(',');
-      if (this.polygonOffset !== key) {
-        gl.polygonOffset(s.polygonOffset[0], s.polygonOffset[1]);
-        this.polygonOffset = key;
-      }
+    const offset = state.polygonOffset ?? defaultPipeline.polygonOffset;
+    this.setCapability(gl.POLYGON_OFFSET_FILL, offset !== null);
+    if (offset !== null && (this.offsetFactor !== offset[0] || this.offsetUnits !== offset[1])) {
+      gl.polygonOffset(offset[0], offset[1]);
+      this.offsetFactor = offset[0];
+      this.offsetUnits = offset[1];
     }
-    this.setCapability(gl.BLEND, s.blend !== null);
-    if (s.blend !== null) this.setBlend(s.blend);
-    if (this.colorMask !== s.colorWrite) {
-      gl.colorMask(s.colorWrite, s.colorWrite, s.colorWrite, s.colorWrite);
-      this.colorMask = s.colorWrite;
+    const blend = state.blend ?? defaultPipeline.blend;
+    this.setCapability(gl.BLEND, blend !== null);
+    if (blend !== null) this.setBlend(blend);
+    const colorWrite = state.colorWrite ?? defaultPipeline.colorWrite;
+    if (this.colorMask !== colorWrite) {
+      gl.colorMask(colorWrite, colorWrite, colorWrite, colorWrite);
+      this.colorMask = colorWrite;
     }
-    this.setCapability(gl.STENCIL_TEST, s.stencil !== null);
-    if (s.stencil !== null) this.setStencil(s.stencil);
+    const stencil = state.stencil ?? defaultPipeline.stencil;
+    this.setCapability(gl.STENCIL_TEST, stencil !== null);
+    if (stencil !== null) this.setStencil(stencil);
   }
 
   private setBlend(mode: BlendMode): void {
+    // The named modes (`blendModes.over`…) are the same objects every time: no key to build.
+    if (mode === this.blendMode) return;
     const key = `${mode.src},${mode.dst},${mode.op},${mode.srcAlpha},${mode.dstAlpha},${mode.opAlpha}`;
-    if (this.blend === key) return;
+    if (this.blend === key) {
+      this.blendMode = mode;
+      return;
+    }
     const gl = this.gl;
     const factor = (f: BlendFactor) => gl[blendFactors[f]] as number;
     const equation = (e: BlendEquation | undefined) => gl[blendEquations[e ?? 'add']] as number;
@@ -387,14 +420,17 @@ export class GLState {
       gl.blendEquationSeparate(equation(mode.op), equation(mode.opAlpha ?? mode.op));
     }
     this.blend = key;
+    this.blendMode = mode;
   }
 
   private setStencil(stencil: StencilState): void {
     const gl = this.gl;
     if ('mode' in stencil) {
-      const key = `${stencil.mode},${stencil.ref}`;
-      if (this.stencil === key) return;
       const { mode, ref } = stencil;
+      if (this.stencil === undefined && this.stencilMode === mode && this.stencilRef === ref) return;
+      this.stencil = undefined;
+      this.stencilMode = mode;
+      this.stencilRef = ref;
       if (mode === 'write') {
         gl.stencilFunc(gl.ALWAYS, ref, 0xff);
         gl.stencilOp(gl.KEEP, gl.KEEP, gl.REPLACE);
@@ -403,9 +439,9 @@ export class GLState {
         gl.stencilOp(gl.KEEP, gl.KEEP, gl.KEEP);
       }
       gl.stencilMask(0xff);
-      this.stencil = key;
       return;
     }
+    this.stencilMode = undefined;
     const back = stencil.back ?? stencil.front;
     const key = JSON.stringify([stencil.front, back]);
     if (this.stencil === key) return;

@@ -94,6 +94,47 @@ function activeLines(source: string): string[] {
   return kept;
 }
 
+/**
+ * One uniform of a program: its location (null: the compiler removed it, nothing to send) and the value
+ * last sent to it, so a setter can skip a value the program already holds.
+ */
+export class UniformSlot {
+  readonly location: WebGLUniformLocation | null;
+  private value: Float64Array | null = null;
+
+  constructor(location: WebGLUniformLocation | null) {
+    this.location = location;
+  }
+
+  /** True (and remembered) when `x` differs from the value held, or none was sent yet. */
+  changed1(x: number): boolean {
+    const value = this.value;
+    if (value !== null && value.length === 1 && value[0] === x) return false;
+    if (value === null || value.length !== 1) this.value = new Float64Array(1);
+    this.value![0] = x;
+    return true;
+  }
+
+  /** True (and remembered) when the first `length` values differ from those held, or none were sent. */
+  changed(values: ArrayLike<number>, length: number): boolean {
+    let value = this.value;
+    if (value !== null && value.length === length) {
+      let same = true;
+      for (let i = 0; i < length; i++)
+        if (value[i] !== values[i]) {
+          same = false;
+          break;
+        }
+      if (same) return false;
+    } else {
+      value = new Float64Array(length);
+      this.value = value;
+    }
+    for (let i = 0; i < length; i++) value[i] = values[i];
+    return true;
+  }
+}
+
 /** A linked vertex + fragment program with its uniform locations looked up once. */
 export class Program implements Restorable {
   readonly name: string;
@@ -103,7 +144,8 @@ export class Program implements Restorable {
   private readonly fragmentSource: string;
   private readonly declared: ReturnType<typeof declaredNames>;
   private handle!: WebGLProgram;
-  private uniforms = new Map<string, WebGLUniformLocation | null>();
+  /** Each uniform's location and the value last sent, by name; cleared when the program is relinked. */
+  private uniforms = new Map<string, UniformSlot>();
   private readonly blockBindings = new Map<string, number>();
   private readonly feedback: readonly string[];
 
@@ -178,58 +220,82 @@ export class Program implements Restorable {
     return this.declared.attributes.get(name) ?? this.context.gl.getAttribLocation(this.handle, name);
   }
 
+  // Every setter below goes through the uniform's slot: a value the program already holds is not sent
+  // again (uniforms belong to a program and keep their values until it is relinked), and a uniform the
+  // compiler optimised away (no location) costs no call at all. The lit pass sets each material's
+  // constants on every draw; most draws share them with the one before.
+
   setFloat(name: string, value: number): void {
-    this.context.gl.uniform1f(this.location(name), value);
+    const slot = this.slot(name);
+    if (slot.location === null || !slot.changed1(value)) return;
+    this.context.gl.uniform1f(slot.location, value);
   }
 
   setInt(name: string, value: number): void {
-    this.context.gl.uniform1i(this.location(name), value);
+    const slot = this.slot(name);
+    if (slot.location === null || !slot.changed1(value)) return;
+    this.context.gl.uniform1i(slot.location, value);
   }
 
   setVec2(name: string, value: Float32Array | readonly number[]): void {
-    this.context.gl.uniform2f(this.location(name), value[0], value[1]);
+    const slot = this.slot(name);
+    if (slot.location === null || !slot.changed(value, 2)) return;
+    this.context.gl.uniform2f(slot.location, value[0], value[1]);
   }
 
   setVec3(name: string, value: Float32Array | readonly number[]): void {
-    this.context.gl.uniform3f(this.location(name), value[0], value[1], value[2]);
+    const slot = this.slot(name);
+    if (slot.location === null || !slot.changed(value, 3)) return;
+    this.context.gl.uniform3f(slot.location, value[0], value[1], value[2]);
   }
 
   setVec4(name: string, value: Float32Array | readonly number[]): void {
-    this.context.gl.uniform4f(this.location(name), value[0], value[1], value[2], value[3]);
+    const slot = this.slot(name);
+    if (slot.location === null || !slot.changed(value, 4)) return;
+    this.context.gl.uniform4f(slot.location, value[0], value[1], value[2], value[3]);
   }
 
   setMat3(name: string, value: Float32Array | number[]): void {
-    this.context.gl.uniformMatrix3fv(this.location(name), false, value);
+    const slot = this.slot(name);
+    if (slot.location === null || !slot.changed(value, 9)) return;
+    this.context.gl.uniformMatrix3fv(slot.location, false, value);
   }
 
   setMat4(name: string, value: Float32Array | number[]): void {
-    this.context.gl.uniformMatrix4fv(this.location(name), false, value);
+    const slot = this.slot(name);
+    if (slot.location === null || !slot.changed(value, 16)) return;
+    this.context.gl.uniformMatrix4fv(slot.location, false, value);
   }
 
   /** A float[] uniform, or vec2/vec3/vec4[] with `components` 2–4, from back-to-back values. */
   setFloatArray(name: string, values: Float32Array | number[], components: 1 | 2 | 3 | 4 = 1): void {
-    const gl = this.context.gl;
-    const location = this.location(name);
     if (values.length % components !== 0)
       throw new Error(
         `gl: program "${this.name}": ${name}: ${values.length} floats are not whole vec${components}s`,
       );
-    if (components === 1) gl.uniform1fv(location, values);
-    else if (components === 2) gl.uniform2fv(location, values);
-    else if (components === 3) gl.uniform3fv(location, values);
-    else gl.uniform4fv(location, values);
+    const slot = this.slot(name);
+    if (slot.location === null || !slot.changed(values, values.length)) return;
+    const gl = this.context.gl;
+    if (components === 1) gl.uniform1fv(slot.location, values);
+    else if (components === 2) gl.uniform2fv(slot.location, values);
+    else if (components === 3) gl.uniform3fv(slot.location, values);
+    else gl.uniform4fv(slot.location, values);
   }
 
   /** An int[] (or sampler[]) uniform. */
   setIntArray(name: string, values: Int32Array | number[]): void {
-    this.context.gl.uniform1iv(this.location(name), values);
+    const slot = this.slot(name);
+    if (slot.location === null || !slot.changed(values, values.length)) return;
+    this.context.gl.uniform1iv(slot.location, values);
   }
 
   /** A mat4[] uniform from back-to-back matrices (16 floats each). */
   setMat4Array(name: string, values: Float32Array | number[]): void {
     if (values.length % 16 !== 0)
       throw new Error(`gl: program "${this.name}": ${name}: ${values.length} floats are not whole mat4s`);
-    this.context.gl.uniformMatrix4fv(this.location(name), false, values);
+    const slot = this.slot(name);
+    if (slot.location === null || !slot.changed(values, values.length)) return;
+    this.context.gl.uniformMatrix4fv(slot.location, false, values);
   }
 
   /**
@@ -252,17 +318,17 @@ export class Program implements Restorable {
     this.context.untrack(this);
   }
 
-  private location(name: string): WebGLUniformLocation | null {
-    let location = this.uniforms.get(name);
-    if (location === undefined) {
+  private slot(name: string): UniformSlot {
+    let slot = this.uniforms.get(name);
+    if (slot === undefined) {
       // `lights[2]` and `lights[0].color` are declared by `lights`.
       const base = name.match(/^\w+/)?.[0] ?? name;
       if (this.strict && !this.declared.uniforms.has(base))
         throw new ShaderError(`gl: program "${this.name}" has no uniform "${name}"${this.known('uniforms')}`);
-      location = this.context.gl.getUniformLocation(this.handle, name);
-      this.uniforms.set(name, location);
+      slot = new UniformSlot(this.context.gl.getUniformLocation(this.handle, name));
+      this.uniforms.set(name, slot);
     }
-    return location;
+    return slot;
   }
 
   private known(kind: 'uniforms' | 'attributes'): string {

@@ -127,8 +127,11 @@ export class GpuMesh {
     return this.edgeIndices !== null;
   }
 
-  /** A pair of vertex arrays reading per-instance model matrices from `instances` (16 floats each). */
-  withInstances(instances: Buffer): MeshArrays {
+  /**
+   * A pair of vertex arrays reading per-instance model matrices from `instances` (16 floats each), the
+   * first instance at matrix `first` of the buffer (a view keeps every item's copies in one buffer).
+   */
+  withInstances(instances: Buffer, first = 0): MeshArrays {
     const attributes: VertexAttribute[] = [];
     for (let column = 0; column < 4; column++)
       attributes.push({
@@ -136,7 +139,7 @@ export class GpuMesh {
         buffer: instances,
         size: 4,
         stride: bytesPerMatrix,
-        offset: column * 16,
+        offset: first * bytesPerMatrix + column * 16,
         divisor: 1,
       });
     return this.arrays(attributes);

@@ -50,41 +50,30 @@ export interface ViewFigures {
   objectsCulled: number;
 }
 
-const identity = new Float32Array([1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]);
-
-/**
- * One item's instance data in one view: a buffer of model matrices and the mesh's vertex arrays
- * reading it. The buffer only grows, so a frame that culls more trees does not reallocate it.
- */
-class InstanceSlot {
-  readonly arrays: MeshArrays;
-  private readonly buffer: Buffer;
-  private capacity = 1;
-
-  constructor(context: GLContext, item: DrawItem) {
-    // One identity matrix until the first upload: a draw never reads past the buffer.
-    this.buffer = new Buffer(context, { data: identity.slice(), usage: 'dynamic' });
-    this.arrays = item.mesh.withInstances(this.buffer);
-  }
-
-  upload(matrices: Float32Array, count: number): void {
-    if (count === 0) return;
-    if (count > this.capacity) {
-      this.capacity = count;
-      this.buffer.update(matrices.slice(0, count * 16));
-    } else this.buffer.write(matrices.subarray(0, count * 16));
-  }
+/** Where one item's copies lie in its view's instance buffer, and the vertex arrays reading them there. */
+interface InstanceRegion {
+  /** The first float of the item's region (16 per copy). */
+  offset: number;
+  /** Floats the region holds. */
+  capacity: number;
+  /** Made the first time the item is drawn in this view. */
+  arrays: MeshArrays | null;
 }
 
 /**
  * The batches and instance data of one view, kept from frame to frame (its arrays are reused): culling
- * the sun's view after the camera's leaves the camera's batches as they were.
+ * the sun's view after the camera's leaves the camera's batches as they were. All the view's model
+ * matrices live in one buffer, each item in a region of its own as large as its batch's matrices
+ * (every copy it has), so the frame's instances go up in one `bufferSubData` for the view rather than one
+ * per item (the GL calls of a frame, bench/RESULTS.md); the regions are laid out again, and the buffer
+ * made anew, only when an item has more copies than its region holds (a car joins).
  */
 export class ViewBatches {
   readonly batches: DrawBatch[];
   readonly counts: CullingCounts = { drawn: 0, culled: 0 };
-  private readonly slots = new Map<DrawItem, InstanceSlot>();
+  private readonly regions = new Map<DrawItem, InstanceRegion>();
   private readonly context: GLContext | null;
+  private instances: Buffer | null = null;
 
   /** Without a context the batches are culled on the CPU only (no instance upload): for tests. */
   constructor(items: readonly DrawItem[], context: GLContext | null) {
@@ -97,20 +86,56 @@ export class ViewBatches {
     }));
   }
 
-  /** Uploads every batch's surviving matrices into this view's instance buffers (instanced drawing reads
-   * them). */
+  /** The floats of the view's instance buffer (for the figures and the tests); 0 before the first upload. */
+  get instanceFloats(): number {
+    return this.instances?.length ?? 0;
+  }
+
+  /** Uploads every batch's surviving matrices into this view's instance buffer (instanced drawing reads
+   * them): copied into each item's region, then sent in one call up to the last copy drawn. */
   upload(): void {
-    if (!this.context) return;
+    const context = this.context;
+    if (!context) return;
+    if (this.needsLayout()) this.layOut(context);
+    const instances = this.instances!;
+    const data = instances.data as Float32Array;
+    let end = 0;
     for (const batch of this.batches) {
       if (batch.count === 0) continue;
-      let slot = this.slots.get(batch.item);
-      if (!slot) {
-        slot = new InstanceSlot(this.context, batch.item);
-        this.slots.set(batch.item, slot);
-      }
-      slot.upload(batch.matrices, batch.count);
-      batch.arrays = slot.arrays;
+      const region = this.regions.get(batch.item)!;
+      const floats = batch.count * 16;
+      data.set(batch.matrices.subarray(0, floats), region.offset);
+      end = Math.max(end, region.offset + floats);
+      region.arrays ??= batch.item.mesh.withInstances(instances, region.offset / 16);
+      batch.arrays = region.arrays;
     }
+    instances.flush(end);
+  }
+
+  /** True before the first upload and when a batch holds more copies than its item's region. */
+  private needsLayout(): boolean {
+    if (this.instances === null) return true;
+    for (const batch of this.batches) {
+      const region = this.regions.get(batch.item);
+      if (!region || batch.matrices.length > region.capacity) return true;
+    }
+    return false;
+  }
+
+  /** One region per item, as large as its batch's matrices, in a buffer made for them all. */
+  private layOut(context: GLContext): void {
+    for (const region of this.regions.values()) {
+      region.arrays?.triangles?.dispose();
+      region.arrays?.edges?.dispose();
+    }
+    this.instances?.dispose();
+    this.regions.clear();
+    let offset = 0;
+    for (const batch of this.batches) {
+      this.regions.set(batch.item, { offset, capacity: batch.matrices.length, arrays: null });
+      offset += batch.matrices.length;
+    }
+    this.instances = new Buffer(context, { data: new Float32Array(Math.max(16, offset)), usage: 'dynamic' });
   }
 }
 

@@ -73,3 +73,70 @@ describe('GLState, the one cache every state change goes through', () => {
     expect(state.counters).toEqual({ drawCalls: 0, triangles: 0 });
   });
 });
+
+describe('GLState.applyPipeline, once per draw', () => {
+  it('sends nothing for a pipeline equal to the last, field by field, and each change alone', () => {
+    const { gl, calls, constant } = recordingGl();
+    const state = new GLState(gl);
+    const offset: [number, number] = [1, 1];
+    const pipeline = {
+      depthFunc: 'lequal',
+      cullFace: 'back',
+      polygonOffset: offset,
+      blend: { src: 'srcAlpha', dst: 'oneMinusSrcAlpha' },
+      stencil: { mode: 'equal', ref: 0 },
+    } as const;
+    state.applyPipeline(pipeline);
+    expect(calls.length).toBeGreaterThan(0);
+    calls.length = 0;
+    // The same values in new objects (a new blend mode, a new offset pair) change nothing.
+    state.applyPipeline({
+      ...pipeline,
+      polygonOffset: [1, 1],
+      blend: { src: 'srcAlpha', dst: 'oneMinusSrcAlpha' },
+      stencil: { mode: 'equal', ref: 0 },
+    });
+    expect(calls).toEqual([]);
+    // The offset pair changed in place is a change.
+    offset[0] = 2;
+    state.applyPipeline(pipeline);
+    expect(calls).toEqual([['polygonOffset', 2, 1]]);
+    calls.length = 0;
+    state.applyPipeline({ ...pipeline, polygonOffset: [2, 3] });
+    expect(calls).toEqual([['polygonOffset', 2, 3]]);
+    calls.length = 0;
+    state.applyPipeline(pipeline);
+    calls.length = 0;
+    state.applyPipeline({ ...pipeline, polygonOffset: [2, 1], depthFunc: 'less' });
+    expect(calls).toEqual([['depthFunc', constant('LESS')]]);
+    calls.length = 0;
+    state.applyPipeline({ ...pipeline, polygonOffset: [2, 1], stencil: { mode: 'equal', ref: 1 } });
+    expect(calls.filter(([name]) => name === 'stencilFunc')).toEqual([
+      ['stencilFunc', constant('EQUAL'), 1, 0xff],
+    ]);
+    calls.length = 0;
+    state.applyPipeline({ ...pipeline, polygonOffset: [2, 1], blend: { src: 'one', dst: 'one' } });
+    expect(calls).toContainEqual(['blendFunc', constant('ONE'), constant('ONE')]);
+    // Then the defaults: every switch the pipeline had turned on goes off.
+    calls.length = 0;
+    state.applyPipeline();
+    for (const capability of ['CULL_FACE', 'POLYGON_OFFSET_FILL', 'BLEND', 'STENCIL_TEST'])
+      expect(calls).toContainEqual(['disable', constant(capability)]);
+  });
+
+  it('sets the stencil shorthand again after the full two-sided state, and the full state after it', () => {
+    const { gl, calls } = recordingGl();
+    const state = new GLState(gl);
+    const faces = {
+      front: { func: 'always', ref: 0, depthFail: 'incrWrap' },
+      back: { func: 'always', ref: 0, depthFail: 'decrWrap' },
+    } as const;
+    state.applyPipeline({ stencil: { mode: 'equal', ref: 0 } });
+    state.applyPipeline({ stencil: faces });
+    state.applyPipeline({ stencil: { mode: 'equal', ref: 0 } });
+    state.applyPipeline({ stencil: faces });
+    const names = calls.map(([name]) => name);
+    expect(names.filter((n) => n === 'stencilFunc')).toHaveLength(2);
+    expect(names.filter((n) => n === 'stencilFuncSeparate')).toHaveLength(4);
+  });
+});

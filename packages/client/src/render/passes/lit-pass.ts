@@ -2,7 +2,7 @@ import type { Material } from '@nvmc/scene';
 import { mat3, type mat4 } from 'gl-matrix';
 import type { GLContext } from '../../gl/context';
 import { DataTexture } from '../../gl/data-texture';
-import { blendModes } from '../../gl/gl-state';
+import { blendModes, type PipelineState } from '../../gl/gl-state';
 import type { Program } from '../../gl/program';
 import { Texture } from '../../gl/texture';
 import type { Settings } from '../../settings/settings';
@@ -84,7 +84,17 @@ export class LitPass implements Pass<{ camera: ViewRef; shadows: unknown; local:
   private tiles: LightTiles | null = null;
   /** The programs given this frame's lights so far. */
   private readonly lit = new Set<Program>();
+  /**
+   * The programs of the batches drawn since `drawBatches` began, by what varies from batch to batch
+   * (`batchVariant`): the other defines hold for the whole call, so the 28 of a variant are put together
+   * and looked up (`ProgramCache.get` sorts and joins them) once per variant, not once per draw.
+   */
+  private readonly programsOfCall = new Map<number, Program>();
   private readonly polygonOffset: [number, number] = [1, 1];
+  /** The draw's pipeline state and material colours, filled in place (no allocation per draw). */
+  private readonly pipeline: PipelineState = {};
+  private readonly drawOffset: [number, number] = [1, 1];
+  private readonly emission: [number, number, number] = [0, 0, 0];
   /** The sun's shadow maps to sample (chapter 8), handed over by the frame plan; null: no shadows. */
   shadows: ShadowSource | null = null;
   /** The rectangle lights' table (`areaLights=ltc`), handed over by the frame plan; null: none. */
@@ -271,6 +281,7 @@ export class LitPass implements Pass<{ camera: ViewRef; shadows: unknown; local:
     volumes: StencilShadowSource | null = null,
     mapped: { source: ShadowSource; reads: unknown } | null = this.shadowing,
   ): void {
+    this.programsOfCall.clear();
     const opaque = view.batches.filter((b) => b.count > 0 && !isBlended(b.item.material));
     const blended = view.batches
       .filter((b) => b.count > 0 && isBlended(b.item.material))
@@ -326,40 +337,45 @@ export class LitPass implements Pass<{ camera: ViewRef; shadows: unknown; local:
     // lit per pixel, it replaces the hemisphere ambient, or with the radiosity view is all that shows.
     const baked =
       settings.radiosity && settings.shading !== 'gouraud' && batch.item.mesh.layout.includes('colors');
-    const program = frame.programs.get({
-      name: texturing ? 'lit.textured' : 'lit',
-      vertex: texturing?.vertex ?? litVertexShader,
-      fragment: shadowing ? fragment + shadowing.source.receiverShader : fragment,
-      defines: {
-        ...shadowing?.source.defines(frame),
-        ...local?.source.defines(frame),
-        TEXTURED: texturing !== null,
-        REFLECTIONS: this.reflecting !== null,
-        SPHERE_MAP: this.reflecting?.mode === 'sphere',
-        AFFINE: texturing !== null && !settings.perspectiveCorrect,
-        MIP_LEVELS: texturing !== null && settings.filtering === 'levels',
-        INSTANCED: instanced,
-        BRDF: brdfDefine[brdf],
-        FLAT: settings.shading === 'flat',
-        GOURAUD: settings.shading === 'gouraud',
-        TILED: tiled,
-        BOOK_ATTENUATION: lights.bookAttenuation,
-        MAX_SPOTS: maxSpotLights,
-        AREA_LTC: this.ltc !== null && settings.areaLights === 'ltc',
-        PROJECTIVE_HEADLIGHTS: settings.projectiveHeadlights && settings.shading !== 'gouraud',
-        MAX_PROJECTED: maxProjectedSpots,
-        IBL: this.ibl !== null && settings.ibl && settings.shading !== 'gouraud',
-        MAX_AREA_LIGHTS: maxAreaLights,
-        SUN_ONLY: sun,
-        TOON: settings.toon && settings.shading !== 'gouraud',
-        NORMAL_BUFFER: normals,
-        VELOCITY_BUFFER: velocity,
-        BAKED_LIGHT: baked,
-        RADIOSITY_VIEW: baked && settings.radiosityView,
-        // SSAO's share of the light to darken (chapter 10), at the location after the others.
-        AMBIENT_BUFFER: ambient ? ambientLocation(this.buffers) : false,
-      },
-    });
+    const variant = batchVariant(brdfDefine[brdf], step, instanced, baked);
+    let program = this.programsOfCall.get(variant);
+    if (!program) {
+      program = frame.programs.get({
+        name: texturing ? 'lit.textured' : 'lit',
+        vertex: texturing?.vertex ?? litVertexShader,
+        fragment: shadowing ? fragment + shadowing.source.receiverShader : fragment,
+        defines: {
+          ...shadowing?.source.defines(frame),
+          ...local?.source.defines(frame),
+          TEXTURED: texturing !== null,
+          REFLECTIONS: this.reflecting !== null,
+          SPHERE_MAP: this.reflecting?.mode === 'sphere',
+          AFFINE: texturing !== null && !settings.perspectiveCorrect,
+          MIP_LEVELS: texturing !== null && settings.filtering === 'levels',
+          INSTANCED: instanced,
+          BRDF: brdfDefine[brdf],
+          FLAT: settings.shading === 'flat',
+          GOURAUD: settings.shading === 'gouraud',
+          TILED: tiled,
+          BOOK_ATTENUATION: lights.bookAttenuation,
+          MAX_SPOTS: maxSpotLights,
+          AREA_LTC: this.ltc !== null && settings.areaLights === 'ltc',
+          PROJECTIVE_HEADLIGHTS: settings.projectiveHeadlights && settings.shading !== 'gouraud',
+          MAX_PROJECTED: maxProjectedSpots,
+          IBL: this.ibl !== null && settings.ibl && settings.shading !== 'gouraud',
+          MAX_AREA_LIGHTS: maxAreaLights,
+          SUN_ONLY: sun,
+          TOON: settings.toon && settings.shading !== 'gouraud',
+          NORMAL_BUFFER: normals,
+          VELOCITY_BUFFER: velocity,
+          BAKED_LIGHT: baked,
+          RADIOSITY_VIEW: baked && settings.radiosityView,
+          // SSAO's share of the light to darken (chapter 10), at the location after the others.
+          AMBIENT_BUFFER: ambient ? ambientLocation(this.buffers) : false,
+        },
+      });
+      this.programsOfCall.set(variant, program);
+    }
     program.use();
     // Uniforms belong to a program: each variant used this frame gets the lights once.
     if (!this.lit.has(program)) {
@@ -383,17 +399,19 @@ export class LitPass implements Pass<{ camera: ViewRef; shadows: unknown; local:
       this.lit.add(program);
     }
     const bias = batch.item.depthBias ?? 1;
-    frame.context.state.applyPipeline({
-      depthTest: settings.depthTest,
-      depthWrite: step === 'opaque',
-      // The sun's pass draws the same surfaces again, with the same offset: equal depths pass.
-      depthFunc: sun ? 'lequal' : 'less',
-      cullFace: settings.backFaceCulling && !blended ? 'back' : 'none',
-      frontFace,
-      polygonOffset: [this.polygonOffset[0] * bias, this.polygonOffset[1] * bias],
-      blend: blended ? blendModes.over : sun ? blendModes.additive : null,
-      stencil: sun ? { mode: 'equal', ref: 0 } : null,
-    });
+    const pipeline = this.pipeline;
+    pipeline.depthTest = settings.depthTest;
+    pipeline.depthWrite = step === 'opaque';
+    // The sun's pass draws the same surfaces again, with the same offset: equal depths pass.
+    pipeline.depthFunc = sun ? 'lequal' : 'less';
+    pipeline.cullFace = settings.backFaceCulling && !blended ? 'back' : 'none';
+    pipeline.frontFace = frontFace;
+    this.drawOffset[0] = this.polygonOffset[0] * bias;
+    this.drawOffset[1] = this.polygonOffset[1] * bias;
+    pipeline.polygonOffset = this.drawOffset;
+    pipeline.blend = blended ? blendModes.over : sun ? blendModes.additive : null;
+    pipeline.stencil = sun ? sunStencil : null;
+    frame.context.state.applyPipeline(pipeline);
     // The lamps' heads glow brighter at night, when they are on (the cars' lamps keep the emission their
     // model gives them: a tail light's red would wash out to pink).
     const glow = settings.displaySpace ? 1 : 1 + 3 * lights.night;
@@ -401,12 +419,15 @@ export class LitPass implements Pass<{ camera: ViewRef; shadows: unknown; local:
     const textured = texturing?.textures.bindMaterial(program, m, lights.night, settings.normalMap) ?? false;
     // Lit per vertex, a textured surface is lit white and the texture modulates the light.
     const gouraud = settings.shading === 'gouraud';
-    program.setVec3('uBaseColor', textured && gouraud ? [1, 1, 1] : litBaseColor(m, settings.displaySpace));
+    program.setVec3('uBaseColor', textured && gouraud ? white : litBaseColor(m, settings.displaySpace));
     program.setFloat('uOpacity', blended ? (m.opacity ?? 1) : 1);
     program.setFloat('uRoughness', m.roughness);
     program.setFloat('uMetalness', m.metalness);
     program.setFloat('uSpecular', m.specular);
-    program.setVec3('uEmission', [m.emission[0] * k, m.emission[1] * k, m.emission[2] * k]);
+    this.emission[0] = m.emission[0] * k;
+    this.emission[1] = m.emission[1] * k;
+    this.emission[2] = m.emission[2] * k;
+    program.setVec3('uEmission', this.emission);
     if (this.reflecting) program.setFloat('uReflectance', reflectance(batch.item));
     // The 1-bit sun map's casters, the cars (shadow-map-pass.ts, `oneBitCaster`), receive none from it.
     if (shadowing && settings.shadowPacking === '1bit')
@@ -501,6 +522,17 @@ export class LitPass implements Pass<{ camera: ViewRef; shadows: unknown; local:
     program.setMat4('uProjectionMatrix', camera.projection as Float32Array);
   }
 }
+
+/** What a batch's program varies by within one `drawBatches` call, as one number: the reflection model
+ * (0–5), the step, instancing and the baked light. */
+function batchVariant(brdf: number, step: 'opaque' | 'blended' | 'sun', instanced: boolean, baked: boolean) {
+  const stepIndex = step === 'opaque' ? 0 : step === 'blended' ? 1 : 2;
+  return brdf + 8 * (stepIndex + 4 * ((instanced ? 1 : 0) + 2 * (baked ? 1 : 0)));
+}
+
+/** The sun's step draws where no shadow volume counted (8.5). */
+const sunStencil = { mode: 'equal', ref: 0 } as const;
+const white = [1, 1, 1] as const;
 
 /** The spotlights that project the pattern: the player's car's and the next car's headlights (listed
  * first); a projector's matrix takes four uniform vectors, the others keep their smooth fall-off. */
