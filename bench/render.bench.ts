@@ -8,7 +8,9 @@
  *
  * frameMs is the time between animation frames (SwiftShader's drawing dominates it); cpuMs is the
  * client's JavaScript time per frame (simulation step, cameras, culling, draw submission), measured
- * in the page with performance.now. Only ratios between presets mean anything on SwiftShader.
+ * in the page with performance.now; simulationMs and drawMs are its two main parts (the fixed ticks
+ * of the frame, and the renderer: the frame's lights and views, culling, the passes' submission).
+ * Only ratios between presets mean anything on SwiftShader.
  *
  * Chapter 6 runs as `6` (by day), `6-night` (21 h: every lamp, the headlights, the tunnels' lights) and the
  * light sweep `6-lights16`, `6-lights64`, `6-lights256` (that many point lights at night over the same view,
@@ -170,6 +172,9 @@ try {
         cpuMsP50: round(stats.cpuMsP50),
         cpuMsP95: round(stats.cpuMsP95),
         gpuMsP50: round(stats.gpuMsP50),
+        simulationMsP50: round(stats.simulationMsP50),
+        drawMsP50: round(stats.drawMsP50),
+        drawMsP95: round(stats.drawMsP95),
         drawCalls: stats.drawCalls,
         triangles: stats.triangles,
         ...(countGlCalls ? glCallFigures(glCalls, stats.frames) : {}),

@@ -404,11 +404,13 @@ export class ClientApp implements TestHookSource {
     if (this.resizeCanvas()) this.dirty = true;
     // The key ramps follow real time even when paused, so a test can hold a key and then seek.
     this.session.setInput(this.options.input.update(elapsed / 1000));
+    const simulationStart = performance.now();
     if (!this.session.paused) {
       // Fixed ticks from real time (book: 60 steps a second); the session keeps the remainder.
       this.session.advance(elapsed / 1000, timestamp);
       this.dirty = true;
     }
+    const simulationMs = performance.now() - simulationStart;
     const rig = this.options.cameras;
     const wasGliding = rig.transitioning;
     rig.update(elapsed / 1000, this.cameraTarget());
@@ -416,9 +418,11 @@ export class ClientApp implements TestHookSource {
     // TAA's picture changes every frame (another jitter, one more frame in its average), paused or not.
     if (this.currentSettings.antialiasing === 'taa') this.dirty = true;
     // Paused, the picture only changes on resize, input or setTime: don't redraw the same frame.
+    const drawStart = performance.now();
     const drew = this.dirty && this.draw();
+    const drawMs = performance.now() - drawStart;
     this.options.screens?.update(this.session, this.lastCamera?.viewProjection ?? null);
-    this.options.tools?.frameEnd(drew);
+    this.options.tools?.frameEnd(drew, { simulationMs, drawMs });
   }
 
   /** What the cameras follow: the player's car. */

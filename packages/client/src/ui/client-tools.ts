@@ -5,7 +5,7 @@ import type { CameraMatrices } from '../render/frame';
 import type { InspectorPass } from '../render/passes/inspector-pass';
 import type { CameraChoice } from './camera-menu';
 import { CameraPath, type CameraPathSpec } from './camera-path';
-import { FrameStats, type FrameSummary } from './frame-stats';
+import { type FrameParts, FrameStats, type FrameSummary } from './frame-stats';
 import { type HotkeyAction, listenForHotkeys } from './hotkeys';
 import { emptyHudFigures, Hud, type HudFigures } from './hud';
 import { downloadCanvasPng, screenshotFileName } from './screenshot';
@@ -46,8 +46,9 @@ export interface ClientToolsOptions {
 export interface FrameHooks {
   /** At the start of the frame, before the simulation step. */
   frameStart(timestamp: number): void;
-  /** At the end; `drew` says whether a frame was drawn (a paused client draws only on change). */
-  frameEnd(drew: boolean): void;
+  /** At the end; `drew` says whether a frame was drawn (a paused client draws only on change), `parts`
+   * how long the simulation step and the drawing took of it. */
+  frameEnd(drew: boolean, parts?: FrameParts): void;
   /** A scripted camera's matrices that replace the player's camera this frame, or null. */
   cameraOverride(aspect: number): CameraMatrices | null;
 }
@@ -170,11 +171,12 @@ export class ClientTools implements FrameHooks {
     this.timestamp = timestamp;
   }
 
-  frameEnd(drew: boolean): void {
+  frameEnd(drew: boolean, parts?: FrameParts): void {
     const cpuMs = performance.now() - this.frameStartedAt;
     this.gpuTimer?.end();
     const gpuMs = this.gpuTimer ? this.gpuTimer.poll() : null;
-    if (drew && Number.isFinite(this.pendingInterval)) this.stats.record(this.pendingInterval, cpuMs, gpuMs);
+    if (drew && Number.isFinite(this.pendingInterval))
+      this.stats.record(this.pendingInterval, cpuMs, gpuMs, parts ?? null);
     if (this.hud.wantsText(this.timestamp)) this.fillFigures();
     this.hud.update(this.timestamp, this.figures, this.stats);
   }

@@ -5,7 +5,14 @@
  * GPU time. The HUD's frame graph and the render benchmark read the same figures.
  */
 
-export type FrameSeries = 'frameMs' | 'cpuMs' | 'gpuMs';
+export type FrameSeries = 'frameMs' | 'cpuMs' | 'gpuMs' | 'simulationMs' | 'drawMs';
+
+/** Where a frame's CPU time went, in ms: the simulation's fixed ticks and the drawing (the renderer's
+ * JavaScript: the frame's lights and views, culling, every pass's submission). */
+export interface FrameParts {
+  simulationMs: number;
+  drawMs: number;
+}
 
 export interface FrameStatsOptions {
   /** Frames kept. */
@@ -21,6 +28,10 @@ export interface FrameSummary {
   cpuMsP95: number;
   /** null when no frame had a GPU time. */
   gpuMsP50: number | null;
+  /** Of cpuMs, the simulation's share and the drawing's (null when no frame said). */
+  simulationMsP50: number | null;
+  drawMsP50: number | null;
+  drawMsP95: number | null;
 }
 
 class Ring {
@@ -71,15 +82,25 @@ export class FrameStats {
     if (!(Number.isInteger(capacity) && capacity >= 1))
       throw new Error(`ui: frame stats: capacity ${capacity} is not an integer ≥ 1`);
     this.capacity = capacity;
-    this.series = { frameMs: new Ring(capacity), cpuMs: new Ring(capacity), gpuMs: new Ring(capacity) };
+    this.series = {
+      frameMs: new Ring(capacity),
+      cpuMs: new Ring(capacity),
+      gpuMs: new Ring(capacity),
+      simulationMs: new Ring(capacity),
+      drawMs: new Ring(capacity),
+    };
     this.scratch = new Float64Array(capacity);
   }
 
   /** Records one frame; `gpuMs` null when there is no GPU timer (or no result yet). */
-  record(frameMs: number, cpuMs: number, gpuMs: number | null): void {
+  record(frameMs: number, cpuMs: number, gpuMs: number | null, parts: FrameParts | null = null): void {
     this.series.frameMs.push(frameMs);
     this.series.cpuMs.push(cpuMs);
     if (gpuMs !== null) this.series.gpuMs.push(gpuMs);
+    if (parts !== null) {
+      this.series.simulationMs.push(parts.simulationMs);
+      this.series.drawMs.push(parts.drawMs);
+    }
   }
 
   /** Frames recorded in a series (at most `capacity`). */
@@ -114,6 +135,7 @@ export class FrameStats {
   /** Medians and 95th percentiles of the frames kept (for the benchmark and the test hook). */
   summary(): FrameSummary {
     const gpu = this.count('gpuMs') > 0 ? this.percentile('gpuMs', 0.5) : null;
+    const parts = this.count('drawMs') > 0;
     return {
       frames: this.count('frameMs'),
       frameMsP50: this.percentile('frameMs', 0.5),
@@ -121,6 +143,9 @@ export class FrameStats {
       cpuMsP50: this.percentile('cpuMs', 0.5),
       cpuMsP95: this.percentile('cpuMs', 0.95),
       gpuMsP50: gpu,
+      simulationMsP50: parts ? this.percentile('simulationMs', 0.5) : null,
+      drawMsP50: parts ? this.percentile('drawMs', 0.5) : null,
+      drawMsP95: parts ? this.percentile('drawMs', 0.95) : null,
     };
   }
 

@@ -36,6 +36,16 @@ describe('frame stats', () => {
     expect(stats.summary().frames).toBe(0);
   });
 
+  it("keeps the simulation's and the drawing's shares apart, null until a frame gives them", () => {
+    const stats = new FrameStats({ capacity: 10 });
+    stats.record(16, 5, null);
+    expect(stats.summary().drawMsP50).toBeNull();
+    expect(stats.summary().simulationMsP50).toBeNull();
+    for (let i = 1; i <= 4; i++) stats.record(16, 5, null, { simulationMs: i, drawMs: 10 * i });
+    const summary = stats.summary();
+    expect([summary.simulationMsP50, summary.drawMsP50, summary.drawMsP95]).toEqual([2, 20, 40]);
+  });
+
   it('does not reorder the recorded frames when it sorts for a percentile', () => {
     const stats = new FrameStats({ capacity: 3 });
     stats.record(30, 0, null);
