@@ -95,6 +95,8 @@ export class LitPass implements Pass<{ camera: ViewRef; shadows: unknown; local:
   private readonly pipeline: PipelineState = {};
   private readonly drawOffset: [number, number] = [1, 1];
   private readonly emission: [number, number, number] = [0, 0, 0];
+  private readonly directions = new Float32Array(6);
+  private readonly irradiances = new Float32Array(6);
   /** The sun's shadow maps to sample (chapter 8), handed over by the frame plan; null: no shadows. */
   shadows: ShadowSource | null = null;
   /** The rectangle lights' table (`areaLights=ltc`), handed over by the frame plan; null: none. */
@@ -470,8 +472,9 @@ export class LitPass implements Pass<{ camera: ViewRef; shadows: unknown; local:
       program.setInt('uTileSize', lightTileSize);
       program.setInt('uTileColumns', this.tiles.columns);
     }
-    const directions = new Float32Array(6);
-    const irradiances = new Float32Array(6);
+    // The sun and the moon, filled in place (a uniform array of two vec3s each).
+    const directions = this.directions.fill(0);
+    const irradiances = this.irradiances.fill(0);
     lights.directional.forEach((light, i) => {
       directions.set(light.direction, i * 3);
       irradiances.set(light.irradiance, i * 3);
