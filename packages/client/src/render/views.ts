@@ -86,7 +86,7 @@ export class ViewBatches {
     }));
   }
 
-  /** The floats of the view's instance buffer (for the figures and the tests); 0 before the first upload. */
+  /** The floats of the view's instance buffer (the tests read it); 0 before the first upload. */
   get instanceFloats(): number {
     return this.instances?.length ?? 0;
   }
