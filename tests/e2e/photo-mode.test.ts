@@ -1,3 +1,8 @@
+import { readFileSync } from 'node:fs';
+import { join } from 'node:path';
+import { parseRace } from '@nvmc/core';
+import { racesDir } from '@nvmc/server';
+import { vec4 } from 'gl-matrix';
 import { describe, expect, it } from 'vitest';
 import { useBrowser } from './helpers/browser-session';
 
@@ -36,7 +41,7 @@ describe('the photo mode', () => {
         t: 6,
         paused: 1,
         logPanel: 0,
-        textures: 0,
+        textures: 1,
         skybox: 'off',
         treeImpostors: 'mesh',
         speedometer: 'off',
@@ -101,11 +106,13 @@ describe('the photo mode', () => {
         t: 6,
         paused: 1,
         logPanel: 0,
-        textures: 0,
+        textures: 1,
         skybox: 'off',
         speedometer: 'off',
         lensFlares: 0,
         radiosityPatchArea: 256,
+        // The photographer's view of the city: the road, the ground and buildings' walls.
+        camera: 'photographer',
       },
     });
     const luma = () =>
@@ -124,6 +131,13 @@ describe('the photo mode', () => {
       });
     const radiosity = () => page.evaluate(() => window.nvmc!.state().render.radiosity!);
     expect((await radiosity()).status).toBe('off');
+    // Chapter 7's textured pass loads its maps first: the frame before is the textured one.
+    await page.waitForFunction(() =>
+      window.nvmc!.state().render.programs.some((p) => p.startsWith('lit.textured')),
+    );
+    await page.evaluate(
+      () => new Promise((done) => requestAnimationFrame(() => requestAnimationFrame(done))),
+    );
     const before = await luma();
     await page.locator('.lil-gui.lil-root > .lil-title').click();
     await page
@@ -147,5 +161,36 @@ describe('the photo mode', () => {
     // not drawn leaves it as it was), and stays lit (colours read as black would darken it).
     expect(changed, `mean change of the luminance: ${changed.toFixed(2)}`).toBeGreaterThan(1);
     expect(mean(after)).toBeGreaterThan(0.6 * mean(before));
+    // With the textures the buildings are drawn as their façades and roofs, and those take the bake too
+    // (baked with the textures' mean albedos). The façades' pixels: points on the city's walls projected
+    // by the frame's camera (a tree in front of one does not change; nor did the façades when they kept
+    // the hemisphere ambient: 0.0).
+    const city = parseRace(readFileSync(join(racesDir, 'city.json'), 'utf8'), { fileName: 'city' }).race;
+    const viewProjection = (await page.evaluate(() => window.nvmc!.state().camera.viewProjection)) as never;
+    const facadePixels: number[] = [];
+    for (const { outline } of city.buildings)
+      outline.forEach((a, k) => {
+        const b = outline[(k + 1) % outline.length];
+        for (const t of [0.2, 0.4, 0.6, 0.8])
+          for (const up of [0.2, 0.5, 0.8]) {
+            const h = (a.h + (b.h - a.h) * t) * up;
+            const p = vec4.fromValues(
+              a.x + (b.x - a.x) * t,
+              a.y + (b.y - a.y) * t + h,
+              a.z + (b.z - a.z) * t,
+              1,
+            );
+            const [cx, cy, cz, cw] = vec4.transformMat4(vec4.create(), p, viewProjection);
+            if (cw <= 0 || Math.abs(cx / cw) > 0.98 || Math.abs(cy / cw) > 0.98 || Math.abs(cz / cw) > 1)
+              continue;
+            facadePixels.push(Math.floor((cx / cw + 1) * 80) + 160 * Math.floor((1 - cy / cw) * 45));
+          }
+      });
+    expect(facadePixels.length, 'façade points in view').toBeGreaterThan(20);
+    const facadeChange = mean(facadePixels.map((i) => Math.abs(after[i] - before[i])));
+    expect(facadeChange, `mean change of the façades' luminance: ${facadeChange.toFixed(2)}`).toBeGreaterThan(
+      1,
+    );
+    console.log();
   });
 });

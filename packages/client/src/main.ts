@@ -566,7 +566,9 @@ async function start(log: LogPanel): Promise<TestHookSource> {
     if (
       before.radiosity !== next.radiosity ||
       (next.radiosity &&
-        (before.radiosityPatchArea !== next.radiosityPatchArea || before.timeOfDay !== next.timeOfDay))
+        (before.radiosityPatchArea !== next.radiosityPatchArea ||
+          before.timeOfDay !== next.timeOfDay ||
+          before.textures !== next.textures))
     )
       void followRadiosity(next);
     tools.hud.visible = next.hud;

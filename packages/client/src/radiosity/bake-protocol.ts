@@ -15,10 +15,12 @@ export interface BakeRequest {
   sky: Sky;
   /** Largest patch, m². */
   maxPatchArea: number;
+  /**
+   * With chapter 7's textures: each textured surface's reflectance by draw item name (`ground`,
+   * `buildings.facade0`, …), its colour map's mean linear albedo (texture-albedo.ts); null without.
+   */
+  albedos: Record<string, [number, number, number]> | null;
 }
-
-/** The static meshes that get the bake, as `raceDrawItems` names them (trees and lamps are instanced). */
-export const bakedPartNames = ['ground', 'track', 'curbs', 'buildings', 'tunnels'] as const;
 
 /** One of the race's static meshes, baked: the part's name as the draw items name it (`ground`, …). */
 export interface BakedPart extends BakedMesh {
@@ -64,6 +66,13 @@ export function readBakeRequest(message: unknown): BakeRequest {
   }
   if (!isObject(sky) || sky.kind !== 'gradient' || !isTriple(sky.zenith) || !isTriple(sky.horizon))
     fail('the sky must be a gradient with a zenith and a horizon colour (3 numbers each)');
+  const { albedos } = message;
+  if (albedos !== null) {
+    if (!isObject(albedos)) fail('the albedos must be null or an object of colours by surface');
+    for (const [surface, albedo] of Object.entries(albedos))
+      if (!isTriple(albedo) || !(albedo as number[]).every((c) => c >= 0 && c <= 1))
+        fail(`surface "${surface}": the albedo must be 3 numbers from 0 to 1, got ${JSON.stringify(albedo)}`);
+  }
   return message as unknown as BakeRequest;
 }
 
@@ -93,6 +102,12 @@ export function readBakeReply(message: unknown): BakeReply {
         for (const name of meshArrays)
           if (!(part[name] instanceof Float32Array) || (part[name] as Float32Array).length !== vertices)
             fail(`part "${part.name}": ${name} must be a Float32Array of 3 floats a vertex`);
+        const tangents = part.tangents;
+        if (
+          tangents !== null &&
+          !(tangents instanceof Float32Array && (tangents.length / 4) * 3 === (vertices ?? -1))
+        )
+          fail(`part "${part.name}": tangents must be null or a Float32Array of 4 floats a vertex`);
         if (!(part.indices instanceof Uint32Array) || part.indices.length % 3 !== 0)
           fail(`part "${part.name}": indices must be a Uint32Array of whole triangles`);
         const n = (vertices ?? 0) / 3;

@@ -2,27 +2,20 @@
 // The radiosity bake's Web Worker (issue 17, item 6; book chapter 11, Global Illumination, "Radiosity"):
 // the race's static scene cut into patches, lit by the hour's sun, sky and lamps, solved by Gauss–Seidel
 // on Monte Carlo form factors, and the solution written onto the race's static meshes as vertex colours.
-// It builds the trace scene from the race as the photo mode's workers do (raceScene, buildTraceScene),
-// without the cars (they move: their light cannot be baked). One request, progress after every sweep,
-// one answer; the game terminates it when a new bake replaces it.
-import { raceMeshes } from '@nvmc/scene';
+// It builds the trace scene from the race as the photo mode's workers do (bakeScene: raceScene,
+// buildTraceScene), without the cars (they move: their light cannot be baked), and with the textured
+// game's façades and texture albedos when the request has them. One request, progress after every
+// sweep, one answer; the game terminates it when a new bake replaces it.
 import {
   buildTraceScene,
   cutIntoPatches,
   directRadiosity,
   FormFactors,
-  raceParts,
-  raceScene,
   radiosityMap,
   solveRadiosity,
 } from '@nvmc/trace';
-import {
-  type BakedPart,
-  type BakeReply,
-  type BakeRequest,
-  bakedPartNames,
-  readBakeRequest,
-} from './bake-protocol';
+import { type BakedPart, type BakeReply, type BakeRequest, readBakeRequest } from './bake-protocol';
+import { bakeScene } from './bake-surfaces';
 import { ambientIrradiance, bakedMesh, vertexMeans } from './baked-light';
 
 const worker = self as unknown as DedicatedWorkerGlobalScope;
@@ -39,17 +32,12 @@ worker.onmessage = (event: MessageEvent<unknown>) => {
   }
 };
 
-function bake({ race, sun, sky, maxPatchArea }: BakeRequest): void {
+function bake({ race, sun, sky, maxPatchArea, albedos }: BakeRequest): void {
   const started = performance.now();
-  // The scene is raceParts' meshes one after the other (raceScene keeps their order), then the tunnels'
-  // area lights. The trees and the lamps are left out: drawn instanced, they cannot take per-vertex
-  // colours, and their thousands of small triangles (7 in 10 of the city's) would triple the bake.
-  const description = raceScene(race, { car: false, sun, sky });
-  const partNames = raceParts(race).map((part) => part.name);
-  const kept = (name: string | undefined) =>
-    name === undefined || (bakedPartNames as readonly string[]).includes(name);
-  description.objects = description.objects.filter((_, k) => kept(partNames[k]));
-  // raceScene's materials are linear reflectances (sRGB colours decoded), as the raster frame lights them.
+  // The scene is the surfaces' meshes one after the other, then the tunnels' area lights (bakeScene).
+  // Its materials are linear reflectances (sRGB colours decoded, or the textures' mean albedos), as the
+  // raster frame lights them.
+  const { description, surfaces } = bakeScene(race, { sun, sky }, albedos);
   const scene = buildTraceScene(description, 'bvh');
   const patches = cutIntoPatches(scene, { maxPatchArea });
   worker.postMessage({
@@ -93,24 +81,17 @@ function bake({ race, sun, sky, maxPatchArea }: BakeRequest): void {
     patches.area,
     B.map((x) => x / Math.PI),
   );
-  const firstTriangle = new Map<string, number>();
-  let triangles = 0;
-  for (const part of raceParts(race)) {
-    if (!kept(part.name)) continue;
-    firstTriangle.set(part.name, triangles);
-    triangles += part.mesh.indices.length / 3;
-  }
-  const meshes = raceMeshes(race);
   const parts: BakedPart[] = [];
-  for (const name of bakedPartNames) {
-    const first = firstTriangle.get(name);
-    if (first === undefined) continue;
-    const mesh = meshes[name];
+  let first = 0;
+  for (const { name, mesh } of surfaces) {
     const baked = bakedMesh(mesh, first, map, irradiance);
     parts.push({ name, ...baked, radiance: bakedMesh(mesh, first, map, radiance).colors });
+    first += mesh.indices.length / 3;
   }
   const transfer = parts.flatMap((p) =>
-    [p.positions, p.normals, p.uvs, p.indices, p.colors, p.radiance].flatMap((a) => (a ? [a.buffer] : [])),
+    [p.positions, p.normals, p.uvs, p.tangents, p.indices, p.colors, p.radiance].flatMap((a) =>
+      a ? [a.buffer] : [],
+    ),
   );
   worker.postMessage(
     {

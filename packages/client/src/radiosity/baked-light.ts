@@ -79,6 +79,8 @@ export interface BakedMesh {
   positions: Float32Array;
   normals: Float32Array;
   uvs: Float32Array | null;
+  /** 4 per vertex (direction and handedness) when the mesh has tangents, for its tangent-space normal map. */
+  tangents: Float32Array | null;
   indices: Uint32Array;
   /** 3 per vertex: the colour drawn (irradiance for the baked light, B/π for the radiosity view). */
   colors: Float32Array;
@@ -117,6 +119,8 @@ export function bakedMesh(
   const positions = new Float32Array(vertices * 3);
   const normals = new Float32Array(vertices * 3);
   const uvs = mesh.uvs ? new Float32Array(vertices * 2) : null;
+  const hasTangents = mesh.tangents !== undefined && mesh.tangents.length === (mesh.positions.length / 3) * 4;
+  const tangents = hasTangents ? new Float32Array(vertices * 4) : null;
   const colors = new Float32Array(vertices * 3);
   const indices = new Uint32Array(cells * 3);
   const p = mesh.positions;
@@ -149,6 +153,18 @@ export function bakedMesh(
         if (uvs && mesh.uvs)
           for (let e = 0; e < 2; e++)
             uvs[v * 2 + e] = w0 * mesh.uvs[a * 2 + e] + w1 * mesh.uvs[b * 2 + e] + w2 * mesh.uvs[c * 2 + e];
+        const tg = mesh.tangents;
+        if (tangents && tg) {
+          // The direction interpolated like the normal; the handedness is the triangle's first corner's.
+          let x = w0 * tg[a * 4] + w1 * tg[b * 4] + w2 * tg[c * 4];
+          let y = w0 * tg[a * 4 + 1] + w1 * tg[b * 4 + 1] + w2 * tg[c * 4 + 1];
+          let z = w0 * tg[a * 4 + 2] + w1 * tg[b * 4 + 2] + w2 * tg[c * 4 + 2];
+          const l = Math.hypot(x, y, z) || 1;
+          x /= l;
+          y /= l;
+          z /= l;
+          tangents.set([x, y, z, tg[a * 4 + 3]], v * 4);
+        }
         const welded = map.vertexOfGrid[map.firstGridVertex[t] + gridVertexIndex(n, i, j)];
         for (let e = 0; e < 3; e++) colors[v * 3 + e] = perVertex[welded * 3 + e];
       }
@@ -179,5 +195,5 @@ export function bakedMesh(
       }
     base += ((n + 1) * (n + 2)) / 2;
   }
-  return { positions, normals, uvs, indices, colors };
+  return { positions, normals, uvs, tangents, indices, colors };
 }

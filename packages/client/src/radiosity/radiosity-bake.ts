@@ -6,15 +6,33 @@ import { photoLighting } from '../photo/photo-job';
 import type { DrawItem } from '../render/frame';
 import { GpuMesh } from '../render/gpu-mesh';
 import { skyAtHour } from '../render/lighting/time-of-day';
+import { raceSurfaceMaps } from '../render/texturing/race-surface-maps';
+import { loadRaceTextureImage, type RaceTextureName, raceTextures } from '../render/texturing/race-textures';
 import type { Settings } from '../settings/settings';
 import type { LogPanel } from '../ui/log-panel';
 import { type BakedPart, type BakeRequest, readBakeReply } from './bake-protocol';
+import { surfaceAlbedos } from './texture-albedo';
 
 /** What a bake is of: the race, the hour (its sun and sky) and the patch size. */
 export interface BakeInput {
   race: Race;
   timeOfDay: number;
   maxPatchArea: number;
+  /** Chapter 7's textures on: the bake is of the textured surfaces (the façades) and their albedos. */
+  textures: boolean;
+}
+
+/**
+ * The textured surfaces' reflectances for the bake: each colour map the race uses, fetched and decoded
+ * as the textured pass decodes it, and averaged in linear light (texture-albedo.ts).
+ */
+async function textureAlbedos(race: Race): Promise<BakeRequest['albedos']> {
+  const maps = raceSurfaceMaps(race);
+  const names = [...new Set(Object.values(maps).flatMap((m) => (m.baseColor ? [m.baseColor] : [])))];
+  for (const name of names)
+    if (!(name in raceTextures)) throw new Error(`radiosity bake: no race texture "${name}"`);
+  const images = await Promise.all(names.map((name) => loadRaceTextureImage(name as RaceTextureName)));
+  return surfaceAlbedos(maps, Object.fromEntries(names.map((name, i) => [name, images[i]])));
 }
 
 /**
@@ -69,12 +87,18 @@ export class RadiosityBake {
       }
     };
     this.worker.onerror = (event) => failed(event.message || 'radiosity bake: the worker failed to start');
-    this.worker.postMessage({
-      kind: 'bake',
-      race: input.race,
-      ...lighting,
-      maxPatchArea: input.maxPatchArea,
-    } satisfies BakeRequest);
+    const albedos = input.textures ? textureAlbedos(input.race) : Promise.resolve(null);
+    albedos.then(
+      (albedos) =>
+        this.worker.postMessage({
+          kind: 'bake',
+          race: input.race,
+          ...lighting,
+          maxPatchArea: input.maxPatchArea,
+          albedos,
+        } satisfies BakeRequest),
+      (error: Error) => failed(`radiosity bake: the textures' albedos: ${error.message}`),
+    );
   }
 
   /** Where the bake stands (for the HUD and `state().render.radiosity`). */
@@ -90,7 +114,8 @@ export class RadiosityBake {
     return (
       this.input.race === input.race &&
       this.input.timeOfDay === input.timeOfDay &&
-      this.input.maxPatchArea === input.maxPatchArea
+      this.input.maxPatchArea === input.maxPatchArea &&
+      this.input.textures === input.textures
     );
   }
 
@@ -116,6 +141,7 @@ export class RadiosityBake {
         positions: part.positions,
         normals: part.normals,
         ...(part.uvs ? { uvs: part.uvs } : {}),
+        ...(part.tangents ? { tangents: part.tangents } : {}),
         indices: part.indices,
         colors: view ? part.radiance : part.colors,
       });
@@ -133,8 +159,8 @@ export class RadiosityBake {
 const off: RadiosityFigures = { status: 'off', patches: 0, iterations: 0, residual: 0, ms: 0 };
 
 /**
- * The page's bake as the settings ask (main.ts calls `follow` when `radiosity`, the patch area, the hour
- * or the race change): starts, restarts or stops it, and gives the race its baked items when it is ready.
+ * The page's bake as the settings ask (main.ts calls `follow` when `radiosity`, the patch area, the hour,
+ * the textures or the race change): starts, restarts or stops it, and gives the race its baked items when it is ready.
  */
 export class RadiosityFollower {
   private bake: RadiosityBake | null = null;
@@ -158,7 +184,12 @@ export class RadiosityFollower {
   }
 
   follow(race: Race, settings: Settings): void {
-    const input = { race, timeOfDay: settings.timeOfDay, maxPatchArea: settings.radiosityPatchArea };
+    const input = {
+      race,
+      timeOfDay: settings.timeOfDay,
+      maxPatchArea: settings.radiosityPatchArea,
+      textures: settings.textures,
+    };
     const bake = this.bake;
     if (bake && settings.radiosity && bake.matches(input) && !bake.error) return;
     bake?.stop();

@@ -8,6 +8,7 @@ const request = () => ({
   sun: { direction: [0, 1, 0], irradiance: [3, 3, 3], angularRadius: 0.01 },
   sky: { kind: 'gradient', zenith: [0.2, 0.3, 0.5], horizon: [0.4, 0.4, 0.5], ground: [0.1, 0.1, 0.1] },
   maxPatchArea: 64,
+  albedos: null,
 });
 
 const part = () => ({
@@ -15,6 +16,7 @@ const part = () => ({
   positions: new Float32Array(9),
   normals: new Float32Array(9),
   uvs: null,
+  tangents: null,
   colors: new Float32Array(9),
   radiance: new Float32Array(9),
   indices: Uint32Array.from([0, 1, 2]),
@@ -26,6 +28,11 @@ describe('the radiosity bake worker protocol', () => {
   it('takes a well-formed request and replies as they are', () => {
     expect(readBakeRequest(request()).maxPatchArea).toBe(64);
     expect(readBakeRequest({ ...request(), sun: null }).sun).toBeNull();
+    const albedos = { 'buildings.facade0': [0.3, 0.25, 0.2] };
+    expect(readBakeRequest({ ...request(), albedos }).albedos).toEqual(albedos);
+    expect(readBakeReply({ ...ready(), parts: [{ ...part(), tangents: new Float32Array(12) }] }).kind).toBe(
+      'ready',
+    );
     expect(readBakeReply(ready()).kind).toBe('ready');
     expect(readBakeReply({ kind: 'progress', patches: 3, iterations: 0, residual: 0 }).kind).toBe('progress');
     expect(readBakeReply({ kind: 'error', message: 'no' })).toEqual({ kind: 'error', message: 'no' });
@@ -46,6 +53,12 @@ describe('the radiosity bake worker protocol', () => {
     expect(() => readBakeRequest({ ...request(), sky: { kind: 'uniform' } })).toThrow(
       'the sky must be a gradient',
     );
+    expect(() => readBakeRequest({ ...request(), albedos: undefined })).toThrow(
+      'the albedos must be null or an object of colours by surface',
+    );
+    expect(() => readBakeRequest({ ...request(), albedos: { roofs: [0.2, 1.5, 0.2] } })).toThrow(
+      'surface "roofs": the albedo must be 3 numbers from 0 to 1, got [0.2,1.5,0.2]',
+    );
   });
 
   it('refuses a bad reply, saying what is wrong', () => {
@@ -63,6 +76,9 @@ describe('the radiosity bake worker protocol', () => {
     expect(() =>
       readBakeReply({ ...ready(), parts: [{ ...part(), indices: Uint32Array.from([0, 1, 3]) }] }),
     ).toThrow('part "ground": index 3 is past its 3 vertices');
+    expect(() =>
+      readBakeReply({ ...ready(), parts: [{ ...part(), tangents: new Float32Array(9) }] }),
+    ).toThrow('part "ground": tangents must be null or a Float32Array of 4 floats a vertex');
     expect(() =>
       readBakeReply({ ...ready(), parts: [{ ...part(), indices: Uint32Array.from([0, 1]) }] }),
     ).toThrow('indices must be a Uint32Array of whole triangles');

@@ -69,6 +69,11 @@ export async function loadRaceTextureImages(): Promise<RaceTextureImages> {
   return Object.fromEntries(names.map((name, i) => [name, images[i]])) as RaceTextureImages;
 }
 
+/** One race texture's RGBA bytes, decoded as `loadRaceTextureImages` decodes them (the radiosity bake's albedos). */
+export function loadRaceTextureImage(name: RaceTextureName): Promise<RgbaImage> {
+  return decodePng(name, raceTextures[name].url);
+}
+
 async function decodePng(name: string, url: string): Promise<RgbaImage> {
   const response = await fetch(url);
   if (!response.ok) throw new Error(`render: texture "${name}" (${url}): HTTP ${response.status}`);

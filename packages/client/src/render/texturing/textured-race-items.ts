@@ -4,6 +4,7 @@ import type { GLContext } from '../../gl/context';
 import { meshBox } from '../car-hierarchy';
 import type { DrawItem } from '../frame';
 import { uploadMesh } from '../gpu-mesh';
+import { raceSurfaceMaps, type SurfaceMaps } from './race-surface-maps';
 
 /** A material with texture names by role (book 7.5: the textured client's maps for each surface). */
 function textured(material: Material, textures: Record<string, string>, name = material.name): Material {
@@ -17,36 +18,29 @@ function textured(material: Material, textures: Record<string, string>, name = m
  * `buildingSurfaces`. Lives with the textured lit pass, out of the start bundle.
  */
 export function texturedRaceItems(context: GLContext, race: Race, items: readonly DrawItem[]): DrawItem[] {
-  const ground = race.groundSurface === 'dirt' || race.groundSurface === 'sand' ? 'soil' : 'grass';
-  const maps: Record<string, Record<string, string>> = {
-    ground: { baseColor: ground },
-    track: { baseColor: 'asphalt', normal: 'asphalt.normal' },
-    curbs: { baseColor: 'kerb' },
-    tunnels: { baseColor: 'tunnel' },
-  };
+  const maps = raceSurfaceMaps(race);
   return items.flatMap((item): DrawItem[] => {
     const name = item.mesh.name;
-    if (name === 'buildings') return texturedBuildings(context, race, item);
+    if (name === 'buildings') return texturedBuildings(context, race, item, maps);
     const textures = maps[name];
     return textures ? [{ ...item, material: textured(item.material, textures) }] : [item];
   });
 }
 
-function texturedBuildings(context: GLContext, race: Race, buildings: DrawItem): DrawItem[] {
+function texturedBuildings(
+  context: GLContext,
+  race: Race,
+  buildings: DrawItem,
+  maps: Record<string, SurfaceMaps>,
+): DrawItem[] {
   const surfaces = buildingSurfaces(race);
-  const part = (name: string, mesh: Mesh, textures: Record<string, string>): DrawItem => ({
+  const part = (name: string, mesh: Mesh): DrawItem => ({
     ...buildings,
     mesh: uploadMesh(context, name, mesh),
-    material: textured(buildings.material, textures, name),
+    material: textured(buildings.material, maps[name] ?? {}, name),
     localBounds: meshBox(mesh),
   });
-  const parts = surfaces.facades.map((mesh, k) =>
-    part(`buildings.facade${k}`, mesh, {
-      baseColor: `facade${k}`,
-      normal: 'facade.normal',
-      emissive: `facade${k}.night`,
-    }),
-  );
-  parts.push(part('buildings.roofs', surfaces.roofs, { baseColor: 'roof' }));
+  const parts = surfaces.facades.map((mesh, k) => part(`buildings.facade${k}`, mesh));
+  parts.push(part('buildings.roofs', surfaces.roofs));
   return parts.filter((p) => p.mesh.triangleIndexCount > 0);
 }
