@@ -8,16 +8,14 @@ import { raceSurfaceMaps } from '../../src/render/texturing/race-surface-maps';
 
 const raceFile = new URL('../../../../races/city.json', import.meta.url);
 const race = parseRace(readFileSync(raceFile), { fileName: 'races/city.json' }).race;
+type Rgb = [number, number, number];
 const lighting = {
-  sun: {
-    direction: [0.3, 0.8, 0.5] as [number, number, number],
-    irradiance: [3, 3, 3] as [number, number, number],
-    angularRadius: 0.005,
-  },
+  sun: { direction: [0.3, 0.8, 0.5] as Rgb, irradiance: [3, 3, 3] as Rgb, angularRadius: 0.005 },
   sky: {
     kind: 'gradient' as const,
-    zenith: [0.2, 0.3, 0.5] as [number, number, number],
-    horizon: [0.4, 0.4, 0.5] as [number, number, number],
+    zenith: [0.2, 0.3, 0.5] as Rgb,
+    horizon: [0.4, 0.4, 0.5] as Rgb,
+    ground: [0.1, 0.1, 0.1] as Rgb,
   },
 };
 
