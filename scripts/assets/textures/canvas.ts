@@ -54,6 +54,35 @@ export function normalMapFromHeight(
   return { width, height, data };
 }
 
+/**
+ * How a relief map stores its height in the alpha channel: h ∈ [0, 1] (1 the surface, 0 the deepest) as
+ * 128 + 127·h. Alpha never drops below 128 because the browser decodes a PNG through a 2D canvas, which
+ * keeps colours premultiplied: at a low alpha the normal's bytes would not survive the round trip. The
+ * client's shader (texturing.frag.glsl, reliefHeight) undoes the same mapping.
+ */
+export const reliefAlpha = { base: 128, span: 127 } as const;
+
+/**
+ * A relief map (chapter 9, relief mapping): the tangent-space normal map of `heightAt` (normalMapFromHeight,
+ * the same texels) with the height itself in alpha (reliefAlpha), `heightAt / maxHeight`, so the
+ * shader's ray march and the shading read one texture whose depth and normals cannot disagree.
+ */
+export function reliefMapFromHeight(
+  width: number,
+  height: number,
+  heightAt: (u: number, v: number) => number,
+  strength: number,
+  maxHeight: number,
+): RgbaImage {
+  const image = normalMapFromHeight(width, height, heightAt, strength);
+  for (let y = 0; y < height; y++)
+    for (let x = 0; x < width; x++) {
+      const h = Math.min(1, Math.max(0, heightAt((x + 0.5) / width, (y + 0.5) / height) / maxHeight));
+      image.data[(y * width + x) * 4 + 3] = reliefAlpha.base + Math.round(reliefAlpha.span * h);
+    }
+  return image;
+}
+
 export function mixRgb(a: Rgb, b: Rgb, t: number): Rgb {
   return [a[0] + (b[0] - a[0]) * t, a[1] + (b[1] - a[1]) * t, a[2] + (b[2] - a[2]) * t];
 }

@@ -1,5 +1,5 @@
 import type { RgbaImage } from '@nvmc/scene';
-import { mixRgb, normalMapFromHeight, paintImage, type Rgb, scaleRgb } from './canvas';
+import { mixRgb, paintImage, type Rgb, reliefMapFromHeight, scaleRgb } from './canvas';
 import { fractalNoise, hash2 } from './noise';
 
 // Building façades (book 7.5, client 7.0 uses three: building i takes façade i mod 3). One tile is one
@@ -74,17 +74,21 @@ export function facadeAlbedo(index: number, seed: number, width: number, height:
   });
 }
 
-/** The façades' shared normal map: the windows set back into the wall, the frames standing out a little. */
+/**
+ * The façades' relief: the glass set back into the wall (0), the wall (1) and the frames standing out a
+ * little (1.2). One layout for all three façades, so one map serves them.
+ */
+export function facadeHeight(u: number, v: number): number {
+  const { part } = facadePart(u, v);
+  return part === 'glass' ? 0 : part === 'frame' ? 1.2 : 1;
+}
+
+/**
+ * The façades' shared normal map from facadeHeight (book 7.8.4), with the height itself in alpha for
+ * chapter 9's relief mapping (reliefMapFromHeight): the normals and the marched depth come from one field.
+ */
 export function facadeNormal(width: number, height: number): RgbaImage {
-  return normalMapFromHeight(
-    width,
-    height,
-    (u, v) => {
-      const { part } = facadePart(u, v);
-      return part === 'glass' ? 0 : part === 'frame' ? 1.2 : 1;
-    },
-    1.5,
-  );
+  return reliefMapFromHeight(width, height, facadeHeight, 1.5, 1.2);
 }
 
 /**

@@ -1,5 +1,5 @@
 import type { RgbaImage } from '@nvmc/scene';
-import { mixRgb, normalMapFromHeight, paintImage, type Rgb, scaleRgb } from './canvas';
+import { mixRgb, normalMapFromHeight, paintImage, type Rgb, reliefMapFromHeight, scaleRgb } from './canvas';
 import { fractalNoise, hash2, valueNoise } from './noise';
 
 // The ground's, the road's, the kerbs', the roofs' and the tunnels' textures (book 7.5, client 7.0:
@@ -68,6 +68,24 @@ export function kerbAlbedo(seed: number, size: number): RgbaImage {
     const paint: Rgb = v < 0.5 ? [0.72, 0.1, 0.08] : [0.9, 0.9, 0.86];
     return scaleRgb(paint, grime);
   });
+}
+
+/**
+ * The kerbs' relief (chapter 9, relief mapping), in the kerb's uvs (curbs.ts: u 0–⅓ the inner face, ⅓–⅔
+ * the top, ⅔–1 the outer face; v two stripes): ribs across the top, six a stripe, a groove at each joint
+ * between stripes, the faces flat at the surface.
+ */
+export function kerbHeight(u: number, v: number): number {
+  if (u < 1 / 3 || u >= 2 / 3) return 1;
+  const stripe = (v * 2) % 1;
+  if (stripe < 0.04 || stripe > 0.96) return 0;
+  const rib = 0.5 - 0.5 * Math.cos(2 * Math.PI * 6 * stripe);
+  return 0.35 + 0.65 * Math.sqrt(rib);
+}
+
+/** The kerbs' relief map: kerbHeight's normals with the height in alpha (only relief mapping uses it). */
+export function kerbRelief(size: number): RgbaImage {
+  return reliefMapFromHeight(size, size, kerbHeight, 3, 1);
 }
 
 export function grassAlbedo(seed: number, size: number): RgbaImage {

@@ -229,6 +229,7 @@ const chapter9: Omit<Preset, 'title' | 'bookClients' | 'values'> = {
     'chapter 9, the lens flare (9.2.4): hidden by the depth of the scene (client 9.1)',
     'chapter 9, self-exercise 9.4.2 #2: the billboard cloud of the car, far cars drawn as it',
     'chapter 9, on-the-fly billboarding: far tree groups as pictures taken from the current view',
+    'chapter 9, ray-traced impostors (Figure 9.12): relief mapping of the façades and the kerbs',
   ],
   sources: [`${client}/render/impostors/`, `${client}/render/passes/`, `${client}/render/shaders/`],
 };
@@ -313,7 +314,13 @@ export const presets: Readonly<Record<Chapter, Preset>> = {
     title: 'Image-based impostors: speedometer, lens flares, billboard trees',
     bookClients: '9.0 the speedometer; 9.1 lens flares; 9.2 trees as billboards',
     ...chapter9,
-    values: { wireframe: false, logPanel: true, carImpostor: 'on', impostorRefreshAngle: 4 },
+    values: {
+      wireframe: false,
+      logPanel: true,
+      carImpostor: 'on',
+      impostorRefreshAngle: 4,
+      reliefMapping: 'pom',
+    },
   },
   full: {
     title: 'The game: everything of chapters 2–10 that a race wants on',

@@ -785,6 +785,14 @@ export const settingsSpec = {
     max: 45,
     step: 0.5,
   }),
+  // Chapter 9's relief mapping: the façades' and kerbs' height fields (in their relief maps' alpha).
+  reliefMapping: choice(['off', 'parallax', 'pom'] as const, {
+    label: 'Relief mapping',
+    help: "The façades' windows and the kerbs' ribs in depth: parallax mapping, or parallax occlusion mapping (a ray march with a binary-search refinement; chapter 9, relief mapping, Figure 9.12).",
+    introducedIn: '9',
+    // Off in the game until the lead wires it in (the chapter 9 preset turns it on).
+    default: 'off',
+  }),
 } satisfies Record<string, SettingSpec>;
 
 export type SettingName = keyof typeof settingsSpec;

@@ -338,6 +338,10 @@ export class LitPass implements Pass<{ camera: ViewRef; shadows: unknown; local:
         SPHERE_MAP: this.reflecting?.mode === 'sphere',
         AFFINE: texturing !== null && !settings.perspectiveCorrect,
         MIP_LEVELS: texturing !== null && settings.filtering === 'levels',
+        // Chapter 9's relief mapping, a variant of the textured surface hooks (texturing.frag.glsl).
+        RELIEF: texturing !== null && settings.reliefMapping !== 'off',
+        RELIEF_PARALLAX: texturing !== null && settings.reliefMapping === 'parallax',
+        RELIEF_POM: texturing !== null && settings.reliefMapping === 'pom',
         INSTANCED: instanced,
         BRDF: brdfDefine[brdf],
         FLAT: settings.shading === 'flat',
@@ -398,7 +402,14 @@ export class LitPass implements Pass<{ camera: ViewRef; shadows: unknown; local:
     // model gives them: a tail light's red would wash out to pink).
     const glow = settings.displaySpace ? 1 : 1 + 3 * lights.night;
     const k = batch.item.group === 'treesAndLamps' ? glow : 1;
-    const textured = texturing?.textures.bindMaterial(program, m, lights.night, settings.normalMap) ?? false;
+    const textured =
+      texturing?.textures.bindMaterial(
+        program,
+        m,
+        lights.night,
+        settings.normalMap,
+        settings.reliefMapping,
+      ) ?? false;
     // Lit per vertex, a textured surface is lit white and the texture modulates the light.
     const gouraud = settings.shading === 'gouraud';
     program.setVec3('uBaseColor', textured && gouraud ? [1, 1, 1] : litBaseColor(m, settings.displaySpace));

@@ -32,6 +32,73 @@ vec2 surfaceUv() {
 #endif
 }
 
+#ifdef RELIEF
+// Chapter 9's relief mapping (ray-traced impostors, Figure 9.12), on the items whose material names a
+// relief map (uHasRelief): the map is bound as the normal map and holds the height in alpha, h = 1 the
+// polygon and h = 0 uReliefDepth metres below it; uReliefTile is the metres one texture unit spans along
+// u and v. texture/relief-march.ts is the CPU reference of reliefUv, step for step.
+uniform bool uHasRelief;
+uniform float uReliefDepth;
+uniform vec2 uReliefTile;
+
+// The relief map's alpha back to h (scripts/assets/textures/canvas.ts's reliefAlpha: 128 + 127 h).
+float reliefHeight(vec2 uv, vec2 dx, vec2 dy) {
+  return clamp((textureGrad(uNormalMap, uv, dx, dy).a * 255.0 - 128.0) / 127.0, 0.0, 1.0);
+}
+
+// The texture coordinates the relief shows at uv, for toEye (the unit direction to the eye in the tangent
+// frame: x along u, y along v, z out of the surface). RELIEF_PARALLAX: parallax mapping with offset
+// limiting (the shift by the depth read at uv, not divided by the cosine, so it stays bounded at grazing
+// angles). RELIEF_POM: parallax occlusion mapping, the view ray marched down in equal steps of depth (more
+// as it flattens) until it is under the height field, then the crossing refined by halving the last step.
+// The gradients are taken once, outside the loop, where they are defined.
+vec2 reliefUv(vec2 uv, vec3 toEye) {
+  vec2 dx = dFdx(uv);
+  vec2 dy = dFdy(uv);
+#ifdef RELIEF_PARALLAX
+  float below = 1.0 - reliefHeight(uv, dx, dy);
+  return uv - toEye.xy * uReliefDepth * below / uReliefTile;
+#else
+  // Texture units the ray moves per unit of depth fraction (0 at the surface, 1 at the bottom).
+  vec2 across = -toEye.xy / max(toEye.z, 0.08) * uReliefDepth / uReliefTile;
+  // relief-march.ts's reliefMarch: 8 steps along the normal to 32 at grazing incidence, 6 halvings.
+  int steps = int(floor(32.0 + (8.0 - 32.0) * abs(toEye.z) + 0.5));
+  float stepSize = 1.0 / float(steps);
+  float d = 0.0;
+  for (int i = 0; i < 32; i++) {
+    if (i >= steps || d >= 1.0 - reliefHeight(uv + across * d, dx, dy)) break;
+    d += stepSize;
+  }
+  d = min(d, 1.0);
+  float above = max(0.0, d - stepSize);
+  float under = d;
+  if (d > 0.0) {
+    for (int i = 0; i < 6; i++) {
+      float middle = 0.5 * (above + under);
+      if (middle >= 1.0 - reliefHeight(uv + across * middle, dx, dy)) under = middle;
+      else above = middle;
+    }
+  }
+  return uv + across * under;
+#endif
+}
+
+// The view direction in the surface's tangent frame (the same frame as normalMapped's).
+vec3 tangentToEye(vec3 N) {
+  vec3 T = vViewTangent.xyz - N * dot(N, vViewTangent.xyz);
+  float l = length(T);
+  if (l < 1e-6) return vec3(0.0, 0.0, 1.0);
+  T /= l;
+  vec3 B = cross(N, T) * (vViewTangent.w < 0.0 ? -1.0 : 1.0);
+  vec3 V = normalize(-vViewPosition);
+  return vec3(dot(V, T), dot(V, B), dot(V, N));
+}
+#endif
+
+// The texture coordinates this fragment shows: the surface's, or with relief mapping where the view ray
+// meets the height field (set by surfaceHook, read again by finishHook for the night map).
+vec2 shownUv;
+
 // The normal with the tangent-space normal map applied (book 7.8.4 Tangent Space Normal Mapping, tangents from
 // @nvmc/scene): the map's (r, g, b) mapped from [0, 1] to [-1, 1] in the frame (T, B, N), T made
 // perpendicular to the interpolated N (Gram-Schmidt) and B = N × T times the handedness.
@@ -70,6 +137,10 @@ vec3 mipLevelColour(vec2 uv) {
 void surfaceHook(inout vec3 baseColor, inout vec3 N) {
   if (!uTextured) return;
   vec2 uv = surfaceUv();
+#ifdef RELIEF
+  if (uHasRelief) uv = reliefUv(uv, tangentToEye(N));
+#endif
+  shownUv = uv;
   baseColor = texture(uAlbedoMap, uv).rgb;
 #ifdef MIP_LEVELS
   baseColor = mipLevelColour(uv) * (0.35 + 0.65 * dot(baseColor, vec3(0.3, 0.59, 0.11)));
@@ -83,7 +154,11 @@ void surfaceHook(inout vec3 baseColor, inout vec3 N) {
 // lit windows added to the emission.
 void finishHook(inout vec3 radiance, inout vec3 emission) {
   if (!uTextured) return;
+#ifdef GOURAUD
   vec2 uv = surfaceUv();
+#else
+  vec2 uv = shownUv;
+#endif
 #ifdef GOURAUD
   vec3 albedo = texture(uAlbedoMap, uv).rgb;
 #ifdef MIP_LEVELS

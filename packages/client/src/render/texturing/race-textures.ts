@@ -10,6 +10,7 @@ import facade2NightUrl from '../../../../../assets/textures/facade2.night.png?ur
 import facade2Url from '../../../../../assets/textures/facade2.png?url';
 import grassUrl from '../../../../../assets/textures/grass.png?url';
 import kerbUrl from '../../../../../assets/textures/kerb.png?url';
+import kerbReliefUrl from '../../../../../assets/textures/kerb.relief.png?url';
 import roofUrl from '../../../../../assets/textures/roof.png?url';
 import soilUrl from '../../../../../assets/textures/soil.png?url';
 import tunnelUrl from '../../../../../assets/textures/tunnel.png?url';
@@ -40,6 +41,8 @@ export const raceTextures = {
   'asphalt.normal': data(asphaltNormalUrl),
   // The kerbs' v counts stripes; one tile holds a red and a white one.
   kerb: colour(kerbUrl, [1, 1 / 2]),
+  // The kerbs' relief map (chapter 9): normals with the height in alpha, bound only for relief mapping.
+  'kerb.relief': data(kerbReliefUrl),
   grass: colour(grassUrl, [1 / 8, 1 / 8]),
   soil: colour(soilUrl, [1 / 8, 1 / 8]),
   roof: colour(roofUrl, [1 / 8, 1 / 8]),
@@ -55,6 +58,17 @@ export const raceTextures = {
 } as const satisfies Record<string, RaceTexture>;
 
 export type RaceTextureName = keyof typeof raceTextures;
+
+/**
+ * The relief maps (chapter 9, relief mapping: normal maps with the height in alpha, made by
+ * scripts/assets/textures/) and the size of their relief: `depth` metres from the surface (height 1) to
+ * the bottom (0), `tile` the metres one texture unit spans along u and v, so the ray march moves in
+ * texture units at the true slope (a façade tile is 16 m × 3 m, the kerb's top ⅓ of u across 0.5 m).
+ */
+export const reliefMaps = {
+  'facade.normal': { depth: 0.3, tile: [16, 3] },
+  'kerb.relief': { depth: 0.04, tile: [1.5, 4] },
+} as const satisfies Partial<Record<RaceTextureName, { depth: number; tile: readonly [number, number] }>>;
 
 /** Decoded texels of every race texture, by name. */
 export type RaceTextureImages = Record<RaceTextureName, RgbaImage>;

@@ -4,7 +4,8 @@ import { MipChainTexture } from '../../gl/mip-chain-texture';
 import type { Program } from '../../gl/program';
 import { Sampler, type SamplerOptions } from '../../gl/sampler';
 import { litTextureUnits } from '../texture-units';
-import { type RaceTextureImages, type RaceTextureName, raceTextures } from './race-textures';
+import { type RaceTextureImages, type RaceTextureName, raceTextures, reliefMaps } from './race-textures';
+import type { ReliefMode } from './relief-march';
 
 /**
  * How the textures are filtered (book 7.3 Texture Filtering; the settings' `filtering`); `levels` samples
@@ -83,10 +84,18 @@ export class SurfaceTextures {
   /**
    * Sets the program up for one material: its maps bound, the uv scale of its colour map, the night
    * maps' strength (`night` from 0 by day to 1 at night), its normal map as `normalMap` says (book 7.8:
-   * none; object space, the book's street only; tangent space); false (and uTextured off) when it has no
-   * colour map.
+   * none; object space, the book's street only; tangent space), and with `relief` on (chapter 9, relief
+   * mapping) its relief map, if it names one, in the normal map's place: the shader marches its height
+   * (alpha) and shades with its normals, so depth and shading agree. False (and uTextured off) when it
+   * has no colour map.
    */
-  bindMaterial(program: Program, material: Material, night: number, normalMap: NormalMapping): boolean {
+  bindMaterial(
+    program: Program,
+    material: Material,
+    night: number,
+    normalMap: NormalMapping,
+    relief: ReliefMode | 'off' = 'off',
+  ): boolean {
     const albedo = this.texture(material, 'baseColor');
     program.setInt('uTextured', albedo !== null ? 1 : 0);
     if (!albedo) return false;
@@ -96,9 +105,21 @@ export class SurfaceTextures {
     const mapped = this.texture(material, 'normal');
     // The book's object-space map is the street's (7.8.3); the façades have theirs in tangent space only.
     const objectSpace = normalMap === 'object' && mapped?.name === 'asphalt.normal';
-    const normal = normalMap === 'tangent' || objectSpace ? mapped : null;
+    const reliefMap = relief !== 'off' ? this.texture(material, 'relief') : null;
+    const normal = reliefMap ?? (normalMap === 'tangent' || objectSpace ? mapped : null);
     program.setInt('uHasNormalMap', normal !== null ? 1 : 0);
-    program.setInt('uObjectSpaceNormals', objectSpace ? 1 : 0);
+    // Only the relief variants of the shader declare it.
+    if (relief !== 'off') program.setInt('uHasRelief', reliefMap !== null ? 1 : 0);
+    if (reliefMap) {
+      const size = reliefMaps[reliefMap.name as keyof typeof reliefMaps];
+      if (!size)
+        throw new Error(
+          `render: material "${material.name}" names relief texture "${reliefMap.name}", which is not a relief map (${Object.keys(reliefMaps).join(', ')})`,
+        );
+      program.setFloat('uReliefDepth', size.depth);
+      program.setVec2('uReliefTile', size.tile);
+    }
+    program.setInt('uObjectSpaceNormals', objectSpace && !reliefMap ? 1 : 0);
     if (normal) normal.texture.bind(units.normal);
     else albedo.texture.bind(units.normal);
     const emissive = this.texture(material, 'emissive');

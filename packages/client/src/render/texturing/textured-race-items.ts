@@ -12,7 +12,7 @@ function textured(material: Material, textures: Record<string, string>, name = m
 
 /**
  * The race's draw items as chapter 7 draws them (book 7.5, client 7.0): each surface's material names its
- * maps (`baseColor`, `normal`, `emissive`), and the buildings are split into their walls by façade
+ * maps (`baseColor`, `normal`, `emissive`; chapter 9's `relief`), and the buildings are split into their walls by façade
  * (building i takes façade i mod 3, as the book's client does) and their roofs, @nvmc/scene's
  * `buildingSurfaces`. Lives with the textured lit pass, out of the start bundle.
  */
@@ -21,7 +21,7 @@ export function texturedRaceItems(context: GLContext, race: Race, items: readonl
   const maps: Record<string, Record<string, string>> = {
     ground: { baseColor: ground },
     track: { baseColor: 'asphalt', normal: 'asphalt.normal' },
-    curbs: { baseColor: 'kerb' },
+    curbs: { baseColor: 'kerb', relief: 'kerb.relief' },
     tunnels: { baseColor: 'tunnel' },
   };
   return items.flatMap((item): DrawItem[] => {
@@ -45,6 +45,8 @@ function texturedBuildings(context: GLContext, race: Race, buildings: DrawItem):
       baseColor: `facade${k}`,
       normal: 'facade.normal',
       emissive: `facade${k}.night`,
+      // Chapter 9's relief mapping marches the height the normal map carries in its alpha.
+      relief: 'facade.normal',
     }),
   );
   parts.push(part('buildings.roofs', surfaces.roofs, { baseColor: 'roof' }));
