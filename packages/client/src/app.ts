@@ -19,6 +19,7 @@ import {
   plainerWhileLoading,
   shadowViews,
 } from './render/frame-plan';
+import { CarImpostorHysteresis } from './render/impostors/car-impostor-hysteresis';
 import { FrameLightBuilder, type FrameLights, headlightsOn } from './render/lighting/frame-lights';
 import { type MirrorViews, mirrorViews } from './render/mirror/rear-mirror';
 import { carFocusDistance } from './render/post/car-focus';
@@ -150,6 +151,8 @@ export class ClientApp implements TestHookSource {
   private wholeFrameDrawn = false;
   /** Frames drawn with TAA so far: the index of the next jitter offset. */
   private taaFrame = 0;
+  /** Which cars are drawn as their impostors, kept from frame to frame (chapter 9, 9.4.2 #2, hysteresis). */
+  private readonly carImpostorSwitch = new CarImpostorHysteresis();
   private onWholeFrame: () => void = () => {};
   private onWholeFrameFailed: (error: unknown) => void = () => {};
   private readonly wholeFramePromise = new Promise<void>((done, failed) => {
@@ -486,8 +489,9 @@ export class ClientApp implements TestHookSource {
     const jitter = settings.antialiasing === 'taa' && settings.lighting ? taaJitter(this.taaFrame++) : null;
     const drawn = jitter ? jitteredCamera(camera, jitter, width, height) : camera;
     const playerId = this.session.playerCarId;
+    const sessionCars = this.session.cars();
     cars.place(
-      this.session.cars().map((car) => {
+      sessionCars.map((car) => {
         const colour = this.session.carColour(car.id);
         return { ...car, player: car.id === playerId, paint: colour ? pickedPaint(colour) : null };
       }),
@@ -525,7 +529,13 @@ export class ClientApp implements TestHookSource {
           ...frameViews(settings, cameraName, drawn, {
             mirror: this.mirrorViews(settings),
             carPosition: this.session.playerCar.frame.slice(12, 15),
-            cars: { bodies: cars.bodyMatrices, box: cars.model.box, heightPixels: height },
+            cars: {
+              bodies: cars.bodyMatrices,
+              ids: sessionCars.map((car) => car.id),
+              hysteresis: this.carImpostorSwitch,
+              box: cars.model.box,
+              heightPixels: height,
+            },
           }),
           ...shadowViews(passes, settings, camera, lights, this.culler.sceneBounds),
         ],

@@ -2,7 +2,8 @@ import type { GLContext } from '../gl/context';
 import type { Settings } from '../settings/settings';
 import type { Box6, CameraMatrices, DrawItem, Pass } from './frame';
 import type { IblPass } from './ibl/ibl-pass';
-import { drawsCarImpostor } from './impostors/car-impostor-rule';
+import type { CarImpostorHysteresis } from './impostors/car-impostor-hysteresis';
+import { drawsCarImpostor, projectedPixels } from './impostors/car-impostor-rule';
 import { lodViewer, treeLevel } from './impostors/forest-lod';
 import { isFarTreeGroup } from './impostors/tree-groups';
 import type { FrameLights } from './lighting/frame-lights';
@@ -633,6 +634,10 @@ export function frameViews(
 /** What chapter 9's car impostor needs of the cars: each body's matrix, the model's box, the canvas height. */
 export interface CarsInView {
   bodies: readonly ArrayLike<number>[];
+  /** Each body's car id and the switch that remembers which cars are impostors (hysteresis); without
+   * them every frame decides afresh. */
+  ids?: readonly number[];
+  hysteresis?: CarImpostorHysteresis;
   box: { min: readonly number[]; max: readonly number[] };
   heightPixels: number;
 }
@@ -664,28 +669,33 @@ export function drawsCarImpostors(settings: Settings): boolean {
 
 /**
  * The copies of the cars' pieces that belong to a car drawn as its impostor (the screen-space diagonal
- * rule, render/impostors/car-impostor-rule.ts, decided once a car from its box's centre): a piece
- * belongs to the car whose body is nearest it.
+ * rule, render/impostors/car-impostor-rule.ts, decided once a car from its box's centre, with
+ * hysteresis where the cars come with their ids): a piece belongs to the car whose body is nearest it.
  */
 function carImpostorCopies(settings: Settings, camera: CameraMatrices, cars: CarsInView) {
   const { min, max } = cars.box;
   const local = [0, 1, 2].map((k) => (min[k] + max[k]) / 2);
   const diagonal = Math.hypot(max[0] - min[0], max[1] - min[1], max[2] - min[2]);
-  const far = cars.bodies.map((b) => {
+  const depths = cars.bodies.map((b) => {
     const centre = [0, 1, 2].map(
       (r) => b[r] * local[0] + b[4 + r] * local[1] + b[8 + r] * local[2] + b[12 + r],
     );
     // The book's rule measures the segment at the depth of the box's centre in the view (9.4.2 #2 hint).
     const v = camera.view;
-    const depth = -(v[2] * centre[0] + v[6] * centre[1] + v[10] * centre[2] + v[14]);
-    return drawsCarImpostor(
-      depth,
-      diagonal,
-      camera.projection,
-      cars.heightPixels,
-      settings.carImpostorPixels,
-    );
+    return -(v[2] * centre[0] + v[6] * centre[1] + v[10] * centre[2] + v[14]);
   });
+  // Kept per car id with a band (impostors/car-impostor-hysteresis.ts), so a car at the switch distance
+  // does not flip every frame.
+  const far =
+    cars.hysteresis && cars.ids
+      ? cars.hysteresis.update(
+          cars.ids,
+          depths.map((depth) => projectedPixels(diagonal, depth, camera.projection, cars.heightPixels)),
+          settings.carImpostorPixels,
+        )
+      : depths.map((depth) =>
+          drawsCarImpostor(depth, diagonal, camera.projection, cars.heightPixels, settings.carImpostorPixels),
+        );
   return (item: DrawItem, model: Float32Array): boolean => {
     if (item.group !== 'cars') return false;
     let nearest = -1;
