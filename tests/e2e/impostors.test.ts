@@ -121,6 +121,9 @@ describe('the lens flares of client 9.1', () => {
         console.log(
           `car and on-the-fly impostor checks: ${((performance.now() - started) / 1000).toFixed(1)} s`,
         );
+        const reliefStarted = performance.now();
+        await checkReliefMapping(page);
+        console.log(`relief mapping check: ${((performance.now() - reliefStarted) / 1000).toFixed(1)} s`);
       }
     }
     const [withFlares, without] = views;
@@ -259,6 +262,57 @@ async function checkOnTheFlyImpostors(page: Page) {
   expect(still.render.impostors.refreshedThisFrame).toBe(0);
   expect(moved.render.impostors.refreshedThisFrame).toBeGreaterThanOrEqual(1);
   await pixels(page, 'on-the-fly-moved');
+}
+
+/** Pixels whose colour moved by more than 12 levels (summed over r, g, b) between two canvases. */
+function changedPixels(a: Image, b: Image): number {
+  let changed = 0;
+  for (let y = 0; y < a.height; y++)
+    for (let x = 0; x < a.width; x++) {
+      const p = a.pixel(x, y);
+      const q = b.pixel(x, y);
+      if (Math.abs(p[0] - q[0]) + Math.abs(p[1] - q[1]) + Math.abs(p[2] - q[2]) > 12) changed++;
+    }
+  return changed;
+}
+
+/**
+ * Relief mapping (chapter 9, Figure 9.12; `reliefMapping=pom` in the chapter 9 preset), on the flare
+ * test's page: a 17.7 m building's north-east wall (-6.2, -59.6) → (7.3, -68.2), seen along it (about 10°
+ * from the wall) and head-on from 12 m, with POM and then with relief mapping off (the settings panel).
+ * Along the wall the windows' depth moves a good part of the picture; head-on it barely moves.
+ */
+async function checkReliefMapping(page: Page) {
+  const grazing: [V3, V3] = [
+    [-8.0, 2, -56.2],
+    [7.3, 4, -68.2],
+  ];
+  const headOn: [V3, V3] = [
+    [7.0, 6, -53.8],
+    [0.55, 6, -63.9],
+  ];
+  const shots = async (mode: string) => {
+    const graze = await look(page, ...grazing);
+    expect(graze.settings.reliefMapping).toBe(mode);
+    const grazeImage = await pixels(page, `relief-grazing-${mode}`);
+    await look(page, ...headOn);
+    return { graze: grazeImage, head: await pixels(page, `relief-head-on-${mode}`) };
+  };
+  const pom = await shots('pom');
+  const root = page.locator('.lil-gui.lil-root');
+  if ((await root.getAttribute('class'))?.includes('closed')) await root.locator('> .lil-title').click();
+  const frames = await page.evaluate(() => window.nvmc!.frames());
+  await root.locator('.lil-controller', { hasText: 'Relief mapping' }).locator('select').selectOption('off');
+  await page.waitForFunction((n) => window.nvmc!.frames() > n, frames);
+  const off = await shots('off');
+  const all = pom.graze.width * pom.graze.height;
+  const grazing_ = changedPixels(pom.graze, off.graze) / all;
+  const headOn_ = changedPixels(pom.head, off.head) / all;
+  console.log(
+    `relief mapping: ${(100 * grazing_).toFixed(1)} % of the pixels changed along the wall, ${(100 * headOn_).toFixed(1)} % head-on`,
+  );
+  expect(grazing_).toBeGreaterThan(0.03);
+  expect(headOn_).toBeLessThan(grazing_ / 2);
 }
 
 /**
