@@ -58,7 +58,7 @@ function bandCrossings(ratios: readonly number[], band: number): number {
   let side: 'near' | 'far' | null = null;
   let crossings = 0;
   for (const r of ratios) {
-    const now = r > 1 ? 'far' : r < 1 - band ? 'near' : side;
+    const now: 'near' | 'far' | null = r > 1 ? 'far' : r < 1 - band ? 'near' : side;
     if (side !== null && now !== side) crossings++;
     side = now;
   }
