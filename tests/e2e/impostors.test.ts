@@ -143,7 +143,9 @@ describe('the lens flares of client 9.1', () => {
     expect(brighter / (width * height)).toBeGreaterThan(0.2);
     // …and behind the building not one pixel differs.
     expect(changed).toBe(0);
-  });
+    // Two pages and the car, on-the-fly and relief checks on the second: past the 120 s default on a
+    // loaded 2-core machine (a guard against a hang, not a time bound).
+  }, 180_000);
 });
 
 /** pixelmatch's count of differing pixels (its default threshold 0.1) between two decoded canvases. */
