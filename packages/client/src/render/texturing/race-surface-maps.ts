@@ -1,7 +1,7 @@
 import type { Race } from '@nvmc/core';
 import { facadeCount } from '@nvmc/scene';
 
-/** A surface's texture names by role (`baseColor`, `normal`, `emissive`), as @nvmc/scene's Material holds them. */
+/** A surface's texture names by role (`baseColor`, `normal`, `emissive`, `relief`), as @nvmc/scene's Material holds them. */
 export type SurfaceMaps = Record<string, string>;
 
 /**
@@ -15,7 +15,7 @@ export function raceSurfaceMaps(race: Race): Record<string, SurfaceMaps> {
   const maps: Record<string, SurfaceMaps> = {
     ground: { baseColor: ground },
     track: { baseColor: 'asphalt', normal: 'asphalt.normal' },
-    curbs: { baseColor: 'kerb' },
+    curbs: { baseColor: 'kerb', relief: 'kerb.relief' },
     tunnels: { baseColor: 'tunnel' },
   };
   for (let k = 0; k < facadeCount; k++)
@@ -23,6 +23,8 @@ export function raceSurfaceMaps(race: Race): Record<string, SurfaceMaps> {
       baseColor: `facade${k}`,
       normal: 'facade.normal',
       emissive: `facade${k}.night`,
+      // Chapter 9's relief mapping marches the height the normal map carries in its alpha.
+      relief: 'facade.normal',
     };
   maps['buildings.roofs'] = { baseColor: 'roof' };
   return maps;

@@ -13,7 +13,7 @@ function textured(material: Material, textures: Record<string, string>, name = m
 
 /**
  * The race's draw items as chapter 7 draws them (book 7.5, client 7.0): each surface's material names its
- * maps (`baseColor`, `normal`, `emissive`), and the buildings are split into their walls by façade
+ * maps (`baseColor`, `normal`, `emissive`; chapter 9's `relief`), and the buildings are split into their walls by façade
  * (building i takes façade i mod 3, as the book's client does) and their roofs, @nvmc/scene's
  * `buildingSurfaces`. Lives with the textured lit pass, out of the start bundle.
  */
