@@ -278,8 +278,9 @@ export class ClientApp implements TestHookSource {
     return [texel[0], texel[1], texel[2], texel[3]];
   }
 
-  /** The whole scene target of the last frame, read back at once (rows from the top). */
-  readSceneImage(): SceneImage {
+  /** The whole scene target of the last frame, read back at once (rows from the top); `attachment` 1 and
+   * on are chapter 10's normal, velocity and ambient buffers (render/post/scene-buffers.ts). */
+  readSceneImage(attachment = 0): SceneImage {
     const { context, renderer } = this.options;
     const scene = renderer.pool.get('scene');
     if (!scene)
@@ -287,10 +288,16 @@ export class ClientApp implements TestHookSource {
         'client: readScenePixels: the last frame had no lit scene target (chapter 6, lighting on)',
       );
     const { width, height } = scene;
+    if (!Number.isInteger(attachment) || attachment < 0 || attachment >= scene.colors.length)
+      throw new Error(
+        `client: readScenePixels: the scene target has ${scene.colors.length} colour attachments, not ${attachment + 1}`,
+      );
     const gl = context.gl;
     context.state.bindFramebuffer(scene.framebuffer().framebuffer);
     const bottomUp = new Float32Array(width * height * 4);
+    gl.readBuffer(gl.COLOR_ATTACHMENT0 + attachment);
     gl.readPixels(0, 0, width, height, gl.RGBA, gl.FLOAT, bottomUp);
+    gl.readBuffer(gl.COLOR_ATTACHMENT0);
     const data = new Float32Array(bottomUp.length);
     const row = width * 4;
     for (let y = 0; y < height; y++)

@@ -36,9 +36,13 @@ export interface TestHook {
   /**
    * `readScenePixel` for many pixels at once: the scene target is read back once (one `readPixels`
    * of the whole target, where each single pixel costs a round trip to the GPU) and each pixel picked
-   * from it, in the order given.
+   * from it, in the order given. `attachment` (default 0, the radiance) reads chapter 10's buffers
+   * written with it: 1 the view-space normal, 2 the velocity, then the ambient share.
    */
-  readScenePixels(pixels: readonly { x: number; y: number }[]): [number, number, number, number][];
+  readScenePixels(
+    pixels: readonly { x: number; y: number }[],
+    attachment?: number,
+  ): [number, number, number, number][];
   /** Flies a scripted camera from now on simulation time (benchmarks); null gives the view back. */
   setCameraPath(path: CameraPathSpec | null): void;
   /** Simulation seconds the scripted camera has flown, null when none flies. */
@@ -110,7 +114,7 @@ export interface TestHookSource {
   frames(): number;
   readScenePixel(x: number, y: number): [number, number, number, number];
   /** The whole scene target of the last frame, rows from the top, RGBA floats (when the client has one). */
-  readSceneImage?(): SceneImage;
+  readSceneImage?(attachment?: number): SceneImage;
   /** The HUD and timing tools (ui/client-tools.ts), when the client has them. */
   readonly tools: ClientTools | null;
   /** Local/server switching, when the client has it. */
@@ -149,10 +153,14 @@ export function installTestHook(target: Window, ready: Promise<TestHookSource>):
     },
     frames: () => (source ? source.frames() : 0),
     readScenePixel: (x, y) => started().readScenePixel(x, y),
-    readScenePixels: (pixels) => {
+    readScenePixels: (pixels, attachment = 0) => {
       const found = started();
-      if (!found.readSceneImage) return pixels.map(({ x, y }) => found.readScenePixel(x, y));
-      return scenePixelsOf(found.readSceneImage(), pixels);
+      if (!found.readSceneImage) {
+        if (attachment !== 0)
+          throw new Error('client: readScenePixels: this client reads back the radiance alone (attachment 0)');
+        return pixels.map(({ x, y }) => found.readScenePixel(x, y));
+      }
+      return scenePixelsOf(found.readSceneImage(attachment), pixels);
     },
     setCameraPath: (path) => {
       const problem = path === null ? null : cameraPathProblem(path);

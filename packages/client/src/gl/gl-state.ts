@@ -300,6 +300,17 @@ export class GLState {
     this.framebuffer = undefined;
   }
 
+  /** Copies the buffers `bits` names (gl.DEPTH_BUFFER_BIT, STENCIL_BUFFER_BIT, COLOR_BUFFER_BIT: the read
+   * buffer onto the draw buffers) of one framebuffer onto another of the same size and formats. */
+  blitBuffers(from: WebGLFramebuffer, to: WebGLFramebuffer, width: number, height: number, bits: number): void {
+    const gl = this.gl;
+    gl.bindFramebuffer(gl.READ_FRAMEBUFFER, from);
+    gl.bindFramebuffer(gl.DRAW_FRAMEBUFFER, to);
+    gl.blitFramebuffer(0, 0, width, height, 0, 0, width, height, bits, gl.NEAREST);
+    // The read and draw bindings now differ: the next bindFramebuffer must really bind.
+    this.framebuffer = undefined;
+  }
+
   setViewport(viewport: Viewport): void {
     const v = this.viewport;
     if (

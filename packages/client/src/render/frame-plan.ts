@@ -8,6 +8,7 @@ import { isFarTreeGroup } from './impostors/tree-groups';
 import type { FrameLights } from './lighting/frame-lights';
 import type { MirrorPass } from './mirror/mirror-pass';
 import type { MirrorViews } from './mirror/rear-mirror';
+import type { DeferredPass } from './passes/deferred-pass';
 import type { LitPass } from './passes/lit-pass';
 import type { LtcTablePass } from './passes/ltc-table-pass';
 import type { MotionBlurPass } from './passes/motion-blur-pass';
@@ -50,6 +51,11 @@ const passModules = {
   lit: async () => {
     const { LitPass } = await import('./passes/lit-pass');
     return (context: GLContext) => new LitPass(context);
+  },
+  // Chapter 10's deferred shading: its G-buffer and light pass, which the lit pass draws with.
+  deferred: async () => {
+    const { DeferredPass } = await import('./passes/deferred-pass');
+    return () => new DeferredPass();
   },
   litTextured: async () => (await import('./texturing/textured-lit-pass')).texturedLitPass(),
   sky: async () => {
@@ -337,6 +343,7 @@ export function framePasses(passes: PassLookup, settings: Settings, cameraName: 
       (list.find((pass) => pass.name === 'shadowVolumes') as ShadowVolumePass | undefined) ?? null;
     lit.localShadows =
       (list.find((pass) => pass.name === 'localShadows') as LocalShadowPass | undefined) ?? null;
+    lit.deferred = (list.find((pass) => pass.name === 'deferred') as DeferredPass | undefined) ?? null;
   }
   const sky = (list.find((pass) => pass.name === 'sky') as SkyPass | undefined) ?? null;
   // The cars' environment (book 7.7.4) is drawn with the lit pass's programs and sampled by it.
@@ -379,6 +386,7 @@ export function framePassNames(settings: Settings, cameraName: string): PassName
     if (drawsReflections(settings)) list.push('environment');
     if (drawsImageBasedLight(settings)) list.push('ibl');
     if (settings.areaLights === 'ltc') list.push('ltcTable');
+    if (settings.deferred) list.push('deferred');
     list.push(settings.textures ? 'litTextured' : 'lit');
     if (drawsTreeBillboards(settings)) list.push('billboardTrees');
     if (drawsTreeClouds(settings)) list.push('cloudTrees');

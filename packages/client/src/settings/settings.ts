@@ -697,6 +697,13 @@ export const settingsSpec = {
     max: 4,
     step: 0.25,
   }),
+  // Chapter 10, deferred shading (text only in the book): the forward lit pass stays the default.
+  deferred: toggle({
+    label: 'Deferred shading',
+    help: "The opaque scene's surfaces into a G-buffer (albedo and metalness, normal and roughness, emission, depth), then every light in one full-screen pass reading the tiles' light lists; glass stays forward (chapter 10, deferred shading).",
+    introducedIn: '10',
+    default: false,
+  }),
   frameGraph: toggle({
     label: 'Frame graph',
     help: "List the frame's passes with what each reads and writes (not in the book).",

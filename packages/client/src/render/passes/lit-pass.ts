@@ -18,7 +18,7 @@ import type {
   PassBuilder,
   View,
 } from '../frame';
-import type { ViewRef } from '../frame-graph';
+import type { TargetRef, ViewRef } from '../frame-graph';
 import type { TargetDescription } from '../frame-resources';
 import type { IblPass } from '../ibl/ibl-pass';
 import { brdfDefine } from '../lighting/brdf-models';
@@ -47,6 +47,7 @@ import litVertexShader from '../shaders/lit.vert.glsl?raw';
 import type { ShadowSource, StencilShadowSource } from '../shadows/shadow-source';
 import { litTextureUnits } from '../texture-units';
 import type { SurfaceTextures } from '../texturing/surface-textures';
+import type { DeferredPass } from './deferred-pass';
 import type { LtcTablePass } from './ltc-table-pass';
 
 /** Chapter 7's texturing for the lit pass: the textures and the lit shaders with its hooks in. */
@@ -77,7 +78,7 @@ export const lightTileSize = 16;
  * reflection model (`brdf`) and shading frequency (`shading`) of the settings, into the `scene` target,
  * which it creates and clears to the sky.
  */
-export class LitPass implements Pass<{ camera: ViewRef; shadows: unknown; local: unknown }> {
+export class LitPass implements Pass<LitResources> {
   readonly name = 'lit';
   private readonly lightTexture: DataTexture;
   private readonly tileTexture: DataTexture;
@@ -116,11 +117,20 @@ export class LitPass implements Pass<{ camera: ViewRef; shadows: unknown; local:
   /** This frame's texturing while the pass draws (null: the `textures` setting is off). */
   private frameTexturing: LitTexturing | null = null;
 
+  /** Chapter 10's deferred shading (`deferred`, passes/deferred-pass.ts), handed over by the frame plan;
+   * null: forward. */
+  deferred: DeferredPass | null = null;
+  /** Why this frame is forward although `deferred` is on (state().render.deferred), null otherwise. */
+  forwardBecause: string | null = null;
+
   /** The screen-space buffers written this frame (chapter 10), and the matrices the velocity needs. */
   private buffers: SceneBuffers = { normals: false, velocity: false };
   readonly motion = new MotionHistory();
 
+  private readonly context: GLContext;
+
   constructor(context: GLContext, texturing: LitTexturing | null = null) {
+    this.context = context;
     this.texturing = texturing;
     this.lightTexture = new DataTexture(context, { format: 'rgba32f', width: tileTextureWidth });
     this.tileTexture = new DataTexture(context, { format: 'r32f', width: tileTextureWidth });
@@ -136,7 +146,7 @@ export class LitPass implements Pass<{ camera: ViewRef; shadows: unknown; local:
     // Chapter 10's normal and velocity buffers ride along as more colours when a step needs them
     // (render/post/scene-buffers.ts): no normal where nothing was drawn, no velocity written there.
     const buffers = sceneBuffers(frame.settings);
-    b.create('scene', sceneTargetWith(sceneTarget, buffers), {
+    const scene = b.create('scene', sceneTargetWith(sceneTarget, buffers), {
       color: [sky[0], sky[1], sky[2], 1],
       colors: sceneClears(buffers),
       depth: 1,
@@ -146,13 +156,20 @@ export class LitPass implements Pass<{ camera: ViewRef; shadows: unknown; local:
     // The dynamic cube map and the sphere map are drawn earlier in the frame (the environment pass).
     if (this.environment && frame.settings.reflections === 'dynamic') b.read('environment.color');
     if (this.environment && frame.settings.reflections === 'spheremap') b.read('sphereMap.color');
-    return { camera: b.view('camera'), shadows, local };
+    // Deferred shading's G-buffer, when it applies to this frame's settings (passes/deferred-pass.ts).
+    this.forwardBecause = this.deferred
+      ? this.deferred.forwardBecause(
+          frame.settings,
+          !!frame.split,
+          this.volumes?.active === true,
+          this.context.gl,
+        )
+      : null;
+    const gbuffer = this.deferred && this.forwardBecause === null ? this.deferred.declare(b, buffers) : null;
+    return { camera: b.view('camera'), shadows, local, scene, gbuffer };
   }
 
-  execute(
-    frame: Frame,
-    { camera, shadows, local }: { camera: ViewRef; shadows: unknown; local: unknown },
-  ): void {
+  execute(frame: Frame, { camera, shadows, local, scene, gbuffer }: LitResources): void {
     const lights = frame.lights;
     if (!lights) throw new Error('render: pass "lit" needs the frame\'s lights (FrameInput.lights)');
     const { settings } = frame;
@@ -217,6 +234,10 @@ export class LitPass implements Pass<{ camera: ViewRef; shadows: unknown; local:
             { brdf: null, scissor: right, volumes },
           ]
         : [{ brdf: null, scissor: null, volumes }];
+    if (gbuffer && this.deferred) {
+      this.drawDeferred(frame, view, lights, tiled, this.deferred, gbuffer, scene);
+      halves.length = 0;
+    }
     for (const { brdf, scissor, volumes: counted } of halves) {
       if (scissor) {
         gl.enable(gl.SCISSOR_TEST);
@@ -261,6 +282,77 @@ export class LitPass implements Pass<{ camera: ViewRef; shadows: unknown; local:
     this.buffers = buffers;
   }
 
+  /**
+   * Deferred shading (chapter 10): the opaque batches' surfaces into the G-buffer (the lit programs with
+   * GBUFFER, each pixel's reflection model in the stencil), its depth copied into the scene, every light
+   * in a full-screen pass per model, then the glass forward over it as the forward frame draws it.
+   */
+  private drawDeferred(
+    frame: Frame,
+    view: View,
+    lights: FrameLights,
+    tiled: boolean,
+    deferred: DeferredPass,
+    gbuffer: TargetRef,
+    scene: TargetRef,
+  ): void {
+    const { opaque, blended } = opaqueAndBlended(view);
+    const options = { brdf: null, tiled, frontFace: 'ccw' } as const;
+    const [mapped, local] = [this.shadowing, this.localShadowing];
+    // The surfaces need no light: their programs go without the shadow receivers.
+    this.shadowing = null;
+    this.localShadowing = null;
+    gbuffer.target.bind();
+    const brdfs = new Set<number>();
+    for (const batch of opaque)
+      brdfs.add(this.drawBatch(frame, view.camera, lights, batch, options, 'gbuffer'));
+    this.shadowing = mapped;
+    this.localShadowing = local;
+    deferred.copyIntoScene(frame, gbuffer, scene, this.buffers);
+    for (const brdf of brdfs) {
+      const program = frame.programs.get({
+        name: 'deferred-light',
+        vertex: deferred.vertex,
+        fragment: [deferred.fragment, local?.source.receiverShader, mapped?.source.receiverShader]
+          .filter((part) => part !== undefined)
+          .join(''),
+        defines: { ...this.lightDefines(frame, lights, tiled), BRDF: brdf },
+      });
+      program.use();
+      if (!this.lit.has(program)) {
+        this.setLights(program, frame, view.camera, lights, tiled);
+        mapped?.source.bind(program, frame, mapped.reads);
+        local?.source.bind(program, frame, local.reads);
+        this.lit.add(program);
+      }
+      deferred.bindGBuffer(frame, program, gbuffer, this.buffers);
+      deferred.drawLights(frame, brdf);
+    }
+    deferred.finish(frame, scene);
+    for (const batch of blended) this.drawBatch(frame, view.camera, lights, batch, options, 'blended');
+  }
+
+  /** The defines of the frame's lights, the same for every item (and deferred shading's light pass). */
+  private lightDefines(frame: Frame, lights: FrameLights, tiled: boolean) {
+    const { settings } = frame;
+    const { normals, ambient } = this.buffers;
+    return {
+      ...this.shadowing?.source.defines(frame),
+      ...this.localShadowing?.source.defines(frame),
+      TILED: tiled,
+      BOOK_ATTENUATION: lights.bookAttenuation,
+      MAX_SPOTS: maxSpotLights,
+      AREA_LTC: this.ltc !== null && settings.areaLights === 'ltc',
+      PROJECTIVE_HEADLIGHTS: settings.projectiveHeadlights && settings.shading !== 'gouraud',
+      MAX_PROJECTED: maxProjectedSpots,
+      IBL: this.ibl !== null && settings.ibl && settings.shading !== 'gouraud',
+      MAX_AREA_LIGHTS: maxAreaLights,
+      NORMAL_BUFFER: normals,
+      // SSAO's share of the light to darken (chapter 10), at the location after the others.
+      AMBIENT_BUFFER: ambient ? ambientLocation(this.buffers) : false,
+    };
+  }
+
   /** Opaque first, then what is see-through (glass) back to front over it, without writing depth. */
   private drawBatches(
     frame: Frame,
@@ -271,12 +363,7 @@ export class LitPass implements Pass<{ camera: ViewRef; shadows: unknown; local:
     volumes: StencilShadowSource | null = null,
     mapped: { source: ShadowSource; reads: unknown } | null = this.shadowing,
   ): void {
-    const opaque = view.batches.filter((b) => b.count > 0 && !isBlended(b.item.material));
-    const blended = view.batches
-      .filter((b) => b.count > 0 && isBlended(b.item.material))
-      .map((b) => ({ batch: b, depth: viewDepth(view.camera.view, b.matrices) }))
-      .sort((a, b) => a.depth - b.depth)
-      .map((b) => b.batch);
+    const { opaque, blended } = opaqueAndBlended(view);
     // With volumes: the scene without the sun, the volumes counted, the sun added where none covers it
     // (8.5); see-through surfaces after, lit by the sun unshadowed (they are not in the stencil's count).
     this.shadowing = volumes ? { source: volumes, reads: null } : mapped;
@@ -284,7 +371,12 @@ export class LitPass implements Pass<{ camera: ViewRef; shadows: unknown; local:
     if (volumes) {
       volumes.drawVolumes(frame, view.camera);
       this.shadowing = null;
+      // The sun's share is added to the radiance alone: blended into the normal, velocity and ambient
+      // attachments too it would count every surface twice (their values are not light).
+      const colours = sceneTargetWith(sceneTarget, this.buffers).colors?.length ?? 1;
+      drawIntoFirstColour(frame.context.gl, colours);
       for (const batch of opaque) this.drawBatch(frame, view.camera, lights, batch, options, 'sun');
+      drawIntoEveryColour(frame.context.gl, colours);
     }
     for (const batch of blended) this.drawBatch(frame, view.camera, lights, batch, options, 'blended');
   }
@@ -304,11 +396,13 @@ export class LitPass implements Pass<{ camera: ViewRef; shadows: unknown; local:
       tiled,
       frontFace,
     }: { brdf: Settings['brdf'] | 'classes' | null; tiled: boolean; frontFace: 'ccw' | 'cw' },
-    /** `sun`: the sun's share alone, added where the stencil holds 0 (after shadow volumes, 8.5). */
-    step: 'opaque' | 'blended' | 'sun',
-  ): void {
+    /** `sun`: the sun's share alone, added where the stencil holds 0 (after shadow volumes, 8.5);
+     * `gbuffer`: the surface into deferred shading's G-buffer (bound), its reflection model in the stencil. */
+    step: 'opaque' | 'blended' | 'sun' | 'gbuffer',
+  ): number {
     const blended = step === 'blended';
     const sun = step === 'sun';
+    const surface = step === 'gbuffer';
     const { settings } = frame;
     const m = batch.item.material;
     const brdf = splitBrdf === null || splitBrdf === 'classes' ? brdfOfItem(batch.item, settings) : splitBrdf;
@@ -317,7 +411,9 @@ export class LitPass implements Pass<{ camera: ViewRef; shadows: unknown; local:
     const texturing = this.frameTexturing;
     const litFragment = texturing?.fragment ?? litFragmentShader;
     const fragment = local ? litFragment + local.source.receiverShader : litFragment;
-    const { normals, velocity, ambient } = this.buffers;
+    const { velocity } = this.buffers;
+    const normals = this.buffers.normals || surface;
+    const ambient = this.buffers.ambient === true && !surface;
     // Moving items are drawn one by one while velocities are written: each copy has its own last matrix
     // (and without instancing every item is, its last matrix set with its own).
     const oneByOne = velocity && (batch.item.dynamic === true || !settings.instancing);
@@ -331,8 +427,7 @@ export class LitPass implements Pass<{ camera: ViewRef; shadows: unknown; local:
       vertex: texturing?.vertex ?? litVertexShader,
       fragment: shadowing ? fragment + shadowing.source.receiverShader : fragment,
       defines: {
-        ...shadowing?.source.defines(frame),
-        ...local?.source.defines(frame),
+        ...this.lightDefines(frame, lights, tiled),
         TEXTURED: texturing !== null,
         REFLECTIONS: this.reflecting !== null,
         SPHERE_MAP: this.reflecting?.mode === 'sphere',
@@ -342,22 +437,15 @@ export class LitPass implements Pass<{ camera: ViewRef; shadows: unknown; local:
         BRDF: brdfDefine[brdf],
         FLAT: settings.shading === 'flat',
         GOURAUD: settings.shading === 'gouraud',
-        TILED: tiled,
-        BOOK_ATTENUATION: lights.bookAttenuation,
-        MAX_SPOTS: maxSpotLights,
-        AREA_LTC: this.ltc !== null && settings.areaLights === 'ltc',
-        PROJECTIVE_HEADLIGHTS: settings.projectiveHeadlights && settings.shading !== 'gouraud',
-        MAX_PROJECTED: maxProjectedSpots,
-        IBL: this.ibl !== null && settings.ibl && settings.shading !== 'gouraud',
-        MAX_AREA_LIGHTS: maxAreaLights,
         SUN_ONLY: sun,
         TOON: settings.toon && settings.shading !== 'gouraud',
         NORMAL_BUFFER: normals,
         VELOCITY_BUFFER: velocity,
         BAKED_LIGHT: baked,
         RADIOSITY_VIEW: baked && settings.radiosityView,
-        // SSAO's share of the light to darken (chapter 10), at the location after the others.
         AMBIENT_BUFFER: ambient ? ambientLocation(this.buffers) : false,
+        GBUFFER: surface && this.deferred ? this.deferred.emissionLocation(this.buffers) : false,
+        GBUFFER_POSITION: surface && this.deferred ? this.deferred.emissionLocation(this.buffers) + 1 : false,
       },
     });
     program.use();
@@ -385,14 +473,18 @@ export class LitPass implements Pass<{ camera: ViewRef; shadows: unknown; local:
     const bias = batch.item.depthBias ?? 1;
     frame.context.state.applyPipeline({
       depthTest: settings.depthTest,
-      depthWrite: step === 'opaque',
+      depthWrite: step === 'opaque' || surface,
       // The sun's pass draws the same surfaces again, with the same offset: equal depths pass.
       depthFunc: sun ? 'lequal' : 'less',
       cullFace: settings.backFaceCulling && !blended ? 'back' : 'none',
       frontFace,
       polygonOffset: [this.polygonOffset[0] * bias, this.polygonOffset[1] * bias],
       blend: blended ? blendModes.over : sun ? blendModes.additive : null,
-      stencil: sun ? { mode: 'equal', ref: 0 } : null,
+      stencil: sun
+        ? { mode: 'equal', ref: 0 }
+        : surface && this.deferred
+          ? { mode: 'write', ref: this.deferred.stencilOf(brdfDefine[brdf]) }
+          : null,
     });
     // The lamps' heads glow brighter at night, when they are on (the cars' lamps keep the emission their
     // model gives them: a tail light's red would wash out to pink).
@@ -414,6 +506,7 @@ export class LitPass implements Pass<{ camera: ViewRef; shadows: unknown; local:
     if (velocity) program.setMat4('uPreviousViewProjection', this.motion.cameraBefore);
     if (oneByOne) this.drawMoving(program, batch);
     else drawBatch(program, batch, 'triangles', instanced);
+    return brdfDefine[brdf];
   }
 
   /** A moving item's copies one by one, each with its model matrix and the one it had last frame. */
@@ -517,6 +610,37 @@ export function reflectance(item: DrawItem): number {
   if (item.group !== 'cars') return 0;
   if (isPaint(item.material.name)) return 0.12;
   return isBlended(item.material) || /glass|window/i.test(item.material.name) ? 0.08 : 0;
+}
+
+/** Fragment outputs past the first colour attachment go nowhere (the bound framebuffer's draw buffers). */
+function drawIntoFirstColour(gl: WebGL2RenderingContext, colours: number): void {
+  gl.drawBuffers(Array.from({ length: colours }, (_, i) => (i === 0 ? gl.COLOR_ATTACHMENT0 : gl.NONE)));
+}
+
+/** Every colour attachment of the bound framebuffer drawn into again, as its target attached them. */
+function drawIntoEveryColour(gl: WebGL2RenderingContext, colours: number): void {
+  gl.drawBuffers(Array.from({ length: colours }, (_, i) => gl.COLOR_ATTACHMENT0 + i));
+}
+
+/** What the lit pass's setup hands its execute. */
+interface LitResources {
+  camera: ViewRef;
+  shadows: unknown;
+  local: unknown;
+  scene: TargetRef;
+  /** Deferred shading's G-buffer this frame, null when the frame is forward. */
+  gbuffer: TargetRef | null;
+}
+
+/** A view's batches with copies to draw: the opaque ones, and the see-through ones back to front. */
+function opaqueAndBlended(view: View): { opaque: DrawBatch[]; blended: DrawBatch[] } {
+  const opaque = view.batches.filter((b) => b.count > 0 && !isBlended(b.item.material));
+  const blended = view.batches
+    .filter((b) => b.count > 0 && isBlended(b.item.material))
+    .map((b) => ({ batch: b, depth: viewDepth(view.camera.view, b.matrices) }))
+    .sort((a, b) => a.depth - b.depth)
+    .map((b) => b.batch);
+  return { opaque, blended };
 }
 
 /** Glass and whatever else the model says is see-through: blended over the opaque scene. */

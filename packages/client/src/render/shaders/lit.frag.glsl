@@ -60,6 +60,14 @@ in vec4 vCurrentClip;
 in vec4 vPreviousClip;
 layout(location = 2) out vec2 oVelocity;
 #endif
+#ifdef GBUFFER
+// Deferred shading (chapter 10): the G-buffer pass writes the surface, not its light: the base colour's
+// square root and the metalness at 0 (rgba8), the normal and the roughness at 1 (NORMAL_BUFFER), the
+// emission and the specular at GBUFFER, the view-space position at GBUFFER_POSITION (render/passes/
+// deferred-pass.ts lights it).
+layout(location = GBUFFER) out vec4 oEmission;
+layout(location = GBUFFER_POSITION) out vec4 oPosition;
+#endif
 #ifdef AMBIENT_BUFFER
 // The ambient light's share of the radiance, which SSAO darkens (render/passes/ssao-apply-pass.ts).
 layout(location = AMBIENT_BUFFER) out vec4 oAmbient;
@@ -100,7 +108,11 @@ void main() {
   surfaceHook(baseColor, N);
   Surface s = Surface(baseColor, uRoughness, uMetalness, uSpecular);
   toonBase = baseColor;
+#ifdef GBUFFER
+  vec3 radiance = vec3(0.0);
+#else
   vec3 radiance = reflectedRadiance(vViewPosition, N, V, s, gl_FragCoord.xy);
+#endif
 #if defined(AMBIENT_BUFFER) && !defined(SUN_ONLY)
   ambientShare = ambientRadiance(N, V, s);
 #endif
@@ -125,9 +137,16 @@ void main() {
   // Shadow volumes' sun pass (8.5) adds the sun alone: the emission is in the scene already.
   emission = vec3(0.0);
 #endif
+#ifdef GBUFFER
+  oColor = vec4(sqrt(clamp(baseColor, 0.0, 1.0)), uMetalness);
+  oEmission = vec4(emission, uSpecular);
+  oPosition = vec4(vViewPosition, 1.0);
+  oNormal = vec4(N, uRoughness);
+#else
   oColor = vec4(radiance + emission, uOpacity);
 #ifdef NORMAL_BUFFER
   oNormal = vec4(N, 1.0);
+#endif
 #endif
 #ifdef AMBIENT_BUFFER
   oAmbient = vec4(ambientShare, uOpacity);
