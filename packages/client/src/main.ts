@@ -298,14 +298,21 @@ async function start(log: LogPanel): Promise<TestHookSource> {
   });
   card.showChapter(settings.chapter);
   const cameraRig = (shown: Race) =>
-    new CameraRig(createBookCameras(shown, { fovY: (settings.fovDegrees * Math.PI) / 180 }), {
-      transitionSeconds: settings.cameraTransitionSeconds,
-      // Number keys and the HUD menu switch cameras: the settings, the panel and the URL follow.
-      onSelect: (camera) => {
-        if (started && started.settings.camera !== camera.name)
-          applySettings({ ...started.settings, camera: camera.name as Settings['camera'] });
+    new CameraRig(
+      createBookCameras(shown, {
+        fovY: (settings.fovDegrees * Math.PI) / 180,
+        // With depth of field (chapter 10) the lens focuses on the car: the photographer stands by the start, on it.
+        photographerLocked: settings.depthOfField,
+      }),
+      {
+        transitionSeconds: settings.cameraTransitionSeconds,
+        // Number keys and the HUD menu switch cameras: the settings, the panel and the URL follow.
+        onSelect: (camera) => {
+          if (started && started.settings.camera !== camera.name)
+            applySettings({ ...started.settings, camera: camera.name as Settings['camera'] });
+        },
       },
-    });
+    );
   const cameras = cameraRig(session.race);
   // The inspector's caption over its picture: the buffer, its format, what the colours mean.
   const inspectorCaption = new InspectorCaption(canvas);
