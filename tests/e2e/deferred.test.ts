@@ -64,10 +64,10 @@ async function open(query: Record<string, string | number>): Promise<Page> {
 }
 
 function read(page: Page, attachment: number): Promise<Rgba[]> {
-  return page.evaluate(
-    ({ pixels, attachment }) => window.nvmc!.readScenePixels(pixels, attachment),
-    { pixels: grid, attachment },
-  );
+  return page.evaluate(({ pixels, attachment }) => window.nvmc!.readScenePixels(pixels, attachment), {
+    pixels: grid,
+    attachment,
+  });
 }
 
 const luminance = ([r, g, b]: Rgba) => 0.2126 * r + 0.7152 * g + 0.0722 * b;
@@ -123,7 +123,10 @@ describe('chapter 10: deferred shading; chapter 8: shadow volumes and the screen
     const [vn, vv] = await Promise.all([read(volumes, 1), read(volumes, 2)]);
     const normals = largestDifference(fn, vn, 4, 1e-3);
     expect(normals.over, `normals differ by up to ${normals.largest}`).toBe(0);
-    expect(fv.some((v) => Math.hypot(v[0], v[1]) > 1e-4 && v[0] < 1000), 'some velocity').toBe(true);
+    expect(
+      fv.some((v) => Math.hypot(v[0], v[1]) > 1e-4 && v[0] < 1000),
+      'some velocity',
+    ).toBe(true);
     const velocities = largestDifference(fv, vv, 2, 1e-4);
     expect(velocities.over, `velocities differ by up to ${velocities.largest}`).toBe(0);
     // Three pages on SwiftShader under load: a bound to catch a hang only.

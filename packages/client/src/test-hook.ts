@@ -157,7 +157,9 @@ export function installTestHook(target: Window, ready: Promise<TestHookSource>):
       const found = started();
       if (!found.readSceneImage) {
         if (attachment !== 0)
-          throw new Error('client: readScenePixels: this client reads back the radiance alone (attachment 0)');
+          throw new Error(
+            'client: readScenePixels: this client reads back the radiance alone (attachment 0)',
+          );
         return pixels.map(({ x, y }) => found.readScenePixel(x, y));
       }
       return scenePixelsOf(found.readSceneImage(attachment), pixels);

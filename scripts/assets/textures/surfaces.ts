@@ -1,4 +1,5 @@
 import type { RgbaImage } from '@nvmc/scene';
+import { heightField, horizonOcclusion } from './ambient-occlusion';
 import { mixRgb, normalMapFromHeight, paintImage, type Rgb, scaleRgb } from './canvas';
 import { fractalNoise, hash2, valueNoise } from './noise';
 
@@ -57,8 +58,22 @@ export function asphaltAlbedo(seed: number, size: number): RgbaImage {
   });
 }
 
+/** How high the road's relief stands: the normal map's strength (surface z = strength · height, in texels). */
+const asphaltRelief = 1.2;
+
+/**
+ * The street's tangent-space normal map, with chapter 10's exercise in its alpha: the ambient occlusion
+ * baked from the same heights (`horizonOcclusion`), so the client reads it with the normal and no texture
+ * unit more (the lit pass has none free).
+ */
 export function asphaltNormal(seed: number, size: number): RgbaImage {
-  return normalMapFromHeight(size, size, (u, v) => asphaltHeight(seed, u, v), 1.2);
+  const heightAt = (u: number, v: number) => asphaltHeight(seed, u, v);
+  const image = normalMapFromHeight(size, size, heightAt, asphaltRelief);
+  const relief = heightField(size, size, heightAt).map((h) => h * asphaltRelief);
+  const occlusion = horizonOcclusion(relief, size, size);
+  for (let i = 0; i < occlusion.length; i++)
+    image.data[i * 4 + 3] = Math.round(Math.min(1, Math.max(0, occlusion[i])) * 255);
+  return image;
 }
 
 /** Kerb stripes: v ∈ [0, 0.5) red, [0.5, 1) white (curbs.ts's v counts stripes, so the tile is two of them). */

@@ -302,7 +302,13 @@ export class GLState {
 
   /** Copies the buffers `bits` names (gl.DEPTH_BUFFER_BIT, STENCIL_BUFFER_BIT, COLOR_BUFFER_BIT: the read
    * buffer onto the draw buffers) of one framebuffer onto another of the same size and formats. */
-  blitBuffers(from: WebGLFramebuffer, to: WebGLFramebuffer, width: number, height: number, bits: number): void {
+  blitBuffers(
+    from: WebGLFramebuffer,
+    to: WebGLFramebuffer,
+    width: number,
+    height: number,
+    bits: number,
+  ): void {
     const gl = this.gl;
     gl.bindFramebuffer(gl.READ_FRAMEBUFFER, from);
     gl.bindFramebuffer(gl.DRAW_FRAMEBUFFER, to);

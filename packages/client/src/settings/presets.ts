@@ -297,6 +297,7 @@ export const presets: Readonly<Record<Chapter, Preset>> = {
       depthOfField: true,
       unsharp: 0.6,
       particles: true,
+      occlusionMap: true,
       logPanel: true,
     },
   },

@@ -697,6 +697,13 @@ export const settingsSpec = {
     max: 4,
     step: 0.25,
   }),
+  // Chapter 10's exercise: the ambient-occlusion map baked from the street's height (its normal map's alpha).
+  occlusionMap: toggle({
+    label: 'AO map (street)',
+    help: "The street's ambient occlusion baked from its height by the texture script (the normal map's alpha) darkens its ambient light in the hollows (chapter 10, the AO map exercise; textures on).",
+    introducedIn: '10',
+    default: false,
+  }),
   // Chapter 10, deferred shading (text only in the book): the forward lit pass stays the default.
   deferred: toggle({
     label: 'Deferred shading',

@@ -155,12 +155,7 @@ export class DeferredPass implements Pass<null> {
   }
 
   /** The G-buffer on a light program's units. */
-  bindGBuffer(
-    frame: Frame,
-    program: Program,
-    gbuffer: TargetRef,
-    buffers: SceneBuffers,
-  ): void {
+  bindGBuffer(frame: Frame, program: Program, gbuffer: TargetRef, buffers: SceneBuffers): void {
     const target = gbuffer.target;
     // The surface maps' sampler (mipmaps, anisotropy) may still be on their units: the G-buffer's
     // textures have one level and would read as black through it.

@@ -490,7 +490,9 @@ export class LitPass implements Pass<LitResources> {
     // model gives them: a tail light's red would wash out to pink).
     const glow = settings.displaySpace ? 1 : 1 + 3 * lights.night;
     const k = batch.item.group === 'treesAndLamps' ? glow : 1;
-    const textured = texturing?.textures.bindMaterial(program, m, lights.night, settings.normalMap) ?? false;
+    const textured =
+      texturing?.textures.bindMaterial(program, m, lights.night, settings.normalMap, settings.occlusionMap) ??
+      false;
     // Lit per vertex, a textured surface is lit white and the texture modulates the light.
     const gouraud = settings.shading === 'gouraud';
     program.setVec3('uBaseColor', textured && gouraud ? [1, 1, 1] : litBaseColor(m, settings.displaySpace));

@@ -28,6 +28,7 @@ void main() {
   vec4 position = texelFetch(uGPosition, texel, 0);
   if (position.w == 0.0) discard;
   vec3 P = position.xyz;
+  surfaceOcclusion = position.w - 1.0;
   vec4 albedo = texelFetch(uGAlbedo, texel, 0);
   vec4 normal = texelFetch(uGNormal, texel, 0);
   vec4 emission = texelFetch(uGEmission, texel, 0);

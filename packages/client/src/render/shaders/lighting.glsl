@@ -82,6 +82,11 @@ vec3 imageBasedAmbient(vec3 N, vec3 V, Surface s) {
 }
 #endif
 
+// The share of the sky a surface point sees by its own relief (chapter 10's exercise, the AO map baked
+// from the street's height into its normal map's alpha; texturing.frag.glsl's surfaceHook sets it):
+// the ambient light is multiplied by it, 1 where nothing says otherwise.
+float surfaceOcclusion = 1.0;
+
 vec4 texelAt(highp sampler2D data, int i) {
   return texelFetch(data, ivec2(i % 1024, i / 1024), 0);
 }
@@ -148,7 +153,7 @@ vec3 spotLight(int i, vec3 P, vec3 N, vec3 V, Surface s) {
 // sky's image-based light (chapter 7, Cook–Torrance), the baked radiosity (chapter 11), or the hemisphere.
 vec3 ambientRadiance(vec3 N, vec3 V, Surface s) {
 #if defined(IBL) && BRDF == 3 && !defined(VERTEX_LIGHTING) && !defined(BAKED_LIGHT)
-  return imageBasedAmbient(N, V, s);
+  return surfaceOcclusion * imageBasedAmbient(N, V, s);
 #else
 #if defined(BAKED_LIGHT) && !defined(VERTEX_LIGHTING)
   // Chapter 11: the baked radiosity's sky and bounced light (radiosity/baked-light.ts).
@@ -156,7 +161,7 @@ vec3 ambientRadiance(vec3 N, vec3 V, Surface s) {
 #else
   vec3 ambient = mix(uAmbientGround, uAmbient, 0.5 + 0.5 * dot(N, uUp));
 #endif
-  return ambient * (diffuseColor(s) + 0.5 * specularColor(s)) / PI;
+  return surfaceOcclusion * ambient * (diffuseColor(s) + 0.5 * specularColor(s)) / PI;
 #endif
 }
 

@@ -140,7 +140,8 @@ void main() {
 #ifdef GBUFFER
   oColor = vec4(sqrt(clamp(baseColor, 0.0, 1.0)), uMetalness);
   oEmission = vec4(emission, uSpecular);
-  oPosition = vec4(vViewPosition, 1.0);
+  // w: 1 + the relief's occlusion (0 where nothing was drawn).
+  oPosition = vec4(vViewPosition, 1.0 + surfaceOcclusion);
   oNormal = vec4(N, uRoughness);
 #else
   oColor = vec4(radiance + emission, uOpacity);

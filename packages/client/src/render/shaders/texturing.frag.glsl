@@ -8,6 +8,8 @@ uniform bool uHasNormalMap;
 uniform bool uObjectSpaceNormals;
 uniform mat3 uViewRotation;
 uniform bool uHasEmissiveMap;
+// Chapter 10's exercise: the normal map's alpha is the AO baked from the street's height (`occlusionMap`).
+uniform bool uHasOcclusionMap;
 uniform sampler2D uAlbedoMap;
 uniform sampler2D uNormalMap;
 uniform sampler2D uEmissiveMap;
@@ -76,6 +78,9 @@ void surfaceHook(inout vec3 baseColor, inout vec3 N) {
 #endif
 #ifndef FLAT
   if (uHasNormalMap) N = uObjectSpaceNormals ? objectSpaceNormal(uv) : normalMapped(N, uv);
+#endif
+#ifndef GOURAUD
+  if (uHasOcclusionMap) surfaceOcclusion = texture(uNormalMap, uv).a;
 #endif
 }
 

@@ -86,7 +86,14 @@ export class SurfaceTextures {
    * none; object space, the book's street only; tangent space); false (and uTextured off) when it has no
    * colour map.
    */
-  bindMaterial(program: Program, material: Material, night: number, normalMap: NormalMapping): boolean {
+  bindMaterial(
+    program: Program,
+    material: Material,
+    night: number,
+    normalMap: NormalMapping,
+    /** Chapter 10's exercise: the normal map's alpha (the baked AO) darkens the ambient light. */
+    occlusionMap = false,
+  ): boolean {
     const albedo = this.texture(material, 'baseColor');
     program.setInt('uTextured', albedo !== null ? 1 : 0);
     if (!albedo) return false;
@@ -99,7 +106,10 @@ export class SurfaceTextures {
     const normal = normalMap === 'tangent' || objectSpace ? mapped : null;
     program.setInt('uHasNormalMap', normal !== null ? 1 : 0);
     program.setInt('uObjectSpaceNormals', objectSpace ? 1 : 0);
-    if (normal) normal.texture.bind(units.normal);
+    const occluded = occlusionMap ? mapped : null;
+    program.setInt('uHasOcclusionMap', occluded !== null ? 1 : 0);
+    const onNormalUnit = normal ?? occluded;
+    if (onNormalUnit) onNormalUnit.texture.bind(units.normal);
     else albedo.texture.bind(units.normal);
     const emissive = this.texture(material, 'emissive');
     program.setInt('uHasEmissiveMap', emissive !== null ? 1 : 0);
