@@ -1,7 +1,12 @@
 import type { Race } from '@nvmc/core';
 import { mat4, quat, vec3 } from 'gl-matrix';
 import { describe, expect, it } from 'vitest';
-import { cameraNames, createBookCameras } from '../../src/cameras/book-cameras';
+import {
+  cameraNames,
+  createBookCameras,
+  photographerByStart,
+  photographerStartOffset,
+} from '../../src/cameras/book-cameras';
 import { CameraRig } from '../../src/cameras/camera-rig';
 import { TopOrthoCamera } from '../../src/cameras/top-ortho-camera';
 import { carAt, eyeOf, maxDifference } from './helpers';
@@ -11,6 +16,9 @@ const race = {
   bbox: [-50, 0, -50, 50, 10, 50],
   photoPosition: [30, 0, 0],
   observerPosition: [0, 20, 40],
+  // The start on the circuit's north edge, heading +x (forward is (sin h, 0, cos h)).
+  startPosition: [10, 0, 40],
+  startHeading: Math.PI / 2,
 } as unknown as Race;
 const depth = () => ({ near: 0.5, far: 300 });
 
@@ -60,5 +68,26 @@ describe('the book cameras', () => {
     }
     expect(rig.transitioning).toBe(false);
     expect(maxDifference(rig.matrices(1, depth).view, chaseView())).toBe(0);
+  });
+
+  it("chapter 10's photographer stands by the start, to the inside of the circuit, and looks at the car", () => {
+    const { ahead, side } = photographerStartOffset;
+    // Ahead along +x, and towards the race's centre (−z) from the north edge.
+    const place = photographerByStart(race).map((x) => Math.round(x * 1e6) / 1e6 + 0);
+    expect(place).toEqual([10 + ahead, 0, 40 - side]);
+    const cameras = createBookCameras(race, { photographerLocked: true });
+    const car = carAt(10, 40, 0);
+    cameras[2].update(1 / 60, car);
+    const view = cameras[2].viewMatrix(mat4.create());
+    expect(Array.from(eyeOf(view)).map((x) => Math.round(x * 100) / 100 + 0)).toEqual([
+      10 + ahead,
+      1.7,
+      40 - side,
+    ]);
+    // Locked: the car's frame origin is straight ahead (on the view's −z axis).
+    const inView = vec3.transformMat4(vec3.create(), [10, 0, 40], view);
+    expect(Math.hypot(inView[0], inView[1])).toBeLessThan(1e-5);
+    expect(inView[2]).toBeLessThan(0);
+    expect(cameras[2].focusDistance?.()).toBeCloseTo(Math.hypot(ahead, side, 1.7), 6);
   });
 });
