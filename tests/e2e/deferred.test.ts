@@ -41,16 +41,17 @@ for (let y = 0; y < size.height; y += 2) for (let x = 0; x < size.width; x += 2)
 async function open(query: Record<string, string | number>): Promise<Page> {
   const { page } = await browser.open({ ...size, query: { ...base, ...query } });
   // The chase camera's place, then a path from it sliding 2 m to its right each second.
-  const view = mat4.invert(mat4.create(), (await clientState(page)).camera.view as mat4);
-  const eye = [view[12], view[13], view[14]];
-  const along = (axis: number, k: number) => [0, 1, 2].map((i) => eye[i] + view[axis * 4 + i] * k);
-  const target = along(2, -20);
-  const slide = (p: number[]) => p.map((v, i) => v + view[i] * 2);
+  const view = mat4.invert(mat4.create(), (await clientState(page)).camera.view as mat4)!;
+  type V3 = [number, number, number];
+  const eye: V3 = [view[12], view[13], view[14]];
+  const offset = (p: V3, axis: number, k: number): V3 =>
+    [0, 1, 2].map((i) => p[i] + view[axis * 4 + i] * k) as V3;
+  const target = offset(eye, 2, -20);
   await page.evaluate(
     (keys) => window.nvmc!.setCameraPath({ keys }),
     [
       { t: 0, eye, target },
-      { t: 1, eye: slide(eye), target: slide(target) },
+      { t: 1, eye: offset(eye, 0, 2), target: offset(target, 0, 2) },
     ],
   );
   await setClientTime(page, 5);
