@@ -95,6 +95,8 @@ export class SurfaceTextures {
     night: number,
     normalMap: NormalMapping,
     relief: ReliefMode | 'off' = 'off',
+    /** Chapter 10's exercise: the normal map's alpha (the baked AO) darkens the ambient light. */
+    occlusionMap = false,
   ): boolean {
     const albedo = this.texture(material, 'baseColor');
     program.setInt('uTextured', albedo !== null ? 1 : 0);
@@ -120,7 +122,12 @@ export class SurfaceTextures {
       program.setVec2('uReliefTile', size.tile);
     }
     program.setInt('uObjectSpaceNormals', objectSpace && !reliefMap ? 1 : 0);
-    if (normal) normal.texture.bind(units.normal);
+    // Chapter 10's exercise: the AO baked into the street's normal map alpha (the façades' alpha is
+    // chapter 9's relief height, not an occlusion).
+    const occluded = occlusionMap && mapped?.name === 'asphalt.normal' ? mapped : null;
+    program.setInt('uHasOcclusionMap', occluded !== null ? 1 : 0);
+    const onNormalUnit = normal ?? occluded;
+    if (onNormalUnit) onNormalUnit.texture.bind(units.normal);
     else albedo.texture.bind(units.normal);
     const emissive = this.texture(material, 'emissive');
     program.setInt('uHasEmissiveMap', emissive !== null ? 1 : 0);
