@@ -95,7 +95,11 @@ describe('room view (how bot clients decide)', () => {
     const stale = overSeeds((seed) => viewBots(race, 0, 1, seed));
     expect(reference.gates).toBeGreaterThan(4 * CARS * 5);
     expect(predicted.gates).toBeGreaterThanOrEqual(0.93 * reference.gates);
-    expect(predicted.wallTicks).toBeLessThanOrEqual(0.7 * stale.wallTicks);
+    // Walls: since the core's driver keeps a pass inside the free room of every point ahead (issue 18,
+    // core bots/free-room.ts), bots of every kind seldom touch one (city, seeds 1–4: stale 0 ticks,
+    // predicted 85, core 233, against 2073, 925 and 371 before), so "30 % fewer than stale" compared
+    // noise with zero. The bound is absolute instead: under 0.5 % of the cars' ticks (it was 1.6 %).
+    expect(predicted.wallTicks).toBeLessThanOrEqual(0.005 * CARS * TICKS * 4);
     expect(predicted.wallTicks).toBeLessThanOrEqual(3 * reference.wallTicks);
     expect(predicted.carTicks).toBeLessThanOrEqual(0.9 * stale.carTicks);
   });

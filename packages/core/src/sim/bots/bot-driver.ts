@@ -43,6 +43,19 @@ const REVERSE_TICKS = 50;
 const RECOVERIES_BEFORE_RESET = 2;
 /** Centre-to-centre distance a bot keeps from a car beside it, metres. */
 const ALONGSIDE_GAP = 3.2;
+/** Centre-to-centre distance across at which two cars side by side touch (or nearly), metres. */
+const TOUCHING_SIDE = 2.6;
+/** Least centre-to-centre distance across that lets a car pass another (a car's width and a margin), metres. */
+const PASS_SEPARATION = 2.4;
+/** Sideways speed of a bot's shift off the line while it passes, m/s (and back, when clear). */
+const SHIFT_RATE = 5;
+const RETURN_RATE = 2;
+
+/** The range of sideways shifts off the line (metres, > 0 left) that stay clear of walls and poles. */
+interface PassBand {
+  lo: number;
+  hi: number;
+}
 
 interface LinePoint {
   x: number;
@@ -80,14 +93,40 @@ function pointAhead(ctx: BotContext, car: CarState, ahead: number, out: LinePoin
 }
 
 /**
+ * The shifts off the line that keep a car clear at every point of the line from where it is to
+ * `ahead` metres on: the intersection of the free-room bands (free-room.ts) of those points, each
+ * less the line's offset there. A path shifted by more would meet a tunnel's mouth or a wall on the
+ * kerb before it could move back; checking only the point it steers to is how a pass ran into one.
+ */
+function passBand(ctx: BotContext, car: CarState, ahead: number): PassBand {
+  const { track, line } = ctx;
+  const n = line.count;
+  let i = car.trackSegment;
+  let lo = -line.passRight[i] - line.offset[i];
+  let hi = line.passLeft[i] - line.offset[i];
+  let travelled = -track.ahead(track.distanceAt(i), car.trackDistance);
+  for (let guard = 0; guard < n && travelled < ahead; guard++) {
+    const j = (i + 1) % n;
+    travelled += track.ahead(track.distanceAt(i), track.distanceAt(j)) || track.length;
+    lo = Math.max(lo, -line.passRight[j] - line.offset[j]);
+    hi = Math.min(hi, line.passLeft[j] - line.offset[j]);
+    i = j;
+  }
+  // The line lies inside every band, so 0 is always allowed; guard against rounding anyway.
+  return { lo: Math.min(0, lo), hi: Math.max(0, hi) };
+}
+
+/**
  * The sideways shift (metres, > 0 left) that passes the nearest car ahead in our path, and the
- * speed to hold if there is no room; 0 and Infinity when the way is clear.
+ * speed to hold if there is no room; 0 and Infinity when the way is clear. Shifts stay within
+ * `band`; where the pass would need more, the car behind holds back instead.
  */
 function avoidance(
   ctx: BotContext,
   car: CarState,
   sin: number,
   cos: number,
+  band: PassBand,
 ): { shift: number; speedCap: number } {
   let nearest = Number.POSITIVE_INFINITY;
   let shift = 0;
@@ -104,7 +143,16 @@ function avoidance(
     if (Math.abs(ahead) < car.spec.length && Math.abs(side) < ALONGSIDE_GAP && Math.abs(ahead) < nearest) {
       nearest = Math.abs(ahead);
       const pass = side > 0 ? -ALONGSIDE_GAP : ALONGSIDE_GAP;
-      shift = other.lateralOffset + pass - ctx.line.offset[other.trackSegment];
+      const wanted = other.lateralOffset + pass - ctx.line.offset[other.trackSegment];
+      shift = Math.max(band.lo, Math.min(band.hi, wanted));
+      // Side by side and touching, or with no room to move away (a wall ahead), the car behind
+      // yields: it drops back to pass later rather than lean on the other, which pushed one of the
+      // two off the road in a bend or into a tunnel's wall.
+      const apart = Math.abs(ctx.line.offset[other.trackSegment] + shift - other.lateralOffset);
+      if (ahead > 0 && (Math.abs(side) < TOUCHING_SIDE || apart < PASS_SEPARATION)) {
+        const theirs = other.linearVelocity[0] * sin + other.linearVelocity[2] * cos;
+        speedCap = Math.min(speedCap, Math.max(0, theirs - 1));
+      }
       continue;
     }
     if (ahead <= 0 || ahead > 25) continue;
@@ -115,13 +163,15 @@ function avoidance(
     if (ahead >= nearest) continue;
     nearest = ahead;
     // Pass on the side where the track has more room beside the other car.
-    const halfWidth = ctx.line.limit[other.trackSegment] + 1.2;
-    const roomLeft = halfWidth - other.lateralOffset;
-    const roomRight = halfWidth + other.lateralOffset;
+    const roomLeft = ctx.line.passLeft[other.trackSegment] - other.lateralOffset;
+    const roomRight = ctx.line.passRight[other.trackSegment] + other.lateralOffset;
     const pass = roomLeft >= roomRight ? 3.4 : -3.4;
-    shift = other.lateralOffset + pass - ctx.line.offset[other.trackSegment];
+    const wanted = other.lateralOffset + pass - ctx.line.offset[other.trackSegment];
+    shift = Math.max(band.lo, Math.min(band.hi, wanted));
     const room = Math.max(roomLeft, roomRight);
-    if (room < 3.2 || (ahead < 6 + closing * 0.6 && Math.abs(side) < 2.2)) speedCap = Math.max(0, theirs - 1);
+    const apart = Math.abs(ctx.line.offset[other.trackSegment] + shift - other.lateralOffset);
+    const blocked = room < 3.2 || apart < PASS_SEPARATION;
+    if (blocked || (ahead < 6 + closing * 0.6 && Math.abs(side) < 2.2)) speedCap = Math.max(0, theirs - 1);
   }
   return { shift, speedCap };
 }
@@ -146,18 +196,22 @@ export function botInput(ctx: BotContext, car: CarState, bot: BotState): CarInpu
   const kick = (nextFloat(bot.random) - 0.5) * 0.5 * (1 - skill);
   bot.steerNoise = bot.steerNoise * 0.97 + kick * 0.3;
 
-  const { shift, speedCap } = avoidance(ctx, car, sin, cos);
-  const shiftRate = (shift !== 0 ? 5 : 2) * ctx.dt;
+  // The shift may use the free room of every point up to a second of driving ahead (and the
+  // point steered to): enough to be back on the line before a wall, at the rate it moves back.
+  const lookAhead = 5 + 0.32 * Math.abs(u);
+  const band = passBand(ctx, car, Math.max(lookAhead, 8 + Math.abs(u)));
+  const { shift, speedCap } = avoidance(ctx, car, sin, cos, band);
+  const shiftRate = (shift !== 0 ? SHIFT_RATE : RETURN_RATE) * ctx.dt;
   bot.avoidOffset += Math.max(-shiftRate, Math.min(shiftRate, shift - bot.avoidOffset));
+  bot.avoidOffset = Math.max(band.lo, Math.min(band.hi, bot.avoidOffset));
 
   // Pure pursuit of the racing line, shifted by the avoidance offset.
-  const lookAhead = 5 + 0.32 * Math.abs(u);
   const target = pointAhead(ctx, car, lookAhead, { x: 0, z: 0, index: 0, speed: 0 });
   const line = ctx.line;
   const lateral =
     Math.max(
-      -line.limit[target.index] - 1.2,
-      Math.min(line.limit[target.index] + 1.2, line.offset[target.index] + bot.avoidOffset),
+      -line.passRight[target.index],
+      Math.min(line.passLeft[target.index], line.offset[target.index] + bot.avoidOffset),
     ) - line.offset[target.index];
   const tx = target.x + line.normalX[target.index] * lateral - car.position[0];
   const tz = target.z + line.normalZ[target.index] * lateral - car.position[2];
@@ -180,6 +234,8 @@ export function botInput(ctx: BotContext, car: CarState, bot: BotState): CarInpu
   const soon = pointAhead(ctx, car, Math.abs(u) * 0.35 + 2, { x: 0, z: 0, index: 0, speed: 0 });
   let targetSpeed = Math.min(here.speed, soon.speed) * skillSpeedFactor(skill);
   if (finished) targetSpeed *= 0.6;
+  // The line's speeds are for the line: a path shifted off it to pass is tighter through a bend.
+  targetSpeed *= Math.max(0.7, 1 - 0.05 * Math.abs(bot.avoidOffset));
   targetSpeed = Math.min(targetSpeed, speedCap);
   // Off the road the line's speed is not safe: slow down to rejoin.
   if (car.surface === 'ground') targetSpeed = Math.min(targetSpeed, 18);
@@ -205,7 +261,8 @@ export function botInput(ctx: BotContext, car: CarState, bot: BotState): CarInpu
   if (bot.stuckTicks > STUCK_TICKS || (car.wrongWay && car.wrongWayTicks >= 45 && !finished)) {
     bot.stuckTicks = 0;
     bot.recoveries++;
-    if (bot.recoveries > RECOVERIES_BEFORE_RESET || car.wrongWay) {
+    // Stuck off the road (against a fence, in a ditch), reversing rarely helps: reset at once.
+    if (bot.recoveries > RECOVERIES_BEFORE_RESET || car.wrongWay || car.surface === 'ground') {
       reset = true;
       bot.recoveries = 0;
     } else {

@@ -1,5 +1,6 @@
 import type { Race } from '../../race/model';
 import type { TrackIndex } from '../physics/surface';
+import { computeFreeRoom } from './free-room';
 
 /**
  * The line bots drive: one point per centreline point, shifted sideways within the road to
@@ -23,6 +24,13 @@ export interface RacingLine {
   limit: Float64Array;
   /** Target speed at each point for a perfect driver, m/s. */
   speed: Float64Array;
+  /**
+   * The band a path shifted to pass may use at each point, from the centreline (free-room.ts):
+   * up to `passLeft` left and `passRight` right; both meet at the line where walls or a narrow
+   * road leave no room to pass.
+   */
+  passLeft: Float64Array;
+  passRight: Float64Array;
 }
 
 export interface RacingLineOptions {
@@ -127,5 +135,17 @@ export function computeRacingLine(
     const reachable = Math.sqrt(speed[j] * speed[j] + 2 * braking * ds);
     if (reachable < speed[i]) speed[i] = reachable;
   }
-  return { count: n, x, z, offset, normalX, normalZ, limit, speed };
+  const room = computeFreeRoom(race, track, offset);
+  return {
+    count: n,
+    x,
+    z,
+    offset,
+    normalX,
+    normalZ,
+    limit,
+    speed,
+    passLeft: room.left,
+    passRight: room.right,
+  };
 }
