@@ -608,6 +608,7 @@ async function start(log: LogPanel): Promise<TestHookSource> {
         race: session.race,
         carModel: car.model,
         cars: session.cars(),
+        carColour: (carId) => session.carColour(carId),
         camera: shown.camera,
         settings: app.settings,
         fileName: screenshotFileName(session.race.id, session.time).replace(/\.png$/, '-photo.png'),

@@ -1,8 +1,11 @@
 import { mat4 } from 'gl-matrix';
 import { describe, expect, it } from 'vitest';
-import { photoSize } from '../../src/photo/open-photo';
+import type { CarState } from '@nvmc/core';
+import { srgbToLinear } from '@nvmc/scene';
+import { photoCars, photoSize } from '../../src/photo/open-photo';
 import { PhotoAccumulator } from '../../src/photo/photo-accumulator';
 import { photoLighting, photoPose, workerRows } from '../../src/photo/photo-job';
+import { carPaints } from '../../src/render/car-paint';
 import { skyAtHour } from '../../src/render/lighting/time-of-day';
 
 describe('the photo mode camera', () => {
@@ -80,5 +83,26 @@ describe('the photo mode light', () => {
     const dark = photoLighting(night, [0.3, 0.5, 0.2]);
     expect(dark.sun?.direction).toEqual([...night.moonDirection]);
     expect(dark.sun?.irradiance).toEqual([...night.moonIrradiance]);
+  });
+});
+
+describe("the photo mode's cars", () => {
+  // Only a car's id and frame make its placement.
+  const at = (id: number, x: number) =>
+    ({ id, frame: Array.from(mat4.fromTranslation(mat4.create(), [x, 0, 0])) }) as unknown as CarState;
+
+  it('paints the player’s car the colour picked on the start screen, decoded to linear RGB', () => {
+    const cars = [at(0, 1), at(1, 2), at(2, 3)];
+    const placed = photoCars(cars, (id) => (id === 0 ? '#1a80ff' : null));
+    expect(placed[0].paint).toEqual([0x1a / 255, 0x80 / 255, 1].map(srgbToLinear));
+    // The others keep the paint of their id; where it moved with the car's frame.
+    expect(placed[1].paint).toEqual(carPaints[1]);
+    expect(placed[2].paint).toEqual(carPaints[2]);
+    expect(placed[2].frame[12]).toBeCloseTo(3, 9);
+  });
+
+  it("without a picked colour, the player's car wears the model's own paint", () => {
+    const placed = photoCars([at(0, 0)], () => null);
+    expect(placed[0].paint).toBeUndefined();
   });
 });
