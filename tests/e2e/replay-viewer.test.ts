@@ -1,6 +1,14 @@
 import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
-import { Autopilot, encodeReplay, parseRace, ReplayRecorder, World } from '@nvmc/core';
+import {
+  Autopilot,
+  decodeReplay,
+  encodeReplay,
+  parseRace,
+  ReplayRecorder,
+  verifyReplay,
+  World,
+} from '@nvmc/core';
 import { racesDir } from '@nvmc/server';
 import type { Page } from 'playwright-core';
 import { describe, expect, it } from 'vitest';
@@ -10,9 +18,11 @@ import { useBrowser } from './helpers/browser-session';
 
 // The replay viewer (issue 18, item 5). A race raced in the page on autopilot is watched again from
 // the results screen: scrubbed with the seek bar, it shows every car where the race had it at that
-// tick, with the same world hash. A race recorded in Node (as `nvmc sim --record` and the server
-// record them) opened from a file shows the recorded cars too, to the last few bits (Node's and
-// Chromium's Math functions differ there, so only the same engine gives the same hash). A broken file
+// tick, with the same world hash. Saved, the page's replay verifies bit for bit in Node (as
+// `nvmc replay --verify` does), and a race recorded in Node (as `nvmc sim --record` and the server
+// record them) opened from a file gives the recorded hash at every tick sought: Chromium's Math.sin,
+// cos and atan2 differ from Node's in the last bit, so the core (and planck.js's rotations) use its own
+// (core math/, physics/engine/planck-trig.ts). A broken file
 // is refused with the file's name, what is wrong and the byte. The pages are paused: ticks move only
 // by setTime and the seek bar, so nothing depends on the wall clock.
 const waits = { timeout: 60_000 };
@@ -99,6 +109,23 @@ describe('the replay viewer', () => {
     expect(seen.get(1800)![0]).not.toEqual(seen.get(0)![0]);
     expect(state.ui!.replay!.mismatchTick).toBeNull();
 
+    // Save replay: the file the page offers (its blob, caught as the download link is made) verifies
+    // in Node, every checkpoint's world hash equal to the browser's.
+    const saved = await page.evaluate(async () => {
+      const made = URL.createObjectURL;
+      let blob: Blob | null = null;
+      URL.createObjectURL = (object: Blob | MediaSource) => {
+        blob = object as Blob;
+        return made.call(URL, object);
+      };
+      document.querySelector<HTMLButtonElement>('button[data-action="replay-save"]')!.click();
+      URL.createObjectURL = made;
+      return Array.from(new Uint8Array(await (blob as unknown as Blob).arrayBuffer()));
+    });
+    const verdict = verifyReplay(city, decodeReplay(Uint8Array.from(saved)));
+    expect(verdict).toMatchObject({ ok: true });
+    expect(verdict.checked).toBeGreaterThan(raceTicks / 60 - 2);
+
     // The car picker and the speed: the cameras (and state().car) follow the car picked.
     state = await page.evaluate(async () => {
       const picker = document.querySelector<HTMLSelectElement>('[data-action="replay-car"]')!;
@@ -136,14 +163,16 @@ describe('the replay viewer', () => {
       state = await seekTo(page, tick);
       expect(state.tick).toBe(tick);
       const recorded = positions.get(tick)!;
-      state.cars.forEach((car, k) => {
-        for (let axis = 0; axis < 3; axis++) expect(car.position[axis]).toBeCloseTo(recorded[k][axis], 6);
-      });
+      expect(state.cars.map((c) => c.position)).toEqual(recorded);
       expect(state.ui!.replay!.recordedHash).toBe(
         replay.checkpoints.find((c) => c.tick === tick)?.hash ?? null,
       );
+      // The browser's world at that tick is Node's to the bit.
+      if (state.ui!.replay!.recordedHash !== null)
+        expect(state.ui!.replay!.hash).toBe(state.ui!.replay!.recordedHash);
     }
     expect(positions.get(420)![0]).not.toEqual(positions.get(0)![0]);
+    expect((await clientState(page)).ui!.replay!.mismatchTick).toBeNull();
     expect(errors).toEqual([]);
 
     // A corrupt file from the viewer's Open…: the start screen says which file, what and where.

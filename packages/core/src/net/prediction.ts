@@ -1,3 +1,5 @@
+import { atan2 } from '../math/arctangent';
+import { cos, sin } from '../math/trig';
 import type { Vec3 } from '../race/model';
 import { type CarInput, neutralInput } from '../sim/inputs';
 import type { World } from '../sim/world';
@@ -62,11 +64,11 @@ function applyPose(car: CarState, pose: AuthoritativePose): void {
   car.linearVelocity = [pose.velocity[0], pose.velocity[1], pose.velocity[2]];
   car.angularVelocity = pose.yawRate;
   car.speed = Math.hypot(pose.velocity[0], pose.velocity[1], pose.velocity[2]);
-  car.forwardSpeed = pose.velocity[0] * Math.sin(pose.yaw) + pose.velocity[2] * Math.cos(pose.yaw) + 0;
+  car.forwardSpeed = pose.velocity[0] * sin(pose.yaw) + pose.velocity[2] * cos(pose.yaw) + 0;
 }
 
 function wrapAngle(angle: number): number {
-  return Math.atan2(Math.sin(angle), Math.cos(angle));
+  return atan2(sin(angle), cos(angle));
 }
 
 export class Predictor {

@@ -1,3 +1,5 @@
+import { atan2 } from '../math/arctangent';
+import { cos, sin } from '../math/trig';
 import type { Vec3 } from '../race/model';
 import type { NetCarState, NetSnapshotState } from './messages';
 import { dequantiseAngularVelocity, dequantisePosition, dequantiseVelocity, dequantiseYaw } from './quantise';
@@ -53,7 +55,7 @@ function lerp(a: number, b: number, t: number): number {
 
 /** Interpolates an angle the short way round. */
 function lerpAngle(a: number, b: number, t: number): number {
-  const delta = Math.atan2(Math.sin(b - a), Math.cos(b - a));
+  const delta = atan2(sin(b - a), cos(b - a));
   return a + delta * t;
 }
 

@@ -1,3 +1,4 @@
+import { cos, sin } from '../math/trig';
 import { defaultCheckpointSpacing, defaultStartGrid } from './defaults';
 import { nearestIndex } from './geometry';
 import type { Checkpoint, GridSlot, Track, Vec3 } from './model';
@@ -102,7 +103,7 @@ export function startGridSlots(
   heading: number,
   { slots, rowSpacing, columnSpacing }: StartGridLayout = defaultStartGrid,
 ): GridSlot[] {
-  const forward: Vec3 = [Math.sin(heading), 0, Math.cos(heading)];
+  const forward: Vec3 = [sin(heading), 0, cos(heading)];
   const left: Vec3 = [forward[2], 0, -forward[0]];
   const grid: GridSlot[] = [];
   for (let slot = 0; slot < slots; slot++) {

@@ -1,3 +1,4 @@
+import { atan2 } from '../math/arctangent';
 import type { Vec3 } from './model';
 
 /**
@@ -86,5 +87,5 @@ export function curbsFromCenterline(
 
 /** Yaw θ (book convention: forward = [sin θ, 0, cos θ]) of a ground direction. */
 export function headingOf(direction: Vec3): number {
-  return Math.atan2(direction[0], direction[2]);
+  return atan2(direction[0], direction[2]);
 }

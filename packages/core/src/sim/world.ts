@@ -1,3 +1,5 @@
+import { atan2 } from '../math/arctangent';
+import { cos, sin } from '../math/trig';
 import type { GridSlot, Race, SurfaceMaterial, Vec3 } from '../race/model';
 import { seedRandom } from '../random/prng';
 import { botInput, newBotState } from './bots/bot-driver';
@@ -423,7 +425,7 @@ export class World {
     const fx = this.track.directionX(i);
     const fz = this.track.directionZ(i);
     const position: Vec3 = [a[0] + (b[0] - a[0]) * f + fz * side, 0, a[2] + (b[2] - a[2]) * f - fx * side];
-    return { position, heading: Math.atan2(fx, fz) };
+    return { position, heading: atan2(fx, fz) };
   }
 
   private resetCar(car: CarState, tick: number): void {
@@ -457,8 +459,8 @@ export class World {
 
   /** Grip and drag under the axle `along` metres ahead of the car's centre. */
   private wheelSurface(car: CarState, along: number, out: WheelSurface): void {
-    const x = car.position[0] + Math.sin(car.orientation) * along;
-    const z = car.position[2] + Math.cos(car.orientation) * along;
+    const x = car.position[0] + sin(car.orientation) * along;
+    const z = car.position[2] + cos(car.orientation) * along;
     const m = this.material(this.track.surfaceAt(x, z, car.trackSegment));
     out.grip = m.grip;
     out.rollingDrag = m.rollingDrag;
@@ -512,7 +514,7 @@ export class World {
     carFrame(car.position, car.orientation, car.frame);
     for (let i = 0; i < 16; i++) car.frame[i] += 0;
     car.speed = Math.hypot(v[0], v[1], v[2]);
-    car.forwardSpeed = v[0] * Math.sin(car.orientation) + v[2] * Math.cos(car.orientation) + 0;
+    car.forwardSpeed = v[0] * sin(car.orientation) + v[2] * cos(car.orientation) + 0;
     const at = this.track.locate(car.position[0], car.position[2], car.trackSegment, this.location);
     car.trackSegment = at.segment;
     car.trackDistance = at.distance;

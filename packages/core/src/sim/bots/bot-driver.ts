@@ -1,3 +1,5 @@
+import { atan } from '../../math/arctangent';
+import { cos as cosine, sin as sine, tan } from '../../math/trig';
 import { nextFloat } from '../../random/prng';
 import type { CarInput } from '../inputs';
 import type { TrackIndex } from '../physics/surface';
@@ -178,8 +180,8 @@ function avoidance(
 
 /** The bot's input for this tick; updates its mind. */
 export function botInput(ctx: BotContext, car: CarState, bot: BotState): CarInput {
-  const sin = Math.sin(car.orientation);
-  const cos = Math.cos(car.orientation);
+  const sin = sine(car.orientation);
+  const cos = cosine(car.orientation);
   const u = car.forwardSpeed;
   const skill = bot.skill;
   const finished = car.finishTick >= 0 || car.dnf;
@@ -222,9 +224,9 @@ export function botInput(ctx: BotContext, car: CarState, bot: BotState): CarInpu
   const lock = car.spec.maxSteerAngle / (1 + Math.abs(u) / car.spec.steerFalloffSpeed);
   let wheelAngle: number;
   if (forward <= 0) wheelAngle = left >= 0 ? lock : -lock;
-  else wheelAngle = Math.atan((2 * left * wheelbase) / (distance * distance));
+  else wheelAngle = atan((2 * left * wheelbase) / (distance * distance));
   // Counter-steer a slide: yaw faster than the path needs means the tail is coming round.
-  const pathYawRate = (u * Math.tan(wheelAngle)) / wheelbase;
+  const pathYawRate = (u * tan(wheelAngle)) / wheelbase;
   wheelAngle -= 0.08 * (car.angularVelocity - pathYawRate);
   let steer = -wheelAngle / lock + bot.steerNoise;
   steer = Math.max(-1, Math.min(1, steer));

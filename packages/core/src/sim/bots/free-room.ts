@@ -1,6 +1,6 @@
 import type { Race } from '../../race/model';
-import { emptyLocation, type TrackIndex } from '../physics/surface';
 import { staticShapesOfRace } from '../physics/static-fixtures';
+import { emptyLocation, type TrackIndex } from '../physics/surface';
 
 /**
  * How far sideways a bot may move off its racing line to pass, at each centreline point: the band

@@ -1,3 +1,5 @@
+import { atan2 } from '../../math/arctangent';
+import { cos as cosine, sin as sine } from '../../math/trig';
 import { defaultArcadeSpec, yawInertia } from '../car-spec';
 import type { CarInput } from '../inputs';
 import type { CarModel, DrivenCar, WheelSurface } from './car-model';
@@ -32,8 +34,8 @@ export const arcadeCarModel: CarModel = {
   defaultSpec: defaultArcadeSpec,
   drive(car: DrivenCar, input: CarInput, front: WheelSurface, rear: WheelSurface, dt: number): void {
     const s = car.spec;
-    const sin = Math.sin(car.orientation);
-    const cos = Math.cos(car.orientation);
+    const sin = sine(car.orientation);
+    const cos = cosine(car.orientation);
     // Forward f = (sin θ, cos θ) and left l = up × f = (cos θ, −sin θ) on the ground.
     const v = car.linearVelocity;
     const u = v[0] * sin + v[2] * cos;
@@ -45,8 +47,8 @@ export const arcadeCarModel: CarModel = {
     const requested = -input.steer * lock;
     const delta = clampAbs(approach(car.steerAngle, requested, s.steerRate * dt), lock);
     car.steerAngle = delta;
-    const cosDelta = Math.cos(delta);
-    const sinDelta = Math.sin(delta);
+    const cosDelta = cosine(delta);
+    const sinDelta = sine(delta);
 
     const a = s.centreToFrontAxle;
     const b = s.centreToRearAxle;
@@ -64,8 +66,8 @@ export const arcadeCarModel: CarModel = {
     const wRear = w - omega * b;
     const uWheel = u * cosDelta + wFront * sinDelta;
     const wWheel = -u * sinDelta + wFront * cosDelta;
-    const slipFront = Math.atan2(wWheel, Math.max(Math.abs(uWheel), SLIP_REFERENCE_SPEED));
-    const slipRear = Math.atan2(wRear, Math.max(Math.abs(u), SLIP_REFERENCE_SPEED));
+    const slipFront = atan2(wWheel, Math.max(Math.abs(uWheel), SLIP_REFERENCE_SPEED));
+    const slipRear = atan2(wRear, Math.max(Math.abs(u), SLIP_REFERENCE_SPEED));
     // Linear up to the grip limit, and never more than stops the axle's sideways motion in one tick.
     let lateralFront = clampAbs(-s.corneringStiffnessFront * loadFront * slipFront, gripFront);
     lateralFront = clampAbs(lateralFront, (massFront * Math.abs(wWheel)) / dt);

@@ -1,3 +1,4 @@
+import { cos as cosine, sin as sine } from '../../math/trig';
 import type { Vec3 } from '../../race/model';
 
 /**
@@ -48,8 +49,8 @@ export function classicStep(
   dt: number,
 ): void {
   const force = (input.accelerate ? spec.forwardForce : 0) - (input.brake ? spec.backwardForce : 0);
-  const sin = Math.sin(state.orientation);
-  const cos = Math.cos(state.orientation);
+  const sin = sine(state.orientation);
+  const cos = cosine(state.orientation);
   const v = state.linearVelocity;
   const ax = (force * sin - spec.linearFriction * v[0]) / spec.mass;
   const ay = (0 - spec.linearFriction * v[1]) / spec.mass;
@@ -71,8 +72,8 @@ export function classicStep(
  * with z = [sin θ, 0, cos θ] and x = [0, 1, 0] × z.
  */
 export function carFrame(position: Vec3, orientation: number, out: number[] = new Array(16)): number[] {
-  const zx = Math.sin(orientation);
-  const zz = Math.cos(orientation);
+  const zx = sine(orientation);
+  const zz = cosine(orientation);
   // x = [0,1,0] × [zx, 0, zz] = [zz, 0, −zx]
   const xx = zz;
   const xz = -zx;

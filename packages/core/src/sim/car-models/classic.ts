@@ -1,3 +1,4 @@
+import { cos, sin } from '../../math/trig';
 import type { Vec3 } from '../../race/model';
 import { defaultClassicSpec } from '../car-spec';
 import type { CarInput } from '../inputs';
@@ -38,7 +39,7 @@ export const classicCarModel: CarModel = {
     car.angularVelocity = scratch.angularVelocity;
     car.steerAngle = book.steerLeft === book.steerRight ? 0 : book.steerLeft ? 0.4 : -0.4;
     const forward =
-      car.linearVelocity[0] * Math.sin(car.orientation) + car.linearVelocity[2] * Math.cos(car.orientation);
+      car.linearVelocity[0] * sin(car.orientation) + car.linearVelocity[2] * cos(car.orientation);
     spinWheels(car, forward, dt);
   },
 };

@@ -3,6 +3,7 @@ import type { Vec3 } from '../../race/model';
 import { type CarSpec, yawInertia } from '../car-spec';
 // Installs planck.js at once in Node; in the browser it waits for loadPhysics() (engine/).
 import '#physics-loader';
+import { cos, sin } from '../../math/trig';
 import { type PlanckModule, physicsEngine } from './engine/physics-engine';
 import type { StaticFixtures } from './static-fixtures';
 
@@ -264,8 +265,8 @@ export class ContactSolver {
       const heading = c.orientation + c.angularVelocity * dt * 0.5;
       s.cx[i] = c.position[0] + vx * dt * 0.5;
       s.cz[i] = c.position[2] + vz * dt * 0.5;
-      s.fx[i] = Math.sin(heading);
-      s.fz[i] = Math.cos(heading);
+      s.fx[i] = sin(heading);
+      s.fz[i] = cos(heading);
       s.halfLength[i] = halfLength;
       s.halfWidth[i] = c.spec.width / 2;
       const halfDiagonal = Math.hypot(halfLength, s.halfWidth[i]);

@@ -1,4 +1,5 @@
 import { installPhysicsEngine, physicsReady } from './physics-engine';
+import { lendTrig, takeTrigBack } from './planck-trig';
 
 let loading: Promise<void> | null = null;
 
@@ -8,6 +9,10 @@ let loading: Promise<void> | null = null;
  */
 export function loadPhysics(): Promise<void> {
   if (physicsReady()) return Promise.resolve();
-  loading ??= import('planck').then((planck) => installPhysicsEngine(planck));
+  if (!loading) {
+    // planck.js reads Math.sin/cos/atan2 as its chunk is evaluated: it gets the core's (planck-trig.ts).
+    lendTrig();
+    loading = import('planck').then((planck) => installPhysicsEngine(planck)).finally(takeTrigBack);
+  }
   return loading;
 }
