@@ -1,7 +1,7 @@
-import { mat4 } from 'gl-matrix';
-import { describe, expect, it } from 'vitest';
 import type { CarState } from '@nvmc/core';
 import { srgbToLinear } from '@nvmc/scene';
+import { mat4 } from 'gl-matrix';
+import { describe, expect, it } from 'vitest';
 import { photoCars, photoSize } from '../../src/photo/open-photo';
 import { PhotoAccumulator } from '../../src/photo/photo-accumulator';
 import { photoLighting, photoPose, workerRows } from '../../src/photo/photo-job';
