@@ -6,6 +6,7 @@ import { createLogger, type Logger } from '../log';
 import { quickRoomPlaces } from '../rooms/lobby';
 import { ClusterLedger } from './cluster-ledger';
 import { mergeMetrics } from './merge-metrics';
+import { MessageChannel } from './message-channel';
 import { maxHeadBytes, routeOf, workerUrl } from './request-head';
 import type { ClusterMessage, WorkerStats } from './worker-directory';
 import { type WorkerServerOptions, type WorkerStart, workerEnvironmentKey } from './worker-start';
@@ -17,7 +18,9 @@ import { type WorkerServerOptions, type WorkerStart, workerEnvironmentKey } from
  * after a redirect), or to the next worker in turn. Child processes rather than worker threads or
  * node:cluster: only a process can be handed a socket (threads would relay every frame through
  * this one), and node:cluster's balancer picks a worker before a byte is read, so it cannot route
- * by room. The primary also keeps the machine's room directory (`ClusterLedger`), answers
+ * by room. Sockets travel on the IPC channel, everything else on a pipe of its own
+ * (`MessageChannel`), so a lagging worker's directory answers never wait behind its sockets. The
+ * primary also keeps the machine's room directory (`ClusterLedger`), answers
  * `/metrics` for every worker (labelled `worker`) and `/healthz`, and restarts a worker that dies.
  */
 
@@ -63,6 +66,8 @@ const metricsTimeoutMs = 2000;
 interface WorkerSlot {
   slot: number;
   child: ChildProcess | null;
+  /** The directory's messages, both ways (the IPC channel carries only handed sockets). */
+  channel: MessageChannel<ClusterMessage> | null;
   ready: Promise<void>;
   markReady: () => void;
 }
@@ -83,12 +88,13 @@ export async function startCluster(options: ClusterOptions): Promise<Cluster> {
   const metricsWaiters = new Map<number, (text: string) => void>();
   const statsWaiters = new Map<number, (stats: WorkerStats) => void>();
 
+  /** A socket and its head on the IPC channel; any other message on the worker's own pipe. */
   const sendTo = (worker: WorkerSlot, message: ClusterMessage, handle?: Socket) => {
     const child = worker.child;
     if (!child?.connected) return false;
     try {
       if (handle) child.send(message, handle);
-      else child.send(message);
+      else if (!worker.channel?.send(message)) return false;
       return true;
     } catch {
       return false;
@@ -156,13 +162,21 @@ export async function startCluster(options: ClusterOptions): Promise<Cluster> {
     const child = fork(workerEntry, [], {
       env: { ...process.env, [workerEnvironmentKey]: JSON.stringify(start) },
       execArgv: ['--max-semi-space-size=64'],
-      stdio: ['ignore', 'inherit', 'inherit', 'ipc'],
+      // fd 3: IPC, for the handed sockets; fd 4: the directory's pipe (MessageChannel).
+      stdio: ['ignore', 'inherit', 'inherit', 'ipc', 'pipe'],
     });
     worker.child = child;
-    child.on('message', (message: ClusterMessage) => onMessage(worker, message));
+    const channel = new MessageChannel<ClusterMessage>(child.stdio[4] as Socket, (message) => {
+      if (worker.child === child) onMessage(worker, message);
+    });
+    worker.channel = channel;
     child.on('error', (error) => log.error('worker.error', { worker: worker.slot, error: error.message }));
     child.on('exit', (code, signal) => {
-      if (worker.child === child) worker.child = null;
+      channel.close();
+      if (worker.child === child) {
+        worker.child = null;
+        worker.channel = null;
+      }
       if (closing) return;
       // Its rooms are gone; its players' tokens now say so (they get the lobby on reconnecting).
       log.error('worker.exited', { worker: worker.slot, pid: child.pid, code, signal });
@@ -177,7 +191,13 @@ export async function startCluster(options: ClusterOptions): Promise<Cluster> {
   };
 
   for (let slot = 1; slot <= workers; slot++) {
-    const worker: WorkerSlot = { slot, child: null, ready: Promise.resolve(), markReady: () => {} };
+    const worker: WorkerSlot = {
+      slot,
+      child: null,
+      channel: null,
+      ready: Promise.resolve(),
+      markReady: () => {},
+    };
     slots.push(worker);
     startWorker(worker);
   }

@@ -19,6 +19,11 @@ export interface WorkerServerOptions {
   openV1Room?: boolean;
   /** The races' countdown in ticks (benchmarks and tests shorten it; default the World's). */
   countdownTicks?: number;
+  /**
+   * Tests only: worker `slot` busy-waits `msPerConnection` after each socket handed to it, as a
+   * worker whose event loop lags under a connection storm on an overloaded machine.
+   */
+  testLag?: { slot: number; msPerConnection: number };
 }
 
 export interface WorkerStart {
