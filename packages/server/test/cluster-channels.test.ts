@@ -91,7 +91,6 @@ describe('a lagging worker and the directory channel', () => {
     // Worker 2 never waited for worker 1; worker 1's answer came within a few of its queued sockets
     // (1–3 on a quiet machine, up to 6 under a load average of 30: this test process and the
     // primary wait for a core too, while worker 1 goes on taking sockets).
-    console.log(JSON.stringify({ openedBeforeAnswer: openedAt, storm: STORM }));
     expect(openedAt.two, 'storm sockets open before worker 2 answered').toBeLessThanOrEqual(STORM / 2);
     expect(openedAt.one, 'storm sockets open before worker 1 answered').toBeLessThanOrEqual(STORM / 2);
     // The storm itself is served in full.
