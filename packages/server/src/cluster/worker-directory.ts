@@ -8,9 +8,10 @@ import type {
 } from '../directory/room-directory';
 
 /**
- * A worker's side of the machine's room directory: requests to the primary process over the IPC
- * channel (`process.send`), and the primary's broadcast of every worker's rooms. Messages of one
- * channel arrive in order, so a publication sent before a release is counted before it.
+ * A worker's side of the machine's room directory: requests to the primary process over the
+ * directory's pipe (MessageChannel; the IPC channel carries only handed sockets), and the primary's
+ * broadcast of every worker's rooms. Messages of one channel arrive in order, so a publication sent
+ * before a release is counted before it.
  */
 
 /** Messages between the primary and a worker (both directions), besides handed-over sockets. */
@@ -51,9 +52,8 @@ type Request =
 
 /**
  * How long a request to the primary may take before the player gets an error (ms). Generous: the
- * sockets the primary hands over travel on the same channel, and Node sends nothing more to a worker
- * until it has acknowledged the last socket, so a worker whose event loop lags (a connection storm
- * on a loaded machine) gets its answers late.
+ * answers have their own pipe (MessageChannel), but a worker whose event loop lags for seconds (a
+ * connection storm on an overloaded machine) still reads them late.
  */
 const requestTimeoutMs = 30_000;
 
