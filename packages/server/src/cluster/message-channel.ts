@@ -35,8 +35,4 @@ export class MessageChannel<Message> {
   onClose(listener: () => void): void {
     this.stream.once('close', listener);
   }
-
-  close(): void {
-    this.stream.destroy();
-  }
 }

@@ -171,8 +171,9 @@ export async function startCluster(options: ClusterOptions): Promise<Cluster> {
     });
     worker.channel = channel;
     child.on('error', (error) => log.error('worker.error', { worker: worker.slot, error: error.message }));
-    child.on('exit', (code, signal) => {
-      channel.close();
+    // 'close', not 'exit': after the exit its last messages (a publication) may still be in the
+    // pipe, and they are read before the worker counts as lost.
+    child.on('close', (code, signal) => {
       if (worker.child === child) {
         worker.child = null;
         worker.channel = null;
