@@ -445,20 +445,23 @@ function option(name: string): string | undefined {
 async function ceilingFor(
   workers: number,
   budgetMs: number,
-): Promise<{ low: number; best?: Trial; resolved: boolean }> {
+): Promise<{ low: number; best?: Trial; resolved: boolean; loadAvgs: number[] }> {
   const maxRooms = Math.ceil(1000 / PER_ROOM);
   let best: Trial | undefined;
+  const loadAvgs: number[] = [];
   const probe = async (rooms: number): Promise<boolean> => {
     let result = await trial(rooms * PER_ROOM, SETTLE_MS, workers);
+    loadAvgs.push(result.loadAvg1);
     console.log(JSON.stringify({ ...result, bench: 'server.ceiling-probe', workers }));
     for (let retry = 1; retry <= 2 && !healthy(result); retry++) {
       result = await trial(rooms * PER_ROOM, SETTLE_MS, workers);
+      loadAvgs.push(result.loadAvg1);
       console.log(JSON.stringify({ ...result, bench: 'server.ceiling-probe', workers, retry }));
     }
     if (healthy(result) && (!best || result.clients > best.clients)) best = result;
     return healthy(result);
   };
-  if (await probe(maxRooms)) return { low: maxRooms, best, resolved: true };
+  if (await probe(maxRooms)) return { low: maxRooms, best, resolved: true, loadAvgs };
   const started = performance.now();
   let low = 0;
   let high = maxRooms;
@@ -467,7 +470,7 @@ async function ceilingFor(
     if (await probe(rooms)) low = rooms;
     else high = rooms;
   }
-  return { low, best, resolved: high - low <= 1 };
+  return { low, best, resolved: high - low <= 1, loadAvgs };
 }
 
 /** Issue 19's run: the ceiling per worker count, then the fixed 1000-client trials. */
@@ -478,7 +481,7 @@ async function workersRun(workerCounts: number[], warmupSeconds: number): Promis
       const warm = await trial(WARMUP_CLIENTS, warmupSeconds * 1000, workers);
       console.log(JSON.stringify({ ...warm, bench: 'server.warmup', workers, warmupSeconds }));
     }
-    const { low, best, resolved } = await ceilingFor(workers, budgetMs);
+    const { low, best, resolved, loadAvgs } = await ceilingFor(workers, budgetMs);
     console.log(
       JSON.stringify({
         bench: 'server.ceiling',
@@ -493,6 +496,8 @@ async function workersRun(workerCounts: number[], warmupSeconds: number): Promis
         cpuPct: best?.cpuPct ?? null,
         loadCpuPct: best?.loadCpuPct ?? null,
         roomsPerWorker: best?.roomsPerWorker ?? null,
+        // The machine's 1-minute load average in each probe (other jobs on the shared cores).
+        loadAvg1: loadAvgs,
       }),
     );
   }
@@ -504,11 +509,13 @@ async function workersRun(workerCounts: number[], warmupSeconds: number): Promis
       console.log(JSON.stringify({ ...warm, bench: 'server.warmup', workers, warmupSeconds }));
     }
     const slowest: number[] = [];
+    const loadAvgs: number[] = [];
     let held = 0;
     for (let i = 0; i < fixedTrials; i++) {
       const result = await trial(1000, SETTLE_MS, workers);
       console.log(JSON.stringify({ ...result, bench: 'server.fixed-trial', workers, trial: i + 1 }));
       slowest.push(result.minRoomTickHz);
+      loadAvgs.push(result.loadAvg1);
       if (result.clientsReady === 1000 && result.roomsBelow60Hz === 0) held++;
     }
     console.log(
@@ -519,6 +526,7 @@ async function workersRun(workerCounts: number[], warmupSeconds: number): Promis
         trials: fixedTrials,
         held,
         slowestRoomHz: slowest,
+        loadAvg1: loadAvgs,
       }),
     );
   }
