@@ -24,6 +24,7 @@ export * from './race/building-surfaces';
 export * from './race/buildings';
 export * from './race/car';
 export * from './race/curbs';
+export * from './race/glass-panel';
 export * from './race/ground';
 export * from './race/instances';
 export * from './race/lamps';
