@@ -1,5 +1,6 @@
 import { readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
+import { mipAtlasLayout } from '@nvmc/scene';
 import { PNG } from 'pngjs';
 import { describe, expect, it } from 'vitest';
 import {
@@ -18,18 +19,21 @@ describe('scripts/assets/make-glass-panel.ts', () => {
       true,
     );
     const png = PNG.sync.read(Buffer.from(bytes));
-    expect([png.width, png.height]).toEqual([glassPanelPatternSize, glassPanelPatternSize]);
+    // A packed mip chain (as chapter 7's textures): level 0 at the top left.
+    const size = glassPanelPatternSize;
+    const layout = mipAtlasLayout(size, size);
+    expect([png.width, png.height]).toEqual([layout.width, layout.height]);
     let printed = 0;
-    for (let row = 0; row < png.height; row++)
-      for (let column = 0; column < png.width; column++) {
+    for (let row = 0; row < size; row++)
+      for (let column = 0; column < size; column++) {
         const alpha = png.data[(row * png.width + column) * 4 + 3];
         expect([0, 255]).toContain(alpha);
-        const covers = glassPanelCovers((column + 0.5) / png.width, (row + 0.5) / png.height);
+        const covers = glassPanelCovers((column + 0.5) / size, (row + 0.5) / size);
         expect(alpha === 255, `texel ${column} ${row}`).toBe(covers);
         if (covers) printed++;
       }
     // A face with holes: most of the disc printed, the eyes and the mouth not.
-    const disc = Math.PI * 0.44 * 0.44 * png.width * png.height;
+    const disc = Math.PI * 0.44 * 0.44 * size * size;
     expect(printed).toBeLessThan(0.9 * disc);
     expect(printed).toBeGreaterThan(0.7 * disc);
     expect(glassPanelCovers(0.34, 0.64), 'an eye').toBe(false);

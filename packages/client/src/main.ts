@@ -475,13 +475,43 @@ async function start(log: LogPanel): Promise<TestHookSource> {
    * pass's chunk, not the start bundle's) take their place as soon as it loads, before the pass draws.
    */
   function raceItemsFor(race: typeof session.race, s: Settings) {
-    const items = raceDrawItems(context, race, raceNormals(s));
+    const items = withGlassPanel(race, raceDrawItems(context, race, raceNormals(s)), s);
     if (s.textures)
       void import('./render/texturing/textured-lit-pass').then(({ texturedRaceItems }) => {
         if (session.race === race && app.settings.textures)
           app.replaceRaceItems(withBake(race, texturedRaceItems(context, race, items), app.settings));
       });
     return withBake(race, items, s);
+  }
+  // Chapter 8's glass panel (exercise 8.6.2 #2, `glassPanel`): its item is a chunk of its own with its
+  // picture fetched; until it has loaded the race goes without it, then the items are made again with it.
+  let glassPanel: {
+    race: typeof session.race;
+    item: Promise<DrawItem | null>;
+    loaded: DrawItem | null;
+  } | null = null;
+  function withGlassPanel(race: typeof session.race, items: DrawItem[], s: Settings): DrawItem[] {
+    if (!s.glassPanel) return items;
+    if (glassPanel?.race !== race) {
+      const item = import('./render/glass-panel/glass-panel-item').then(({ glassPanelItem }) =>
+        glassPanelItem(context, race),
+      );
+      const entry: NonNullable<typeof glassPanel> = { race, item, loaded: null };
+      glassPanel = entry;
+      void item.then(
+        (loaded) => {
+          entry.loaded = loaded;
+          if (loaded && glassPanel === entry && session.race === race && app.settings.glassPanel)
+            app.replaceRaceItems(raceItemsFor(race, app.settings));
+        },
+        (error: unknown) => log.log(`glass panel: ${error instanceof Error ? error.message : String(error)}`),
+      );
+    }
+    return glassPanel.loaded ? [...items, glassPanel.loaded] : items;
+  }
+  /** Settles once the glass panel asked for has loaded (or failed: its error is in the log). */
+  function glassPanelLoading(): Promise<unknown> {
+    return glassPanel ? glassPanel.item.catch(() => null) : Promise.resolve();
   }
   // Chapter 11's radiosity bake (`?radiosity=1`): its code and worker load only with the setting on.
   let radiosity: import('./radiosity/radiosity-bake').RadiosityFollower | null = null;
@@ -559,6 +589,7 @@ async function start(log: LogPanel): Promise<TestHookSource> {
       before.normals !== next.normals ||
       before.creaseAngle !== next.creaseAngle ||
       before.textures !== next.textures ||
+      before.glassPanel !== next.glassPanel ||
       before.radiosityView !== next.radiosityView
     )
       app.replaceRaceItems(raceItemsFor(session.race, next));
@@ -653,6 +684,8 @@ async function start(log: LogPanel): Promise<TestHookSource> {
   const { SettingsPanel: Panel } = await import('./settings/settings-panel');
   panel = new Panel(app.settings, { closed: true, onChange: (next) => applySettings(next) });
   await physics;
+  // The glass panel (chapter 8's exercise), when asked for, is among the race's items before tests read.
+  await glassPanelLoading();
   // Ready once the frame is whole: the first frames may go without the passes still loading.
   await app.wholeFrame();
   // The start screen's Online part (lobby/online-lobby.ts): the rooms of the server that served the page.

@@ -43,27 +43,39 @@ describe.each(files)('the glass panel of races/%s (exercise 8.6.2 #2)', (file) =
     expect(Math.hypot(...panel.normal)).toBeCloseTo(1, 9);
   });
 
-  it("stands in front of its building's wall, outside it, facing the road, and off the road", () => {
+  it("stands in front of its building's wall, at right angles to it, outside it and off the road", () => {
     const building = race.buildings[panel.building];
     for (const corner of panel.corners) {
       const { distance, inside } = toOutline(corner, building.outline);
       expect(inside, `corner ${corner} inside building ${panel.building}`).toBe(false);
-      expect(distance).toBeLessThanOrEqual(3.5);
+      expect(distance).toBeLessThanOrEqual(4.1);
     }
-    // The nearest centreline point lies on the side the panel faces, farther than the road's half width.
-    const nearest = race.track.centerline.reduce((best, p) =>
-      Math.hypot(p[0] - panel.centre[0], p[2] - panel.centre[2]) <
-      Math.hypot(best[0] - panel.centre[0], best[2] - panel.centre[2])
-        ? p
-        : best,
-    );
-    const i = race.track.centerline.indexOf(nearest);
-    const toRoad = [nearest[0] - panel.centre[0], nearest[2] - panel.centre[2]];
-    expect(toRoad[0] * panel.normal[0] + toRoad[1] * panel.normal[2]).toBeGreaterThan(0);
+    // One bottom corner near the wall, the other farther out: the panel stands out of the wall.
+    const [near, far] = [panel.corners[0], panel.corners[1]]
+      .map((c) => toOutline(c, building.outline).distance)
+      .sort((a, b) => a - b);
+    expect(far - near).toBeGreaterThan(1.9);
+    expect(near).toBeGreaterThanOrEqual(0.1 - 1e-9);
+    const { centerline, widths } = race.track;
     for (const corner of panel.corners)
-      expect(Math.hypot(nearest[0] - corner[0], nearest[2] - corner[2])).toBeGreaterThan(
-        race.track.widths[i] / 2,
+      centerline.forEach((p, i) =>
+        expect(
+          Math.hypot(p[0] - corner[0], p[2] - corner[2]),
+          `corner ${corner} on the road`,
+        ).toBeGreaterThan(widths[i] / 2 - 1e-6),
       );
+    // Its face turned against the lap's direction where it stands.
+    const i = centerline.reduce(
+      (best, p, k) =>
+        Math.hypot(p[0] - panel.centre[0], p[2] - panel.centre[2]) <
+        Math.hypot(centerline[best][0] - panel.centre[0], centerline[best][2] - panel.centre[2])
+          ? k
+          : best,
+      0,
+    );
+    const next = centerline[(i + 1) % centerline.length];
+    const ahead = [next[0] - centerline[i][0], next[2] - centerline[i][2]];
+    expect(ahead[0] * panel.normal[0] + ahead[1] * panel.normal[2]).toBeLessThan(0);
   });
 
   it('is the same for the same race, and its mesh faces the road', () => {

@@ -1,6 +1,7 @@
 import type { BrdfName, Material } from '@nvmc/scene';
 import type { mat4 } from 'gl-matrix';
 import type { GLContext } from '../gl/context';
+import type { MipChainTexture } from '../gl/mip-chain-texture';
 import type { Settings } from '../settings/settings';
 import type { TargetRef, ViewRef } from './frame-graph';
 import type { TargetDescription } from './frame-resources';
@@ -51,6 +52,11 @@ export interface DrawItem {
    * plane, so it is pushed back further and the road always wins the depth test.
    */
   depthBias?: number;
+  /**
+   * A cut-out picture over the mesh's uvs whose alpha is 0 or 1 (exercise 8.6.2 #2's glass panel): the
+   * shadow passes discard its texels under ½ (`shadowAlphaTest`), the lit pass prints it on the glass.
+   */
+  coverage?: MipChainTexture;
 }
 
 /**

@@ -11,6 +11,11 @@ export const litTextureUnits = {
   albedo: 2,
   normal: 3,
   emissive: 4,
+  /**
+   * Chapter 8: the glass panel's picture (exercise 8.6.2 #2) shares the albedo's unit: the panel has no
+   * albedo map, and every textured item binds its own albedo before it draws.
+   */
+  glassPanelPicture: 2,
   /** Chapter 8: the sun's shadow cascades, 5 to 8 (shadows/shadow-map-pass.ts, at most 4). */
   firstSunShadow: 5,
   /** Chapter 6: the area lights' LTC table (passes/ltc-table-pass.ts). */

@@ -307,7 +307,14 @@ export const presets: Readonly<Record<Chapter, Preset>> = {
       '(shadows=pcf&pcfTaps=2); 8.5 shadow volumes (shadows=volumes, shadowVolumeMethod=zpass|zfail, ' +
       'shadowCompare=1 beside the maps); beyond the book: PCSS, Poisson-disc PCF, cascades, depth textures',
     ...chapter8,
-    values: { wireframe: false, logPanel: true, shadows: 'pcss', headlightShadows: true, lampShadows: 4 },
+    values: {
+      wireframe: false,
+      logPanel: true,
+      shadows: 'pcss',
+      headlightShadows: true,
+      lampShadows: 4,
+      glassPanel: true,
+    },
   },
   '9': {
     title: 'Image-based impostors: speedometer, lens flares, billboard trees',

@@ -445,6 +445,19 @@ export const settingsSpec = {
     max: 8,
     step: 1,
   }),
+  // Chapter 8's exercise 8.6.2 #2 (the chapter 8 preset turns the panel on; the game, not yet).
+  glassPanel: toggle({
+    label: 'Glass panel',
+    help: "A 2 × 2 m glass panel with a picture of binary alpha stands beside the first building along the track; its shadow has the picture's holes (8.6.2 Client Related, exercise 2).",
+    introducedIn: '8',
+    default: false,
+  }),
+  shadowAlphaTest: toggle({
+    label: 'Alpha-tested shadows',
+    help: 'The shadow maps leave out the texels of a cut-out picture whose alpha is under ½ (the glass panel: light passes its holes); off, the whole quad casts (8.6.2 Client Related, exercise 2).',
+    introducedIn: '8',
+    default: true,
+  }),
   // Chapter 7, texturing: on in the game and from chapter 7; earlier chapters are flat colours.
   textures: toggle({
     label: 'Textures',

@@ -5,14 +5,16 @@ import { indexArray } from '../mesh';
 /** The panel's side, metres: the book's "2 × 2 meter glass panel" (8.6.2 Client Related, exercise 2). */
 export const glassPanelSize = 2;
 
-/** At most this far in front of the building's wall, metres (and never nearer the road than half the gap). */
+/** The panel's centre at most this far out of the building's wall, metres. */
 const wallDistance = 3;
 
 /**
- * Where the glass panel of exercise 8.6.2 #2 stands: upright on the ground, parallel to the wall of the
- * race's first building along the track (from the start position) that faces the road, between the two.
- * `corners` go round the quad: bottom-left, bottom-right, top-right, top-left seen from the road side,
- * uv (0, 0), (1, 0), (1, 1), (0, 1); `normal` points towards the road.
+ * Where the glass panel of exercise 8.6.2 #2 stands: upright on the ground in front of the wall of the
+ * race's first building along the track (from the start position) that faces the road, at right angles
+ * to that wall (a fin standing out of it), its face turned against the direction of the lap, so the cars
+ * coming along the road light it with their headlights and the sun low along the street lights it too.
+ * `corners` go round the quad: bottom-left, bottom-right, top-right, top-left seen from the side
+ * `normal` points to, uv (0, 0), (1, 0), (1, 1), (0, 1).
  */
 export interface GlassPanelPlacement {
   /** Index of the building it stands beside in `race.buildings`. */
@@ -49,8 +51,8 @@ function nearestWall(race: Race, building: Building) {
  * The glass panel's place (exercise 8.6.2 #2), from the race alone, so every client puts it in the same
  * spot: the first building along the track from the start position (its nearest centreline point's
  * distance along the lap, counted from the start), the point of its outline nearest the centreline, and
- * the panel stood there parallel to that wall, half way to the road's edge but at most 3 m out. Null for
- * a race without buildings.
+ * the panel stood there at right angles to that wall, its centre half way to the road's edge (at least
+ * 1.1 m out, so the 2 m panel clears the wall, and at most 3 m). Null for a race without buildings.
  */
 export function glassPanelPlacement(race: Race): GlassPanelPlacement | null {
   const { track } = race;
@@ -64,30 +66,34 @@ export function glassPanelPlacement(race: Race): GlassPanelPlacement | null {
     if (alongFromStart(w.centreline) < alongFromStart(walls[first].centreline)) first = i;
   });
   const wall = walls[first];
+  const n = track.centerline.length;
   const road = track.centerline[wall.centreline];
   const halfWidth = track.widths[wall.centreline] / 2;
-  // Out of the wall towards the road, horizontal: the wall's normal on the road's side.
   const along = [wall.b[0] - wall.a[0], wall.b[2] - wall.a[2]];
   const length = Math.hypot(along[0], along[1]);
   if (length === 0) throw new Error(`scene: glass panel: building ${first} has a wall of zero length`);
   const tangent: Vec3 = [along[0] / length, 0, along[1] / length];
-  let normal: Vec3 = [-tangent[2], 0, tangent[0]];
+  // Out of the wall towards the road, horizontal: the wall's normal on the road's side.
+  let out: Vec3 = [-tangent[2], 0, tangent[0]];
   const toRoad = [road[0] - wall.point[0], road[2] - wall.point[2]];
-  if (normal[0] * toRoad[0] + normal[2] * toRoad[1] < 0) normal = [-normal[0], 0, -normal[2]];
+  if (out[0] * toRoad[0] + out[2] * toRoad[1] < 0) out = [-out[0], 0, -out[2]];
   const gap = Math.max(0, wall.distance - halfWidth);
-  const out = Math.min(wallDistance, gap / 2);
-  // The wall's point nearest the road, moved along the wall to keep the whole panel in front of it.
   const half = glassPanelSize / 2;
-  const t = Math.min(
-    Math.max(half, tangentOffset(wall.a, wall.point, tangent)),
-    Math.max(half, length - half),
-  );
+  const distance = Math.min(wallDistance, Math.max(half + 0.1, gap / 2));
+  // The wall's point nearest the road, kept off the wall's ends.
+  const t = Math.min(Math.max(0.5, tangentOffset(wall.a, wall.point, tangent)), Math.max(0.5, length - 0.5));
   const centre: Vec3 = [
-    wall.a[0] + tangent[0] * t + normal[0] * out,
+    wall.a[0] + tangent[0] * t + out[0] * distance,
     half,
-    wall.a[2] + tangent[2] * t + normal[2] * out,
+    wall.a[2] + tangent[2] * t + out[2] * distance,
   ];
-  // Seen from the road (looking along −normal, y up), u runs to the viewer's right: −normal × up.
+  // Facing the cars that come along the lap: against the track's direction at that point.
+  const next = track.centerline[(wall.centreline + 1) % n];
+  const ahead = [next[0] - road[0], next[2] - road[2]];
+  const normal: Vec3 =
+    tangent[0] * ahead[0] + tangent[2] * ahead[1] > 0 ? [-tangent[0], 0, -tangent[2]] : tangent;
+  // Seen from the side the normal points to (looking along −normal, y up), u runs to the viewer's
+  // right: −normal × up.
   const right: Vec3 = [normal[2], 0, -normal[0]];
   const corner = (u: number, v: number): Vec3 => [
     centre[0] + right[0] * (u - 0.5) * glassPanelSize,
@@ -116,7 +122,7 @@ function nearestCentrelineIndex(race: Race, p: Vec3): number {
 }
 
 /**
- * The panel as a mesh in world space: one quad (two triangles), facing the road (counter-clockwise seen
+ * The panel as a mesh in world space: one quad (two triangles), facing `normal` (counter-clockwise seen
  * from there), normals `normal`, uvs over the whole picture. One-sided: whoever draws it turns culling off
  * (a sheet has no back to keep).
  */

@@ -355,6 +355,7 @@ export class LitPass implements Pass<{ camera: ViewRef; shadows: unknown; local:
         NORMAL_BUFFER: normals,
         VELOCITY_BUFFER: velocity,
         BAKED_LIGHT: baked,
+        COVERAGE: batch.item.coverage !== undefined,
         RADIOSITY_VIEW: baked && settings.radiosityView,
         // SSAO's share of the light to darken (chapter 10), at the location after the others.
         AMBIENT_BUFFER: ambient ? ambientLocation(this.buffers) : false,
@@ -403,6 +404,10 @@ export class LitPass implements Pass<{ camera: ViewRef; shadows: unknown; local:
     const gouraud = settings.shading === 'gouraud';
     program.setVec3('uBaseColor', textured && gouraud ? [1, 1, 1] : litBaseColor(m, settings.displaySpace));
     program.setFloat('uOpacity', blended ? (m.opacity ?? 1) : 1);
+    if (batch.item.coverage) {
+      batch.item.coverage.bind(coverageUnit);
+      program.setInt('uCoverage', coverageUnit);
+    }
     program.setFloat('uRoughness', m.roughness);
     program.setFloat('uMetalness', m.metalness);
     program.setFloat('uSpecular', m.specular);
@@ -507,6 +512,7 @@ export class LitPass implements Pass<{ camera: ViewRef; shadows: unknown; local:
 const maxProjectedSpots = 4;
 
 const headlightPatternUnit = litTextureUnits.headlightPattern;
+const coverageUnit = litTextureUnits.glassPanelPicture;
 const environmentUnit = litTextureUnits.environment;
 
 /**

@@ -45,6 +45,13 @@ vec3 reflectEnvironment(vec3 radiance, vec3 N, vec3 V) {
   return mix(radiance, environment, f);
 }
 #endif
+#ifdef COVERAGE
+// Exercise 8.6.2 #2's glass panel: where its picture's alpha is 1 the picture is printed on the glass
+// (nearly opaque; an sRGB texture, read linear), where it is 0 the glass is clear (uOpacity) — the holes
+// its shadow has too.
+uniform sampler2D uCoverage;
+in vec2 vCoverageUv;
+#endif
 #ifndef TEXTURED
 void surfaceHook(inout vec3 c, inout vec3 n) {}
 void finishHook(inout vec3 r, inout vec3 e) {}
@@ -79,6 +86,12 @@ vec3 toonRadiance(vec3 radiance, vec3 baseColor) {
 }
 #endif
 void main() {
+  float opacity = uOpacity;
+#ifdef COVERAGE
+  vec4 picture = texture(uCoverage, vCoverageUv);
+  float printed = step(0.5, picture.a);
+  opacity = mix(uOpacity, 0.9, printed);
+#endif
   vec3 toonBase = uBaseColor;
   vec3 ambientShare = vec3(0.0);
 #ifdef GOURAUD
@@ -98,6 +111,9 @@ void main() {
 #endif
   vec3 baseColor = uBaseColor;
   surfaceHook(baseColor, N);
+#ifdef COVERAGE
+  baseColor = mix(baseColor, picture.rgb, printed);
+#endif
   Surface s = Surface(baseColor, uRoughness, uMetalness, uSpecular);
   toonBase = baseColor;
   vec3 radiance = reflectedRadiance(vViewPosition, N, V, s, gl_FragCoord.xy);
@@ -125,12 +141,12 @@ void main() {
   // Shadow volumes' sun pass (8.5) adds the sun alone: the emission is in the scene already.
   emission = vec3(0.0);
 #endif
-  oColor = vec4(radiance + emission, uOpacity);
+  oColor = vec4(radiance + emission, opacity);
 #ifdef NORMAL_BUFFER
   oNormal = vec4(N, 1.0);
 #endif
 #ifdef AMBIENT_BUFFER
-  oAmbient = vec4(ambientShare, uOpacity);
+  oAmbient = vec4(ambientShare, opacity);
 #endif
 #ifdef VELOCITY_BUFFER
   // How far the point moved on the screen since the last frame, in texture units (half the NDC

@@ -32,6 +32,13 @@ out vec4 vPreviousClip;
 #ifndef TEXTURED
 void vertexHook(mat4 m) {}
 #endif
+#ifdef COVERAGE
+// The glass panel's picture (exercise 8.6.2 #2) over the mesh's uvs; chapter 7's hooks declare aUv.
+#ifndef TEXTURED
+layout(location = 6) in vec2 aUv;
+#endif
+out vec2 vCoverageUv;
+#endif
 #ifdef GOURAUD
 #define VERTEX_LIGHTING
 uniform vec3 uBaseColor;
@@ -65,6 +72,9 @@ void main() {
   vPreviousClip = uPreviousViewProjection * previousModel * vec4(aPosition, 1.0);
 #endif
   vertexHook(modelView);
+#ifdef COVERAGE
+  vCoverageUv = aUv;
+#endif
 #ifdef GOURAUD
   vec3 N = normalize(vViewNormal);
   Surface s = Surface(uBaseColor, uRoughness, uMetalness, uSpecular);

@@ -9,6 +9,11 @@ uniform mat4 uModelMatrix;
 #endif
 uniform mat4 uViewProjectionMatrix;
 out vec3 vWorldPosition;
+#ifdef ALPHA_TEST
+// A cut-out caster's uvs (the shadow pass's alpha test, exercise 8.6.2 #2).
+layout(location = 6) in vec2 aUv;
+out vec2 vUv;
+#endif
 void main() {
 #ifdef INSTANCED
   mat4 model = aInstanceMatrix;
@@ -17,5 +22,8 @@ void main() {
 #endif
   vec4 world = model * vec4(aPosition, 1.0);
   vWorldPosition = world.xyz;
+#ifdef ALPHA_TEST
+  vUv = aUv;
+#endif
   gl_Position = uViewProjectionMatrix * world;
 }

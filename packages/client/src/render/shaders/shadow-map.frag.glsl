@@ -18,7 +18,16 @@ vec4 packDepth(float d) {
 // Exercise 8.6.2 #1: a caster covers the texel (0), the clear colour (1) is "nothing between it and the sun".
 out vec4 oColor;
 #endif
+#ifdef ALPHA_TEST
+// Exercise 8.6.2 #2 ("account for the transparency in the shadow pass"): a cut-out caster's texels under
+// half covered are not in the map, so the light passes its picture's holes and its shadow has them too.
+uniform sampler2D uCoverage;
+in vec2 vUv;
+#endif
 void main() {
+#ifdef ALPHA_TEST
+  if (texture(uCoverage, vUv).a < 0.5) discard;
+#endif
 #ifdef PACKED
   oColor = packDepth(gl_FragCoord.z);
 #endif

@@ -2,13 +2,11 @@ import type { PointLight, SpotLight } from '@nvmc/scene';
 import { mat4 } from 'gl-matrix';
 import type { Program } from '../../gl/program';
 import type { Settings } from '../../settings/settings';
-import { drawBatch, sceneProgram } from '../draw-batch';
 import type { CameraMatrices, DrawItem, Frame, Pass, PassBuilder } from '../frame';
 import type { TargetRef, ViewRef } from '../frame-graph';
 import type { TargetDescription } from '../frame-resources';
 import { cubeFaceAxes } from '../reflections/cube-faces';
 import localShadowReceiveShader from '../shaders/local-shadow-receive.glsl?raw';
-import shadowMapFragment from '../shaders/shadow-map.frag.glsl?raw';
 import { litTextureUnits } from '../texture-units';
 import type { ViewDefinition } from '../views';
 import {
@@ -26,6 +24,7 @@ import {
   spotShadowTexels,
   spotShadowViewName,
 } from './local-lights';
+import { drawShadowCasters } from './shadow-casters';
 
 /** The atlases' targets, as `state().render.targets` and the inspector name them. */
 export const spotShadowTarget = 'shadow.headlights';
@@ -166,26 +165,23 @@ export class LocalShadowPass implements Pass<LocalShadowResources> {
   execute(frame: Frame, resources: LocalShadowResources): void {
     const { settings } = frame;
     const { state } = frame.context;
-    const program = frame.programs.get(
-      sceneProgram('shadowMap', shadowMapFragment, settings.instancing, { PACKED: false, PACK_BASE: 255 }),
-    );
-    program.use();
     const drawTile = (target: TargetRef, view: ViewRef, column: number, row: number, texels: number) => {
       target.target.bind();
       state.setViewport({ x: column * texels, y: row * texels, width: texels, height: texels });
-      program.setMat4('uViewProjectionMatrix', view.view.camera.viewProjection as Float32Array);
-      for (const batch of view.view.batches) {
-        if (batch.count === 0) continue;
-        state.applyPipeline({
+      drawShadowCasters(
+        frame,
+        view.view.batches,
+        view.view.camera.viewProjection as Float32Array,
+        { PACKED: false, PACK_BASE: 255 },
+        {
           depthTest: true,
           depthWrite: true,
           depthFunc: 'less',
           cullFace: settings.backFaceCulling ? 'back' : 'none',
           polygonOffset: drawOffset,
           stencil: null,
-        });
-        drawBatch(program, batch, 'triangles', settings.instancing);
-      }
+        },
+      );
     };
     if (resources.spots)
       resources.spotViews.forEach((view, i) => {

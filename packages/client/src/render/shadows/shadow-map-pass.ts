@@ -1,14 +1,13 @@
 import { mat4 } from 'gl-matrix';
 import type { Program } from '../../gl/program';
 import type { Settings } from '../../settings/settings';
-import { drawBatch, sceneProgram } from '../draw-batch';
 import type { Box6, CameraMatrices, DrawItem, Frame, FrameSetup, Pass, PassBuilder } from '../frame';
 import type { TargetRef, ViewRef } from '../frame-graph';
 import type { TargetDescription } from '../frame-resources';
-import shadowMapFragment from '../shaders/shadow-map.frag.glsl?raw';
 import shadowReceiveShader from '../shaders/shadow-receive.glsl?raw';
 import { litTextureUnits } from '../texture-units';
 import type { ViewDefinition } from '../views';
+import { drawShadowCasters } from './shadow-casters';
 import type { ShadowSource } from './shadow-source';
 import { type SunCascade, sunCascades } from './sun-cascades';
 
@@ -132,22 +131,20 @@ export class ShadowMapPass implements Pass<ShadowMapResources>, ShadowSource {
 
   execute(frame: Frame, { maps, views }: ShadowMapResources): void {
     const { settings } = frame;
-    const { state } = frame.context;
     const packing = settings.shadowPacking;
-    const program = frame.programs.get(
-      sceneProgram('shadowMap', shadowMapFragment, settings.instancing, {
-        PACKED: packing === 'rgba8' || packing === 'rgba8-book',
-        PACK_BASE: packing === 'rgba8-book' ? 256 : 255,
-        ONE_BIT: packing === '1bit',
-      }),
-    );
-    program.use();
+    const defines = {
+      PACKED: packing === 'rgba8' || packing === 'rgba8-book',
+      PACK_BASE: packing === 'rgba8-book' ? 256 : 255,
+      ONE_BIT: packing === '1bit',
+    };
     maps.forEach((map, i) => {
       map.target.bind();
-      program.setMat4('uViewProjectionMatrix', views[i].view.camera.viewProjection as Float32Array);
-      for (const batch of views[i].view.batches) {
-        if (batch.count === 0) continue;
-        state.applyPipeline({
+      drawShadowCasters(
+        frame,
+        views[i].view.batches,
+        views[i].view.camera.viewProjection as Float32Array,
+        defines,
+        {
           depthTest: true,
           depthWrite: true,
           depthFunc: 'less',
@@ -155,9 +152,8 @@ export class ShadowMapPass implements Pass<ShadowMapResources>, ShadowSource {
           cullFace: settings.shadowCullFront ? 'front' : settings.backFaceCulling ? 'back' : 'none',
           polygonOffset: null,
           stencil: null,
-        });
-        drawBatch(program, batch, 'triangles', settings.instancing);
-      }
+        },
+      );
     });
   }
 

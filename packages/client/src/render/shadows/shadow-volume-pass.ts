@@ -23,10 +23,15 @@ const maxVolumeLength = 300;
 /** How far the volume's near cap sits behind the caster's unlit side, metres (its bias, as a shadow map's). */
 const nearOffset = 0.1;
 
-/** The cars' and the buildings' volumes (and the tunnels'): the casters the issue names. Not the trees. */
+/**
+ * The cars' and the buildings' volumes (and the tunnels'): the casters the issue names. Not the trees.
+ * And the glass panel (exercise 8.6.2 #2): a volume is extruded from the quad's silhouette, its four
+ * edges, so its shadow is solid — the stencil count knows nothing of the picture's holes.
+ */
 export function castsVolume(item: DrawItem): boolean {
   if (item.castsShadow === false) return false;
-  return item.group === 'cars' || item.mesh.name === 'buildings' || item.mesh.name === 'tunnels';
+  const name = item.mesh.name;
+  return item.group === 'cars' || name === 'buildings' || name === 'tunnels' || name === 'glassPanel';
 }
 
 /** A caster mesh's volume on the GPU: its extrusion geometry, built and uploaded once (`shadow-volume-mesh.ts`). */

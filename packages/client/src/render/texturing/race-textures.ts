@@ -69,7 +69,8 @@ export async function loadRaceTextureImages(): Promise<RaceTextureImages> {
   return Object.fromEntries(names.map((name, i) => [name, images[i]])) as RaceTextureImages;
 }
 
-async function decodePng(name: string, url: string): Promise<RgbaImage> {
+/** One PNG fetched and decoded into its RGBA bytes as stored (rows top to bottom of the file). */
+export async function decodePng(name: string, url: string): Promise<RgbaImage> {
   const response = await fetch(url);
   if (!response.ok) throw new Error(`render: texture "${name}" (${url}): HTTP ${response.status}`);
   const bitmap = await createImageBitmap(await response.blob(), {
