@@ -1,7 +1,12 @@
+import { readFileSync } from 'node:fs';
+import { fileURLToPath } from 'node:url';
+import { parseRace } from '@nvmc/core';
+import { glassPanelPlacement } from '@nvmc/scene';
 import { vec4 } from 'gl-matrix';
 import type { Page } from 'playwright-core';
 import { beforeAll, describe, expect, it } from 'vitest';
 import type { ClientState } from '../../packages/client/src/test-hook';
+import { glassPanelCovers } from '../../scripts/assets/glass-panel/glass-panel-pattern';
 import { clientState } from './helpers/browser';
 import { useBrowser } from './helpers/browser-session';
 
@@ -245,45 +250,45 @@ describe("chapter 8: the sun's shadow map", () => {
   });
 });
 
+/** Half length, half width and height of a car's body, metres, generously round (grown or shrunk). */
+const body = { halfLength: 2.1, halfWidth: 0.9, height: 1.3, clearance: 0.2 };
+
+/** True when the segment a→b crosses car c's box grown by `margin` (negative: shrunk). */
+function crossesCar(a: V3, b: V3, car: ClientState['cars'][number], margin: number): boolean {
+  const f = [Math.sin(car.orientation), Math.cos(car.orientation)];
+  const local = (p: V3): V3 => {
+    const dx = p[0] - car.position[0];
+    const dz = p[2] - car.position[2];
+    return [dx * f[0] + dz * f[1], p[1], -dx * f[1] + dz * f[0]];
+  };
+  const p = local(a);
+  const q = local(b);
+  // Shrunk, the box starts above the wheels' gap under the body (a low ray passes under it).
+  const lo = [-body.halfLength - margin, margin < 0 ? body.clearance : -margin, -body.halfWidth - margin];
+  const hi = [body.halfLength + margin, body.height + margin, body.halfWidth + margin];
+  let t0 = 0;
+  let t1 = 1;
+  for (let k = 0; k < 3; k++) {
+    const d = q[k] - p[k];
+    if (Math.abs(d) < 1e-9) {
+      if (p[k] < lo[k] || p[k] > hi[k]) return false;
+      continue;
+    }
+    const ta = (lo[k] - p[k]) / d;
+    const tb = (hi[k] - p[k]) / d;
+    t0 = Math.max(t0, Math.min(ta, tb));
+    t1 = Math.min(t1, Math.max(ta, tb));
+    if (t0 > t1) return false;
+  }
+  return true;
+}
+
 // The headlights' shadow maps (issue 14, item 3): at night on the starting grid (t = 1 s, the cars still),
 // the rear row's headlights shine on the front row's cars. A ground point whose every segment to a
 // headlight that reaches it passes through another car is darkened with `headlightShadows` on, against
 // the same frame with it off; a point that every headlight sees unobstructed keeps its light (no acne).
 // The street lamps and area lights are off: what lights the ground is the headlights, the moon and the sky.
 describe("chapter 8: the headlights' shadow maps", () => {
-  /** Half length, half width and height of a car's body, metres, generously round (grown or shrunk). */
-  const body = { halfLength: 2.1, halfWidth: 0.9, height: 1.3, clearance: 0.2 };
-
-  /** True when the segment a→b crosses car c's box grown by `margin` (negative: shrunk). */
-  function crossesCar(a: V3, b: V3, car: ClientState['cars'][number], margin: number): boolean {
-    const f = [Math.sin(car.orientation), Math.cos(car.orientation)];
-    const local = (p: V3): V3 => {
-      const dx = p[0] - car.position[0];
-      const dz = p[2] - car.position[2];
-      return [dx * f[0] + dz * f[1], p[1], -dx * f[1] + dz * f[0]];
-    };
-    const p = local(a);
-    const q = local(b);
-    // Shrunk, the box starts above the wheels' gap under the body (a low ray passes under it).
-    const lo = [-body.halfLength - margin, margin < 0 ? body.clearance : -margin, -body.halfWidth - margin];
-    const hi = [body.halfLength + margin, body.height + margin, body.halfWidth + margin];
-    let t0 = 0;
-    let t1 = 1;
-    for (let k = 0; k < 3; k++) {
-      const d = q[k] - p[k];
-      if (Math.abs(d) < 1e-9) {
-        if (p[k] < lo[k] || p[k] > hi[k]) return false;
-        continue;
-      }
-      const ta = (lo[k] - p[k]) / d;
-      const tb = (hi[k] - p[k]) / d;
-      t0 = Math.max(t0, Math.min(ta, tb));
-      t1 = Math.min(t1, Math.max(ta, tb));
-      if (t0 > t1) return false;
-    }
-    return true;
-  }
-
   it('a car in front of the headlights darkens the ground behind it, and nowhere else', async () => {
     // The moon's maps off too: the headlights alone differ between the two frames.
     const night = {
@@ -398,5 +403,221 @@ describe("chapter 8: the headlights' shadow maps", () => {
       (v, i) => Math.abs(v - lit.clear[i]) <= 0.01 * lit.clear[i] + 1e-5,
     ).length;
     expect(kept / clear.length, 'unobstructed ground keeps its light').toBeGreaterThan(0.97);
+  });
+});
+
+// Exercise 8.6.2 #2's glass panel (issue 14): beside the city's first building, in the afternoon sun that
+// lights its face. Seen from above its shadow on the ground, the frame with the alpha-tested shadow pass is
+// compared pixel by pixel with the frame whose pass casts the whole quad (`shadowAlphaTest=0`): where the
+// picture is printed both are in shadow; through its holes (the smiley's eyes and mouth, the corners
+// round the face) only the alpha-tested frame is lit.
+describe("chapter 8: the glass panel's alpha-tested shadow (exercise 8.6.2 #2)", () => {
+  it("has the picture's holes: light through them inside the shadow's outline, and with the alpha test off a solid shadow", async () => {
+    const racePath = fileURLToPath(new URL('../../races/city.json', import.meta.url));
+    const race = parseRace(readFileSync(racePath, 'utf8'), { fileName: 'city' }).race;
+    const panel = glassPanelPlacement(race)!;
+    const query = { shadows: 'map', glassPanel: 1 };
+    const cut = await open(query);
+    expect(cut.state.race.id).toBe(race.id);
+    const towardsSun = cut.state.render.lights.directional[0].direction;
+    // The ground point under the panel's point (u, v), along the sun's rays.
+    const [a, b, , d] = panel.corners;
+    const onPanel = (u: number, v: number): V3 =>
+      [0, 1, 2].map((k) => a[k] + (b[k] - a[k]) * u + (d[k] - a[k]) * v) as V3;
+    const shadowOf = (p: V3): V3 => {
+      const t = p[1] / towardsSun[1];
+      return [p[0] - towardsSun[0] * t, 0, p[2] - towardsSun[2] * t];
+    };
+    // Looking down on the shadow's middle from 5 m up.
+    const middle = shadowOf(onPanel(0.5, 0.5));
+    const eye: V3 = [middle[0], 5, middle[2] + 1.5];
+    const look = async (page: Page) => {
+      await page.evaluate(
+        ({ eye, target }) => window.nvmc!.setCameraPath({ keys: [{ t: 0, eye, target }] }),
+        {
+          eye,
+          target: middle,
+        },
+      );
+      return page.evaluate(() => window.nvmc!.setTime(5));
+    };
+    const state = await look(cut.page);
+    // The panel's own pixels (it stands between the eye and part of its shadow) are left out.
+    const panelPixels = panel.corners.map((c) => pixelOf(state, c));
+    const onThePanel = (p: Pixel) => insideQuad(p, panelPixels);
+    // Samples over the picture, each classed only where its neighbourhood is all printed or all clear.
+    const printed: Pixel[] = [];
+    const holes: Pixel[] = [];
+    const seen = new Set<string>();
+    const margin = 0.05;
+    for (let u = 0.02; u < 1; u += 0.02)
+      for (let v = 0.02; v < 1; v += 0.02) {
+        const p = pixelOf(state, shadowOf(onPanel(u, v)));
+        const key = `${p.x},${p.y}`;
+        if (seen.has(key) || p.x < 0 || p.y < 0 || p.x >= state.canvas.width || p.y >= state.canvas.height)
+          continue;
+        if (onThePanel(p)) continue;
+        seen.add(key);
+        const around = [
+          [u, v],
+          [u - margin, v],
+          [u + margin, v],
+          [u, v - margin],
+          [u, v + margin],
+        ].map(([x, y]) => glassPanelCovers(x, y));
+        if (around.every(Boolean)) printed.push(p);
+        else if (around.every((c) => !c)) holes.push(p);
+      }
+    expect(printed.length, 'ground pixels under the printed face').toBeGreaterThan(150);
+    expect(holes.length, 'ground pixels under the clear glass').toBeGreaterThan(80);
+    // And the holes inside the face: the middles of its eyes and of its mouth.
+    const faceHoles = [
+      [0.34, 0.64],
+      [0.66, 0.64],
+      [0.5, 0.25],
+    ].map(([u, v]) => pixelOf(state, shadowOf(onPanel(u, v))));
+    const withCut = {
+      printed: await luminances(cut.page, printed),
+      holes: await luminances(cut.page, holes),
+    };
+    const cutFace = await luminances(cut.page, faceHoles);
+    const solid = await open({ ...query, shadowAlphaTest: 0 });
+    await look(solid.page);
+    const withSolid = {
+      printed: await luminances(solid.page, printed),
+      holes: await luminances(solid.page, holes),
+    };
+    const solidFace = await luminances(solid.page, faceHoles);
+    // Printed: in shadow in both frames, the same light.
+    const same = withCut.printed.filter(
+      (v, i) => Math.abs(v - withSolid.printed[i]) <= 0.02 * withSolid.printed[i] + 1e-5,
+    );
+    expect(
+      same.length / printed.length,
+      'printed texels: the same shadow with and without the alpha test',
+    ).toBeGreaterThan(0.95);
+    // Clear: lit with the alpha test (the sun's share back: several times the shadow's light), dark without.
+    const lit = withCut.holes.filter((v, i) => v > 2 * withSolid.holes[i]).length;
+    expect(lit / holes.length, 'clear texels lit through the holes').toBeGreaterThan(0.95);
+    for (const [i, v] of cutFace.entries())
+      expect(v, `the smiley's hole ${i}: lit through it`).toBeGreaterThan(2 * solidFace[i]);
+    // Without the alpha test the shadow is solid: the clear texels' ground as dark as the printed ones'.
+    const median = (list: number[]) => [...list].sort((x, y) => x - y)[Math.floor(list.length / 2)];
+    const solidRatio = median(withSolid.holes) / median(withSolid.printed);
+    expect(solidRatio, 'solid shadow: clear over printed').toBeGreaterThan(0.7);
+    expect(solidRatio).toBeLessThan(1.4);
+  });
+});
+
+/** True when the pixel lies inside the convex quad of four screen points (either winding). */
+function insideQuad(p: Pixel, quad: readonly Pixel[]): boolean {
+  let sign = 0;
+  for (let i = 0; i < quad.length; i++) {
+    const q = quad[i];
+    const r = quad[(i + 1) % quad.length];
+    const cross = (r.x - q.x) * (p.y - q.y) - (r.y - q.y) * (p.x - q.x);
+    if (cross === 0) continue;
+    if (sign === 0) sign = Math.sign(cross);
+    else if (Math.sign(cross) !== sign) return false;
+  }
+  return true;
+}
+
+// The street lamps' cube shadow maps (issue 14): at night on the starting grid, the lamp nearest a car.
+// Seen from above, the ground the car hides from that lamp is darker with `lampShadows` (the preset's 4
+// nearest the camera) than in the same frame with none; the ground between the lamp and the car keeps its
+// light. The headlights, the moon's map and the area lights are the same in both frames, or off.
+describe("chapter 8: the street lamps' shadow maps", () => {
+  it('a car under a lamp darkens the ground on its far side from the lamp, and not without lamp shadows', async () => {
+    const night = {
+      timeOfDay: 22,
+      t: 1,
+      bots: 3,
+      areaLights: 'off',
+      headlights: 'off',
+      headlightShadows: 0,
+      shadows: 'off',
+      glassPanel: 0,
+    };
+    const on = await open({ ...night, lampShadows: 4 });
+    const lamps = on.state.render.lights.point.filter((l) => l.name.startsWith('lamp.'));
+    // The car and the lamp nearest each other.
+    let pick = { car: on.state.cars[0], lamp: lamps[0], distance: Infinity };
+    for (const car of on.state.cars)
+      for (const lamp of lamps) {
+        const distance = Math.hypot(lamp.position[0] - car.position[0], lamp.position[2] - car.position[2]);
+        if (distance < pick.distance) pick = { car, lamp, distance };
+      }
+    const { car, lamp } = pick;
+    expect(pick.distance, 'a car near a lamp on the grid').toBeLessThan(12);
+    // From 7 m above the car, a little towards the lamp: that lamp is among the four nearest the eye.
+    const toLamp = [
+      (lamp.position[0] - car.position[0]) / pick.distance,
+      (lamp.position[2] - car.position[2]) / pick.distance,
+    ];
+    const target: V3 = [car.position[0], 0, car.position[2]];
+    const eye: V3 = [target[0] + toLamp[0] * 2, 7, target[2] + toLamp[1] * 2 + 0.5];
+    const look = async (page: Page) => {
+      await page.evaluate(
+        ({ eye, target }) => window.nvmc!.setCameraPath({ keys: [{ t: 0, eye, target }] }),
+        {
+          eye,
+          target,
+        },
+      );
+      return page.evaluate(() => window.nvmc!.setTime(1));
+    };
+    const state = await look(on.page);
+    expect(state.render.targets.map((t) => t.name)).toContain('shadow.lamps');
+    const rects = state.cars.map((c) => {
+      const f = [Math.sin(c.orientation), Math.cos(c.orientation)];
+      const xs: number[] = [];
+      const ys: number[] = [];
+      for (const along of [-2.6, 2.6])
+        for (const across of [-1.3, 1.3])
+          for (const y of [0, 1.6]) {
+            const p = pixelOf(state, [
+              c.position[0] + f[0] * along - f[1] * across,
+              y,
+              c.position[2] + f[1] * along + f[0] * across,
+            ]);
+            xs.push(p.x);
+            ys.push(p.y);
+          }
+      return { x0: Math.min(...xs), x1: Math.max(...xs), y0: Math.min(...ys), y1: Math.max(...ys) };
+    });
+    const hidden: Pixel[] = [];
+    const open_: Pixel[] = [];
+    const seen = new Set<string>();
+    for (let dx = -8; dx <= 8; dx += 0.25)
+      for (let dz = -8; dz <= 8; dz += 0.25) {
+        const ground: V3 = [car.position[0] + dx, 0, car.position[2] + dz];
+        const p = pixelOf(state, ground);
+        const key = `${p.x},${p.y}`;
+        if (seen.has(key) || p.x < 0 || p.y < 0 || p.x >= state.canvas.width || p.y >= state.canvas.height)
+          continue;
+        if (rects.some((r) => p.x >= r.x0 && p.x <= r.x1 && p.y >= r.y0 && p.y <= r.y1)) continue;
+        seen.add(key);
+        const light = lamp.position as V3;
+        if (crossesCar(light, ground, car, -0.3)) hidden.push(p);
+        // Between the lamp and the car: nearer the lamp than the car is, hidden from it by no car.
+        else if (
+          Math.hypot(ground[0] - light[0], ground[2] - light[2]) < pick.distance &&
+          !state.cars.some((c) => crossesCar(light, ground, c, 0.6))
+        )
+          open_.push(p);
+      }
+    expect(hidden.length, 'ground the car hides from the lamp, seen by the camera').toBeGreaterThan(15);
+    expect(open_.length, 'ground between the lamp and the car').toBeGreaterThan(15);
+    const withMaps = { hidden: await luminances(on.page, hidden), open: await luminances(on.page, open_) };
+    const off = await open({ ...night, lampShadows: 0 });
+    await look(off.page);
+    const without = { hidden: await luminances(off.page, hidden), open: await luminances(off.page, open_) };
+    const darker = withMaps.hidden.filter((v, i) => v < 0.9 * without.hidden[i]).length;
+    expect(darker / hidden.length, 'hidden ground darkened by the lamp shadow').toBeGreaterThan(0.8);
+    const kept = withMaps.open.filter(
+      (v, i) => Math.abs(v - without.open[i]) <= 0.02 * without.open[i] + 1e-5,
+    ).length;
+    expect(kept / open_.length, 'ground the lamp sees keeps its light').toBeGreaterThan(0.95);
   });
 });

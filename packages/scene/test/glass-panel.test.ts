@@ -58,12 +58,11 @@ describe.each(files)('the glass panel of races/%s (exercise 8.6.2 #2)', (file) =
     expect(near).toBeGreaterThanOrEqual(0.1 - 1e-9);
     const { centerline, widths } = race.track;
     for (const corner of panel.corners)
-      centerline.forEach((p, i) =>
+      for (const [i, p] of centerline.entries())
         expect(
           Math.hypot(p[0] - corner[0], p[2] - corner[2]),
           `corner ${corner} on the road`,
-        ).toBeGreaterThan(widths[i] / 2 - 1e-6),
-      );
+        ).toBeGreaterThan(widths[i] / 2 - 1e-6);
     // Its face turned against the lap's direction where it stands.
     const i = centerline.reduce(
       (best, p, k) =>
