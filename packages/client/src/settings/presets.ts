@@ -206,6 +206,7 @@ const chapter8: Omit<Preset, 'title' | 'bookClients' | 'values'> = {
     '8.4.1 Limited Numerical Precision: Surface Acne (bias, slope bias, 8.4.1.1 front-face culling)',
     '8.4.2 Limited Shadow Map Resolution: Aliasing and 8.4.2.1 Percentage Closer Filtering (client 8.1)',
     '8.5 Shadow Volumes: 8.5.1 Constructing the Shadow Volumes, 8.5.2 The Algorithm (z-pass and z-fail)',
+    '8.6.2 Client Related: the glass panel with a picture of binary alpha, its shadow alpha-tested (exercise 2)',
   ],
   sources: [
     `${client}/render/shadows/sun-cascades.ts`,
@@ -220,6 +221,8 @@ const chapter8: Omit<Preset, 'title' | 'bookClients' | 'values'> = {
     `${client}/render/shadows/local-lights.ts`,
     `${client}/render/shadows/local-shadow-pass.ts`,
     `${client}/render/shaders/local-shadow-receive.glsl`,
+    `${client}/render/shadows/shadow-casters.ts`,
+    `${client}/render/glass-panel/glass-panel-item.ts`,
   ],
 };
 
