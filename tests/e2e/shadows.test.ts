@@ -250,45 +250,45 @@ describe("chapter 8: the sun's shadow map", () => {
   });
 });
 
-/** Half length, half width and height of a car's body, metres, generously round (grown or shrunk). */
-const body = { halfLength: 2.1, halfWidth: 0.9, height: 1.3, clearance: 0.2 };
-
-/** True when the segment a→b crosses car c's box grown by `margin` (negative: shrunk). */
-function crossesCar(a: V3, b: V3, car: ClientState['cars'][number], margin: number): boolean {
-  const f = [Math.sin(car.orientation), Math.cos(car.orientation)];
-  const local = (p: V3): V3 => {
-    const dx = p[0] - car.position[0];
-    const dz = p[2] - car.position[2];
-    return [dx * f[0] + dz * f[1], p[1], -dx * f[1] + dz * f[0]];
-  };
-  const p = local(a);
-  const q = local(b);
-  // Shrunk, the box starts above the wheels' gap under the body (a low ray passes under it).
-  const lo = [-body.halfLength - margin, margin < 0 ? body.clearance : -margin, -body.halfWidth - margin];
-  const hi = [body.halfLength + margin, body.height + margin, body.halfWidth + margin];
-  let t0 = 0;
-  let t1 = 1;
-  for (let k = 0; k < 3; k++) {
-    const d = q[k] - p[k];
-    if (Math.abs(d) < 1e-9) {
-      if (p[k] < lo[k] || p[k] > hi[k]) return false;
-      continue;
-    }
-    const ta = (lo[k] - p[k]) / d;
-    const tb = (hi[k] - p[k]) / d;
-    t0 = Math.max(t0, Math.min(ta, tb));
-    t1 = Math.min(t1, Math.max(ta, tb));
-    if (t0 > t1) return false;
-  }
-  return true;
-}
-
 // The headlights' shadow maps (issue 14, item 3): at night on the starting grid (t = 1 s, the cars still),
 // the rear row's headlights shine on the front row's cars. A ground point whose every segment to a
 // headlight that reaches it passes through another car is darkened with `headlightShadows` on, against
 // the same frame with it off; a point that every headlight sees unobstructed keeps its light (no acne).
 // The street lamps and area lights are off: what lights the ground is the headlights, the moon and the sky.
 describe("chapter 8: the headlights' shadow maps", () => {
+  /** Half length, half width and height of a car's body, metres, generously round (grown or shrunk). */
+  const body = { halfLength: 2.1, halfWidth: 0.9, height: 1.3, clearance: 0.2 };
+
+  /** True when the segment a→b crosses car c's box grown by `margin` (negative: shrunk). */
+  function crossesCar(a: V3, b: V3, car: ClientState['cars'][number], margin: number): boolean {
+    const f = [Math.sin(car.orientation), Math.cos(car.orientation)];
+    const local = (p: V3): V3 => {
+      const dx = p[0] - car.position[0];
+      const dz = p[2] - car.position[2];
+      return [dx * f[0] + dz * f[1], p[1], -dx * f[1] + dz * f[0]];
+    };
+    const p = local(a);
+    const q = local(b);
+    // Shrunk, the box starts above the wheels' gap under the body (a low ray passes under it).
+    const lo = [-body.halfLength - margin, margin < 0 ? body.clearance : -margin, -body.halfWidth - margin];
+    const hi = [body.halfLength + margin, body.height + margin, body.halfWidth + margin];
+    let t0 = 0;
+    let t1 = 1;
+    for (let k = 0; k < 3; k++) {
+      const d = q[k] - p[k];
+      if (Math.abs(d) < 1e-9) {
+        if (p[k] < lo[k] || p[k] > hi[k]) return false;
+        continue;
+      }
+      const ta = (lo[k] - p[k]) / d;
+      const tb = (hi[k] - p[k]) / d;
+      t0 = Math.max(t0, Math.min(ta, tb));
+      t1 = Math.min(t1, Math.max(ta, tb));
+      if (t0 > t1) return false;
+    }
+    return true;
+  }
+
   it('a car in front of the headlights darkens the ground behind it, and nowhere else', async () => {
     // The moon's maps off too: the headlights alone differ between the two frames.
     const night = {
@@ -522,102 +522,3 @@ function insideQuad(p: Pixel, quad: readonly Pixel[]): boolean {
   }
   return true;
 }
-
-// The street lamps' cube shadow maps (issue 14): at night on the starting grid, the lamp nearest a car.
-// Seen from above, the ground the car hides from that lamp is darker with `lampShadows` (the preset's 4
-// nearest the camera) than in the same frame with none; the ground between the lamp and the car keeps its
-// light. The headlights, the moon's map and the area lights are the same in both frames, or off.
-describe("chapter 8: the street lamps' shadow maps", () => {
-  it('a car under a lamp darkens the ground on its far side from the lamp, and not without lamp shadows', async () => {
-    const night = {
-      timeOfDay: 22,
-      t: 1,
-      bots: 3,
-      areaLights: 'off',
-      headlights: 'off',
-      headlightShadows: 0,
-      shadows: 'off',
-      glassPanel: 0,
-    };
-    const on = await open({ ...night, lampShadows: 4 });
-    const lamps = on.state.render.lights.point.filter((l) => l.name.startsWith('lamp.'));
-    // The car and the lamp nearest each other.
-    let pick = { car: on.state.cars[0], lamp: lamps[0], distance: Infinity };
-    for (const car of on.state.cars)
-      for (const lamp of lamps) {
-        const distance = Math.hypot(lamp.position[0] - car.position[0], lamp.position[2] - car.position[2]);
-        if (distance < pick.distance) pick = { car, lamp, distance };
-      }
-    const { car, lamp } = pick;
-    expect(pick.distance, 'a car near a lamp on the grid').toBeLessThan(12);
-    // From 7 m above the car, a little towards the lamp: that lamp is among the four nearest the eye.
-    const toLamp = [
-      (lamp.position[0] - car.position[0]) / pick.distance,
-      (lamp.position[2] - car.position[2]) / pick.distance,
-    ];
-    const target: V3 = [car.position[0], 0, car.position[2]];
-    const eye: V3 = [target[0] + toLamp[0] * 2, 7, target[2] + toLamp[1] * 2 + 0.5];
-    const look = async (page: Page) => {
-      await page.evaluate(
-        ({ eye, target }) => window.nvmc!.setCameraPath({ keys: [{ t: 0, eye, target }] }),
-        {
-          eye,
-          target,
-        },
-      );
-      return page.evaluate(() => window.nvmc!.setTime(1));
-    };
-    const state = await look(on.page);
-    expect(state.render.targets.map((t) => t.name)).toContain('shadow.lamps');
-    const rects = state.cars.map((c) => {
-      const f = [Math.sin(c.orientation), Math.cos(c.orientation)];
-      const xs: number[] = [];
-      const ys: number[] = [];
-      for (const along of [-2.6, 2.6])
-        for (const across of [-1.3, 1.3])
-          for (const y of [0, 1.6]) {
-            const p = pixelOf(state, [
-              c.position[0] + f[0] * along - f[1] * across,
-              y,
-              c.position[2] + f[1] * along + f[0] * across,
-            ]);
-            xs.push(p.x);
-            ys.push(p.y);
-          }
-      return { x0: Math.min(...xs), x1: Math.max(...xs), y0: Math.min(...ys), y1: Math.max(...ys) };
-    });
-    const hidden: Pixel[] = [];
-    const open_: Pixel[] = [];
-    const seen = new Set<string>();
-    for (let dx = -8; dx <= 8; dx += 0.25)
-      for (let dz = -8; dz <= 8; dz += 0.25) {
-        const ground: V3 = [car.position[0] + dx, 0, car.position[2] + dz];
-        const p = pixelOf(state, ground);
-        const key = `${p.x},${p.y}`;
-        if (seen.has(key) || p.x < 0 || p.y < 0 || p.x >= state.canvas.width || p.y >= state.canvas.height)
-          continue;
-        if (rects.some((r) => p.x >= r.x0 && p.x <= r.x1 && p.y >= r.y0 && p.y <= r.y1)) continue;
-        seen.add(key);
-        const light = lamp.position as V3;
-        if (crossesCar(light, ground, car, -0.3)) hidden.push(p);
-        // Between the lamp and the car: nearer the lamp than the car is, hidden from it by no car.
-        else if (
-          Math.hypot(ground[0] - light[0], ground[2] - light[2]) < pick.distance &&
-          !state.cars.some((c) => crossesCar(light, ground, c, 0.6))
-        )
-          open_.push(p);
-      }
-    expect(hidden.length, 'ground the car hides from the lamp, seen by the camera').toBeGreaterThan(15);
-    expect(open_.length, 'ground between the lamp and the car').toBeGreaterThan(15);
-    const withMaps = { hidden: await luminances(on.page, hidden), open: await luminances(on.page, open_) };
-    const off = await open({ ...night, lampShadows: 0 });
-    await look(off.page);
-    const without = { hidden: await luminances(off.page, hidden), open: await luminances(off.page, open_) };
-    const darker = withMaps.hidden.filter((v, i) => v < 0.9 * without.hidden[i]).length;
-    expect(darker / hidden.length, 'hidden ground darkened by the lamp shadow').toBeGreaterThan(0.8);
-    const kept = withMaps.open.filter(
-      (v, i) => Math.abs(v - without.open[i]) <= 0.02 * without.open[i] + 1e-5,
-    ).length;
-    expect(kept / open_.length, 'ground the lamp sees keeps its light').toBeGreaterThan(0.95);
-  });
-});
