@@ -1,7 +1,12 @@
+import { readFileSync } from 'node:fs';
+import { fileURLToPath } from 'node:url';
+import { parseRace } from '@nvmc/core';
+import { glassPanelPlacement } from '@nvmc/scene';
 import { vec4 } from 'gl-matrix';
 import type { Page } from 'playwright-core';
 import { beforeAll, describe, expect, it } from 'vitest';
 import type { ClientState } from '../../packages/client/src/test-hook';
+import { glassPanelCovers } from '../../scripts/assets/glass-panel/glass-panel-pattern';
 import { clientState } from './helpers/browser';
 import { useBrowser } from './helpers/browser-session';
 
@@ -400,3 +405,120 @@ describe("chapter 8: the headlights' shadow maps", () => {
     expect(kept / clear.length, 'unobstructed ground keeps its light').toBeGreaterThan(0.97);
   });
 });
+
+// Exercise 8.6.2 #2's glass panel (issue 14): beside the city's first building, in the afternoon sun that
+// lights its face. Seen from above its shadow on the ground, the frame with the alpha-tested shadow pass is
+// compared pixel by pixel with the frame whose pass casts the whole quad (`shadowAlphaTest=0`): where the
+// picture is printed both are in shadow; through its holes (the smiley's eyes and mouth, the corners
+// round the face) only the alpha-tested frame is lit.
+describe("chapter 8: the glass panel's alpha-tested shadow (exercise 8.6.2 #2)", () => {
+  it("has the picture's holes: light through them inside the shadow's outline, and with the alpha test off a solid shadow", async () => {
+    const racePath = fileURLToPath(new URL('../../races/city.json', import.meta.url));
+    const race = parseRace(readFileSync(racePath, 'utf8'), { fileName: 'city' }).race;
+    const panel = glassPanelPlacement(race)!;
+    const query = { shadows: 'map', glassPanel: 1 };
+    const cut = await open(query);
+    expect(cut.state.race.id).toBe(race.id);
+    const towardsSun = cut.state.render.lights.directional[0].direction;
+    // The ground point under the panel's point (u, v), along the sun's rays.
+    const [a, b, , d] = panel.corners;
+    const onPanel = (u: number, v: number): V3 =>
+      [0, 1, 2].map((k) => a[k] + (b[k] - a[k]) * u + (d[k] - a[k]) * v) as V3;
+    const shadowOf = (p: V3): V3 => {
+      const t = p[1] / towardsSun[1];
+      return [p[0] - towardsSun[0] * t, 0, p[2] - towardsSun[2] * t];
+    };
+    // Looking down on the shadow's middle from 5 m up.
+    const middle = shadowOf(onPanel(0.5, 0.5));
+    const eye: V3 = [middle[0], 5, middle[2] + 1.5];
+    const look = async (page: Page) => {
+      await page.evaluate(
+        ({ eye, target }) => window.nvmc!.setCameraPath({ keys: [{ t: 0, eye, target }] }),
+        {
+          eye,
+          target: middle,
+        },
+      );
+      return page.evaluate(() => window.nvmc!.setTime(5));
+    };
+    const state = await look(cut.page);
+    // The panel's own pixels (it stands between the eye and part of its shadow) are left out.
+    const panelPixels = panel.corners.map((c) => pixelOf(state, c));
+    const onThePanel = (p: Pixel) => insideQuad(p, panelPixels);
+    // Samples over the picture, each classed only where its neighbourhood is all printed or all clear.
+    const printed: Pixel[] = [];
+    const holes: Pixel[] = [];
+    const seen = new Set<string>();
+    const margin = 0.05;
+    for (let u = 0.02; u < 1; u += 0.02)
+      for (let v = 0.02; v < 1; v += 0.02) {
+        const p = pixelOf(state, shadowOf(onPanel(u, v)));
+        const key = `${p.x},${p.y}`;
+        if (seen.has(key) || p.x < 0 || p.y < 0 || p.x >= state.canvas.width || p.y >= state.canvas.height)
+          continue;
+        if (onThePanel(p)) continue;
+        seen.add(key);
+        const around = [
+          [u, v],
+          [u - margin, v],
+          [u + margin, v],
+          [u, v - margin],
+          [u, v + margin],
+        ].map(([x, y]) => glassPanelCovers(x, y));
+        if (around.every(Boolean)) printed.push(p);
+        else if (around.every((c) => !c)) holes.push(p);
+      }
+    expect(printed.length, 'ground pixels under the printed face').toBeGreaterThan(150);
+    expect(holes.length, 'ground pixels under the clear glass').toBeGreaterThan(80);
+    // And the holes inside the face: the middles of its eyes and of its mouth.
+    const faceHoles = [
+      [0.34, 0.64],
+      [0.66, 0.64],
+      [0.5, 0.25],
+    ].map(([u, v]) => pixelOf(state, shadowOf(onPanel(u, v))));
+    const withCut = {
+      printed: await luminances(cut.page, printed),
+      holes: await luminances(cut.page, holes),
+    };
+    const cutFace = await luminances(cut.page, faceHoles);
+    const solid = await open({ ...query, shadowAlphaTest: 0 });
+    await look(solid.page);
+    const withSolid = {
+      printed: await luminances(solid.page, printed),
+      holes: await luminances(solid.page, holes),
+    };
+    const solidFace = await luminances(solid.page, faceHoles);
+    // Printed: in shadow in both frames, the same light.
+    const same = withCut.printed.filter(
+      (v, i) => Math.abs(v - withSolid.printed[i]) <= 0.02 * withSolid.printed[i] + 1e-5,
+    );
+    expect(
+      same.length / printed.length,
+      'printed texels: the same shadow with and without the alpha test',
+    ).toBeGreaterThan(0.95);
+    // Clear: lit with the alpha test (the sun's share back: several times the shadow's light), dark without.
+    const lit = withCut.holes.filter((v, i) => v > 2 * withSolid.holes[i]).length;
+    expect(lit / holes.length, 'clear texels lit through the holes').toBeGreaterThan(0.95);
+    for (const [i, v] of cutFace.entries())
+      expect(v, `the smiley's hole ${i}: lit through it`).toBeGreaterThan(2 * solidFace[i]);
+    // Without the alpha test the shadow is solid: the clear texels' ground as dark as the printed ones'.
+    const median = (list: number[]) => [...list].sort((x, y) => x - y)[Math.floor(list.length / 2)];
+    const solidRatio = median(withSolid.holes) / median(withSolid.printed);
+    expect(solidRatio, 'solid shadow: clear over printed').toBeGreaterThan(0.7);
+    expect(solidRatio).toBeLessThan(1.4);
+  });
+});
+
+/** True when the pixel lies inside the convex quad of four screen points (either winding). */
+function insideQuad(p: Pixel, quad: readonly Pixel[]): boolean {
+  let sign = 0;
+  for (let i = 0; i < quad.length; i++) {
+    const q = quad[i];
+    const r = quad[(i + 1) % quad.length];
+    const cross = (r.x - q.x) * (p.y - q.y) - (r.y - q.y) * (p.x - q.x);
+    if (cross === 0) continue;
+    if (sign === 0) sign = Math.sign(cross);
+    else if (Math.sign(cross) !== sign) return false;
+  }
+  return true;
+}

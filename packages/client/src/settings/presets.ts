@@ -206,6 +206,7 @@ const chapter8: Omit<Preset, 'title' | 'bookClients' | 'values'> = {
     '8.4.1 Limited Numerical Precision: Surface Acne (bias, slope bias, 8.4.1.1 front-face culling)',
     '8.4.2 Limited Shadow Map Resolution: Aliasing and 8.4.2.1 Percentage Closer Filtering (client 8.1)',
     '8.5 Shadow Volumes: 8.5.1 Constructing the Shadow Volumes, 8.5.2 The Algorithm (z-pass and z-fail)',
+    '8.6.2 Client Related: the glass panel with a picture of binary alpha, its shadow alpha-tested (exercise 2)',
   ],
   sources: [
     `${client}/render/shadows/sun-cascades.ts`,
@@ -220,6 +221,8 @@ const chapter8: Omit<Preset, 'title' | 'bookClients' | 'values'> = {
     `${client}/render/shadows/local-lights.ts`,
     `${client}/render/shadows/local-shadow-pass.ts`,
     `${client}/render/shaders/local-shadow-receive.glsl`,
+    `${client}/render/shadows/shadow-casters.ts`,
+    `${client}/render/glass-panel/glass-panel-item.ts`,
   ],
 };
 
@@ -309,7 +312,14 @@ export const presets: Readonly<Record<Chapter, Preset>> = {
       '(shadows=pcf&pcfTaps=2); 8.5 shadow volumes (shadows=volumes, shadowVolumeMethod=zpass|zfail, ' +
       'shadowCompare=1 beside the maps); beyond the book: PCSS, Poisson-disc PCF, cascades, depth textures',
     ...chapter8,
-    values: { wireframe: false, logPanel: true, shadows: 'pcss', headlightShadows: true, lampShadows: 4 },
+    values: {
+      wireframe: false,
+      logPanel: true,
+      shadows: 'pcss',
+      headlightShadows: true,
+      lampShadows: 4,
+      glassPanel: true,
+    },
   },
   '9': {
     title: 'Image-based impostors: speedometer, lens flares, billboard trees',

@@ -436,7 +436,9 @@ export class LitPass implements Pass<LitResources> {
     // lit per pixel, it replaces the hemisphere ambient, or with the radiosity view is all that shows.
     const baked =
       settings.radiosity && settings.shading !== 'gouraud' && batch.item.mesh.layout.includes('colors');
-    const variant = batchVariant(brdfDefine[brdf], step, instanced, baked);
+    // Exercise 8.6.2 #2's glass panel: its picture's coverage in the panel's alpha.
+    const coverage = batch.item.coverage !== undefined;
+    const variant = batchVariant(brdfDefine[brdf], step, instanced, baked, coverage);
     let program = this.programsOfCall.get(variant);
     if (!program) {
       program = frame.programs.get({
@@ -463,6 +465,7 @@ export class LitPass implements Pass<LitResources> {
           NORMAL_BUFFER: normals,
           VELOCITY_BUFFER: velocity,
           BAKED_LIGHT: baked,
+          COVERAGE: coverage,
           RADIOSITY_VIEW: baked && settings.radiosityView,
           // SSAO's share of the light to darken (chapter 10), at the location after the others.
           AMBIENT_BUFFER: ambient ? ambientLocation(this.buffers) : false,
@@ -530,6 +533,10 @@ export class LitPass implements Pass<LitResources> {
     const gouraud = settings.shading === 'gouraud';
     program.setVec3('uBaseColor', textured && gouraud ? white : litBaseColor(m, settings.displaySpace));
     program.setFloat('uOpacity', blended ? (m.opacity ?? 1) : 1);
+    if (batch.item.coverage) {
+      batch.item.coverage.bind(coverageUnit);
+      program.setInt('uCoverage', coverageUnit);
+    }
     program.setFloat('uRoughness', m.roughness);
     program.setFloat('uMetalness', m.metalness);
     program.setFloat('uSpecular', m.specular);
@@ -641,9 +648,10 @@ function batchVariant(
   step: 'opaque' | 'blended' | 'sun' | 'gbuffer',
   instanced: boolean,
   baked: boolean,
+  coverage: boolean,
 ) {
   const stepIndex = step === 'opaque' ? 0 : step === 'blended' ? 1 : step === 'sun' ? 2 : 3;
-  return brdf + 8 * (stepIndex + 4 * ((instanced ? 1 : 0) + 2 * (baked ? 1 : 0)));
+  return brdf + 8 * (stepIndex + 4 * ((instanced ? 1 : 0) + 2 * (baked ? 1 : 0) + 4 * (coverage ? 1 : 0)));
 }
 
 /** The sun's step draws where no shadow volume counted (8.5). */
@@ -655,6 +663,7 @@ const white = [1, 1, 1] as const;
 const maxProjectedSpots = 4;
 
 const headlightPatternUnit = litTextureUnits.headlightPattern;
+const coverageUnit = litTextureUnits.glassPanelPicture;
 const environmentUnit = litTextureUnits.environment;
 
 /**

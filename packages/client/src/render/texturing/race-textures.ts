@@ -88,7 +88,8 @@ export function loadRaceTextureImage(name: RaceTextureName): Promise<RgbaImage> 
   return decodePng(name, raceTextures[name].url);
 }
 
-async function decodePng(name: string, url: string): Promise<RgbaImage> {
+/** One PNG fetched and decoded into its RGBA bytes as stored (rows top to bottom of the file). */
+export async function decodePng(name: string, url: string): Promise<RgbaImage> {
   const response = await fetch(url);
   if (!response.ok) throw new Error(`render: texture "${name}" (${url}): HTTP ${response.status}`);
   const bitmap = await createImageBitmap(await response.blob(), {
