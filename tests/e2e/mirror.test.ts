@@ -175,5 +175,25 @@ describe("chapter 7's rear mirror", () => {
       expect(change.differing).toBeGreaterThan(0.05);
       expect(Math.abs(change.meanShift)).toBeLessThan(0.04);
     }
+
+    // An HDR sky (skybox=day, a photographed panorama made into a cube map on the GPU): the sky above the
+    // horizon is another picture, and what the paint reflects of it (static reflections less none, per
+    // pixel) is another than the procedural sky's.
+    const skybox = control('Skybox', 'select');
+    const proceduralOff = await frame(page, 'procedural-off', () => reflections.selectOption('off'));
+    const dayOff = await frame(page, 'day-off', () => skybox.selectOption('day'));
+    const day = await frame(page, 'day', () => reflections.selectOption('static'));
+    const [, insetY, , insetH] = mirrorInsetRect(size.width, size.height);
+    const skyBand: [number, number, number, number] = [0, insetY + insetH + 4, size.width, 24];
+    const skyShift = Math.abs(shadingChange(dayOff, proceduralOff, skyBand).meanShift);
+    const reflectionOf = (a: Image, b: Image, [x, y]: [number, number]) =>
+      luma(a.pixel(x, y)) - luma(b.pixel(x, y));
+    const reflectionChange = reflecting.filter(
+      (p) => Math.abs(reflectionOf(day, dayOff, p) - reflectionOf(flat, proceduralOff, p)) > 2,
+    ).length;
+    if (shots) writeFileSync(`${shots}/hdri.json`, JSON.stringify({ skyShift, reflectionChange }));
+    expect((await clientState(page)).render.passes).toContain('sky');
+    expect(skyShift).toBeGreaterThan(0.1);
+    expect(reflectionChange).toBeGreaterThan(50);
   });
 });

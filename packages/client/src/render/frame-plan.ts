@@ -19,9 +19,20 @@ import type { EnvironmentPass } from './reflections/environment-pass';
 import type { LocalShadowPass } from './shadows/local-shadow-pass';
 import type { ShadowMapPass } from './shadows/shadow-map-pass';
 import type { ShadowVolumePass } from './shadows/shadow-volume-pass';
+import { type HdriName, isHdriName } from './sky/hdri-names';
 import type { ViewDefinition } from './views';
 
 const impostorPasses = () => import('./passes/impostor-passes');
+
+/** An HDR sky's pass (chapter 7, `skybox=day|sunset|night`): the sky pass with its panorama, fetched with it. */
+const hdriSkyPass = async (name: HdriName) => {
+  const [{ SkyPass }, { loadHdriSky }] = await Promise.all([
+    import('./passes/sky-pass'),
+    import('./sky/hdri-loader'),
+  ]);
+  const panorama = await loadHdriSky(name);
+  return (context: GLContext) => new SkyPass(context, panorama);
+};
 
 /**
  * How each pass of the client is made. Each pass (with its shaders) is a chunk of its own, loaded the
@@ -56,6 +67,9 @@ const passModules = {
     const { SkyPass } = await import('./passes/sky-pass');
     return (context: GLContext) => new SkyPass(context);
   },
+  'sky:day': () => hdriSkyPass('day'),
+  'sky:sunset': () => hdriSkyPass('sunset'),
+  'sky:night': () => hdriSkyPass('night'),
   // Chapter 7's rear mirror (book 7.6): its picture rendered to a texture, then shown on the glass.
   mirror: async () => {
     const { MirrorPass } = await import('./mirror/mirror-pass');
@@ -289,7 +303,7 @@ export function plainerWhileLoading(settings: Settings, loaded: (name: PassName)
     .every((name) => loaded(name as PassName));
   return {
     ...settings,
-    skybox: loaded('sky') ? settings.skybox : 'off',
+    skybox: skyPassName(settings) && loaded(skyPassName(settings)!) ? settings.skybox : 'off',
     lensFlares: settings.lensFlares && loaded('lensFlare'),
     speedometer: loaded('speedometer') ? settings.speedometer : 'off',
     bloom: settings.bloom && loaded('bloom'),
@@ -384,7 +398,8 @@ export function framePassNames(settings: Settings, cameraName: string): PassName
     if (drawsTreeClouds(settings)) list.push('cloudTrees');
     if (drawsCarImpostors(settings)) list.push('carImpostors');
     if (drawsTreeGroups(settings)) list.push('treeGroups');
-    if (settings.skybox === 'procedural') list.push('sky');
+    const sky = skyPassName(settings);
+    if (sky) list.push(sky);
     if (settings.runningText && settings.scene === 'race') list.push('runningText');
     if (drawsMirror(settings)) list.push('mirror');
     list.push(...withComparison(postPassNames(settings), settings), 'toneMap');
@@ -462,6 +477,12 @@ export function drawsReflections(settings: Settings): boolean {
     settings.reflections !== 'off' &&
     settings.shading !== 'gouraud'
   );
+}
+
+/** The sky's pass: the procedural sky's, an HDR panorama's (chapter 7, 7.7.3), or none. */
+export function skyPassName(settings: Settings): PassName | null {
+  if (settings.skybox === 'procedural') return 'sky';
+  return isHdriName(settings.skybox) ? `sky:${settings.skybox}` : null;
 }
 
 /** True when the sky lights the PBR materials (chapter 7, `ibl`): lit per pixel. */

@@ -9,6 +9,7 @@
  *            history.replaceState(null, '', '?' + writeSettingsTo(new URLSearchParams(location.search), next)); } });
  */
 import { cameraNames } from '../cameras/book-cameras';
+import { hdriNames } from '../render/sky/hdri-names';
 
 /**
  * The one settings object that holds every technique's switch and parameters: the renderer runs a pass only when its switch is on, the cameras take their
@@ -466,9 +467,10 @@ export const settingsSpec = {
     introducedIn: '7',
     default: true,
   }),
-  skybox: choice(['off', 'procedural'] as const, {
+  // `day`, `sunset`, `night`: the HDR panoramas of render/sky/hdri-skies.ts (they light the race too).
+  skybox: choice(['off', 'procedural', ...hdriNames] as const, {
     label: 'Skybox',
-    help: 'A Preetham sky for the hour in a cube map behind everything (7.7.3 Upgrade Your Client: Add a Skybox for the Horizon, client 7.3).',
+    help: 'A Preetham sky for the hour, or a photographed HDR panorama (day, sunset, night: its sun lights the race instead of the hour), in a cube map behind everything (7.7.3 Upgrade Your Client: Add a Skybox for the Horizon, client 7.3).',
     introducedIn: '7',
     default: 'procedural',
     before: 'off',

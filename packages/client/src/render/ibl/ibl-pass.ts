@@ -99,7 +99,7 @@ export class IblPass implements Pass<{ camera: ViewRef }>, Restorable {
     const lights = frame.lights;
     if (!lights) throw new Error('render: pass "ibl" needs the frame\'s lights (FrameInput.lights)');
     const sky = this.skyPass();
-    const cube = sky.skyCube(camera.view.camera, lights);
+    const cube = sky.skyCube(frame, camera.view.camera, lights);
     this.lastLevels = [];
     if (sky !== this.seenSky || sky.rebuilds !== this.seenRebuild) {
       this.seenSky = sky;

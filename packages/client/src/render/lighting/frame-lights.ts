@@ -7,6 +7,8 @@ import {
   type SpotLight,
 } from '@nvmc/scene';
 import type { Settings } from '../../settings/settings';
+import { isHdriName } from '../sky/hdri-names';
+import { skyFromHdri } from '../sky/hdri-skies';
 import { skyAtHour } from './time-of-day';
 
 /** Floats per point light in the light texture: 3 RGBA texels (see `lighting.glsl`). */
@@ -253,7 +255,10 @@ export class FrameLightBuilder {
   }
 
   build(settings: Settings, view: ArrayLike<number>, cars: CarLightsInput): FrameLights {
-    const sky = skyAtHour(settings.timeOfDay, this.raceSun.direction, this.cloudDensity);
+    // An HDR sky (chapter 7's skybox from a panorama) lights the race with its own sun, not the hour's.
+    const sky = isHdriName(settings.skybox)
+      ? skyFromHdri(settings.skybox)
+      : skyAtHour(settings.timeOfDay, this.raceSun.direction, this.cloudDensity);
     const bookLook = settings.displaySpace;
     const directional: FrameLights['directional'] = [];
     const listDirectional: DirectionalLight[] = [];

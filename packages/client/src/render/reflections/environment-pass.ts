@@ -120,7 +120,7 @@ export class EnvironmentPass implements Pass<EnvironmentResources>, Restorable {
       this.binding = { mode: 'cube', bind: (unit) => target.colors[0].bind(unit) };
       return;
     }
-    const skyCube = sky.skyCube(cameraView, lights);
+    const skyCube = sky.skyCube(frame, cameraView, lights);
     if (sphere) {
       sphere.target.bind();
       frame.context.state.applyPipeline({ depthTest: false, depthWrite: false, cullFace: 'none' });
