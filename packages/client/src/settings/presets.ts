@@ -282,6 +282,7 @@ export const presets: Readonly<Record<Chapter, Preset>> = {
       reflections: 'dynamic',
       ibl: true,
       projectiveHeadlights: true,
+      detailNoise: true,
     },
   },
   '10': {

@@ -515,6 +515,12 @@ export const settingsSpec = {
     introducedIn: '7',
     default: false,
   }),
+  detailNoise: toggle({
+    label: 'Ground detail noise',
+    help: "A tileable 3D noise texture sampled at the ground's position in space (a solid texture) darkens and lightens the grass and soil in patches, so their 8 m tiles no longer repeat visibly (7.10 3D Textures and Their Use, the chapter's exercise).",
+    introducedIn: '7',
+    default: false,
+  }),
   projectiveHeadlights: toggle({
     label: 'Projected headlights',
     help: "The headlights project a low beam's picture onto what they light, through each spotlight's view-projection (7.7.5 Projective Texture Mapping, the chapter's exercise).",

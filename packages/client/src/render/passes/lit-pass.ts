@@ -326,6 +326,8 @@ export class LitPass implements Pass<{ camera: ViewRef; shadows: unknown; local:
     // lit per pixel, it replaces the hemisphere ambient, or with the radiosity view is all that shows.
     const baked =
       settings.radiosity && settings.shading !== 'gouraud' && batch.item.mesh.layout.includes('colors');
+    // Chapter 7's 3D detail noise on the ground (book 7.10): its own variant of the textured program.
+    const detailNoise = texturing !== null && settings.detailNoise && texturing.textures.takesDetailNoise(m);
     const program = frame.programs.get({
       name: texturing ? 'lit.textured' : 'lit',
       vertex: texturing?.vertex ?? litVertexShader,
@@ -338,6 +340,7 @@ export class LitPass implements Pass<{ camera: ViewRef; shadows: unknown; local:
         SPHERE_MAP: this.reflecting?.mode === 'sphere',
         AFFINE: texturing !== null && !settings.perspectiveCorrect,
         MIP_LEVELS: texturing !== null && settings.filtering === 'levels',
+        DETAIL_NOISE: detailNoise,
         INSTANCED: instanced,
         BRDF: brdfDefine[brdf],
         FLAT: settings.shading === 'flat',
@@ -398,7 +401,8 @@ export class LitPass implements Pass<{ camera: ViewRef; shadows: unknown; local:
     // model gives them: a tail light's red would wash out to pink).
     const glow = settings.displaySpace ? 1 : 1 + 3 * lights.night;
     const k = batch.item.group === 'treesAndLamps' ? glow : 1;
-    const textured = texturing?.textures.bindMaterial(program, m, lights.night, settings.normalMap) ?? false;
+    const textured =
+      texturing?.textures.bindMaterial(program, m, lights.night, settings.normalMap, detailNoise) ?? false;
     // Lit per vertex, a textured surface is lit white and the texture modulates the light.
     const gouraud = settings.shading === 'gouraud';
     program.setVec3('uBaseColor', textured && gouraud ? [1, 1, 1] : litBaseColor(m, settings.displaySpace));

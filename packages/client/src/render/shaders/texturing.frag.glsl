@@ -20,6 +20,18 @@ in vec3 vUvW;
 in vec2 vUv;
 #endif
 in vec4 vViewTangent;
+#ifdef DETAIL_NOISE
+// The ground's detail noise (book 7.10 3D Textures and Their Use, the chapter's exercise): a tileable 3D noise sampled
+// at the point's position in space (a solid texture) at two scales that are not multiples of the grass's
+// 8 m tile, so the tile's repeats no longer line up (texturing/detail-noise.ts).
+uniform highp sampler3D uDetailNoise;
+in vec3 vDetailPosition;
+float detailNoise() {
+  float coarse = texture(uDetailNoise, vDetailPosition / 37.0).r;
+  float fine = texture(uDetailNoise, vDetailPosition.zyx / 11.3).r;
+  return 0.7 * coarse + 0.3 * fine;
+}
+#endif
 
 // The texture coordinates at this fragment. AFFINE (book 7.4 Perspective Correct Interpolation, as a
 // switch): GLSL ES 3.00 has no `noperspective`, so the vertex shader wrote (uv·w, w) and the hardware's
@@ -71,6 +83,10 @@ void surfaceHook(inout vec3 baseColor, inout vec3 N) {
   if (!uTextured) return;
   vec2 uv = surfaceUv();
   baseColor = texture(uAlbedoMap, uv).rgb;
+#ifdef DETAIL_NOISE
+  // Brighter and darker patches round the tile's own colour (the noise's mean is about 1/2).
+  baseColor *= 0.5 + detailNoise();
+#endif
 #ifdef MIP_LEVELS
   baseColor = mipLevelColour(uv) * (0.35 + 0.65 * dot(baseColor, vec3(0.3, 0.59, 0.11)));
 #endif

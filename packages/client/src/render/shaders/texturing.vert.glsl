@@ -10,7 +10,15 @@ out vec3 vUvW;
 out vec2 vUv;
 #endif
 out vec4 vViewTangent;
+#ifdef DETAIL_NOISE
+// The ground's position for its solid texture (book 7.10): its object space is the world's (the ground's
+// model matrix is the identity), in metres.
+out vec3 vDetailPosition;
+#endif
 void vertexHook(mat4 modelView) {
+#ifdef DETAIL_NOISE
+  vDetailPosition = aPosition;
+#endif
   vec2 uv = aUv * uUvScale;
 #ifdef AFFINE
   // Book 7.4: GLSL ES 3.00 has no `noperspective`; (uv·w, w), both interpolated hyperbolically and

@@ -3,7 +3,9 @@ import type { GLContext } from '../../gl/context';
 import { MipChainTexture } from '../../gl/mip-chain-texture';
 import type { Program } from '../../gl/program';
 import { Sampler, type SamplerOptions } from '../../gl/sampler';
+import { Texture3D } from '../../gl/texture-3d';
 import { litTextureUnits } from '../texture-units';
+import { detailNoiseSize, detailNoiseTexels } from './detail-noise';
 import { type RaceTextureImages, type RaceTextureName, raceTextures } from './race-textures';
 
 /**
@@ -35,6 +37,9 @@ const units = {
   emissive: litTextureUnits.emissive,
 } as const;
 
+/** The colour maps the ground's detail noise breaks the tiling of (`detailNoise`, book 7.10). */
+const detailNoiseMaps: readonly string[] = ['grass', 'soil'];
+
 /** How bright a lit window is at full night, linear radiance (the façades' night maps scale it). */
 const windowGlow = 2.5;
 
@@ -47,9 +52,21 @@ export class SurfaceTextures {
   private readonly textures = new Map<RaceTextureName, MipChainTexture>();
   private readonly samplers = new Map<TextureFiltering, Sampler>();
   private readonly context: GLContext;
+  /** The ground's 3D detail noise (book 7.10), r8 with its mip levels (the samplers filter through them). */
+  private readonly detailNoise: Texture3D;
 
   constructor(context: GLContext, images: RaceTextureImages) {
     this.context = context;
+    this.detailNoise = new Texture3D(context, {
+      width: detailNoiseSize,
+      height: detailNoiseSize,
+      depth: detailNoiseSize,
+      format: 'r8',
+      data: detailNoiseTexels(),
+    });
+    this.makeNoiseLevels();
+    // After a context loss the texture comes back with level 0 only (tracked after it: it restores first).
+    context.track({ restore: () => this.makeNoiseLevels() });
     for (const name of Object.keys(raceTextures) as RaceTextureName[])
       this.textures.set(
         name,
@@ -74,6 +91,33 @@ export class SurfaceTextures {
     program.setMat3('uViewRotation', viewRotation);
   }
 
+  /**
+   * True when the material's colour map is the ground's (grass, soil): drawn with the DETAIL_NOISE
+   * variant, whose 3D noise breaks the tile's repeats.
+   */
+  takesDetailNoise(material: Material): boolean {
+    return detailNoiseMaps.includes(material.textures.baseColor ?? '');
+  }
+
+  /**
+   * The DETAIL_NOISE variant's 3D noise, on the emissive map's unit: the ground has no emissive map, so
+   * that sampler reads the albedo's unit instead (two sampler types must never share a unit).
+   */
+  bindDetailNoise(program: Program): void {
+    this.detailNoise.bind(units.emissive);
+    program.setInt('uEmissiveMap', units.albedo);
+    program.setInt('uDetailNoise', units.emissive);
+  }
+
+  private makeNoiseLevels(): void {
+    const gl = this.context.gl;
+    this.detailNoise.bind(0);
+    gl.texParameteri(gl.TEXTURE_3D, gl.TEXTURE_MIN_FILTER, gl.LINEAR_MIPMAP_LINEAR);
+    for (const wrap of [gl.TEXTURE_WRAP_S, gl.TEXTURE_WRAP_T, gl.TEXTURE_WRAP_R])
+      gl.texParameteri(gl.TEXTURE_3D, wrap, gl.REPEAT);
+    gl.generateMipmap(gl.TEXTURE_3D);
+  }
+
   /** Gives the map units back to their textures' own parameters (other passes use those units too). */
   endFrame(): void {
     const sampler = this.samplers.values().next().value;
@@ -83,10 +127,16 @@ export class SurfaceTextures {
   /**
    * Sets the program up for one material: its maps bound, the uv scale of its colour map, the night
    * maps' strength (`night` from 0 by day to 1 at night), its normal map as `normalMap` says (book 7.8:
-   * none; object space, the book's street only; tangent space); false (and uTextured off) when it has no
-   * colour map.
+   * none; object space, the book's street only; tangent space), the ground's detail noise when the
+   * program is the DETAIL_NOISE variant; false (and uTextured off) when it has no colour map.
    */
-  bindMaterial(program: Program, material: Material, night: number, normalMap: NormalMapping): boolean {
+  bindMaterial(
+    program: Program,
+    material: Material,
+    night: number,
+    normalMap: NormalMapping,
+    detailNoise = false,
+  ): boolean {
     const albedo = this.texture(material, 'baseColor');
     program.setInt('uTextured', albedo !== null ? 1 : 0);
     if (!albedo) return false;
@@ -105,6 +155,7 @@ export class SurfaceTextures {
     program.setInt('uHasEmissiveMap', emissive !== null ? 1 : 0);
     if (emissive) emissive.texture.bind(units.emissive);
     else albedo.texture.bind(units.emissive);
+    if (detailNoise) this.bindDetailNoise(program);
     const glow = windowGlow * night;
     program.setVec3('uEmissiveStrength', [glow, glow, glow]);
     return true;
