@@ -148,6 +148,8 @@ export class ClientApp implements TestHookSource {
   private frameCount = 0;
   /** True once a frame has been drawn with all of its passes; before, frames may go without some. */
   private wholeFrameDrawn = false;
+  /** A whole frame with every pass settled (`Pass.settled`) was drawn: `ready` has resolved. */
+  private settledFrameDrawn = false;
   /** Frames drawn with TAA so far: the index of the next jitter offset. */
   private taaFrame = 0;
   private onWholeFrame: () => void = () => {};
@@ -326,7 +328,7 @@ export class ClientApp implements TestHookSource {
     return this.frameCount;
   }
 
-  /** Resolves once a frame has been drawn with every pass its settings ask for (see `draw`). */
+  /** Resolves once a frame has been drawn with every pass its settings ask for, each settled (see `draw`). */
   wholeFrame(): Promise<void> {
     return this.wholeFramePromise;
   }
@@ -554,13 +556,17 @@ export class ClientApp implements TestHookSource {
       particles: particleCount(passes),
     });
     this.lastCamera = camera;
-    if (whole && !this.wholeFrameDrawn) {
-      this.wholeFrameDrawn = true;
+    // The first whole frame ends start-up; `ready` waits on for the passes that build their picture
+    // over frames (the image-based light's first complete pre-filter), so what it shows is final.
+    if (whole) this.wholeFrameDrawn = true;
+    const settled = whole && passes.every((pass) => pass.settled?.() ?? true);
+    if (settled && !this.settledFrameDrawn) {
+      this.settledFrameDrawn = true;
       this.onWholeFrame();
     }
     this.frameCount++;
-    // A plain start-up frame is drawn again until the whole one can be.
-    this.dirty = !whole;
+    // A plain start-up frame is drawn again until the whole one can be, and until it is settled.
+    this.dirty = !settled;
     return true;
   }
 

@@ -35,9 +35,8 @@ export const chapterViews: readonly GoldenView[] = [
     query: { chapter: '6', timeOfDay: 21, ...chapterFrame },
   },
   // Chapter 7: the textured race from the chase camera (asphalt, kerbs, grass, façades, roofs).
-  // Without the image-based light: its pre-filtered sky is drawn over the first frames, and the frame the
-  // golden catches came out with it and without it in two CI runs of the same commit.
-  { name: 'chapter-7', width: 640, height: 480, query: { chapter: '7', ...chapterFrame, ibl: 0 } },
+  // With the preset's image-based light: `window.nvmc.ready` waits for its first complete pre-filter.
+  { name: 'chapter-7', width: 640, height: 480, query: { chapter: '7', ...chapterFrame } },
   // Chapter 8 at night: the headlights' and the nearest lamps' shadow maps (small: the suite's time).
   {
     name: 'chapter-8-night',

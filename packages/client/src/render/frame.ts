@@ -139,6 +139,11 @@ export interface Pass<R = unknown> {
   readonly tool?: boolean;
   /** Texture reads per pixel of its last execute (chapter 10's post-processing; the HUD sums them). */
   readonly tapsPerPixel?: number;
+  /**
+   * False while the pass's picture is still being built over several frames (the image-based light's
+   * pre-filtered levels): `window.nvmc.ready` waits, and the app draws again, until every pass is settled.
+   */
+  settled?(): boolean;
   setup(builder: PassBuilder, frame: FrameSetup): R;
   execute(frame: Frame, resources: R): void;
 }

@@ -146,6 +146,14 @@ export class IblPass implements Pass<{ camera: ViewRef }>, Restorable {
     if (last === iblLevels) this.filled = true;
   }
 
+  /**
+   * True once every level is pre-filtered from the frame's sky (false from a change of the sky until
+   * its last level is drawn, and while the frame's sky pass is not yet the one the light was made from).
+   */
+  settled(): boolean {
+    return this.nextLevel >= iblLevels && this.seenSky === this.skyPass();
+  }
+
   /** The irradiance harmonics (27 floats, RGB per coefficient, each times its band's cosine lobe). */
   get irradianceCoefficients(): Float32Array {
     return this.irradiance;
