@@ -102,6 +102,10 @@ export class IblPass implements Pass<{ camera: ViewRef }>, Restorable {
     const cube = sky.skyCube(frame, camera.view.camera, lights);
     this.lastLevels = [];
     if (sky !== this.seenSky || sky.rebuilds !== this.seenRebuild) {
+      // Another sky pass (the frame's, after start-up frames drawn with the light's own sky while the
+      // sky loaded; an HDRI chosen): every level at once, as the first time, so `settled` comes in one
+      // frame. The same sky at another hour keeps the amortised one level a frame.
+      if (sky !== this.seenSky) this.filled = false;
       this.seenSky = sky;
       this.seenRebuild = sky.rebuilds;
       const texels = cube.texels;
