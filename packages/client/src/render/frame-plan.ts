@@ -390,8 +390,9 @@ export function framePassNames(settings: Settings, cameraName: string): PassName
     if (drawsShadowMaps(settings)) list.push('shadowMap');
     if (drawsShadowVolumes(settings)) list.push('shadowVolumes');
     if (drawsLocalShadows(settings)) list.push('localShadows');
-    if (drawsReflections(settings)) list.push('environment');
+    // The image-based light before the reflections: the dynamic cube's faces are lit with it.
     if (drawsImageBasedLight(settings)) list.push('ibl');
+    if (drawsReflections(settings)) list.push('environment');
     if (settings.areaLights === 'ltc') list.push('ltcTable');
     list.push(settings.textures ? 'litTextured' : 'lit');
     if (drawsTreeBillboards(settings)) list.push('billboardTrees');

@@ -127,10 +127,10 @@ describe("chapter 7's mirror and reflections in the frame", () => {
   const driver = mat4.invert(mat4.create(), mat4.translate(mat4.create(), frame, [0, 1.2, 0])) as mat4;
   const mirror = mirrorViews(driver, frame);
 
-  it('draws the environment before the lit scene, the mirror after the sky, its glass after the cockpit', () => {
+  it('draws the image-based light, then the environment (lit with it), before the lit scene, the mirror after the sky, its glass after the cockpit', () => {
     expect(names(framePasses(passes, seven, 'driver'))).toEqual([
-      'environment',
       'ibl',
+      'environment',
       'litTextured',
       'sky',
       'mirror',
