@@ -99,9 +99,13 @@ export class IblPass implements Pass<{ camera: ViewRef }>, Restorable {
     const lights = frame.lights;
     if (!lights) throw new Error('render: pass "ibl" needs the frame\'s lights (FrameInput.lights)');
     const sky = this.skyPass();
-    const cube = sky.skyCube(camera.view.camera, lights);
+    const cube = sky.skyCube(frame, camera.view.camera, lights);
     this.lastLevels = [];
     if (sky !== this.seenSky || sky.rebuilds !== this.seenRebuild) {
+      // Another sky pass (the frame's, after start-up frames drawn with the light's own sky while the
+      // sky loaded; an HDRI chosen): every level at once, as the first time, so `settled` comes in one
+      // frame. The same sky at another hour keeps the amortised one level a frame.
+      if (sky !== this.seenSky) this.filled = false;
       this.seenSky = sky;
       this.seenRebuild = sky.rebuilds;
       const texels = cube.texels;
@@ -144,6 +148,14 @@ export class IblPass implements Pass<{ camera: ViewRef }>, Restorable {
     }
     this.nextLevel = last;
     if (last === iblLevels) this.filled = true;
+  }
+
+  /**
+   * True once every level is pre-filtered from the frame's sky (false from a change of the sky until
+   * its last level is drawn, and while the frame's sky pass is not yet the one the light was made from).
+   */
+  settled(): boolean {
+    return this.nextLevel >= iblLevels && this.seenSky === this.skyPass();
   }
 
   /** The irradiance harmonics (27 floats, RGB per coefficient, each times its band's cosine lobe). */

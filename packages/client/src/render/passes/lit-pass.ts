@@ -436,9 +436,11 @@ export class LitPass implements Pass<LitResources> {
     // lit per pixel, it replaces the hemisphere ambient, or with the radiosity view is all that shows.
     const baked =
       settings.radiosity && settings.shading !== 'gouraud' && batch.item.mesh.layout.includes('colors');
+    // Chapter 7's 3D detail noise on the ground (book 7.10): its own variant of the textured program.
+    const detailNoise = texturing !== null && settings.detailNoise && texturing.textures.takesDetailNoise(m);
     // Exercise 8.6.2 #2's glass panel: its picture's coverage in the panel's alpha.
     const coverage = batch.item.coverage !== undefined;
-    const variant = batchVariant(brdfDefine[brdf], step, instanced, baked, coverage);
+    const variant = batchVariant(brdfDefine[brdf], step, instanced, baked, coverage, detailNoise);
     let program = this.programsOfCall.get(variant);
     if (!program) {
       program = frame.programs.get({
@@ -452,6 +454,7 @@ export class LitPass implements Pass<LitResources> {
           SPHERE_MAP: this.reflecting?.mode === 'sphere',
           AFFINE: texturing !== null && !settings.perspectiveCorrect,
           MIP_LEVELS: texturing !== null && settings.filtering === 'levels',
+          DETAIL_NOISE: detailNoise,
           // Chapter 9's relief mapping, a variant of the textured surface hooks (texturing.frag.glsl).
           RELIEF: texturing !== null && settings.reliefMapping !== 'off',
           RELIEF_PARALLAX: texturing !== null && settings.reliefMapping === 'parallax',
@@ -528,6 +531,7 @@ export class LitPass implements Pass<LitResources> {
         settings.normalMap,
         settings.reliefMapping,
         settings.occlusionMap,
+        detailNoise,
       ) ?? false;
     // Lit per vertex, a textured surface is lit white and the texture modulates the light.
     const gouraud = settings.shading === 'gouraud';
@@ -642,16 +646,19 @@ export class LitPass implements Pass<LitResources> {
 }
 
 /** What a batch's program varies by within one `drawBatches` call, as one number: the reflection model
- * (0–5), the step, instancing and the baked light. */
+ * (0–5), the step, instancing, the baked light, the glass panel's coverage and the ground's detail noise. */
 function batchVariant(
   brdf: number,
   step: 'opaque' | 'blended' | 'sun' | 'gbuffer',
   instanced: boolean,
   baked: boolean,
   coverage: boolean,
+  detailNoise: boolean,
 ) {
   const stepIndex = step === 'opaque' ? 0 : step === 'blended' ? 1 : step === 'sun' ? 2 : 3;
-  return brdf + 8 * (stepIndex + 4 * ((instanced ? 1 : 0) + 2 * (baked ? 1 : 0) + 4 * (coverage ? 1 : 0)));
+  const flags =
+    (instanced ? 1 : 0) + 2 * (baked ? 1 : 0) + 4 * (coverage ? 1 : 0) + 8 * (detailNoise ? 1 : 0);
+  return brdf + 8 * (stepIndex + 4 * flags);
 }
 
 /** The sun's step draws where no shadow volume counted (8.5). */
