@@ -4,7 +4,8 @@
  * something no other one does: the triangle of chapter 2, the top view of chapter 3 (no shading, no
  * car hierarchy), the chase camera of chapter 4, the cockpit of chapter 5, chapter 6's lighting by day
  * and at 21 h (lamps, headlights, the tunnel's lights), chapter 8 at 21 h (the headlights' and the
- * lamps' shadow maps, small), the full preset from the
+ * lamps' shadow maps, small), chapter 9's impostors and speedometer and chapter 10's depth of field on the
+ * photographer's view (both small), the full preset from the
  * front camera (the player's car from ahead, a bot beside it) with the colour inspector's
  * picture-in-picture, and the top camera of chapter 4 early in the race, at another size.
  */
@@ -44,6 +45,23 @@ export const chapterViews: readonly GoldenView[] = [
     height: 300,
     canvas: { width: 320, height: 180 },
     query: { chapter: '8', timeOfDay: 21, ...chapterFrame },
+  },
+  // Chapter 9 from the chase camera: the speedometer over the frame, billboard trees, far cars as their
+  // billboard clouds, the façades in relief (small: the suite's time).
+  {
+    name: 'chapter-9',
+    width: 320,
+    height: 300,
+    canvas: { width: 320, height: 180 },
+    query: { chapter: '9', ...chapterFrame },
+  },
+  // Chapter 10: the photographer by the start with depth of field on the player's car, unsharp masking.
+  {
+    name: 'chapter-10',
+    width: 320,
+    height: 300,
+    canvas: { width: 320, height: 180 },
+    query: { chapter: '10', ...chapterFrame },
   },
   {
     // The full preset opens without the log panel: the whole page is the 640×360 canvas.
