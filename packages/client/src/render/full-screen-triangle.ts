@@ -1,4 +1,8 @@
 import type { GLContext } from '../gl/context';
+import type { PipelineState } from '../gl/gl-state';
+import type { Program } from '../gl/program';
+import type { Frame } from './frame';
+import type { ProgramSpec } from './program-cache';
 import fullScreenVertex from './shaders/full-screen.vert.glsl?raw';
 
 /**
@@ -23,4 +27,24 @@ export class FullScreenTriangle {
     state.bindVertexArray(null);
     state.drawArrays(state.gl.TRIANGLES, 3);
   }
+}
+
+/** A full-screen pass's pipeline: every pixel once, so no depth test or write, no culling, no stencil. */
+const fullScreenPipeline: PipelineState = {
+  depthTest: false,
+  depthWrite: false,
+  cullFace: 'none',
+  stencil: null,
+};
+
+/**
+ * The set-up every full-screen pass shares (chapter 10's post-processing, the full-screen quad of
+ * §10.1.2): the full-screen pipeline applied, and the pass's fragment shader, paired with the triangle's
+ * vertex shader, in use. The pass then binds its inputs and calls `frame.fullScreen.draw()`.
+ */
+export function useFullScreenProgram(frame: Frame, spec: Omit<ProgramSpec, 'vertex'>): Program {
+  frame.context.state.applyPipeline(fullScreenPipeline);
+  const program = frame.programs.get({ ...spec, vertex: FullScreenTriangle.vertexShader });
+  program.use();
+  return program;
 }

@@ -8,6 +8,7 @@ import { lodViewer, treeLevel } from '../impostors/forest-lod';
 import { treePicture, treePictureHalfWidth } from '../impostors/tree-picture';
 import treeFragment from '../shaders/billboard-tree.frag.glsl?raw';
 import treeVertex from '../shaders/billboard-tree.vert.glsl?raw';
+import { usePictureProgram } from './picture-program';
 
 /** Trees per draw call: three vec4s each, 192 of the 256 vertex uniform vectors WebGL2 guarantees. */
 const treesPerDraw = 64;
@@ -67,33 +68,16 @@ export class BillboardTreePass implements Pass<{ trees: ViewRef }> {
     if (count === 0) return;
     const { state } = frame.context;
     const gl = state.gl;
-    state.applyPipeline({
-      depthTest: true,
-      depthWrite: true,
-      depthFunc: 'less',
-      cullFace: 'none',
-      blend: null,
-      stencil: null,
-    });
     // The race's colours are sRGB (the picture keeps them so, 8 bits where the eye sees steps); the shader
     // decodes them to linear as the lit pass does, unless the book's display-space look is on.
     const srgb = !frame.settings.displaySpace && crown.item.material.baseColorSpace === 'srgb';
-    const program = frame.programs.get({
+    const program = usePictureProgram(frame, view.camera.viewProjection, this.picture!, {
       name: 'billboard-tree',
       vertex: treeVertex,
       fragment: treeFragment,
       defines: { SRGB_PICTURE: srgb },
     });
-    program.use();
-    this.picture!.bind(0);
-    program.setInt('uPicture', 0);
-    program.setMat4('uViewProjection', view.camera.viewProjection as Float32Array);
     program.setFloat('uHalfWidth', treePictureHalfWidth);
-    const lights = frame.lights;
-    program.setVec3('uAmbient', lights?.ambient ?? [0.3, 0.3, 0.3]);
-    const sun = [0, 0, 0];
-    for (const light of lights?.directional ?? []) for (let c = 0; c < 3; c++) sun[c] += light.irradiance[c];
-    program.setVec3('uSunIrradiance', sun);
     gl.enable(gl.SAMPLE_ALPHA_TO_COVERAGE);
     state.bindVertexArray(null);
     // At most `treesPerDraw` trees' frames fit the vertex shader's uniforms: one draw per group.

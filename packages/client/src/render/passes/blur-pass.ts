@@ -1,6 +1,6 @@
 import type { Frame, Pass, PassBuilder } from '../frame';
 import { latestImage, type TargetRef } from '../frame-graph';
-import { FullScreenTriangle } from '../full-screen-triangle';
+import { useFullScreenProgram } from '../full-screen-triangle';
 import { blurWeights, maxBlurRadius } from '../post/blur-kernels';
 import { postTarget } from '../post/post-chain';
 import blurFragment from '../shaders/blur.frag.glsl?raw';
@@ -37,19 +37,11 @@ export class BlurPass implements Pass<{ source: TargetRef }> {
     const { settings } = frame;
     const kind = this.use === 'blur' && settings.blur === 'box' ? 'box' : 'gaussian';
     const weights = this.weightsFor(kind, settings.blurSigma);
-    frame.context.state.applyPipeline({
-      depthTest: false,
-      depthWrite: false,
-      cullFace: 'none',
-      stencil: null,
-    });
-    const program = frame.programs.get({
+    const program = useFullScreenProgram(frame, {
       name: 'blur',
-      vertex: FullScreenTriangle.vertexShader,
       fragment: blurFragment,
       defines: { MAX_RADIUS: maxBlurRadius, AXIS_Y: this.axis === 'y' },
     });
-    program.use();
     source.target.colors[0].bind(0);
     program.setInt('uSource', 0);
     program.setInt('uRadius', (weights.length - 1) / 2);

@@ -7,6 +7,7 @@ import { GpuMesh } from '../gpu-mesh';
 import { type CarCloud, type CarCloudPart, carCloud } from '../impostors/car-cloud';
 import carFragment from '../shaders/car-cloud.frag.glsl?raw';
 import carVertex from '../shaders/car-cloud.vert.glsl?raw';
+import { usePictureProgram } from './picture-program';
 
 /** The view of the cars drawn as impostors this frame (render/frame-plan.ts defines it). */
 export const carImpostorViewName = 'carImpostors';
@@ -53,29 +54,12 @@ export class CarImpostorPass implements Pass<{ cars: ViewRef }> {
     if (found.length === 0) return;
     const cloud = this.ensureCloud(view.batches, found);
     const { state } = frame.context;
-    state.applyPipeline({
-      depthTest: true,
-      depthWrite: true,
-      depthFunc: 'less',
-      cullFace: 'none',
-      blend: null,
-      stencil: null,
-    });
-    const program = frame.programs.get({
+    const program = usePictureProgram(frame, view.camera.viewProjection, cloud.atlas, {
       name: 'car-cloud',
       vertex: carVertex,
       fragment: carFragment,
       defines: { DEBUG_TINT: frame.settings.carImpostor === 'debug' },
     });
-    program.use();
-    cloud.atlas.bind(0);
-    program.setInt('uPicture', 0);
-    program.setMat4('uViewProjection', view.camera.viewProjection as Float32Array);
-    const lights = frame.lights;
-    program.setVec3('uAmbient', lights?.ambient ?? [0.3, 0.3, 0.3]);
-    const sun = [0, 0, 0];
-    for (const light of lights?.directional ?? []) for (let c = 0; c < 3; c++) sun[c] += light.irradiance[c];
-    program.setVec3('uSunIrradiance', sun);
     cloud.mesh.plain.triangles.bind();
     for (const car of found) {
       program.setMat4('uModel', car.body);

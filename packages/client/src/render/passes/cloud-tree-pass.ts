@@ -10,6 +10,7 @@ import { treeCloud } from '../impostors/tree-cloud';
 import treeFragment from '../shaders/billboard-tree.frag.glsl?raw';
 import cloudVertex from '../shaders/cloud-tree.vert.glsl?raw';
 import { treesViewName } from './billboard-tree-pass';
+import { usePictureProgram } from './picture-program';
 
 /**
  * Book client 9.3 (chapter 9, 9.2 Billboarding, "even better trees"): the race's trees as billboard
@@ -65,30 +66,13 @@ export class CloudTreePass implements Pass<{ trees: ViewRef; camera: ViewRef }> 
     } else this.instances.write(this.matrices.subarray(0, count * 16));
     const { state } = frame.context;
     const gl = state.gl;
-    state.applyPipeline({
-      depthTest: true,
-      depthWrite: true,
-      depthFunc: 'less',
-      cullFace: 'none',
-      blend: null,
-      stencil: null,
-    });
     const srgb = !frame.settings.displaySpace && crown.item.material.baseColorSpace === 'srgb';
-    const program = frame.programs.get({
+    usePictureProgram(frame, view.camera.viewProjection, cloud.atlas, {
       name: 'cloud-tree',
       vertex: cloudVertex,
       fragment: treeFragment,
       defines: { SRGB_PICTURE: srgb },
     });
-    program.use();
-    cloud.atlas.bind(0);
-    program.setInt('uPicture', 0);
-    program.setMat4('uViewProjection', view.camera.viewProjection as Float32Array);
-    const lights = frame.lights;
-    program.setVec3('uAmbient', lights?.ambient ?? [0.3, 0.3, 0.3]);
-    const sun = [0, 0, 0];
-    for (const light of lights?.directional ?? []) for (let c = 0; c < 3; c++) sun[c] += light.irradiance[c];
-    program.setVec3('uSunIrradiance', sun);
     gl.enable(gl.SAMPLE_ALPHA_TO_COVERAGE);
     cloud.arrays.triangles.bind();
     state.drawElements(gl.TRIANGLES, cloud.mesh.triangleIndexCount, cloud.mesh.indexType, count);

@@ -1,7 +1,7 @@
 import { mat4 } from 'gl-matrix';
 import type { Frame, Pass, PassBuilder } from '../frame';
 import { latestImage, type TargetRef, type ViewRef } from '../frame-graph';
-import { FullScreenTriangle } from '../full-screen-triangle';
+import { useFullScreenProgram } from '../full-screen-triangle';
 import { postTarget } from '../post/post-chain';
 import depthOfFieldFragment from '../shaders/depth-of-field.frag.glsl?raw';
 
@@ -42,19 +42,11 @@ export class DepthOfFieldPass implements Pass<Resources> {
 
   execute(frame: Frame, { source, scene, camera }: Resources): void {
     const { settings } = frame;
-    frame.context.state.applyPipeline({
-      depthTest: false,
-      depthWrite: false,
-      cullFace: 'none',
-      stencil: null,
-    });
-    const program = frame.programs.get({
+    const program = useFullScreenProgram(frame, {
       name: 'depth-of-field',
-      vertex: FullScreenTriangle.vertexShader,
       fragment: depthOfFieldFragment,
       defines: { MAX_COC: maxCircleOfConfusion, AXIS_Y: this.axis === 'y' },
     });
-    program.use();
     source.target.colors[0].bind(0);
     program.setInt('uSource', 0);
     const depth = scene.target.depth;

@@ -2,7 +2,7 @@ import { mat4 } from 'gl-matrix';
 import type { Frame, Pass, PassBuilder } from '../frame';
 import type { TargetRef, ViewRef } from '../frame-graph';
 import type { TargetDescription } from '../frame-resources';
-import { FullScreenTriangle } from '../full-screen-triangle';
+import { useFullScreenProgram } from '../full-screen-triangle';
 import edgeMaskFragment from '../shaders/edge-mask.frag.glsl?raw';
 
 /** The edge mask: 1 on an edge, 0 elsewhere (the inspector shows it as `edge-mask.color`). */
@@ -32,19 +32,11 @@ export class EdgeMaskPass implements Pass<Resources> {
   }
 
   execute(frame: Frame, { scene, camera }: Resources): void {
-    frame.context.state.applyPipeline({
-      depthTest: false,
-      depthWrite: false,
-      cullFace: 'none',
-      stencil: null,
-    });
-    const program = frame.programs.get({
+    const program = useFullScreenProgram(frame, {
       name: 'edge-mask',
-      vertex: FullScreenTriangle.vertexShader,
       fragment: edgeMaskFragment,
       defines: { PREWITT: frame.settings.edges === 'prewitt' },
     });
-    program.use();
     const depth = scene.target.depth;
     if (!depth) throw new Error('render: pass "edge-mask" needs the scene\'s depth texture');
     depth.bind(0);

@@ -1,6 +1,6 @@
 import type { Frame, Pass, PassBuilder } from '../frame';
 import { latestImage, type TargetRef } from '../frame-graph';
-import { FullScreenTriangle } from '../full-screen-triangle';
+import { useFullScreenProgram } from '../full-screen-triangle';
 import { postTarget } from '../post/post-chain';
 import edgesFragment from '../shaders/edges.frag.glsl?raw';
 
@@ -25,19 +25,11 @@ export class EdgesPass implements Pass<{ image: TargetRef; mask: TargetRef }> {
 
   execute(frame: Frame, { image, mask }: { image: TargetRef; mask: TargetRef }): void {
     const radius = Math.min(maxEdgeRadius, Math.max(0, Math.round(frame.settings.edgeWidth) - 1));
-    frame.context.state.applyPipeline({
-      depthTest: false,
-      depthWrite: false,
-      cullFace: 'none',
-      stencil: null,
-    });
-    const program = frame.programs.get({
+    const program = useFullScreenProgram(frame, {
       name: 'edges',
-      vertex: FullScreenTriangle.vertexShader,
       fragment: edgesFragment,
       defines: { MAX_RADIUS: maxEdgeRadius },
     });
-    program.use();
     image.target.colors[0].bind(0);
     mask.target.colors[0].bind(1);
     program.setInt('uImage', 0);

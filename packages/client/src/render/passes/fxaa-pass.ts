@@ -1,6 +1,6 @@
 import type { Frame, Pass, PassBuilder } from '../frame';
 import type { TargetRef } from '../frame-graph';
-import { FullScreenTriangle } from '../full-screen-triangle';
+import { useFullScreenProgram } from '../full-screen-triangle';
 import fxaaFragment from '../shaders/fxaa.frag.glsl?raw';
 
 interface Resources {
@@ -34,13 +34,10 @@ export class FxaaPass implements Pass<Resources> {
       frame.height,
     );
     screen.target.bind();
-    state.applyPipeline({ depthTest: false, depthWrite: false, cullFace: 'none', stencil: null });
-    const program = frame.programs.get({
+    const program = useFullScreenProgram(frame, {
       name: 'fxaa',
-      vertex: FullScreenTriangle.vertexShader,
       fragment: fxaaFragment,
     });
-    program.use();
     copy.target.colors[0].bind(0);
     program.setInt('uSource', 0);
     // postCompare=fxaa: the left half as it was, the right half antialiased.

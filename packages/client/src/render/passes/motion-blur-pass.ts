@@ -1,7 +1,7 @@
 import { mat4 } from 'gl-matrix';
 import type { Frame, Pass, PassBuilder } from '../frame';
 import { latestImage, type TargetRef, type ViewRef } from '../frame-graph';
-import { FullScreenTriangle } from '../full-screen-triangle';
+import { useFullScreenProgram } from '../full-screen-triangle';
 import type { MotionHistory } from '../post/motion-history';
 import { postTarget } from '../post/post-chain';
 import { unwrittenVelocity } from '../post/scene-buffers';
@@ -39,19 +39,11 @@ export class MotionBlurPass implements Pass<Resources> {
   }
 
   execute(frame: Frame, { image, scene, camera }: Resources): void {
-    frame.context.state.applyPipeline({
-      depthTest: false,
-      depthWrite: false,
-      cullFace: 'none',
-      stencil: null,
-    });
-    const program = frame.programs.get({
+    const program = useFullScreenProgram(frame, {
       name: 'motion-blur',
-      vertex: FullScreenTriangle.vertexShader,
       fragment: motionBlurFragment,
       defines: { STEPS: motionBlurSteps, UNWRITTEN: unwrittenVelocity },
     });
-    program.use();
     image.target.colors[0].bind(0);
     scene.target.colors[2].bind(1);
     const depth = scene.target.depth;

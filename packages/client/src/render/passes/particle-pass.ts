@@ -3,7 +3,7 @@ import type { GLContext } from '../../gl/context';
 import { blendModes } from '../../gl/gl-state';
 import type { Frame, Pass, PassBuilder } from '../frame';
 import { latestImage, type TargetRef, type ViewRef } from '../frame-graph';
-import { FullScreenTriangle } from '../full-screen-triangle';
+import { useFullScreenProgram } from '../full-screen-triangle';
 import { feedbackVaryings, ParticleSystem } from '../particles/particle-system';
 import { postTarget } from '../post/post-chain';
 import overcastFragment from '../shaders/overcast.frag.glsl?raw';
@@ -55,13 +55,10 @@ export class ParticlePass implements Pass<Resources> {
     const { state } = frame.context;
     const input = frame.effects;
     // The picture so far, greyer and darker under rain (the overcast grade), as the particles' backdrop.
-    state.applyPipeline({ depthTest: false, depthWrite: false, cullFace: 'none', stencil: null });
-    const copy = frame.programs.get({
+    const copy = useFullScreenProgram(frame, {
       name: 'overcast',
-      vertex: FullScreenTriangle.vertexShader,
       fragment: overcastFragment,
     });
-    copy.use();
     source.target.colors[0].bind(0);
     copy.setInt('uSource', 0);
     copy.setFloat('uWet', Math.min(1, Math.max(0, input?.rain ?? 0)));

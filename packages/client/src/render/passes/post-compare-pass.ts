@@ -1,6 +1,6 @@
 import type { Frame, FrameSetup, Pass, PassBuilder } from '../frame';
 import type { TargetRef } from '../frame-graph';
-import { FullScreenTriangle } from '../full-screen-triangle';
+import { useFullScreenProgram } from '../full-screen-triangle';
 import { imageBefore, postTarget } from '../post/post-chain';
 import { type ComparedEffect, comparedEffects } from '../post/post-compare';
 import compareFragment from '../shaders/post-compare.frag.glsl?raw';
@@ -26,18 +26,10 @@ export class PostComparePass implements Pass<{ before: TargetRef; after: TargetR
   }
 
   execute(frame: Frame, { before, after }: { before: TargetRef; after: TargetRef }): void {
-    frame.context.state.applyPipeline({
-      depthTest: false,
-      depthWrite: false,
-      cullFace: 'none',
-      stencil: null,
-    });
-    const program = frame.programs.get({
+    const program = useFullScreenProgram(frame, {
       name: 'post-compare',
-      vertex: FullScreenTriangle.vertexShader,
       fragment: compareFragment,
     });
-    program.use();
     before.target.colors[0].bind(0);
     after.target.colors[0].bind(1);
     program.setInt('uBefore', 0);

@@ -1,6 +1,6 @@
 import type { Frame, FrameSetup, Pass, PassBuilder } from '../frame';
 import { latestImage, type TargetRef } from '../frame-graph';
-import { FullScreenTriangle } from '../full-screen-triangle';
+import { useFullScreenProgram } from '../full-screen-triangle';
 import { postTarget } from '../post/post-chain';
 import { ambientLocation, sceneBuffers } from '../post/scene-buffers';
 import ssaoApplyFragment from '../shaders/ssao-apply.frag.glsl?raw';
@@ -29,18 +29,10 @@ export class SsaoApplyPass implements Pass<Resources> {
   }
 
   execute(frame: Frame, { image, share, factor }: Resources): void {
-    frame.context.state.applyPipeline({
-      depthTest: false,
-      depthWrite: false,
-      cullFace: 'none',
-      stencil: null,
-    });
-    const program = frame.programs.get({
+    const program = useFullScreenProgram(frame, {
       name: 'ssao-apply',
-      vertex: FullScreenTriangle.vertexShader,
       fragment: ssaoApplyFragment,
     });
-    program.use();
     image.target.colors[0].bind(0);
     program.setInt('uImage', 0);
     share.target.colors[ambientLocation(sceneBuffers(frame.settings))].bind(1);

@@ -1,7 +1,7 @@
 import { mat4 } from 'gl-matrix';
 import type { Frame, Pass, PassBuilder } from '../frame';
 import type { TargetRef, ViewRef } from '../frame-graph';
-import { FullScreenTriangle } from '../full-screen-triangle';
+import { useFullScreenProgram } from '../full-screen-triangle';
 import ssaoBlurFragment from '../shaders/ssao-blur.frag.glsl?raw';
 import { ssaoTarget } from './ssao-pass';
 
@@ -41,19 +41,11 @@ export class SsaoBlurPass implements Pass<Resources> {
   }
 
   execute(frame: Frame, { ambient, scene, camera }: Resources): void {
-    frame.context.state.applyPipeline({
-      depthTest: false,
-      depthWrite: false,
-      cullFace: 'none',
-      stencil: null,
-    });
-    const program = frame.programs.get({
+    const program = useFullScreenProgram(frame, {
       name: 'ssao-blur',
-      vertex: FullScreenTriangle.vertexShader,
       fragment: ssaoBlurFragment,
       defines: { RADIUS: ssaoBlurRadius, AXIS_Y: this.axis === 'y' },
     });
-    program.use();
     ambient.target.colors[0].bind(0);
     program.setInt('uAmbient', 0);
     const depth = scene.target.depth;

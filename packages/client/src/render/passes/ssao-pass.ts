@@ -2,7 +2,7 @@ import { mat4 } from 'gl-matrix';
 import type { Frame, Pass, PassBuilder } from '../frame';
 import type { TargetRef, ViewRef } from '../frame-graph';
 import type { TargetDescription } from '../frame-resources';
-import { FullScreenTriangle } from '../full-screen-triangle';
+import { useFullScreenProgram } from '../full-screen-triangle';
 import ssaoFragment from '../shaders/ssao.frag.glsl?raw';
 
 /** The AO buffers: the ambient factor (1 open, 0 closed) in one channel (the inspector shows `ssao.color`). */
@@ -39,19 +39,11 @@ export class SsaoPass implements Pass<Resources> {
   }
 
   execute(frame: Frame, { scene, camera }: Resources): void {
-    frame.context.state.applyPipeline({
-      depthTest: false,
-      depthWrite: false,
-      cullFace: 'none',
-      stencil: null,
-    });
-    const program = frame.programs.get({
+    const program = useFullScreenProgram(frame, {
       name: 'ssao',
-      vertex: FullScreenTriangle.vertexShader,
       fragment: ssaoFragment,
       defines: { DIRECTIONS: ssaoDirections, STEPS: ssaoSteps },
     });
-    program.use();
     const depth = scene.target.depth;
     if (!depth) throw new Error('render: pass "ssao" needs the scene\'s depth texture');
     depth.bind(0);

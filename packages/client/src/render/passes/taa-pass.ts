@@ -2,7 +2,7 @@ import { mat4 } from 'gl-matrix';
 import type { Frame, FrameSetup, Pass, PassBuilder } from '../frame';
 import { latestImage, type TargetRef, type ViewRef } from '../frame-graph';
 import type { TargetDescription } from '../frame-resources';
-import { FullScreenTriangle } from '../full-screen-triangle';
+import { useFullScreenProgram } from '../full-screen-triangle';
 import type { MotionHistory } from '../post/motion-history';
 import { postTarget } from '../post/post-chain';
 import { unwrittenVelocity } from '../post/scene-buffers';
@@ -57,14 +57,11 @@ export class TaaPass implements Pass<Resources> {
     const fresh = this.lastJitter === null || size !== this.lastSize;
     const last = this.lastJitter ?? jitter;
     output.target.bind();
-    state.applyPipeline({ depthTest: false, depthWrite: false, cullFace: 'none', stencil: null });
-    const program = frame.programs.get({
+    const program = useFullScreenProgram(frame, {
       name: 'taa',
-      vertex: FullScreenTriangle.vertexShader,
       fragment: taaFragment,
       defines: { UNWRITTEN: unwrittenVelocity },
     });
-    program.use();
     image.target.colors[0].bind(0);
     program.setInt('uImage', 0);
     history.target.colors[0].bind(1);

@@ -1,7 +1,7 @@
 import type { Texture } from '../../gl/texture';
 import type { Frame, Pass, PassBuilder } from '../frame';
 import { latestImage, type TargetRef } from '../frame-graph';
-import { FullScreenTriangle } from '../full-screen-triangle';
+import { useFullScreenProgram } from '../full-screen-triangle';
 import { toneMappingDefine } from '../lighting/brdf-models';
 import toneMapFragment from '../shaders/tone-map.frag.glsl?raw';
 
@@ -43,17 +43,14 @@ export class ToneMapPass implements Pass<{ scene: TargetRef; depth: TargetRef; s
  */
 export function drawToneMapped(frame: Frame, source: Texture): void {
   const { settings } = frame;
-  frame.context.state.applyPipeline({ depthTest: false, depthWrite: false, cullFace: 'none', stencil: null });
-  const program = frame.programs.get({
+  const program = useFullScreenProgram(frame, {
     name: 'tone-map',
-    vertex: FullScreenTriangle.vertexShader,
     fragment: toneMapFragment,
     defines: {
       TONE_MAPPING: toneMappingDefine[settings.toneMapping],
       DISPLAY_SPACE: settings.displaySpace,
     },
   });
-  program.use();
   source.bind(0);
   program.setInt('uScene', 0);
   // The setting's exposure times the hour's automatic one (night opens the camera up).

@@ -12,6 +12,7 @@ import pictureFragment from '../shaders/billboard-tree.frag.glsl?raw';
 import captureFragment from '../shaders/tree-capture.frag.glsl?raw';
 import captureVertex from '../shaders/tree-capture.vert.glsl?raw';
 import groupVertex from '../shaders/tree-group.vert.glsl?raw';
+import { usePictureProgram } from './picture-program';
 
 /** The view of the trees in far groups (render/frame-plan.ts defines it). */
 export const treeGroupViewName = 'treeGroups';
@@ -102,30 +103,13 @@ export class TreeGroupPass implements Pass<{ groups: ViewRef; scene: TargetRef }
       this.refreshedThisFrame = refreshed.length;
       scene.target.bind();
     }
-    state.applyPipeline({
-      depthTest: true,
-      depthWrite: true,
-      depthFunc: 'less',
-      cullFace: 'none',
-      blend: null,
-      stencil: null,
-    });
     const srgb = !frame.settings.displaySpace && crown.item.material.baseColorSpace === 'srgb';
-    const program = frame.programs.get({
+    const program = usePictureProgram(frame, view.camera.viewProjection, this.atlas!.color!, {
       name: 'tree-group',
       vertex: groupVertex,
       fragment: pictureFragment,
       defines: { SRGB_PICTURE: srgb },
     });
-    program.use();
-    this.atlas!.color!.bind(0);
-    program.setInt('uPicture', 0);
-    program.setMat4('uViewProjection', view.camera.viewProjection as Float32Array);
-    const lights = frame.lights;
-    program.setVec3('uAmbient', lights?.ambient ?? [0.3, 0.3, 0.3]);
-    const sun = [0, 0, 0];
-    for (const light of lights?.directional ?? []) for (let c = 0; c < 3; c++) sun[c] += light.irradiance[c];
-    program.setVec3('uSunIrradiance', sun);
     state.bindVertexArray(null);
     for (const group of found) {
       const picture = this.pictures.get(group.id)!;

@@ -1,6 +1,6 @@
 import type { Frame, Pass, PassBuilder } from '../frame';
 import { latestImage, type TargetRef } from '../frame-graph';
-import { FullScreenTriangle } from '../full-screen-triangle';
+import { useFullScreenProgram } from '../full-screen-triangle';
 import { imageBefore, postTarget } from '../post/post-chain';
 import unsharpFragment from '../shaders/unsharp.frag.glsl?raw';
 
@@ -21,18 +21,10 @@ export class UnsharpPass implements Pass<{ image: TargetRef; smooth: TargetRef }
   }
 
   execute(frame: Frame, { image, smooth }: { image: TargetRef; smooth: TargetRef }): void {
-    frame.context.state.applyPipeline({
-      depthTest: false,
-      depthWrite: false,
-      cullFace: 'none',
-      stencil: null,
-    });
-    const program = frame.programs.get({
+    const program = useFullScreenProgram(frame, {
       name: 'unsharp',
-      vertex: FullScreenTriangle.vertexShader,
       fragment: unsharpFragment,
     });
-    program.use();
     image.target.colors[0].bind(0);
     smooth.target.colors[0].bind(1);
     program.setInt('uImage', 0);
