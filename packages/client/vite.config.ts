@@ -21,6 +21,9 @@ export default defineConfig({
     emptyOutDir: true,
     target: 'es2022',
     sourcemap: true,
+    // The race's textures stay files: inlined as base64 into the start chunk they would grow it by a third
+    // again and come before the first frame's code; fetched, they load beside it.
+    assetsInlineLimit: (file: string) => (file.endsWith('.png') ? false : undefined),
   },
   server: { port: 5173 },
 });
