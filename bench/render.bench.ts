@@ -38,6 +38,7 @@ import { parseRace } from '@nvmc/core';
 import { createGameServer, racesDir } from '@nvmc/server';
 import { orbitPath } from '../packages/client/src/ui/camera-path';
 import { launchChromium } from '../tests/e2e/helpers/browser';
+import { threadCpuFigures, traceCategories } from './thread-cpu';
 
 function option(name: string, fallback: string): string {
   const prefix = `--${name}=`;
@@ -57,6 +58,7 @@ const height = positiveNumber('height', 720);
 const presets = option('presets', '2,3,4,5,6,6-night,full').split(',');
 const countGlCalls = process.argv.includes('--gl-calls');
 const prebuiltClient = option('client', '');
+const plainTiming = process.argv.includes('--no-trace');
 
 /** The URL of a bench case: a chapter preset, or chapter 6 at night or with a light sweep. */
 function caseQuery(name: string): { chapter: string; query: Record<string, string> } {
@@ -141,6 +143,7 @@ try {
       const counts = (window as unknown as { nvmcGlCalls?: Record<string, number> }).nvmcGlCalls;
       for (const name of Object.keys(counts ?? {})) counts![name] = 0;
     }, path);
+    if (!plainTiming) await browser.startTracing(page, { categories: traceCategories });
     await page.waitForFunction((duration) => (window.nvmc!.cameraPathTime() ?? 0) >= duration, seconds, {
       timeout: (seconds * 4 + 30) * 1000,
       polling: 250,
@@ -150,6 +153,7 @@ try {
       stats: window.nvmc!.renderStats(),
       glCalls: { ...(window as unknown as { nvmcGlCalls?: Record<string, number> }).nvmcGlCalls },
     }));
+    const trace = plainTiming ? null : await browser.stopTracing();
     const state = await page.evaluate(() => window.nvmc!.state());
     await page.close();
     if (errors.length > 0)
@@ -177,6 +181,7 @@ try {
         drawMsP95: round(stats.drawMsP95),
         drawCalls: stats.drawCalls,
         triangles: stats.triangles,
+        ...(trace ? threadCpuFigures(trace) : {}),
         ...(countGlCalls ? glCallFigures(glCalls, stats.frames) : {}),
       }),
     );
