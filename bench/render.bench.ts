@@ -12,6 +12,13 @@
  * of the frame, and the renderer: the frame's lights and views, culling, the passes' submission).
  * Only ratios between presets mean anything on SwiftShader.
  *
+ * jsCpuMsP50/P95 are the same frames' JavaScript as CPU time: the renderer main thread's own clock
+ * while its animation-frame callbacks ran, read from a Chromium trace taken over the measured seconds
+ * (bench/thread-cpu.ts). On SwiftShader a WebGL call can block until the emulated GPU drains the command
+ * buffer; cpuMs counts that wait, jsCpuMs does not, so jsCpuMs is the figure the ≤ 2 ms targets of issues
+ * 12–14 and 16 are read against (and another process's load stretches it far less). mainThreadCpuMsP50
+ * adds the page's style, layout and paint. `--no-trace` leaves the trace out.
+ *
  * Chapter 6 runs as `6` (by day), `6-night` (21 h: every lamp, the headlights, the tunnels' lights) and the
  * light sweep `6-lights16`, `6-lights64`, `6-lights256` (that many point lights at night over the same view,
  * binned per screen tile).
