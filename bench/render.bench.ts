@@ -12,6 +12,13 @@
  * of the frame, and the renderer: the frame's lights and views, culling, the passes' submission).
  * Only ratios between presets mean anything on SwiftShader.
  *
+ * jsCpuMsP50/P95 are the same frames' JavaScript as CPU time: the renderer main thread's own clock
+ * while its animation-frame callbacks ran, read from a Chromium trace taken over the measured seconds
+ * (bench/thread-cpu.ts). On SwiftShader a WebGL call can block until the emulated GPU drains the command
+ * buffer; cpuMs counts that wait, jsCpuMs does not, so jsCpuMs is the figure the ≤ 2 ms targets of issues
+ * 12–14 and 16 are read against (and another process's load stretches it far less). mainThreadCpuMsP50
+ * adds the page's style, layout and paint. `--no-trace` leaves the trace out.
+ *
  * Chapter 6 runs as `6` (by day), `6-night` (21 h: every lamp, the headlights, the tunnels' lights) and the
  * light sweep `6-lights16`, `6-lights64`, `6-lights256` (that many point lights at night over the same view,
  * binned per screen tile).
@@ -38,6 +45,7 @@ import { parseRace } from '@nvmc/core';
 import { createGameServer, racesDir } from '@nvmc/server';
 import { orbitPath } from '../packages/client/src/ui/camera-path';
 import { launchChromium } from '../tests/e2e/helpers/browser';
+import { threadCpuFigures, traceCategories } from './thread-cpu';
 
 function option(name: string, fallback: string): string {
   const prefix = `--${name}=`;
@@ -57,6 +65,7 @@ const height = positiveNumber('height', 720);
 const presets = option('presets', '2,3,4,5,6,6-night,full').split(',');
 const countGlCalls = process.argv.includes('--gl-calls');
 const prebuiltClient = option('client', '');
+const plainTiming = process.argv.includes('--no-trace');
 
 /** The URL of a bench case: a chapter preset, or chapter 6 at night or with a light sweep. */
 function caseQuery(name: string): { chapter: string; query: Record<string, string> } {
@@ -141,6 +150,7 @@ try {
       const counts = (window as unknown as { nvmcGlCalls?: Record<string, number> }).nvmcGlCalls;
       for (const name of Object.keys(counts ?? {})) counts![name] = 0;
     }, path);
+    if (!plainTiming) await browser.startTracing(page, { categories: traceCategories });
     await page.waitForFunction((duration) => (window.nvmc!.cameraPathTime() ?? 0) >= duration, seconds, {
       timeout: (seconds * 4 + 30) * 1000,
       polling: 250,
@@ -150,6 +160,7 @@ try {
       stats: window.nvmc!.renderStats(),
       glCalls: { ...(window as unknown as { nvmcGlCalls?: Record<string, number> }).nvmcGlCalls },
     }));
+    const trace = plainTiming ? null : await browser.stopTracing();
     const state = await page.evaluate(() => window.nvmc!.state());
     await page.close();
     if (errors.length > 0)
@@ -177,6 +188,7 @@ try {
         drawMsP95: round(stats.drawMsP95),
         drawCalls: stats.drawCalls,
         triangles: stats.triangles,
+        ...(trace ? threadCpuFigures(trace) : {}),
         ...(countGlCalls ? glCallFigures(glCalls, stats.frames) : {}),
       }),
     );
