@@ -11,7 +11,7 @@
 /** devtools.timeline gives the animation-frame callbacks (`FireAnimationFrame`) and the tasks around them. */
 export const traceCategories = ['devtools.timeline', 'disabled-by-default-devtools.timeline', 'toplevel'];
 
-interface TraceEvent {
+export interface TraceEvent {
   ph: string;
   name: string;
   pid: number;
