@@ -38,17 +38,11 @@ describe('nvmc render', () => {
   it('writes linear PFM that is the same bytes for the same seed, with Whitted on the race', async () => {
     const a = join(work, 'a.pfm');
     const b = join(work, 'b.pfm');
+    // One thread: worker threads (each starting tsx and building the city's BVH again) are
+    // render-threads.test.ts's subject; here the two runs of the same seed are compared.
     const args = [
-      '--race',
-      city,
-      '--camera',
-      'chase',
-      '--method',
-      'whitted',
-      '--width',
-      '8',
-      '--height',
-      '6',
+      ...['--race', city, '--camera', 'chase', '--method', 'whitted'],
+      ...['--width', '8', '--height', '6', '--threads', '1'],
     ];
     expect(await render([...args, '-o', a])).toBe(0);
     expect(await render([...args, '-o', b])).toBe(0);
