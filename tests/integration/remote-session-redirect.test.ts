@@ -1,32 +1,16 @@
-import { mkdtempSync } from 'node:fs';
-import { tmpdir } from 'node:os';
-import { join } from 'node:path';
-import { type Cluster, racesDir, silentLogger, startCluster } from '@nvmc/server';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import WebSocket from 'ws';
 import { RemoteSession, type SocketLike } from '../../packages/client/src/session/remote-session';
+import { startTestCluster, type TestCluster } from '../../packages/server/test/helpers/test-cluster';
 
 // The client's RemoteSession against `nvmc start --workers 2`: a room of the other worker is reached
 // through the server's redirect, with the reconnection token.
-let cluster: Cluster;
+let cluster: TestCluster;
 let wsUrl: string;
 
 beforeAll(async () => {
-  cluster = await startCluster({
-    workers: 2,
-    port: 0,
-    log: silentLogger,
-    server: {
-      clientDir: mkdtempSync(join(tmpdir(), 'nvmc-client-')),
-      racesDir,
-      bots: 0,
-      snapshotHz: 20,
-      sourceMaps: false,
-      quiet: true,
-      countdownTicks: 30,
-    },
-  });
-  wsUrl = `ws://127.0.0.1:${cluster.port}/ws`;
+  cluster = await startTestCluster({ server: { countdownTicks: 30 } });
+  wsUrl = cluster.wsUrl;
 }, 60_000);
 
 afterAll(async () => {

@@ -1,12 +1,7 @@
-import { mkdtempSync } from 'node:fs';
-import { tmpdir } from 'node:os';
-import { join } from 'node:path';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import WebSocket from 'ws';
-import { type Cluster, startCluster } from '../src/cluster/primary';
-import { silentLogger } from '../src/log';
-import { racesDir } from '../src/paths';
 import { joinAnswer } from './helpers/follow-redirect';
+import { startTestCluster, type TestCluster } from './helpers/test-cluster';
 import { V2TestClient } from './helpers/v2-test-client';
 
 /**
@@ -22,28 +17,16 @@ const STORM = 16;
 const LAG_MS = 250;
 
 describe('a lagging worker and the directory channel', () => {
-  let cluster: Cluster;
+  let cluster: TestCluster;
   let ws: string;
   const clients: V2TestClient[] = [];
   const storm: WebSocket[] = [];
 
   beforeAll(async () => {
-    cluster = await startCluster({
-      workers: 2,
-      port: 0,
-      log: silentLogger,
-      server: {
-        clientDir: mkdtempSync(join(tmpdir(), 'nvmc-client-')),
-        racesDir,
-        bots: 0,
-        snapshotHz: 20,
-        sourceMaps: false,
-        quiet: true,
-        openV1Room: false,
-        testLag: { slot: 1, msPerConnection: LAG_MS },
-      },
+    cluster = await startTestCluster({
+      server: { openV1Room: false, testLag: { slot: 1, msPerConnection: LAG_MS } },
     });
-    ws = `ws://127.0.0.1:${cluster.port}/ws`;
+    ws = cluster.wsUrl;
   }, 60_000);
   afterAll(async () => {
     for (const client of clients) client.close();

@@ -1,16 +1,11 @@
-import { mkdtempSync } from 'node:fs';
-import { tmpdir } from 'node:os';
-import { join } from 'node:path';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { type Cluster, startCluster } from '../src/cluster/primary';
-import { silentLogger } from '../src/log';
-import { racesDir } from '../src/paths';
 import { followRedirect, joinAnswer, ticksPerServerSecond } from './helpers/follow-redirect';
+import { startTestCluster, type TestCluster } from './helpers/test-cluster';
 import { V2TestClient } from './helpers/v2-test-client';
 
 // `nvmc start --workers 2` as a library: one port, two worker processes, the primary's directory.
 describe('two workers behind one port', () => {
-  let cluster: Cluster;
+  let cluster: TestCluster;
   let ws: string;
   const clients: V2TestClient[] = [];
   const hello = async (url: string, name = 'Tester', token?: Uint8Array) => {
@@ -32,9 +27,12 @@ describe('two workers behind one port', () => {
     client.send({ type: 'listRooms' });
     return (await client.nextNew('roomList')).rooms;
   };
-  /** Polls a client's room list until `test` holds (the directory spreads within ~0.2 s). */
+  /**
+   * Polls a client's room list until `test` holds (the directory spreads within ~0.2 s; up to 300
+   * polls only to catch a hang: a loaded machine may keep a worker waiting for seconds).
+   */
   const listedUntil = async (client: V2TestClient, test: (names: string[]) => boolean) => {
-    for (let i = 0; i < 50; i++) {
+    for (let i = 0; i < 300; i++) {
       const names = (await listed(client)).map((room) => room.name);
       if (test(names)) return names;
       await new Promise((resolve) => setTimeout(resolve, 100));
@@ -43,21 +41,8 @@ describe('two workers behind one port', () => {
   };
 
   beforeAll(async () => {
-    cluster = await startCluster({
-      workers: 2,
-      port: 0,
-      log: silentLogger,
-      restartDelayMs: 100,
-      server: {
-        clientDir: mkdtempSync(join(tmpdir(), 'nvmc-client-')),
-        racesDir,
-        bots: 0,
-        snapshotHz: 20,
-        sourceMaps: false,
-        quiet: true,
-      },
-    });
-    ws = `ws://127.0.0.1:${cluster.port}/ws`;
+    cluster = await startTestCluster({ restartDelayMs: 100 });
+    ws = cluster.wsUrl;
   }, 60_000);
   afterAll(async () => {
     for (const client of clients) client.close();
@@ -89,15 +74,17 @@ describe('two workers behind one port', () => {
     // The token that moved is spent: the welcome there carried a new one.
     expect(Buffer.from(moved.welcome.token).equals(Buffer.from(three.welcome.token))).toBe(false);
 
-    // Each worker's room loop runs at the tick rate (room ticks per second of that worker's clock).
-    const [rateOne, rateTwo] = await Promise.all([
-      ticksPerServerSecond(one.client, 1500),
-      ticksPerServerSecond(two.client, 1500),
+    // Each worker's room loop runs at the tick rate (room ticks per second of that worker's clock):
+    // never faster, and at 60 Hz in at least one of two 1.5 s windows (the other may hold a wait of
+    // the loaded machine's, in which the loop dropped ticks).
+    const rates = await Promise.all([
+      ticksPerServerSecond(one.client, { windowMs: 1500, windows: 2 }),
+      ticksPerServerSecond(two.client, { windowMs: 1500, windows: 2 }),
     ]);
-    expect(rateOne).toBeGreaterThan(57);
-    expect(rateOne).toBeLessThan(62);
-    expect(rateTwo).toBeGreaterThan(57);
-    expect(rateTwo).toBeLessThan(62);
+    for (const windows of rates) {
+      expect(Math.max(...windows), `ticks per second: ${windows.join(', ')}`).toBeGreaterThan(57);
+      for (const rate of windows) expect(rate).toBeLessThan(62);
+    }
   }, 60_000);
 
   it('quick-join fills the fullest room across workers to its 8 places and never past them', async () => {

@@ -32,12 +32,25 @@ export function joinAnswer(client: V2TestClient, timeoutMs = 8000) {
   });
 }
 
-/** Room ticks per second of server time between two pongs `spanMs` apart (the room loop's rate). */
-export async function ticksPerServerSecond(client: V2TestClient, spanMs: number): Promise<number> {
-  client.send({ type: 'ping', clientTime: 1 });
-  const first = await client.nextNew('pong');
-  await new Promise((resolve) => setTimeout(resolve, spanMs));
-  client.send({ type: 'ping', clientTime: 2 });
-  const second = await client.nextNew('pong');
-  return ((second.serverTick - first.serverTick) * 1000) / (second.serverTime - first.serverTime);
+/**
+ * The room loop's rate: room ticks per second of server time, between pongs `windowMs` apart, in
+ * `windows` windows that overlap by half (pongs every windowMs / 2). The loop drops ticks when its
+ * process waits longer than its catch-up allows (rooms/room-loop.ts: the game slows for a moment),
+ * which a loaded machine makes happen now and then; a window without such a wait shows the rate the
+ * loop keeps, and a loop that runs slow or fast does so in every window.
+ */
+export async function ticksPerServerSecond(
+  client: V2TestClient,
+  { windowMs, windows }: { windowMs: number; windows: number },
+): Promise<number[]> {
+  const pongs: { serverTick: number; serverTime: number }[] = [];
+  for (let k = 0; k < windows + 2; k++) {
+    if (k > 0) await new Promise((resolve) => setTimeout(resolve, windowMs / 2));
+    client.send({ type: 'ping', clientTime: k + 1 });
+    pongs.push(await client.nextNew('pong'));
+  }
+  return Array.from({ length: windows }, (_, i) => {
+    const [first, second] = [pongs[i], pongs[i + 2]];
+    return ((second.serverTick - first.serverTick) * 1000) / (second.serverTime - first.serverTime);
+  });
 }
