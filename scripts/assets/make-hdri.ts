@@ -1,6 +1,5 @@
-import { mkdirSync, readFileSync, writeFileSync } from 'node:fs';
-import { join } from 'node:path';
 import { parseArgs } from 'node:util';
+import { writeOrCheckAssets } from './asset-files';
 import { hdriFiles } from './hdri/hdri-files';
 
 // `npm run assets:hdri`: chapter 7's HDR skies (hdri/hdri-sources.ts) from the CC0 panoramas of the
@@ -16,30 +15,13 @@ function main(argv: string[]): number {
     args: argv,
     options: { out: { type: 'string', default: hdriDirectory }, check: { type: 'boolean', default: false } },
   });
-  const out = values.out as string;
-  const files = hdriFiles();
-  let stale = 0;
-  mkdirSync(out, { recursive: true });
-  for (const [name, bytes] of files) {
-    const path = join(out, name);
-    if (values.check) {
-      let committed: Buffer | null = null;
-      try {
-        committed = readFileSync(path);
-      } catch {
-        committed = null;
-      }
-      if (!committed || !Buffer.from(bytes).equals(committed)) {
-        console.error(`make-hdri: ${path} differs from a fresh build: run npm run assets:hdri`);
-        stale++;
-      }
-      continue;
-    }
-    writeFileSync(path, bytes);
-    console.log(`make-hdri: wrote ${path} (${bytes.length} bytes)`);
-  }
-  if (values.check && stale === 0) console.log(`make-hdri: ${files.length} files up to date`);
-  return stale === 0 ? 0 : 1;
+  return writeOrCheckAssets(hdriFiles(), {
+    script: 'make-hdri',
+    out: values.out as string,
+    check: values.check as boolean,
+    command: 'npm run assets:hdri',
+    noun: 'files',
+  });
 }
 
 process.exitCode = main(process.argv.slice(2));

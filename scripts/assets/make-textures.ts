@@ -1,6 +1,5 @@
-import { mkdirSync, readFileSync, writeFileSync } from 'node:fs';
-import { join } from 'node:path';
 import { parseArgs } from 'node:util';
+import { writeOrCheckAssets } from './asset-files';
 import { textureAssets, textureFile } from './textures/texture-assets';
 
 // `npm run assets`: writes chapter 7's textures to assets/textures/ (textures/texture-assets.ts lists
@@ -18,30 +17,14 @@ function main(argv: string[]): number {
       check: { type: 'boolean', default: false },
     },
   });
-  const out = values.out as string;
-  let stale = 0;
-  mkdirSync(out, { recursive: true });
-  for (const asset of textureAssets) {
-    const path = join(out, `${asset.name}.png`);
-    const bytes = textureFile(asset);
-    if (values.check) {
-      let committed: Buffer | null = null;
-      try {
-        committed = readFileSync(path);
-      } catch {
-        committed = null;
-      }
-      if (!committed || !Buffer.from(bytes).equals(committed)) {
-        console.error(`make-textures: ${path} differs from a fresh build: run npm run assets`);
-        stale++;
-      }
-      continue;
-    }
-    writeFileSync(path, bytes);
-    console.log(`make-textures: wrote ${path} (${bytes.length} bytes)`);
-  }
-  if (values.check && stale === 0) console.log(`make-textures: ${textureAssets.length} textures up to date`);
-  return stale === 0 ? 0 : 1;
+  const files = textureAssets.map((asset) => [`${asset.name}.png`, textureFile(asset)] as const);
+  return writeOrCheckAssets(files, {
+    script: 'make-textures',
+    out: values.out as string,
+    check: values.check as boolean,
+    command: 'npm run assets',
+    noun: 'textures',
+  });
 }
 
 process.exitCode = main(process.argv.slice(2));
