@@ -3,6 +3,7 @@ import { join } from 'node:path';
 import { parseRace } from '@nvmc/core';
 import { racesDir } from '@nvmc/server';
 import { vec4 } from 'gl-matrix';
+import type { Page } from 'playwright-core';
 import { describe, expect, it } from 'vitest';
 import { useBrowser } from './helpers/browser-session';
 
@@ -28,42 +29,53 @@ function correlation(a: number[], b: number[]): number {
   return ab / Math.sqrt(aa * bb);
 }
 
+/**
+ * The race paused at t = 6 s on a 320 × 180 canvas, drawn as the tracer models it: the textures, no sky
+ * box (the photo has its own sky gradient), no speedometer or flares over the picture, no log panel.
+ */
+const frozenRace = {
+  chapter: 'full',
+  t: 6,
+  paused: 1,
+  logPanel: 0,
+  textures: 1,
+  skybox: 'off',
+  speedometer: 'off',
+  lensFlares: 0,
+};
+
+/** A canvas of the page brought down to the photo's size (half the canvas a side), as luminance. */
+function lumaOf(page: Page, selector: string): Promise<number[]> {
+  return page.evaluate((selector) => {
+    const from = document.querySelector(selector) as HTMLCanvasElement;
+    const small = document.createElement('canvas');
+    small.width = 160;
+    small.height = 90;
+    const context = small.getContext('2d')!;
+    context.drawImage(from, 0, 0, 160, 90);
+    const { data } = context.getImageData(0, 0, 160, 90);
+    const out: number[] = [];
+    for (let i = 0; i < data.length; i += 4)
+      out.push(0.2126 * data[i] + 0.7152 * data[i + 1] + 0.0722 * data[i + 2]);
+    return out;
+  }, selector);
+}
+
+/** Waits two animation frames: what changed is drawn. */
+function twoFrames(page: Page): Promise<unknown> {
+  return page.evaluate(() => new Promise((done) => requestAnimationFrame(() => requestAnimationFrame(done))));
+}
+
 describe('the photo mode', () => {
   it('path-traces the frame on screen: its picture follows the raster frame, and closing leaves the race as it was', async () => {
+    // The raster frame as the tracer models the scene, with tree meshes rather than their billboards.
+    // The sun's shadows stay: the tracer casts them too.
     const { page } = await browser.open({
       width: 320,
       height: 180,
-      // The raster frame as the tracer models the scene: flat materials, no textures or sky box (the
-      // photo has its own sky gradient), tree meshes rather than their billboards, no speedometer or
-      // flares over the picture. The sun's shadows stay: the tracer casts them too.
-      query: {
-        chapter: 'full',
-        t: 6,
-        paused: 1,
-        logPanel: 0,
-        textures: 1,
-        skybox: 'off',
-        treeImpostors: 'mesh',
-        speedometer: 'off',
-        lensFlares: 0,
-      },
+      query: { ...frozenRace, treeImpostors: 'mesh' },
     });
-    // The raster frame, brought down to the photo's size (half the canvas a side) as luminance.
-    const lumaOf = (source: string) =>
-      page.evaluate((selector) => {
-        const from = document.querySelector(selector) as HTMLCanvasElement;
-        const small = document.createElement('canvas');
-        small.width = 160;
-        small.height = 90;
-        const context = small.getContext('2d')!;
-        context.drawImage(from, 0, 0, 160, 90);
-        const { data } = context.getImageData(0, 0, 160, 90);
-        const out: number[] = [];
-        for (let i = 0; i < data.length; i += 4)
-          out.push(0.2126 * data[i] + 0.7152 * data[i + 1] + 0.0722 * data[i + 2]);
-        return out;
-      }, source);
-    const raster = await lumaOf('#nvmc-canvas');
+    const raster = await lumaOf(page, '#nvmc-canvas');
     expect(await page.evaluate(() => window.nvmc!.state().ui?.photo)).toBeNull();
     await page.keyboard.press('KeyK');
     await page.waitForFunction(
@@ -79,10 +91,8 @@ describe('the photo mode', () => {
     expect(photo).toMatchObject({ open: true, width: 160, height: 90 });
     expect(photo.triangles).toBeGreaterThan(10_000);
     // Let the overlay draw the latest pass, then compare.
-    await page.evaluate(
-      () => new Promise((done) => requestAnimationFrame(() => requestAnimationFrame(done))),
-    );
-    const traced = await lumaOf('.nvmc-photo-picture');
+    await twoFrames(page);
+    const traced = await lumaOf(page, '.nvmc-photo-picture');
     const r = correlation(raster, traced);
     expect(r, `correlation of the photo's and the raster frame's luminance: ${r.toFixed(3)}`).toBeGreaterThan(
       0.6,
@@ -101,43 +111,17 @@ describe('the photo mode', () => {
     const { page } = await browser.open({
       width: 320,
       height: 180,
-      query: {
-        chapter: 'full',
-        t: 6,
-        paused: 1,
-        logPanel: 0,
-        textures: 1,
-        skybox: 'off',
-        speedometer: 'off',
-        lensFlares: 0,
-        radiosityPatchArea: 256,
-        // The photographer's view of the city: the road, the ground and buildings' walls.
-        camera: 'photographer',
-      },
+      // The photographer's view of the city: the road, the ground and buildings' walls.
+      query: { ...frozenRace, radiosityPatchArea: 256, camera: 'photographer' },
     });
-    const luma = () =>
-      page.evaluate(() => {
-        const from = document.querySelector('#nvmc-canvas') as HTMLCanvasElement;
-        const small = document.createElement('canvas');
-        small.width = 160;
-        small.height = 90;
-        const context = small.getContext('2d')!;
-        context.drawImage(from, 0, 0, 160, 90);
-        const { data } = context.getImageData(0, 0, 160, 90);
-        const out: number[] = [];
-        for (let i = 0; i < data.length; i += 4)
-          out.push(0.2126 * data[i] + 0.7152 * data[i + 1] + 0.0722 * data[i + 2]);
-        return out;
-      });
+    const luma = () => lumaOf(page, '#nvmc-canvas');
     const radiosity = () => page.evaluate(() => window.nvmc!.state().render.radiosity!);
     expect((await radiosity()).status).toBe('off');
     // Chapter 7's textured pass loads its maps first: the frame before is the textured one.
     await page.waitForFunction(() =>
       window.nvmc!.state().render.programs.some((p) => p.startsWith('lit.textured')),
     );
-    await page.evaluate(
-      () => new Promise((done) => requestAnimationFrame(() => requestAnimationFrame(done))),
-    );
+    await twoFrames(page);
     const before = await luma();
     await page.locator('.lil-gui.lil-root > .lil-title').click();
     await page
@@ -148,9 +132,7 @@ describe('the photo mode', () => {
       timeout: 60_000,
     });
     // Two frames for the baked meshes to be drawn.
-    await page.evaluate(
-      () => new Promise((done) => requestAnimationFrame(() => requestAnimationFrame(done))),
-    );
+    await twoFrames(page);
     const bake = await radiosity();
     expect(bake.patches).toBeGreaterThan(1000);
     expect(bake.iterations).toBeGreaterThan(0);
