@@ -1,10 +1,11 @@
 import type { GLContext, Restorable } from '../../gl/context';
-import { Framebuffer } from '../../gl/framebuffer';
+import type { Framebuffer } from '../../gl/framebuffer';
 import type { Program } from '../../gl/program';
 import { Texture } from '../../gl/texture';
+import { cubeFaceFramebuffers, drawCubeFaces } from '../cube-face-draw';
 import type { Frame, Pass, PassBuilder } from '../frame';
 import type { ViewRef } from '../frame-graph';
-import { FullScreenTriangle } from '../full-screen-triangle';
+import { useFullScreenProgram } from '../full-screen-triangle';
 import { SkyPass } from '../passes/sky-pass';
 import prefilterFragment from '../shaders/ibl-prefilter.frag.glsl?raw';
 import { litTextureUnits } from '../texture-units';
@@ -72,13 +73,7 @@ export class IblPass implements Pass<{ camera: ViewRef }>, Restorable {
       this.brdfTexels[k * 4 + 1] = table[k * 2 + 1];
     }
     this.faces = Array.from({ length: iblLevels }, (_, level) =>
-      Array.from(
-        { length: 6 },
-        (_, face) =>
-          new Framebuffer(context, {
-            attachments: { colors: [{ texture: this.specular, layer: face, level }], depth: null },
-          }),
-      ),
+      cubeFaceFramebuffers(context, this.specular, level),
     );
     this.uploadBrdf();
     context.track(this);
@@ -120,30 +115,13 @@ export class IblPass implements Pass<{ camera: ViewRef }>, Restorable {
     if (this.nextLevel >= iblLevels) return;
     // The first time every level at once (nothing older to show); then one level a frame.
     const last = this.filled ? this.nextLevel + 1 : iblLevels;
-    const { state } = frame.context;
-    state.applyPipeline({
-      depthTest: false,
-      depthWrite: false,
-      cullFace: 'none',
-      blend: null,
-      stencil: null,
-    });
-    const program = frame.programs.get({
-      name: 'ibl-prefilter',
-      vertex: FullScreenTriangle.vertexShader,
-      fragment: prefilterFragment,
-    });
-    program.use();
+    const program = useFullScreenProgram(frame, { name: 'ibl-prefilter', fragment: prefilterFragment });
     cube.bind(0);
     program.setInt('uEnvironment', 0);
     for (let level = this.nextLevel; level < last; level++) {
       program.setFloat('uRoughness', level / (iblLevels - 1));
       program.setInt('uSamples', level === 0 ? 1 : prefilterSamples);
-      for (let face = 0; face < 6; face++) {
-        this.faces[level][face].bind();
-        program.setInt('uFace', face);
-        frame.fullScreen.draw();
-      }
+      drawCubeFaces(frame, program, this.faces[level]);
       this.lastLevels.push(level);
     }
     this.nextLevel = last;

@@ -11,17 +11,7 @@ in vec2 vUv;
 out vec4 oColor;
 const float PI = 3.14159265358979;
 
-// The direction through a texel of a cube face, as sky/preetham.ts's cubeTexelDirection (GL's faces).
-vec3 faceDirection(int face, vec2 uv) {
-  float s = 2.0 * uv.x - 1.0;
-  float t = 2.0 * uv.y - 1.0;
-  if (face == 0) return vec3(1.0, -t, -s);
-  if (face == 1) return vec3(-1.0, -t, s);
-  if (face == 2) return vec3(s, 1.0, t);
-  if (face == 3) return vec3(s, -1.0, -t);
-  if (face == 4) return vec3(s, -t, 1.0);
-  return vec3(-s, -t, -1.0);
-}
+#include <cube-face-direction>
 
 vec2 hammersley(uint i, uint n) {
   uint bits = i;
@@ -34,7 +24,7 @@ vec2 hammersley(uint i, uint n) {
 }
 
 void main() {
-  vec3 N = normalize(faceDirection(uFace, vUv));
+  vec3 N = normalize(cubeFaceDirection(uFace, vUv));
   vec3 up = abs(N.y) < 0.999 ? vec3(0.0, 1.0, 0.0) : vec3(1.0, 0.0, 0.0);
   vec3 tangent = normalize(cross(up, N));
   vec3 bitangent = cross(N, tangent);

@@ -1,8 +1,9 @@
 import type { GLContext, Restorable } from '../../gl/context';
-import { Framebuffer } from '../../gl/framebuffer';
+import type { Framebuffer } from '../../gl/framebuffer';
 import { Texture } from '../../gl/texture';
+import { cubeFaceFramebuffers, drawCubeFaces } from '../cube-face-draw';
 import type { Frame } from '../frame';
-import { FullScreenTriangle } from '../full-screen-triangle';
+import { useFullScreenProgram } from '../full-screen-triangle';
 import equirectFragment from '../shaders/equirect-cube.frag.glsl?raw';
 import { type Panorama, samplePanorama } from './equirect';
 import { cubeFaces } from './preetham';
@@ -50,13 +51,7 @@ export class HdriCube implements Restorable {
       kind: 'cube',
       format: 'rgba16f',
     });
-    this.faces = Array.from(
-      { length: 6 },
-      (_, face) =>
-        new Framebuffer(context, {
-          attachments: { colors: [{ texture: this.cube, layer: face }], depth: null },
-        }),
-    );
+    this.faces = cubeFaceFramebuffers(context, this.cube);
     this.texels = cubeFaces(hdriHarmonicsSize, (d) => samplePanorama(panorama, d));
     this.upload();
     context.track(this);
@@ -76,26 +71,10 @@ export class HdriCube implements Restorable {
     const { state, gl } = frame.context;
     const target = gl.getParameter(gl.DRAW_FRAMEBUFFER_BINDING) as WebGLFramebuffer | null;
     const [x, y, width, height] = gl.getParameter(gl.VIEWPORT) as Int32Array;
-    state.applyPipeline({
-      depthTest: false,
-      depthWrite: false,
-      cullFace: 'none',
-      blend: null,
-      stencil: null,
-    });
-    const program = frame.programs.get({
-      name: 'equirect-cube',
-      vertex: FullScreenTriangle.vertexShader,
-      fragment: equirectFragment,
-    });
-    program.use();
+    const program = useFullScreenProgram(frame, { name: 'equirect-cube', fragment: equirectFragment });
     this.source.bind(0);
     program.setInt('uPanorama', 0);
-    for (let face = 0; face < 6; face++) {
-      this.faces[face].bind();
-      program.setInt('uFace', face);
-      frame.fullScreen.draw();
-    }
+    drawCubeFaces(frame, program, this.faces);
     state.bindFramebuffer(target);
     state.setViewport({ x, y, width, height });
     this.drawn = true;
