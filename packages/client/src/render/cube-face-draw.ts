@@ -3,6 +3,13 @@ import { Framebuffer } from '../gl/framebuffer';
 import type { Program } from '../gl/program';
 import type { Texture } from '../gl/texture';
 import type { Frame } from './frame';
+import cubeFaceDirection from './shaders/cube-face-direction.glsl?raw';
+
+/**
+ * The chunk a cube face's fragment shader includes (`#include <cube-face-direction>`), for its program
+ * spec's `chunks`: the direction through a point of a face, GL's face table.
+ */
+export const cubeFaceChunks: Readonly<Record<string, string>> = { 'cube-face-direction': cubeFaceDirection };
 
 /**
  * The framebuffers of the six faces of one mip level of a cube texture, GL's face order

@@ -11,6 +11,11 @@ export interface ProgramSpec {
   defines?: ShaderDefines;
   /** Vertex outputs transform feedback captures (gl/program.ts), none for a program that draws. */
   transformFeedback?: readonly string[];
+  /**
+   * Chunks beside the library's that only a few lazily loaded passes include (cube-face-draw.ts's),
+   * so that their GLSL stays in those passes' files and out of the start bundle.
+   */
+  chunks?: Readonly<Record<string, string>>;
 }
 
 /**
@@ -33,10 +38,11 @@ export class ProgramCache {
     const key = variantKey(spec.name, spec.defines);
     let program = this.programs.get(key);
     if (!program) {
+      const chunks = spec.chunks ? { ...this.chunks, ...spec.chunks } : this.chunks;
       program = new Program(this.context, {
         name: key,
-        vertex: composeShader(`${spec.name} (vertex)`, spec.vertex, spec.defines, this.chunks),
-        fragment: composeShader(`${spec.name} (fragment)`, spec.fragment, spec.defines, this.chunks),
+        vertex: composeShader(`${spec.name} (vertex)`, spec.vertex, spec.defines, chunks),
+        fragment: composeShader(`${spec.name} (fragment)`, spec.fragment, spec.defines, chunks),
         transformFeedback: spec.transformFeedback,
       });
       this.programs.set(key, program);

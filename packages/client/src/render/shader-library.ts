@@ -1,6 +1,5 @@
 import areaLights from './shaders/area-lights.glsl?raw';
 import brdf from './shaders/brdf.glsl?raw';
-import cubeFaceDirection from './shaders/cube-face-direction.glsl?raw';
 import faceNormal from './shaders/face-normal.glsl?raw';
 import lighting from './shaders/lighting.glsl?raw';
 import linearDepth from './shaders/linear-depth.glsl?raw';
@@ -13,7 +12,6 @@ import linearDepth from './shaders/linear-depth.glsl?raw';
 export const shaderChunks: Readonly<Record<string, string>> = {
   'area-lights': areaLights,
   brdf,
-  'cube-face-direction': cubeFaceDirection,
   'face-normal': faceNormal,
   lighting,
   'linear-depth': linearDepth,

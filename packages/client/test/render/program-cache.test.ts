@@ -51,6 +51,20 @@ describe('the shader library and the program cache', () => {
     expect(cache.compiled()).toEqual(['flat[INSTANCED]', 'flat']);
   });
 
+  it("takes a spec's own chunks beside the library's (cube-face-draw.ts's, kept out of the start bundle)", () => {
+    const { context, calls } = recordingContext();
+    const cache = new ProgramCache(context, chunks);
+    const own = { tint: 'vec3 tint(vec3 c) { return shade(c) * 2.0; }' };
+    const source = fragment.replace('#include <shade>', '#include <shade>\n#include <tint>');
+    cache.get({ name: 'tinted', vertex, fragment: source, chunks: own });
+    const sources = calls.filter((call) => call[0] === 'shaderSource').map((call) => String(call[2]));
+    expect(sources.some((text) => text.includes(own.tint) && text.includes(chunks.shade))).toBe(true);
+    // The spec's chunks are its own: another program cannot include them.
+    expect(() => cache.get({ name: 'other', vertex, fragment: source })).toThrow(
+      'render: shader "other (fragment)" includes <tint>, which is not a chunk (chunks: shade)',
+    );
+  });
+
   it('throws on a uniform, block or attribute the sources do not declare, naming the program', () => {
     const { context } = recordingContext();
     const program = new Program(context, {

@@ -2,7 +2,7 @@ import type { GLContext, Restorable } from '../../gl/context';
 import type { Framebuffer } from '../../gl/framebuffer';
 import type { Program } from '../../gl/program';
 import { Texture } from '../../gl/texture';
-import { cubeFaceFramebuffers, drawCubeFaces } from '../cube-face-draw';
+import { cubeFaceChunks, cubeFaceFramebuffers, drawCubeFaces } from '../cube-face-draw';
 import type { Frame, Pass, PassBuilder } from '../frame';
 import type { ViewRef } from '../frame-graph';
 import { useFullScreenProgram } from '../full-screen-triangle';
@@ -115,7 +115,11 @@ export class IblPass implements Pass<{ camera: ViewRef }>, Restorable {
     if (this.nextLevel >= iblLevels) return;
     // The first time every level at once (nothing older to show); then one level a frame.
     const last = this.filled ? this.nextLevel + 1 : iblLevels;
-    const program = useFullScreenProgram(frame, { name: 'ibl-prefilter', fragment: prefilterFragment });
+    const program = useFullScreenProgram(frame, {
+      name: 'ibl-prefilter',
+      fragment: prefilterFragment,
+      chunks: cubeFaceChunks,
+    });
     cube.bind(0);
     program.setInt('uEnvironment', 0);
     for (let level = this.nextLevel; level < last; level++) {

@@ -1,7 +1,7 @@
 import type { GLContext, Restorable } from '../../gl/context';
 import type { Framebuffer } from '../../gl/framebuffer';
 import { Texture } from '../../gl/texture';
-import { cubeFaceFramebuffers, drawCubeFaces } from '../cube-face-draw';
+import { cubeFaceChunks, cubeFaceFramebuffers, drawCubeFaces } from '../cube-face-draw';
 import type { Frame } from '../frame';
 import { useFullScreenProgram } from '../full-screen-triangle';
 import equirectFragment from '../shaders/equirect-cube.frag.glsl?raw';
@@ -71,7 +71,11 @@ export class HdriCube implements Restorable {
     const { state, gl } = frame.context;
     const target = gl.getParameter(gl.DRAW_FRAMEBUFFER_BINDING) as WebGLFramebuffer | null;
     const [x, y, width, height] = gl.getParameter(gl.VIEWPORT) as Int32Array;
-    const program = useFullScreenProgram(frame, { name: 'equirect-cube', fragment: equirectFragment });
+    const program = useFullScreenProgram(frame, {
+      name: 'equirect-cube',
+      fragment: equirectFragment,
+      chunks: cubeFaceChunks,
+    });
     this.source.bind(0);
     program.setInt('uPanorama', 0);
     drawCubeFaces(frame, program, this.faces);
