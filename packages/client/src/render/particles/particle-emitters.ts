@@ -69,6 +69,8 @@ export class EffectEmitters {
   /** Slot → the time it dies (the live count; a slot of the past is free). */
   private readonly deathTimes = new Float64Array(maxEffectParticles).fill(Number.NEGATIVE_INFINITY);
   private head = 0;
+  /** The latest of the death times: past it, no effect particle is alive (the GPU need not step them). */
+  private latestDeath = Number.NEGATIVE_INFINITY;
   private readonly carries = new Map<string, number>();
   /** Cars seen finished, and when their confetti started. */
   private readonly finishes = new Map<number, number>();
@@ -86,14 +88,21 @@ export class EffectEmitters {
   reset(): void {
     this.deathTimes.fill(Number.NEGATIVE_INFINITY);
     this.head = 0;
+    this.latestDeath = Number.NEGATIVE_INFINITY;
     this.carries.clear();
     this.finishes.clear();
     this.confettiThrown.clear();
     this.born = [];
   }
 
+  /** True while some particle of the ring is alive at `time`. */
+  anyAlive(time: number): boolean {
+    return this.latestDeath > time;
+  }
+
   /** Particles of the ring alive at `time`. */
   alive(time: number): number {
+    if (!this.anyAlive(time)) return 0;
     let n = 0;
     for (const death of this.deathTimes) if (death > time) n++;
     return n;
@@ -178,6 +187,7 @@ export class EffectEmitters {
     const slot = this.head;
     this.head = (this.head + 1) % maxEffectParticles;
     this.deathTimes[slot] = time + life;
+    this.latestDeath = Math.max(this.latestDeath, time + life);
     const data = new Float32Array(floatsPerParticle);
     data.set([s[0], s[1], s[2], kind, s[3], s[4], s[5], this.uint() & 0xffff, 0, life, size, 0]);
     this.born.push({ slot, data });

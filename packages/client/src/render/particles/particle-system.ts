@@ -12,10 +12,10 @@ import {
   rainBox,
   rainDrop,
 } from './particle-kinds';
-import { placeDrop } from './particle-step';
+import { rainClock, rainPeriod } from './rain-drops';
 
-/** Every particle: the raindrops first, then the ring of the effects. */
-export const particleCapacity = maxRainDrops + maxEffectParticles;
+/** The effect particles the GPU buffers hold (the rain needs none: rain-drops.ts). */
+export const particleCapacity = maxEffectParticles;
 
 /** The longest step (s): a longer frame is cut into steps of at most this. */
 const maxStep = 1 / 30;
@@ -31,11 +31,26 @@ export const rainWind: readonly [number, number] = [1.2, 0.5];
 /** The GPU names of the three attributes (the update's inputs and, captured, its outputs). */
 export const feedbackVaryings = ['vPositionKind', 'vVelocitySeed', 'vAgeLife'] as const;
 
+/** The kinds' motion as the update shader's uniform arrays (the same every step). */
+const motionUniform = kindMotion.flatMap((m) => [m.gravityScale, m.buoyancy, m.drag, m.growth]);
+const bounceUniform = kindMotion.map((m) => m.bounce);
+/** The rain's shape as the particle shader's uniforms (rain-drops.ts). */
+const rainUniform = [rainBox.halfWidth, rainBox.height, rainDrop.fallSpeed, rainDrop.splashSeconds] as const;
+const rainShapeUniform = [
+  rainDrop.size,
+  rainDrop.splashSize,
+  kindMotion[particleKind.splash].growth,
+  rainPeriod,
+] as const;
+
 /**
- * The particles on the GPU (chapter 10, chapter 10, particle systems): two buffers of `particleCapacity` particles used in turn;
- * each step is one draw of points with the rasterizer off whose vertex shader reads one buffer and
+ * The particles on the GPU (chapter 10, particle systems). The rain is a function of the clock: one
+ * instanced draw whose vertex shader computes every drop (rain-drops.ts), whatever their number. The
+ * effects (smoke, sparks, confetti) are stepped: two buffers of `particleCapacity` particles used in
+ * turn; each step is one draw of points with the rasterizer off whose vertex shader reads one buffer and
  * transform feedback writes the other, so thousands of particles cost the CPU one draw call. The CPU
- * only writes the particles the emitters give birth to, into their slots, before the step.
+ * only writes the particles the emitters give birth to, into their slots, before the step; while none
+ * is alive the effects are neither stepped nor drawn.
  */
 export class ParticleSystem implements Restorable {
   private readonly context: GLContext;
@@ -48,9 +63,17 @@ export class ParticleSystem implements Restorable {
   private lastTime: number | null = null;
   private emitters: EffectEmitters | null = null;
   private seed = -1;
+  /** The buffer may hold particles the clock says are dead (their steps stopped early): cleared before
+   * the next birth, so they do not come back. */
+  private stale = false;
+  private effectsAlive = false;
+  /** Every effect slot dead, made once (what `clearEffects` writes). */
+  private deadSlots: Float32Array | null = null;
+  /** The clock of the frame, for the rain. */
+  private time = 0;
   /** Raindrops falling now (the `rain` setting times the most). */
   rainCount = 0;
-  /** Transform-feedback steps of the last frame (0 while paused). */
+  /** Transform-feedback steps of the last frame (0 while paused or without effects). */
   stepsLastFrame = 0;
 
   constructor(context: GLContext) {
@@ -82,10 +105,11 @@ export class ParticleSystem implements Restorable {
 
   /**
    * Brings the particles to `input.time`: the emitters' newborn written into their slots, then as
-   * many steps as the time since the last frame needs. `eye` is the camera's world position.
+   * many steps as the time since the last frame needs (none while no effect particle is alive).
    */
-  advance(input: ParticleInput, eye: readonly [number, number, number], update: Program): void {
+  advance(input: ParticleInput, update: Program): void {
     this.rainCount = Math.round(Math.min(1, Math.max(0, input.rain)) * maxRainDrops);
+    this.time = input.time;
     if (!this.emitters || this.seed !== input.seed) {
       this.emitters = new EffectEmitters(input.seed);
       this.seed = input.seed;
@@ -93,21 +117,56 @@ export class ParticleSystem implements Restorable {
     }
     let dt = this.lastTime === null ? Number.NaN : input.time - this.lastTime;
     if (!(dt >= 0 && dt <= maxGap)) {
-      this.fill(eye);
+      this.stale = true;
       this.emitters.reset();
       dt = 0;
     }
     dt = Math.min(dt, maxFrameStep);
     this.lastTime = input.time;
     this.emitters.emit(input.cars, input.playerCarId, input.time, dt);
+    this.effectsAlive = this.emitters.anyAlive(input.time);
+    this.stepsLastFrame = 0;
+    if (!this.effectsAlive) {
+      this.emitters.takeBorn();
+      this.stale = true;
+      return;
+    }
+    if (this.stale) this.clearEffects();
     this.writeBorn();
     const steps = dt > 0 ? Math.ceil(dt / maxStep - 1e-9) : 0;
     this.stepsLastFrame = steps;
-    for (let i = 0; i < steps; i++) this.step(dt / steps, eye, update);
+    for (let i = 0; i < steps; i++) this.step(dt / steps, update);
   }
 
-  /** Draws every particle of the current buffer as instanced quads with the program in use. */
-  draw(): number {
+  /** Sets the rain's clock and eye on the rain's program (in use); `eye` is the camera's world position. */
+  setRainUniforms(program: Program, eye: readonly [number, number, number]): void {
+    const clock = rainClock(this.time);
+    program.setVec2('uRainClock', [clock.cycle, clock.seconds]);
+    program.setVec3('uEye', eye);
+    program.setVec2('uWind', rainWind);
+    program.setVec4('uRain', rainUniform);
+    program.setVec4('uRainShape', rainShapeUniform);
+  }
+
+  /** Draws the raindrops as instanced quads with the rain's program in use; the quads drawn. */
+  drawRain(): number {
+    if (this.rainCount === 0) return 0;
+    const { gl, state } = this.context;
+    state.bindVertexArray(null);
+    gl.drawArraysInstanced(gl.TRIANGLE_STRIP, 0, 4, this.rainCount);
+    state.counters.drawCalls++;
+    state.counters.triangles += 2 * this.rainCount;
+    return this.rainCount;
+  }
+
+  /** True when the effects have particles alive this frame (else `drawEffects` draws nothing). */
+  get hasEffects(): boolean {
+    return this.effectsAlive;
+  }
+
+  /** Draws every effect slot of the current buffer as instanced quads with the program in use. */
+  drawEffects(): number {
+    if (!this.effectsAlive) return 0;
     const { gl, state } = this.context;
     state.bindVertexArray(this.drawArrays[this.current]);
     gl.drawArraysInstanced(gl.TRIANGLE_STRIP, 0, 4, particleCapacity);
@@ -118,27 +177,14 @@ export class ParticleSystem implements Restorable {
   }
 
   /** One transform-feedback step from the current buffer into the other. */
-  private step(dt: number, eye: readonly [number, number, number], program: Program): void {
+  private step(dt: number, program: Program): void {
     const { gl, state } = this.context;
     program.use();
     program.setFloat('uDt', dt);
-    program.setVec3('uEye', eye);
     program.setFloat('uGround', 0);
-    program.setFloat('uRainCount', this.rainCount);
-    program.setVec2('uWind', rainWind);
     program.setFloat('uGravity', gravity);
-    program.setFloatArray(
-      'uMotion',
-      kindMotion.flatMap((m) => [m.gravityScale, m.buoyancy, m.drag, m.growth]),
-      4,
-    );
-    program.setFloatArray(
-      'uBounce',
-      kindMotion.map((m) => m.bounce),
-      1,
-    );
-    program.setVec4('uRain', [rainBox.halfWidth, rainBox.height, rainDrop.fallSpeed, rainDrop.splashSeconds]);
-    program.setVec2('uRainSizes', [rainDrop.splashSize, rainDrop.size]);
+    program.setFloatArray('uMotion', motionUniform, 4);
+    program.setFloatArray('uBounce', bounceUniform, 1);
     const next = 1 - this.current;
     state.bindVertexArray(this.updateArrays[this.current]);
     gl.enable(gl.RASTERIZER_DISCARD);
@@ -155,17 +201,19 @@ export class ParticleSystem implements Restorable {
     this.current = next;
   }
 
-  /** Every raindrop anywhere in the box around the eye, every effect slot dead. */
-  private fill(eye: readonly [number, number, number]): void {
-    const data = new Float32Array(particleCapacity * floatsPerParticle);
-    const env = { eye, ground: 0, wind: rainWind };
-    for (let i = 0; i < maxRainDrops; i++) placeDrop(data, i * floatsPerParticle, i, 0, env, false);
-    for (let i = maxRainDrops; i < particleCapacity; i++)
-      data[i * floatsPerParticle + 3] = particleKind.smoke;
+  /** Every effect slot of the current buffer dead (age 0 of a life of 0). */
+  private clearEffects(): void {
+    if (!this.deadSlots) {
+      this.deadSlots = new Float32Array(particleCapacity * floatsPerParticle);
+      for (let i = 0; i < particleCapacity; i++)
+        this.deadSlots[i * floatsPerParticle + 3] = particleKind.smoke;
+    }
+    const data = this.deadSlots;
     const gl = this.context.gl;
     gl.bindBuffer(gl.ARRAY_BUFFER, this.buffers[this.current]);
     gl.bufferSubData(gl.ARRAY_BUFFER, 0, data);
     gl.bindBuffer(gl.ARRAY_BUFFER, null);
+    this.stale = false;
   }
 
   /** The emitters' newborn into their slots of the current buffer, one write per run of slots. */
@@ -180,7 +228,7 @@ export class ParticleSystem implements Restorable {
       while (end < born.length && born[end].slot === born[end - 1].slot + 1) end++;
       const run = new Float32Array((end - start) * floatsPerParticle);
       for (let i = start; i < end; i++) run.set(born[i].data, (i - start) * floatsPerParticle);
-      gl.bufferSubData(gl.ARRAY_BUFFER, (maxRainDrops + born[start].slot) * floatsPerParticle * 4, run);
+      gl.bufferSubData(gl.ARRAY_BUFFER, born[start].slot * floatsPerParticle * 4, run);
       start = end;
     }
     gl.bindBuffer(gl.ARRAY_BUFFER, null);

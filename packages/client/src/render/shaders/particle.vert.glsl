@@ -4,12 +4,23 @@
 // (§9.2 Billboarding, the spherical case for things "with no well-defined shape"). Lit by the sun and the
 // sky as a rough scatterer (half the sun's irradiance, all the sky's); sparks glow on their own.
 precision highp float;
+#ifdef RAIN_DROPS
+// The rain (render/particles/rain-drops.ts, the CPU reference): drop gl_InstanceID computed from the
+// clock, no attributes. The clock as whole cycles and the seconds into the current one; the eye the box
+// moves with; the wind; the box's half width and height, the fall speed, a splash's seconds; a drop's
+// size, a splash's size and growth, the period of a cycle.
+uniform vec2 uRainClock;
+uniform vec3 uEye;
+uniform vec2 uWind;
+uniform vec4 uRain;
+uniform vec4 uRainShape;
+#else
 layout(location = 0) in vec4 aPositionKind;
 layout(location = 1) in vec4 aVelocitySeed;
 layout(location = 2) in vec4 aAgeLife;
+#endif
 uniform mat4 uView;
 uniform mat4 uProjection;
-uniform float uRainCount;
 uniform vec2 uViewport;
 uniform vec3 uSunIrradiance;
 uniform vec3 uAmbient;
@@ -29,6 +40,61 @@ vec3 confettiColour(float seed) {
   return vec3(0.9, 0.35, 0.8);
 }
 
+#ifdef RAIN_DROPS
+// The same integer hash as particle-hash.ts (uint arithmetic wraps modulo 2^32 in GLSL ES 3.00).
+uint particleHash(uint x) {
+  x ^= x >> 16u;
+  x *= 0x7feb352du;
+  x ^= x >> 15u;
+  x *= 0x846ca68bu;
+  x ^= x >> 16u;
+  return x;
+}
+
+vec3 particleRandom3(uint seed, uint generation) {
+  uint a = particleHash(seed ^ particleHash(generation + 0x9e3779b9u));
+  uint b = particleHash(a);
+  uint c = particleHash(b);
+  return vec3(float(a & 0xffffffu), float(b & 0xffffffu), float(c & 0xffffffu)) / 16777216.0;
+}
+
+float wrapRound(float x, float centre, float half_) {
+  return centre - half_ + mod(x - centre + half_, 2.0 * half_);
+}
+
+// rainDropAt of rain-drops.ts: the drop's cycle shifted by its phase, its fall then its splash.
+void rainDrop(uint index, out vec3 p, out int kind, out vec3 v, out float age, out float life, out float size) {
+  float period = uRainShape.w;
+  float fall = uRain.y / uRain.z;
+  float local = uRainClock.y + float(particleHash(index ^ 0x5bd1e995u) & 0xffffffu) / 16777216.0 * period;
+  float generation = uRainClock.x;
+  if (local >= period) {
+    local -= period;
+    generation += 1.0;
+  }
+  vec3 r = particleRandom3(index, uint(generation));
+  bool falling = local < fall;
+  float drift = falling ? local : fall;
+  float x = wrapRound(r.x * 2.0 * uRain.x + uWind.x * drift, uEye.x, uRain.x);
+  float z = wrapRound(r.y * 2.0 * uRain.x + uWind.y * drift, uEye.z, uRain.x);
+  if (falling) {
+    p = vec3(x, uRain.y - uRain.z * local, z);
+    kind = 0;
+    v = vec3(uWind.x, -uRain.z, uWind.y);
+    age = local;
+    life = fall;
+    size = uRainShape.x;
+  } else {
+    p = vec3(x, 0.0, z);
+    kind = 4;
+    v = vec3(0.0);
+    age = local - fall;
+    life = uRain.w;
+    size = uRainShape.y + uRainShape.z * age;
+  }
+}
+#endif
+
 void hide() {
   gl_Position = vec4(2.0, 2.0, 2.0, 1.0);
   vKind = -1;
@@ -37,18 +103,29 @@ void hide() {
 void main() {
   vec2 corner = vec2(float(gl_VertexID & 1), float((gl_VertexID >> 1) & 1)) * 2.0 - 1.0;
   vCorner = corner;
-  vec3 p = aPositionKind.xyz;
-  int kind = int(aPositionKind.w + 0.5);
-  vec3 v = aVelocitySeed.xyz;
+  vec3 p;
+  int kind;
+  vec3 v;
+  float age;
+  float life;
+  float size;
+#ifdef RAIN_DROPS
+  rainDrop(uint(gl_InstanceID), p, kind, v, age, life, size);
+  float seed = float(gl_InstanceID);
+#else
+  p = aPositionKind.xyz;
+  kind = int(aPositionKind.w + 0.5);
+  v = aVelocitySeed.xyz;
   float seed = aVelocitySeed.w;
-  float age = aAgeLife.x;
-  float life = aAgeLife.y;
-  float size = aAgeLife.z;
-  bool rain = kind == 0 || kind == 4;
-  if ((rain && seed >= uRainCount) || (!rain && age >= life)) {
+  age = aAgeLife.x;
+  life = aAgeLife.y;
+  size = aAgeLife.z;
+  // A dead effect particle (its slot waits for the emitters).
+  if (age >= life) {
     hide();
     return;
   }
+#endif
   vKind = kind;
   vec3 lit = (uAmbient + 0.5 * uSunIrradiance) / PI;
   vec4 eye;
