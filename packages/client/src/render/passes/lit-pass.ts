@@ -33,7 +33,7 @@ import { headlightPattern, headlightPatternSize } from '../lighting/headlight-pa
 import { binLights, type LightTiles, tileTextureWidth } from '../lighting/light-tiles';
 import { brdfOfItem } from '../lighting/material-class';
 import { spotProjectors } from '../lighting/spot-projectors';
-import { MotionHistory } from '../post/motion-history';
+import { MotionHistory, maxPreviousModels } from '../post/motion-history';
 import {
   ambientLocation,
   type SceneBuffers,
@@ -428,9 +428,11 @@ export class LitPass implements Pass<LitResources> {
     const { velocity } = this.buffers;
     const normals = this.buffers.normals || surface;
     const ambient = this.buffers.ambient === true && !surface;
-    // Moving items are drawn one by one while velocities are written: each copy has its own last matrix
-    // (and without instancing every item is, its last matrix set with its own).
-    const oneByOne = velocity && (batch.item.dynamic === true || !settings.instancing);
+    // While velocities are written each moving copy has its own last matrix: instanced, read from a
+    // uniform array (at most maxPreviousModels copies; more are drawn one by one, as every item is
+    // without instancing, its last matrix set with its own).
+    const moving = velocity && batch.item.dynamic === true;
+    const oneByOne = velocity && (!settings.instancing || (moving && batch.count > maxPreviousModels));
     const instanced = settings.instancing && !oneByOne;
     // Chapter 11's radiosity bake: its meshes carry the baked light as vertex colours (radiosity-bake.ts);
     // lit per pixel, it replaces the hemisphere ambient, or with the radiosity view is all that shows.
@@ -467,6 +469,7 @@ export class LitPass implements Pass<LitResources> {
           TOON: settings.toon && settings.shading !== 'gouraud',
           NORMAL_BUFFER: normals,
           VELOCITY_BUFFER: velocity,
+          MAX_PREVIOUS_MODELS: velocity && instanced ? maxPreviousModels : false,
           BAKED_LIGHT: baked,
           COVERAGE: coverage,
           RADIOSITY_VIEW: baked && settings.radiosityView,
@@ -553,6 +556,14 @@ export class LitPass implements Pass<LitResources> {
     if (shadowing && settings.shadowPacking === '1bit')
       program.setFloat('uShadowReceiver', batch.item.group === 'cars' ? 0 : 1);
     if (velocity) program.setMat4('uPreviousViewProjection', this.motion.cameraBefore);
+    if (velocity && instanced) {
+      program.setInt('uPreviousCount', moving ? batch.count : 0);
+      if (moving)
+        program.setMat4Array(
+          'uPreviousModels',
+          this.motion.previousModels(batch.item, batch.matrices, batch.count),
+        );
+    }
     if (oneByOne) this.drawMoving(program, batch);
     else drawBatch(program, batch, 'triangles', instanced);
     return brdfDefine[brdf];

@@ -13,6 +13,8 @@ export class MotionHistory {
   private previous = new Map<DrawItem, Float32Array[]>();
   private lastViewProjection: Float32Array | null = null;
   private previousViewProjection = new Float32Array(16);
+  /** `previousModels`' arrays by the number of copies (reused from frame to frame, none made per draw). */
+  private readonly packedPrevious = new Map<number, Float32Array>();
 
   /**
    * Notes this frame's camera and moving items (their instances keep their order from frame to frame,
@@ -63,7 +65,28 @@ export class MotionHistory {
       for (let i = 0; i < last.length; i++) if (same(last[i], packed, offset)) return previous[i];
     return packed.subarray(offset, offset + 16);
   }
+
+  /**
+   * The previous model matrices of a batch's first `count` copies (packed as the culler packed their
+   * current ones), back to back: what an instanced draw reads by gl_InstanceID (shaders/lit.vert.glsl,
+   * `uPreviousModels`), so the moving items are drawn in one call per batch like the still ones. The
+   * array is this history's and is overwritten by the next call with the same `count`.
+   */
+  previousModels(item: DrawItem, packed: Float32Array, count: number): Float32Array {
+    let out = this.packedPrevious.get(count);
+    if (!out) {
+      out = new Float32Array(count * 16);
+      this.packedPrevious.set(count, out);
+    }
+    for (let i = 0; i < count; i++) out.set(this.previousOf(item, packed, i * 16), i * 16);
+    return out;
+  }
 }
+
+/** Moving copies an instanced draw takes its previous matrices for from a uniform array (lit.vert.glsl's
+ * MAX_PREVIOUS_MODELS; 64 of the vertex shader's ≥ 256 uniform vectors): a batch with more is drawn copy
+ * by copy. A room holds 16 cars. */
+export const maxPreviousModels = 16;
 
 function same(a: Float32Array, b: ArrayLike<number>, offset: number): boolean {
   for (let k = 0; k < 16; k++) if (a[k] !== b[offset + k]) return false;

@@ -20,10 +20,14 @@ out vec3 vBaked;
 #endif
 #ifdef VELOCITY_BUFFER
 // Motion blur (book chapter 10, "Motion blur"): where the vertex was on the screen last frame, from the
-// last frame's model and view-projection matrices (the book's previous_transform). Instanced items are
-// the still scenery (moving items are drawn one by one while velocities are written).
+// last frame's model and view-projection matrices (the book's previous_transform). Instanced, the first
+// uPreviousCount copies (a moving item's: the cars) read theirs from uPreviousModels by gl_InstanceID; the
+// still scenery's (uPreviousCount 0) is its model matrix.
 uniform mat4 uPreviousViewProjection;
-#ifndef INSTANCED
+#ifdef INSTANCED
+uniform mat4 uPreviousModels[MAX_PREVIOUS_MODELS];
+uniform int uPreviousCount;
+#else
 uniform mat4 uPreviousModelMatrix;
 #endif
 out vec4 vCurrentClip;
@@ -64,7 +68,7 @@ void main() {
 #endif
 #ifdef VELOCITY_BUFFER
 #ifdef INSTANCED
-  mat4 previousModel = model;
+  mat4 previousModel = gl_InstanceID < uPreviousCount ? uPreviousModels[gl_InstanceID] : model;
 #else
   mat4 previousModel = uPreviousModelMatrix;
 #endif

@@ -71,6 +71,27 @@ describe('the matrices of the last frame', () => {
     expect([...history.cameraBefore]).toEqual([...still]);
   });
 
+  it("packs a batch's previous matrices in the culler's order, for one instanced draw", () => {
+    const history = new MotionHistory();
+    const item = car();
+    history.advance(still, [item]);
+    item.instances[0].set(translation(1));
+    item.instances[1].set(translation(12));
+    history.advance(still, [item]);
+    // The culler kept the second copy only, then both in reverse order.
+    const one = history.previousModels(item, item.instances[1], 1);
+    expect([...one]).toEqual([...translation(10)]);
+    const packed = new Float32Array(32);
+    packed.set(item.instances[1], 0);
+    packed.set(item.instances[0], 16);
+    const both = history.previousModels(item, packed, 2);
+    expect(both.length).toBe(32);
+    expect([...both.subarray(0, 16)]).toEqual([...translation(10)]);
+    expect([...both.subarray(16)]).toEqual([...translation(0)]);
+    // No array is made per draw: the same count reuses its array.
+    expect(history.previousModels(item, packed, 2)).toBe(both);
+  });
+
   it('keeps the last motion while nothing moves (a paused race redrawn), forgets it once time moves on', () => {
     const history = new MotionHistory();
     const item = car();
