@@ -36,7 +36,8 @@ export class SsaoBlurPass implements Pass<Resources> {
   setup(b: PassBuilder): Resources {
     const ambient = b.read(this.axis === 'x' ? 'ssao.color' : 'ssao-blur-x.color');
     const scene = b.read('scene.depth');
-    b.create(this.axis === 'x' ? 'ssao-blur-x' : 'ssao-blur', ssaoTarget, { color: [1, 0, 0, 1] });
+    // No clear: the blur writes every pixel.
+    b.create(this.axis === 'x' ? 'ssao-blur-x' : 'ssao-blur', ssaoTarget);
     return { ambient, scene, camera: b.view('camera') };
   }
 

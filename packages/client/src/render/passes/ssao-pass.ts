@@ -34,7 +34,8 @@ export class SsaoPass implements Pass<Resources> {
   setup(b: PassBuilder): Resources {
     b.read('scene.depth');
     const scene = b.read('scene.color1');
-    b.create('ssao', ssaoTarget, { color: [1, 0, 0, 1] });
+    // No clear: the full-screen pass writes every pixel (1 where nothing was drawn).
+    b.create('ssao', ssaoTarget);
     return { scene, camera: b.view('camera') };
   }
 

@@ -9,8 +9,8 @@ import type { DrawItem } from '../frame';
  * a car standing still in a running race has no velocity.
  */
 export class MotionHistory {
-  private last = new Map<DrawItem, Float32Array[]>();
-  private previous = new Map<DrawItem, Float32Array[]>();
+  private readonly last = new Map<DrawItem, Float32Array[]>();
+  private readonly previous = new Map<DrawItem, Float32Array[]>();
   private lastViewProjection: Float32Array | null = null;
   private previousViewProjection = new Float32Array(16);
   /** `previousModels`' arrays by the number of copies (reused from frame to frame, none made per draw). */
@@ -31,22 +31,30 @@ export class MotionHistory {
     if (!moved) return;
     const first = !this.lastViewProjection;
     this.previousViewProjection.set(first ? now : this.lastViewProjection!);
-    this.lastViewProjection = Float32Array.from(now);
-    const previous = new Map<DrawItem, Float32Array[]>();
-    const last = new Map<DrawItem, Float32Array[]>();
+    this.lastViewProjection ??= new Float32Array(16);
+    this.lastViewProjection.set(now);
     for (const item of items) {
       const before = this.last.get(item);
-      last.set(
-        item,
-        item.instances.map((m) => Float32Array.from(m)),
-      );
-      previous.set(
-        item,
-        item.instances.map((m, i) => Float32Array.from(before?.[i] ?? m)),
-      );
+      const older = this.previous.get(item);
+      const n = item.instances.length;
+      if (!before || before.length !== n || !older || older.length !== n) {
+        // A new item, or cars joined or left: its lists made anew.
+        this.previous.set(
+          item,
+          item.instances.map((m, i) => Float32Array.from(before?.[i] ?? m)),
+        );
+        this.last.set(
+          item,
+          item.instances.map((m) => Float32Array.from(m)),
+        );
+        continue;
+      }
+      // The two lists swap roles (last frame's matrices become the previous ones) and the older list's
+      // arrays take this frame's: no array is made per frame.
+      for (let i = 0; i < n; i++) older[i].set(item.instances[i]);
+      this.previous.set(item, before);
+      this.last.set(item, older);
     }
-    this.last = last;
-    this.previous = previous;
   }
 
   /** The camera's view-projection of the frame before (this frame's on the first). */

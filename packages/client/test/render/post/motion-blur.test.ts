@@ -71,6 +71,25 @@ describe('the matrices of the last frame', () => {
     expect([...history.cameraBefore]).toEqual([...still]);
   });
 
+  it('gives the frame before over many frames of motion, with the same arrays every other frame', () => {
+    const history = new MotionHistory();
+    const item = car();
+    history.advance(still, [item]);
+    const seen: Float32Array[] = [];
+    for (let frame = 1; frame <= 6; frame++) {
+      item.instances[0].set(translation(frame));
+      item.instances[1].set(translation(10 + 2 * frame));
+      history.advance(still, [item]);
+      const previous = history.previousOf(item, item.instances[0], 0);
+      expect([...previous]).toEqual([...translation(frame - 1)]);
+      expect([...history.previousOf(item, item.instances[1], 0)]).toEqual([...translation(8 + 2 * frame)]);
+      seen.push(previous);
+    }
+    // The history's two lists swap roles each frame: nothing is allocated once they exist.
+    expect(seen[4]).toBe(seen[2]);
+    expect(seen[5]).toBe(seen[3]);
+  });
+
   it("packs a batch's previous matrices in the culler's order, for one instanced draw", () => {
     const history = new MotionHistory();
     const item = car();
