@@ -92,6 +92,9 @@ export function declare<R>(
     writesByPass: passes.map(() => []),
   };
   const problems: string[] = [];
+  // What `targets()` hands out: kept beside `d.targets` as they are created, so the post chain's
+  // lookups (`latestImage`, once per post pass) copy nothing.
+  const descriptions = new Map<string, TargetDescription>(imports);
   let current = 0;
   const ref = (target: string) => {
     const r = new TargetRef(target);
@@ -139,6 +142,7 @@ export function declare<R>(
       }
       problems.push(...descriptionProblems(name, description));
       d.targets.set(name, { description, createdBy: current });
+      descriptions.set(name, description);
       for (const attachment of attachmentNames(name, description)) {
         const kind = attachment.slice(name.length + 1);
         const value = kind.startsWith('color')
@@ -181,7 +185,7 @@ export function declare<R>(
       return d.accesses.some((a) => a.kind === 'write' && a.attachment === name);
     },
     targets() {
-      return new Map([...d.targets].map(([name, t]) => [name, t.description]));
+      return descriptions;
     },
   };
   const resources: R[] = [];

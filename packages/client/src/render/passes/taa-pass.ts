@@ -36,7 +36,8 @@ export class TaaPass implements Pass<Resources> {
   /** The camera the velocities were measured from (the lit pass's), handed over by the frame plan. */
   history: MotionHistory | null = null;
   private lastJitter: readonly [number, number] | null = null;
-  private lastSize = '';
+  private lastWidth = 0;
+  private lastHeight = 0;
   private readonly inverse = mat4.create();
   private readonly reprojection = mat4.create();
 
@@ -52,9 +53,9 @@ export class TaaPass implements Pass<Resources> {
   execute(frame: Frame, { image, scene, output, history, camera }: Resources): void {
     const { state } = frame.context;
     const jitter = frame.jitter ?? ([0, 0] as const);
-    const size = `${frame.width}x${frame.height}`;
     // The first frame, or a new size: no history to blend with yet.
-    const fresh = this.lastJitter === null || size !== this.lastSize;
+    const fresh =
+      this.lastJitter === null || frame.width !== this.lastWidth || frame.height !== this.lastHeight;
     const last = this.lastJitter ?? jitter;
     output.target.bind();
     const program = useFullScreenProgram(frame, {
@@ -90,6 +91,7 @@ export class TaaPass implements Pass<Resources> {
       frame.height,
     );
     this.lastJitter = jitter;
-    this.lastSize = size;
+    this.lastWidth = frame.width;
+    this.lastHeight = frame.height;
   }
 }
