@@ -9,10 +9,12 @@ import type { DrawItem } from '../frame';
  * a car standing still in a running race has no velocity.
  */
 export class MotionHistory {
-  private last = new Map<DrawItem, Float32Array[]>();
-  private previous = new Map<DrawItem, Float32Array[]>();
+  private readonly last = new Map<DrawItem, Float32Array[]>();
+  private readonly previous = new Map<DrawItem, Float32Array[]>();
   private lastViewProjection: Float32Array | null = null;
   private previousViewProjection = new Float32Array(16);
+  /** `previousModels`' arrays by the number of copies (reused from frame to frame, none made per draw). */
+  private readonly packedPrevious = new Map<number, Float32Array>();
 
   /**
    * Notes this frame's camera and moving items (their instances keep their order from frame to frame,
@@ -29,22 +31,30 @@ export class MotionHistory {
     if (!moved) return;
     const first = !this.lastViewProjection;
     this.previousViewProjection.set(first ? now : this.lastViewProjection!);
-    this.lastViewProjection = Float32Array.from(now);
-    const previous = new Map<DrawItem, Float32Array[]>();
-    const last = new Map<DrawItem, Float32Array[]>();
+    this.lastViewProjection ??= new Float32Array(16);
+    this.lastViewProjection.set(now);
     for (const item of items) {
       const before = this.last.get(item);
-      last.set(
-        item,
-        item.instances.map((m) => Float32Array.from(m)),
-      );
-      previous.set(
-        item,
-        item.instances.map((m, i) => Float32Array.from(before?.[i] ?? m)),
-      );
+      const older = this.previous.get(item);
+      const n = item.instances.length;
+      if (!before || before.length !== n || !older || older.length !== n) {
+        // A new item, or cars joined or left: its lists made anew.
+        this.previous.set(
+          item,
+          item.instances.map((m, i) => Float32Array.from(before?.[i] ?? m)),
+        );
+        this.last.set(
+          item,
+          item.instances.map((m) => Float32Array.from(m)),
+        );
+        continue;
+      }
+      // The two lists swap roles (last frame's matrices become the previous ones) and the older list's
+      // arrays take this frame's: no array is made per frame.
+      for (let i = 0; i < n; i++) older[i].set(item.instances[i]);
+      this.previous.set(item, before);
+      this.last.set(item, older);
     }
-    this.last = last;
-    this.previous = previous;
   }
 
   /** The camera's view-projection of the frame before (this frame's on the first). */
@@ -63,7 +73,28 @@ export class MotionHistory {
       for (let i = 0; i < last.length; i++) if (same(last[i], packed, offset)) return previous[i];
     return packed.subarray(offset, offset + 16);
   }
+
+  /**
+   * The previous model matrices of a batch's first `count` copies (packed as the culler packed their
+   * current ones), back to back: what an instanced draw reads by gl_InstanceID (shaders/lit.vert.glsl,
+   * `uPreviousModels`), so the moving items are drawn in one call per batch like the still ones. The
+   * array is this history's and is overwritten by the next call with the same `count`.
+   */
+  previousModels(item: DrawItem, packed: Float32Array, count: number): Float32Array {
+    let out = this.packedPrevious.get(count);
+    if (!out) {
+      out = new Float32Array(count * 16);
+      this.packedPrevious.set(count, out);
+    }
+    for (let i = 0; i < count; i++) out.set(this.previousOf(item, packed, i * 16), i * 16);
+    return out;
+  }
 }
+
+/** Moving copies an instanced draw takes its previous matrices for from a uniform array (lit.vert.glsl's
+ * MAX_PREVIOUS_MODELS; 64 of the vertex shader's ≥ 256 uniform vectors): a batch with more is drawn copy
+ * by copy. A room holds 16 cars. */
+export const maxPreviousModels = 16;
 
 function same(a: Float32Array, b: ArrayLike<number>, offset: number): boolean {
   for (let k = 0; k < 16; k++) if (a[k] !== b[offset + k]) return false;
