@@ -312,6 +312,35 @@ export class GLState {
     this.framebuffer = undefined;
   }
 
+  /** Copies the depth of a `width` × `height` region at (x, y) of one framebuffer onto the same region of
+   * another of the same depth format (a blit: the lamps' cached shadow faces, chapter 8). */
+  blitDepthRegion(
+    from: WebGLFramebuffer,
+    to: WebGLFramebuffer,
+    x: number,
+    y: number,
+    width: number,
+    height: number,
+  ): void {
+    const gl = this.gl;
+    gl.bindFramebuffer(gl.READ_FRAMEBUFFER, from);
+    gl.bindFramebuffer(gl.DRAW_FRAMEBUFFER, to);
+    gl.blitFramebuffer(
+      x,
+      y,
+      x + width,
+      y + height,
+      x,
+      y,
+      x + width,
+      y + height,
+      gl.DEPTH_BUFFER_BIT,
+      gl.NEAREST,
+    );
+    // The read and draw bindings now differ: the next bindFramebuffer must really bind.
+    this.framebuffer = undefined;
+  }
+
   /** Copies the buffers `bits` names (gl.DEPTH_BUFFER_BIT, STENCIL_BUFFER_BIT, COLOR_BUFFER_BIT: the read
    * buffer onto the draw buffers) of one framebuffer onto another of the same size and formats. */
   blitBuffers(

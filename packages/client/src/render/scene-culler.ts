@@ -120,9 +120,11 @@ export class SceneCuller {
       return;
     }
     const frustum = Frustum.fromViewProjection(viewProjection);
-    this.bvh.cull(frustum, (object) => {
-      if (add(object.item, object.instance)) counts.drawn++;
-    });
+    // A view of moving items only (the cars over a lamp's cached shadow face) skips the BVH's walk.
+    if (this.items.some((item, i) => included[i] && !item.dynamic))
+      this.bvh.cull(frustum, (object) => {
+        if (add(object.item, object.instance)) counts.drawn++;
+      });
     // Every included copy not handed back was culled (a switched-off item is neither).
     batches.forEach((batch, i) => {
       if (!batch.item.dynamic && included[i])

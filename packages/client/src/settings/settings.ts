@@ -412,6 +412,12 @@ export const settingsSpec = {
     max: 4,
     step: 1,
   }),
+  cascadeUpdate: choice(['amortised', 'every'] as const, {
+    label: 'Cascade updates',
+    help: "Draw every cascade's map every frame, or the nearest every frame and the farther ones in turn, each sampled with the light camera it was drawn with (an engine's economy, not in the book).",
+    introducedIn: '8',
+    default: 'amortised',
+  }),
   shadowVolumeMethod: choice(['zpass', 'zfail'] as const, {
     label: 'Shadow volume count',
     help: 'Count the volumes in front of each pixel (z-pass: wrong when the eye is inside a volume) or behind it, with the volumes capped (z-fail) (8.5 Shadow Volumes).',

@@ -24,11 +24,19 @@ import {
   spotShadowTexels,
   spotShadowViewName,
 } from './local-lights';
+import { LampShadowCache, lampKey } from './lamp-shadow-cache';
 import { drawShadowCasters } from './shadow-casters';
 
 /** The atlases' targets, as `state().render.targets` and the inspector name them. */
 export const spotShadowTarget = 'shadow.headlights';
 export const lampShadowTarget = 'shadow.lamps';
+/** The lamps' static casters' depth, kept from frame to frame (`lamp-shadow-cache.ts`). */
+export const lampCacheTarget = 'shadow.lamps.static';
+
+/** The view drawing the static casters of face `face` of row `row`'s lamp into the cache. */
+export function lampStaticViewName(row: number, face: number): string {
+  return `${lampShadowViewName(row, face)}.static`;
+}
 
 /** Spotlights' maps per row of their atlas; a lamp's six faces make one row of its atlas (+y left empty). */
 const spotColumns = 4;
@@ -44,8 +52,12 @@ const drawOffset: [number, number] = [2, 2];
 interface LocalShadowResources {
   spots: TargetRef | null;
   lamps: TargetRef | null;
+  lampCache: TargetRef | null;
   spotViews: ViewRef[];
+  /** Per row, per drawn face: the cars reaching it (drawn each frame over the cached static depth). */
   lampViews: ViewRef[][];
+  /** Per row, per drawn face, for the rows drawn anew this frame: the static casters (else null). */
+  lampStaticViews: (ViewRef[] | null)[];
 }
 
 interface LocalShadowReads {
@@ -84,7 +96,14 @@ export class LocalShadowPass implements Pass<LocalShadowResources> {
   readonly name = 'localShadows';
   readonly receiverShader = localShadowReceiveShader;
   private spots: SpotLight[] = [];
+  /** The chosen lamps in their atlas rows (a lamp keeps its row while it stays chosen). */
   private lamps: ChosenLamp[] = [];
+  /** Per row, true when its static casters are drawn into the cache this frame. */
+  private freshRows: boolean[] = [];
+  private readonly lampCache = new LampShadowCache();
+  /** The cache's storage last drawn into: another (made again) invalidates it. */
+  private cacheStorage: unknown = null;
+  private listening = false;
   private cameraView: mat4 = mat4.create();
   private readonly rotations = faceRotations();
   private readonly spotMatrices = new Float32Array(16 * maxSpotShadows);
@@ -115,10 +134,22 @@ export class LocalShadowPass implements Pass<LocalShadowResources> {
     this.cameraView = mat4.clone(camera.view as mat4);
     this.spots = settings.headlightShadows ? spots.slice(0, maxSpotShadows) : [];
     const lamps = points.filter((p) => p.name.startsWith('lamp.'));
-    this.lamps = closestLamps(lamps, eyeOf(camera.view), settings.lampShadows).map((index) => ({
-      index,
-      lamp: lamps[index],
-    }));
+    const chosen = closestLamps(lamps, eyeOf(camera.view), settings.lampShadows);
+    const byKey = new Map(chosen.map((index) => [lampKey(index, lamps[index]), index]));
+    // What the static casters depend on: the cache is drawn anew when one of these changes.
+    const under = JSON.stringify([
+      settings.treesAndLamps,
+      settings.backFaceCulling,
+      settings.shadowAlphaTest,
+      settings.glassPanel,
+      settings.instancing,
+    ]);
+    const rows = this.lampCache.place([...byKey.keys()], lampFaces.length, under);
+    this.freshRows = rows.fresh;
+    this.lamps = rows.keys.map((key) => {
+      const index = byKey.get(key)!;
+      return { index, lamp: lamps[index] };
+    });
     const casts = (item: DrawItem) => settings.treesAndLamps || item.group !== 'treesAndLamps';
     const views: ViewDefinition[] = this.spots.map((spot, i) => ({
       name: spotShadowViewName(i),
@@ -127,17 +158,31 @@ export class LocalShadowPass implements Pass<LocalShadowResources> {
       instancing: settings.instancing,
       include: casts,
     }));
-    // The lamp's head hangs over its light: left out of its own cube (and the other lamps').
+    // The lamp's head hangs over its light: left out of its own cube (and the other lamps'). The static
+    // casters go into the cache (only in a row drawn anew), the moving ones (cars) into the atlas, each
+    // frame, over the static depth.
     const lampCasts = (item: DrawItem) => casts(item) && item.mesh.name !== 'lamp.head';
+    const staticCasts = (item: DrawItem) => lampCasts(item) && !item.dynamic;
+    const movingCasts = (item: DrawItem) => lampCasts(item) && item.dynamic === true;
     this.lamps.forEach(({ lamp }, k) => {
-      for (const face of lampFaces)
+      for (const face of lampFaces) {
+        const faceCamera = lampFaceCamera(lamp, face);
         views.push({
           name: lampShadowViewName(k, face),
-          camera: lampFaceCamera(lamp, face),
+          camera: faceCamera,
           frustumCulling: settings.frustumCulling,
           instancing: settings.instancing,
-          include: lampCasts,
+          include: movingCasts,
         });
+        if (this.freshRows[k])
+          views.push({
+            name: lampStaticViewName(k, face),
+            camera: faceCamera,
+            frustumCulling: settings.frustumCulling,
+            instancing: settings.instancing,
+            include: staticCasts,
+          });
+      }
     });
     return views;
   }
@@ -148,17 +193,19 @@ export class LocalShadowPass implements Pass<LocalShadowResources> {
       this.spots.length > 0
         ? b.create(spotShadowTarget, atlasTarget(spotColumns, spotRows, spotShadowTexels), { depth: 1 })
         : null;
-    const lamps =
-      this.lamps.length > 0
-        ? b.create(lampShadowTarget, atlasTarget(lampColumns, this.lamps.length, lampFaceTexels), {
-            depth: 1,
-          })
-        : null;
+    // Neither lamp atlas is cleared: the pass keeps them from frame to frame (lamp-shadow-cache.ts).
+    const lampAtlas = atlasTarget(lampColumns, this.lamps.length, lampFaceTexels);
+    const lamps = this.lamps.length > 0 ? b.create(lampShadowTarget, lampAtlas) : null;
+    const lampCache = this.lamps.length > 0 ? b.create(lampCacheTarget, lampAtlas) : null;
     return {
       spots,
       lamps,
+      lampCache,
       spotViews: this.spots.map((_, i) => b.view(spotShadowViewName(i))),
       lampViews: this.lamps.map((_, k) => lampFaces.map((face) => b.view(lampShadowViewName(k, face)))),
+      lampStaticViews: this.lamps.map((_, k) =>
+        this.freshRows[k] ? lampFaces.map((face) => b.view(lampStaticViewName(k, face))) : null,
+      ),
     };
   }
 
@@ -187,12 +234,59 @@ export class LocalShadowPass implements Pass<LocalShadowResources> {
       resources.spotViews.forEach((view, i) => {
         drawTile(resources.spots!, view, i % spotColumns, Math.floor(i / spotColumns), spotShadowTexels);
       });
-    if (resources.lamps)
-      resources.lampViews.forEach((faces, k) => {
-        faces.forEach((view, j) => {
-          drawTile(resources.lamps!, view, lampFaces[j], k, lampFaceTexels);
-        });
+    if (resources.lamps && resources.lampCache) this.drawLamps(frame, resources, drawTile);
+  }
+
+  /**
+   * The lamps' cube maps from the cache (lamp-shadow-cache.ts): a row drawn anew gets its static casters
+   * drawn into the cache; then each face a car reaches, or a car left, gets the cached depth copied into
+   * the atlas and the cars drawn over it. A face no car reaches keeps what it holds.
+   */
+  private drawLamps(
+    frame: Frame,
+    resources: LocalShadowResources,
+    drawTile: (target: TargetRef, view: ViewRef, column: number, row: number, texels: number) => void,
+  ): void {
+    const { gl, state } = frame.context;
+    const atlas = resources.lamps!;
+    const cache = resources.lampCache!;
+    if (!this.listening) {
+      // A lost context loses the textures' contents: everything is drawn anew after it.
+      frame.context.onRestored(() => this.lampCache.reset());
+      this.listening = true;
+    }
+    if (cache.target !== this.cacheStorage && this.freshRows.some((fresh) => !fresh)) {
+      // Storage made again under rows thought cached: draw them all next frame.
+      this.lampCache.reset();
+    }
+    this.cacheStorage = cache.target;
+    const texels = lampFaceTexels;
+    resources.lampStaticViews.forEach((faces, row) => {
+      if (!faces) return;
+      cache.target.bind();
+      state.prepareClear();
+      gl.enable(gl.SCISSOR_TEST);
+      gl.scissor(0, row * texels, lampColumns * texels, texels);
+      gl.clearDepth(1);
+      gl.clear(gl.DEPTH_BUFFER_BIT);
+      gl.disable(gl.SCISSOR_TEST);
+      faces.forEach((view, j) => {
+        drawTile(cache, view, lampFaces[j], row, texels);
       });
+    });
+    const from = cache.target.framebuffer().framebuffer;
+    const to = atlas.target.framebuffer().framebuffer;
+    resources.lampViews.forEach((faces, row) => {
+      const fresh = this.freshRows[row];
+      faces.forEach((view, j) => {
+        const reach = view.view.batches.some((batch) => batch.count > 0);
+        const work = this.lampCache.faceWork(row, j, fresh, reach);
+        const x = lampFaces[j] * texels;
+        const y = row * texels;
+        if (work.restore) state.blitDepthRegion(from, to, x, y, texels, texels);
+        if (work.drawCars) drawTile(atlas, view, lampFaces[j], row, texels);
+      });
+    });
   }
 
   // THE RECEIVING HALF (ShadowSource), for the lit pass.

@@ -28,28 +28,37 @@ export function drawShadowCasters(
 ): void {
   const { settings } = frame;
   const { state } = frame.context;
-  // The programs given this view's matrix (the plain one, and the alpha-tested one if a cut-out casts).
-  const given = new Set<Program>();
-  for (const batch of batches) {
-    if (batch.count === 0) continue;
-    const alphaTest = alphaTestedCaster(batch.item, settings);
-    const program = frame.programs.get(
+  // The two programs and pipelines looked up once per view, not per batch (a view draws a dozen batches,
+  // and a frame of chapter 8 some thirty views: the lookups' keys were a fair share of its JavaScript).
+  let plain: Program | null = null;
+  let cutOut: Program | null = null;
+  const program = (alphaTest: boolean): Program => {
+    const cached = alphaTest ? cutOut : plain;
+    if (cached) return cached;
+    const found = frame.programs.get(
       sceneProgram('shadowMap', shadowMapFragment, settings.instancing, {
         ...defines,
         ALPHA_TEST: alphaTest,
       }),
     );
-    program.use();
-    if (!given.has(program)) {
-      program.setMat4('uViewProjectionMatrix', viewProjection);
-      given.add(program);
-    }
+    found.use();
+    found.setMat4('uViewProjectionMatrix', viewProjection);
+    if (alphaTest) cutOut = found;
+    else plain = found;
+    return found;
+  };
+  const sheetPipeline: PipelineState = { ...pipeline, cullFace: 'none' };
+  for (const batch of batches) {
+    if (batch.count === 0) continue;
+    const alphaTest = alphaTestedCaster(batch.item, settings);
+    const used = program(alphaTest);
+    used.use();
     if (alphaTest) {
       batch.item.coverage!.bind(coverageUnit);
-      program.setInt('uCoverage', coverageUnit);
+      used.setInt('uCoverage', coverageUnit);
     }
     const sheet = batch.item.coverage !== undefined;
-    state.applyPipeline({ ...pipeline, cullFace: sheet ? 'none' : pipeline.cullFace });
-    drawBatch(program, batch, 'triangles', settings.instancing);
+    state.applyPipeline(sheet ? sheetPipeline : pipeline);
+    drawBatch(used, batch, 'triangles', settings.instancing);
   }
 }

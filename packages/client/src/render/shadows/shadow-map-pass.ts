@@ -7,9 +7,10 @@ import type { TargetDescription } from '../frame-resources';
 import shadowReceiveShader from '../shaders/shadow-receive.glsl?raw';
 import { litTextureUnits } from '../texture-units';
 import type { ViewDefinition } from '../views';
+import { CascadeKeeper } from './cascade-schedule';
 import { drawShadowCasters } from './shadow-casters';
 import type { ShadowSource } from './shadow-source';
-import { type SunCascade, sunCascades } from './sun-cascades';
+import { type SunCascade, sliceCorners, sunCascades } from './sun-cascades';
 
 /** Farthest the sun's shadows reach from the camera, metres: beyond it the maps' texels are too coarse. */
 export const sunShadowDistance = 240;
@@ -47,7 +48,8 @@ export function shadowMapTarget(
 
 interface ShadowMapResources {
   maps: TargetRef[];
-  views: ViewRef[];
+  /** Per cascade, its view when its map is drawn this frame (else null: the map is kept). */
+  views: (ViewRef | null)[];
 }
 
 interface ShadowReads {
@@ -64,6 +66,12 @@ export class ShadowMapPass implements Pass<ShadowMapResources>, ShadowSource {
   readonly name = 'shadowMap';
   readonly receiverShader = shadowReceiveShader;
   private cascades: SunCascade[] = [];
+  /** Per cascade, true when its map is drawn this frame (cascade-schedule.ts). */
+  private redraw: boolean[] = [];
+  private readonly keeper = new CascadeKeeper();
+  /** The maps' storage last drawn into: another (made again) means every map is drawn anew. */
+  private storage: unknown[] = [];
+  private listening = false;
   private cameraView: mat4 = mat4.create();
   private readonly inverseView = mat4.create();
   private readonly matrices = new Float32Array(64);
@@ -90,9 +98,10 @@ export class ShadowMapPass implements Pass<ShadowMapResources>, ShadowSource {
   ): ViewDefinition[] {
     if (!towardsSun) {
       this.cascades = [];
+      this.redraw = [];
       return [];
     }
-    this.cascades = sunCascades(
+    const fresh = sunCascades(
       camera,
       towardsSun,
       sceneBox,
@@ -100,6 +109,30 @@ export class ShadowMapPass implements Pass<ShadowMapResources>, ShadowSource {
       Number(settings.shadowMapSize),
       sunShadowDistance,
     );
+    // What every map depends on beyond its light camera: the sun, the scene, the settings drawing it.
+    const under = JSON.stringify([
+      towardsSun,
+      sceneBox,
+      settings.shadowMapSize,
+      settings.shadowPacking,
+      settings.shadowCullFront,
+      settings.backFaceCulling,
+      settings.treesAndLamps,
+      settings.shadowAlphaTest,
+      settings.glassPanel,
+      settings.instancing,
+    ]);
+    // What cascade k shades now: its slice, and the end of the previous slice blended into it.
+    const corners = (k: number) => {
+      const previous = fresh[k - 1];
+      const from = previous
+        ? previous.sliceFar - blendFraction * (previous.sliceFar - previous.sliceNear)
+        : fresh[k].sliceNear;
+      return sliceCorners(camera, from, fresh[k].sliceFar);
+    };
+    const plan = this.keeper.plan(fresh, corners, under, settings.cascadeUpdate);
+    this.cascades = plan.cascades;
+    this.redraw = plan.redraw;
     this.cameraView = mat4.clone(camera.view as mat4);
     // Every item casts, the player's own car too (its shadow shows in the driver's view); trees and lamps
     // only when they are drawn; never the ghost car (`castsShadow: false`).
@@ -108,23 +141,26 @@ export class ShadowMapPass implements Pass<ShadowMapResources>, ShadowSource {
         ? (item: DrawItem) => item.castsShadow !== false && oneBitCaster(item)
         : (item: DrawItem) =>
             item.castsShadow !== false && (settings.treesAndLamps || item.group !== 'treesAndLamps');
-    return this.cascades.map((cascade, i) => ({
-      name: sunShadowViewName(i),
-      camera: cascade.camera,
-      frustumCulling: settings.frustumCulling,
-      instancing: settings.instancing,
-      include,
-    }));
+    return this.cascades
+      .map((cascade, i) => ({
+        name: sunShadowViewName(i),
+        camera: cascade.camera,
+        frustumCulling: settings.frustumCulling,
+        instancing: settings.instancing,
+        include,
+      }))
+      .filter((_, i) => this.redraw[i]);
   }
 
   setup(b: PassBuilder, frame: FrameSetup): ShadowMapResources {
     const description = shadowMapTarget(frame.settings);
-    const clear = description.colors ? { color: [1, 1, 1, 1], depth: 1 } : { depth: 1 };
+    // Not cleared by the frame graph: a map not drawn this frame keeps its picture (execute clears the
+    // ones it draws).
     const maps: TargetRef[] = [];
-    const views: ViewRef[] = [];
+    const views: (ViewRef | null)[] = [];
     this.cascades.forEach((_, i) => {
-      maps.push(b.create(sunShadowTargetName(i), description, clear));
-      views.push(b.view(sunShadowViewName(i)));
+      maps.push(b.create(sunShadowTargetName(i), description));
+      views.push(this.redraw[i] ? b.view(sunShadowViewName(i)) : null);
     });
     return { maps, views };
   }
@@ -137,23 +173,38 @@ export class ShadowMapPass implements Pass<ShadowMapResources>, ShadowSource {
       PACK_BASE: packing === 'rgba8-book' ? 256 : 255,
       ONE_BIT: packing === '1bit',
     };
+    const { gl, state } = frame.context;
+    if (!this.listening) {
+      // A lost context loses the maps' pictures: every one is drawn anew after it.
+      frame.context.onRestored(() => this.keeper.reset());
+      this.listening = true;
+    }
+    if (maps.some((map, i) => map.target !== this.storage[i] && !views[i])) {
+      // A map made again under a cascade thought kept (its picture is undefined): all drawn next frame.
+      this.keeper.reset();
+    }
+    this.storage = maps.map((map) => map.target);
     maps.forEach((map, i) => {
+      const view = views[i];
+      if (!view) return;
       map.target.bind();
-      drawShadowCasters(
-        frame,
-        views[i].view.batches,
-        views[i].view.camera.viewProjection as Float32Array,
-        defines,
-        {
-          depthTest: true,
-          depthWrite: true,
-          depthFunc: 'less',
-          // Front faces culled: the map keeps the back faces (8.4.1.1 Avoid Acne in Closed Objects).
-          cullFace: settings.shadowCullFront ? 'front' : settings.backFaceCulling ? 'back' : 'none',
-          polygonOffset: null,
-          stencil: null,
-        },
-      );
+      state.prepareClear();
+      let bits = gl.DEPTH_BUFFER_BIT;
+      if (map.target.description.colors) {
+        state.setClearColor(1, 1, 1, 1);
+        bits |= gl.COLOR_BUFFER_BIT;
+      }
+      gl.clearDepth(1);
+      gl.clear(bits);
+      drawShadowCasters(frame, view.view.batches, view.view.camera.viewProjection as Float32Array, defines, {
+        depthTest: true,
+        depthWrite: true,
+        depthFunc: 'less',
+        // Front faces culled: the map keeps the back faces (8.4.1.1 Avoid Acne in Closed Objects).
+        cullFace: settings.shadowCullFront ? 'front' : settings.backFaceCulling ? 'back' : 'none',
+        polygonOffset: null,
+        stencil: null,
+      });
     });
   }
 
