@@ -9,6 +9,7 @@ import { cubeFaceAxes } from '../reflections/cube-faces';
 import localShadowReceiveShader from '../shaders/local-shadow-receive.glsl?raw';
 import { litTextureUnits } from '../texture-units';
 import type { ViewDefinition } from '../views';
+import { LampShadowCache, lampKey } from './lamp-shadow-cache';
 import {
   closestLamps,
   eyeOf,
@@ -24,7 +25,6 @@ import {
   spotShadowTexels,
   spotShadowViewName,
 } from './local-lights';
-import { LampShadowCache, lampKey } from './lamp-shadow-cache';
 import { drawShadowCasters } from './shadow-casters';
 
 /** The atlases' targets, as `state().render.targets` and the inspector name them. */
