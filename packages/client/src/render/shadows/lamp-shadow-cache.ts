@@ -69,13 +69,15 @@ export class LampShadowCache {
 
   /**
    * The work of face `face` of row `row` this frame, given whether a car reaches it (its bounds meet the
-   * face's frustum); remembers whether the tile now holds cars. A fresh row copies every face (its
-   * atlas tiles held another lamp, or nothing).
+   * face's frustum) and whether the cars there stand as they did last frame (`carsStill`: the same cars,
+   * the same model matrices); remembers whether the tile now holds cars. A fresh row copies every face
+   * (its atlas tiles held another lamp, or nothing); a face whose cars stood still keeps its picture.
    */
-  faceWork(row: number, face: number, fresh: boolean, carsReach: boolean): FaceWork {
+  faceWork(row: number, face: number, fresh: boolean, carsReach: boolean, carsStill = false): FaceWork {
     const had = this.carsIn[row]?.[face];
     if (had === undefined) throw new Error(`render: lamp shadow cache: no row ${row} face ${face} placed`);
     this.carsIn[row][face] = carsReach;
+    if (!fresh && carsStill && had === carsReach) return { restore: false, drawCars: false };
     return { restore: fresh || carsReach || had, drawCars: carsReach };
   }
 }

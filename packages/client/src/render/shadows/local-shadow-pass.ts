@@ -9,6 +9,7 @@ import { cubeFaceAxes } from '../reflections/cube-faces';
 import localShadowReceiveShader from '../shaders/local-shadow-receive.glsl?raw';
 import { litTextureUnits } from '../texture-units';
 import type { ViewDefinition } from '../views';
+import { DrawnViewMemo } from './drawn-view-memo';
 import { LampShadowCache, lampKey } from './lamp-shadow-cache';
 import {
   closestLamps,
@@ -104,6 +105,15 @@ export class LocalShadowPass implements Pass<LocalShadowResources> {
   /** The cache's storage last drawn into: another (made again) invalidates it. */
   private cacheStorage: unknown = null;
   private listening = false;
+  /** What each headlight's tile and each lamp face's cars were last drawn from (drawn-view-memo.ts). */
+  private readonly spotMemos = Array.from({ length: maxSpotShadows }, () => new DrawnViewMemo());
+  private readonly faceMemos = Array.from(
+    { length: maxLampShadows * lampFaces.length },
+    () => new DrawnViewMemo(),
+  );
+  private spotStorage: unknown = null;
+  /** What the maps' casters depend on beyond the views (drawn anew when it changes). */
+  private under = '';
   private cameraView: mat4 = mat4.create();
   private readonly rotations = faceRotations();
   private readonly spotMatrices = new Float32Array(16 * maxSpotShadows);
@@ -144,6 +154,7 @@ export class LocalShadowPass implements Pass<LocalShadowResources> {
       settings.glassPanel,
       settings.instancing,
     ]);
+    this.under = under;
     const rows = this.lampCache.place([...byKey.keys()], lampFaces.length, under);
     this.freshRows = rows.fresh;
     this.lamps = rows.keys.map((key) => {
@@ -189,9 +200,10 @@ export class LocalShadowPass implements Pass<LocalShadowResources> {
 
   setup(b: PassBuilder): LocalShadowResources {
     const spotRows = Math.ceil(this.spots.length / spotColumns);
+    // Not cleared by the frame graph: a headlight's tile is cleared and drawn only when its view changed.
     const spots =
       this.spots.length > 0
-        ? b.create(spotShadowTarget, atlasTarget(spotColumns, spotRows, spotShadowTexels), { depth: 1 })
+        ? b.create(spotShadowTarget, atlasTarget(spotColumns, spotRows, spotShadowTexels))
         : null;
     // Neither lamp atlas is cleared: the pass keeps them from frame to frame (lamp-shadow-cache.ts).
     const lampAtlas = atlasTarget(lampColumns, this.lamps.length, lampFaceTexels);
@@ -230,10 +242,25 @@ export class LocalShadowPass implements Pass<LocalShadowResources> {
         },
       );
     };
-    if (resources.spots)
+    if (!this.listening) {
+      // A lost context loses the textures' contents: everything is drawn anew after it.
+      frame.context.onRestored(() => this.forget());
+      this.listening = true;
+    }
+    if (resources.spots) {
+      if (resources.spots.target !== this.spotStorage) for (const memo of this.spotMemos) memo.reset();
+      this.spotStorage = resources.spots.target;
       resources.spotViews.forEach((view, i) => {
-        drawTile(resources.spots!, view, i % spotColumns, Math.floor(i / spotColumns), spotShadowTexels);
+        const { camera, batches } = view.view;
+        // A headlight whose car and the cars it sees stand as they stood keeps its map.
+        if (this.spotMemos[i].unchanged(camera.viewProjection, batches, this.under)) return;
+        const column = i % spotColumns;
+        const row = Math.floor(i / spotColumns);
+        clearTile(frame, resources.spots!, column, row, spotShadowTexels, 1);
+        drawTile(resources.spots!, view, column, row, spotShadowTexels);
       });
+    }
+
     if (resources.lamps && resources.lampCache) this.drawLamps(frame, resources, drawTile);
   }
 
@@ -247,14 +274,9 @@ export class LocalShadowPass implements Pass<LocalShadowResources> {
     resources: LocalShadowResources,
     drawTile: (target: TargetRef, view: ViewRef, column: number, row: number, texels: number) => void,
   ): void {
-    const { gl, state } = frame.context;
+    const { state } = frame.context;
     const atlas = resources.lamps!;
     const cache = resources.lampCache!;
-    if (!this.listening) {
-      // A lost context loses the textures' contents: everything is drawn anew after it.
-      frame.context.onRestored(() => this.lampCache.reset());
-      this.listening = true;
-    }
     if (cache.target !== this.cacheStorage && this.freshRows.some((fresh) => !fresh)) {
       // Storage made again under rows thought cached: draw them all next frame.
       this.lampCache.reset();
@@ -263,13 +285,7 @@ export class LocalShadowPass implements Pass<LocalShadowResources> {
     const texels = lampFaceTexels;
     resources.lampStaticViews.forEach((faces, row) => {
       if (!faces) return;
-      cache.target.bind();
-      state.prepareClear();
-      gl.enable(gl.SCISSOR_TEST);
-      gl.scissor(0, row * texels, lampColumns * texels, texels);
-      gl.clearDepth(1);
-      gl.clear(gl.DEPTH_BUFFER_BIT);
-      gl.disable(gl.SCISSOR_TEST);
+      clearTile(frame, cache, 0, row, texels, lampColumns);
       faces.forEach((view, j) => {
         drawTile(cache, view, lampFaces[j], row, texels);
       });
@@ -279,14 +295,23 @@ export class LocalShadowPass implements Pass<LocalShadowResources> {
     resources.lampViews.forEach((faces, row) => {
       const fresh = this.freshRows[row];
       faces.forEach((view, j) => {
-        const reach = view.view.batches.some((batch) => batch.count > 0);
-        const work = this.lampCache.faceWork(row, j, fresh, reach);
+        const { camera, batches } = view.view;
+        const reach = batches.some((batch) => batch.count > 0);
+        const memo = this.faceMemos[row * lampFaces.length + j];
+        const still = memo.unchanged(camera.viewProjection, batches, this.under);
+        const work = this.lampCache.faceWork(row, j, fresh, reach, still);
         const x = lampFaces[j] * texels;
         const y = row * texels;
         if (work.restore) state.blitDepthRegion(from, to, x, y, texels, texels);
         if (work.drawCars) drawTile(atlas, view, lampFaces[j], row, texels);
       });
     });
+  }
+
+  /** Forgets every map drawn (their pictures were lost): all drawn anew next frame. */
+  private forget(): void {
+    this.lampCache.reset();
+    for (const memo of [...this.spotMemos, ...this.faceMemos]) memo.reset();
   }
 
   // THE RECEIVING HALF (ShadowSource), for the lit pass.
@@ -378,4 +403,23 @@ function compareOn(frame: Frame, texture: { bind(unit: number): void }, unit: nu
   gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_COMPARE_FUNC, gl.LEQUAL);
   gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.LINEAR);
   gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, gl.LINEAR);
+}
+
+/** Clears the depth of `columns` tiles from (column, row) of an atlas to 1 (the rest is kept). */
+function clearTile(
+  frame: Frame,
+  atlas: TargetRef,
+  column: number,
+  row: number,
+  texels: number,
+  columns: number,
+): void {
+  const { gl, state } = frame.context;
+  atlas.target.bind();
+  state.prepareClear();
+  gl.enable(gl.SCISSOR_TEST);
+  gl.scissor(column * texels, row * texels, columns * texels, texels);
+  gl.clearDepth(1);
+  gl.clear(gl.DEPTH_BUFFER_BIT);
+  gl.disable(gl.SCISSOR_TEST);
 }

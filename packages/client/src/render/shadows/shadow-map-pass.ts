@@ -8,6 +8,7 @@ import shadowReceiveShader from '../shaders/shadow-receive.glsl?raw';
 import { litTextureUnits } from '../texture-units';
 import type { ViewDefinition } from '../views';
 import { CascadeKeeper } from './cascade-schedule';
+import { DrawnViewMemo } from './drawn-view-memo';
 import { drawShadowCasters } from './shadow-casters';
 import type { ShadowSource } from './shadow-source';
 import { type SunCascade, sliceCorners, sunCascades } from './sun-cascades';
@@ -72,6 +73,9 @@ export class ShadowMapPass implements Pass<ShadowMapResources>, ShadowSource {
   /** The maps' storage last drawn into: another (made again) means every map is drawn anew. */
   private storage: unknown[] = [];
   private listening = false;
+  /** What each cascade's map was last drawn from: drawn again the same, it is kept (drawn-view-memo.ts). */
+  private readonly memos = Array.from({ length: 4 }, () => new DrawnViewMemo());
+  private under = '';
   private cameraView: mat4 = mat4.create();
   private readonly inverseView = mat4.create();
   private readonly matrices = new Float32Array(64);
@@ -130,6 +134,7 @@ export class ShadowMapPass implements Pass<ShadowMapResources>, ShadowSource {
         : fresh[k].sliceNear;
       return sliceCorners(camera, from, fresh[k].sliceFar);
     };
+    this.under = under;
     const plan = this.keeper.plan(fresh, corners, under, settings.cascadeUpdate);
     this.cascades = plan.cascades;
     this.redraw = plan.redraw;
@@ -176,17 +181,22 @@ export class ShadowMapPass implements Pass<ShadowMapResources>, ShadowSource {
     const { gl, state } = frame.context;
     if (!this.listening) {
       // A lost context loses the maps' pictures: every one is drawn anew after it.
-      frame.context.onRestored(() => this.keeper.reset());
+      frame.context.onRestored(() => this.forget());
       this.listening = true;
     }
     if (maps.some((map, i) => map.target !== this.storage[i] && !views[i])) {
       // A map made again under a cascade thought kept (its picture is undefined): all drawn next frame.
-      this.keeper.reset();
+      this.forget();
     }
+    maps.forEach((map, i) => {
+      if (map.target !== this.storage[i]) this.memos[i].reset();
+    });
     this.storage = maps.map((map) => map.target);
     maps.forEach((map, i) => {
       const view = views[i];
       if (!view) return;
+      // Due, but its light camera and its casters are as when it was last drawn (a still camera): kept.
+      if (this.memos[i].unchanged(view.view.camera.viewProjection, view.view.batches, this.under)) return;
       map.target.bind();
       state.prepareClear();
       let bits = gl.DEPTH_BUFFER_BIT;
@@ -206,6 +216,12 @@ export class ShadowMapPass implements Pass<ShadowMapResources>, ShadowSource {
         stencil: null,
       });
     });
+  }
+
+  /** Forgets every map drawn (their pictures were lost or made again): all drawn anew next frame. */
+  private forget(): void {
+    this.keeper.reset();
+    for (const memo of this.memos) memo.reset();
   }
 
   // THE RECEIVING HALF (ShadowSource), for the lit pass.

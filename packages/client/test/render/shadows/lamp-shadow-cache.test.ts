@@ -62,6 +62,21 @@ describe("the lamps' cached shadow faces (lamp-shadow-cache.ts)", () => {
     ).toBe(false);
   });
 
+  it('a face whose cars stand still keeps its picture; one whose cars move is drawn again', () => {
+    const cache = new LampShadowCache();
+    work(cache, cache.place(['a'], faces, under).fresh, []);
+    cache.place(['a'], faces, under);
+    expect(cache.faceWork(0, 2, false, true, false)).toEqual({ restore: true, drawCars: true });
+    cache.place(['a'], faces, under);
+    // The same car, the same matrix: nothing to do.
+    expect(cache.faceWork(0, 2, false, true, true)).toEqual({ restore: false, drawCars: false });
+    cache.place(['a'], faces, under);
+    expect(cache.faceWork(0, 2, false, true, false)).toEqual({ restore: true, drawCars: true });
+    // A fresh row draws whatever the cars did.
+    cache.place(['a'], faces, 'settings-b');
+    expect(cache.faceWork(0, 2, true, true, true)).toEqual({ restore: true, drawCars: true });
+  });
+
   it('a lamp joining the set takes the row the leaving lamp had, and only that row is drawn anew', () => {
     const cache = new LampShadowCache();
     work(cache, cache.place(['a', 'b', 'c'], faces, under).fresh, [[], [0], []]);
