@@ -34,9 +34,13 @@ export const lampShadowTarget = 'shadow.lamps';
 /** The lamps' static casters' depth, kept from frame to frame (`lamp-shadow-cache.ts`). */
 export const lampCacheTarget = 'shadow.lamps.static';
 
-/** The view drawing the static casters of face `face` of row `row`'s lamp into the cache. */
-export function lampStaticViewName(row: number, face: number): string {
-  return `${lampShadowViewName(row, face)}.static`;
+/**
+ * The view drawing the static casters of face `face` of the `nth` row drawn anew this frame into the
+ * cache: named by that order, not by the row, so the few views a frame needs are the same few kept
+ * views (each view keeps its batches and vertex arrays from frame to frame, render/views.ts).
+ */
+export function lampStaticViewName(nth: number, face: number): string {
+  return `${lampShadowViewName(nth, face)}.static`;
 }
 
 /** Spotlights' maps per row of their atlas; a lamp's six faces make one row of its atlas (+y left empty). */
@@ -175,7 +179,9 @@ export class LocalShadowPass implements Pass<LocalShadowResources> {
     const lampCasts = (item: DrawItem) => casts(item) && item.mesh.name !== 'lamp.head';
     const staticCasts = (item: DrawItem) => lampCasts(item) && !item.dynamic;
     const movingCasts = (item: DrawItem) => lampCasts(item) && item.dynamic === true;
+    let nth = 0;
     this.lamps.forEach(({ lamp }, k) => {
+      const fresh = this.freshRows[k] ? nth++ : -1;
       for (const face of lampFaces) {
         const faceCamera = lampFaceCamera(lamp, face);
         views.push({
@@ -185,9 +191,9 @@ export class LocalShadowPass implements Pass<LocalShadowResources> {
           instancing: settings.instancing,
           include: movingCasts,
         });
-        if (this.freshRows[k])
+        if (fresh >= 0)
           views.push({
-            name: lampStaticViewName(k, face),
+            name: lampStaticViewName(fresh, face),
             camera: faceCamera,
             frustumCulling: settings.frustumCulling,
             instancing: settings.instancing,
@@ -215,9 +221,11 @@ export class LocalShadowPass implements Pass<LocalShadowResources> {
       lampCache,
       spotViews: this.spots.map((_, i) => b.view(spotShadowViewName(i))),
       lampViews: this.lamps.map((_, k) => lampFaces.map((face) => b.view(lampShadowViewName(k, face)))),
-      lampStaticViews: this.lamps.map((_, k) =>
-        this.freshRows[k] ? lampFaces.map((face) => b.view(lampStaticViewName(k, face))) : null,
-      ),
+      lampStaticViews: this.freshRows.map((fresh, k) => {
+        if (!fresh) return null;
+        const nth = this.freshRows.slice(0, k).filter(Boolean).length;
+        return lampFaces.map((face) => b.view(lampStaticViewName(nth, face)));
+      }),
     };
   }
 
