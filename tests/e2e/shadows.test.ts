@@ -406,6 +406,44 @@ describe("chapter 8: the headlights' shadow maps", () => {
   });
 });
 
+// The shadow maps kept from frame to frame (issue 14's JavaScript budget: lamp-shadow-cache.ts,
+// drawn-view-memo.ts): at night on the starting grid the bots drive off while the player's car, and the
+// chase camera behind it, stand still. After frames in which the cars move through the lamps' and the
+// headlights' maps, the picture is the one a page drawing every map afresh at that time shows.
+describe('chapter 8: the shadow maps kept from frame to frame', () => {
+  it('after cars moved through the lamps and the headlights, the frame is the one drawn afresh', async () => {
+    // Every cascade each frame: a kept far cascade is sampled with its own camera, not the new fit.
+    const night = {
+      timeOfDay: 21,
+      t: 4,
+      bots: 3,
+      lampShadows: 4,
+      headlightShadows: 1,
+      cascadeUpdate: 'every',
+    };
+    const kept = await open(night);
+    const views = () => kept.page.evaluate(() => window.nvmc!.state().render.views.map((v) => v.name));
+    expect(await views()).toEqual(expect.arrayContaining(['lamp0+x', 'headlight0']));
+    const end = 7;
+    const moved: number[] = [];
+    for (let t = 5; t <= end; t += 1) {
+      const car = await kept.page.evaluate((time) => window.nvmc!.setTime(time).cars[1].position, t);
+      moved.push(car[0], car[2]);
+    }
+    // The bots did move, and the cache was not drawn anew (the same lamps, nothing changed but cars).
+    expect(Math.hypot(moved[0] - moved.at(-2)!, moved[1] - moved.at(-1)!)).toBeGreaterThan(2);
+    expect((await views()).filter((name) => name.endsWith('.static'))).toEqual([]);
+    const fresh = await open({ ...night, t: end });
+    const { width, height } = size;
+    const grid: Pixel[] = [];
+    for (let y = 0; y < height; y += 2) for (let x = 0; x < width; x += 2) grid.push({ x, y });
+    const a = await luminances(kept.page, grid);
+    const b = await luminances(fresh.page, grid);
+    const differ = a.filter((v, i) => Math.abs(v - b[i]) > 1e-3 * Math.max(v, b[i]) + 1e-5).length;
+    expect(differ, 'pixels where the kept maps and fresh ones disagree').toBe(0);
+  });
+});
+
 // Exercise 8.6.2 #2's glass panel (issue 14): beside the city's first building, in the afternoon sun that
 // lights its face. Seen from above its shadow on the ground, the frame with the alpha-tested shadow pass is
 // compared pixel by pixel with the frame whose pass casts the whole quad (`shadowAlphaTest=0`): where the
