@@ -411,7 +411,7 @@ describe("chapter 8: the headlights' shadow maps", () => {
 // chase camera behind it, stand still. After frames in which the cars move through the lamps' and the
 // headlights' maps, the picture is the one a page drawing every map afresh at that time shows.
 describe('chapter 8: the shadow maps kept from frame to frame', () => {
-  it('after cars moved through the lamps and the headlights, the frame is the one drawn afresh', async () => {
+  it('after cars moved through the lamps and the headlights, the frame is the one drawn afresh; the lamps cast shadows', async () => {
     // Every cascade each frame: a kept far cascade is sampled with its own camera, not the new fit.
     const night = {
       timeOfDay: 21,
@@ -426,7 +426,7 @@ describe('chapter 8: the shadow maps kept from frame to frame', () => {
     expect(await views()).toEqual(expect.arrayContaining(['lamp0+x', 'headlight0']));
     const end = 7;
     const moved: number[] = [];
-    for (let t = 5; t <= end; t += 1) {
+    for (const t of [5.5, end]) {
       const car = await kept.page.evaluate((time) => window.nvmc!.setTime(time).cars[1].position, t);
       moved.push(car[0], car[2]);
     }
@@ -441,6 +441,16 @@ describe('chapter 8: the shadow maps kept from frame to frame', () => {
     const b = await luminances(fresh.page, grid);
     const differ = a.filter((v, i) => Math.abs(v - b[i]) > 1e-3 * Math.max(v, b[i]) + 1e-5).length;
     expect(differ, 'pixels where the kept maps and fresh ones disagree').toBe(0);
+    // The lamps' shadows themselves (issue 14, 8.2.1.2 Point Light): the same frame without them. Where a
+    // caster (a car, a tree, a post) hides the ground from a lamp the ground is clearly darker with them;
+    // nowhere is it lighter (a shadow only takes light away).
+    const unshadowed = await open({ ...night, t: end, lampShadows: 0 });
+    expect(unshadowed.state.render.targets.map((t) => t.name)).not.toContain('shadow.lamps');
+    const c = await luminances(unshadowed.page, grid);
+    const darker = a.filter((v, i) => v < 0.85 * c[i] && c[i] > 1e-3).length;
+    const lighter = a.filter((v, i) => v > 1.01 * c[i] + 1e-5).length;
+    expect(darker, "pixels a lamp's shadow darkens by 15 % or more").toBeGreaterThan(30);
+    expect(lighter, 'pixels lighter with the lamps casting shadows').toBe(0);
   });
 });
 
