@@ -414,7 +414,7 @@ export const settingsSpec = {
   }),
   cascadeUpdate: choice(['amortised', 'every'] as const, {
     label: 'Cascade updates',
-    help: "Draw every cascade's map every frame, or the nearest every frame and the farther ones in turn, each sampled with the light camera it was drawn with (an engine's economy, not in the book).",
+    help: 'Every cascade drawn each frame, or the nearest each frame and the far ones in turn, each read with the camera that drew it (not in the book).',
     introducedIn: '8',
     default: 'amortised',
   }),

@@ -1,4 +1,4 @@
-import { mat4, vec3 } from 'gl-matrix';
+import { mat4, type vec3 } from 'gl-matrix';
 import { describe, expect, it } from 'vitest';
 import type { Box6, CameraMatrices } from '../../../src/render/frame';
 import { CascadeKeeper, cascadeDue, keptCovers } from '../../../src/render/shadows/cascade-schedule';

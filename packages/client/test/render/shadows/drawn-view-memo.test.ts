@@ -7,7 +7,9 @@ const house = {} as DrawItem;
 
 function batch(item: DrawItem, copies: number[][]): DrawBatch {
   const matrices = new Float32Array(Math.max(1, copies.length) * 16);
-  copies.forEach((m, i) => matrices.set(m, i * 16));
+  copies.forEach((m, i) => {
+    matrices.set(m, i * 16);
+  });
   return { item, matrices, count: copies.length, arrays: null };
 }
 
