@@ -7,8 +7,8 @@ import type { TargetDescription } from '../frame-resources';
 import shadowReceiveShader from '../shaders/shadow-receive.glsl?raw';
 import { litTextureUnits } from '../texture-units';
 import type { ViewDefinition } from '../views';
-import { CascadeKeeper } from './cascade-schedule';
-import { DrawnViewMemo } from './drawn-view-memo';
+import type { CascadeKeeper } from './cascade-schedule';
+import type { DrawnViewMemo } from './drawn-view-memo';
 import { drawShadowCasters } from './shadow-casters';
 import type { ShadowSource } from './shadow-source';
 import { type SunCascade, sliceCorners, sunCascades } from './sun-cascades';
@@ -69,12 +69,24 @@ export class ShadowMapPass implements Pass<ShadowMapResources>, ShadowSource {
   private cascades: SunCascade[] = [];
   /** Per cascade, true when its map is drawn this frame (cascade-schedule.ts). */
   private redraw: boolean[] = [];
-  private readonly keeper = new CascadeKeeper();
+  /** Loaded after the pass (kept out of the start bundle of the presets casting shadows): until then,
+   * every cascade is drawn every frame. */
+  private keeper: CascadeKeeper | null = null;
   /** The maps' storage last drawn into: another (made again) means every map is drawn anew. */
   private storage: unknown[] = [];
   private listening = false;
   /** What each cascade's map was last drawn from: drawn again the same, it is kept (drawn-view-memo.ts). */
-  private readonly memos = Array.from({ length: 4 }, () => new DrawnViewMemo());
+  private memos: DrawnViewMemo[] | null = null;
+
+  private framesPlanned = 0;
+
+  /** Loads the cascades' keeper and memos once the first frame is drawn (not in the start bundle). */
+  private loadKeeper(): void {
+    void Promise.all([import('./cascade-schedule'), import('./drawn-view-memo')]).then(([schedule, memo]) => {
+      this.keeper = new schedule.CascadeKeeper();
+      this.memos = Array.from({ length: 4 }, () => new memo.DrawnViewMemo());
+    });
+  }
   private under = '';
   private cameraView: mat4 = mat4.create();
   private readonly inverseView = mat4.create();
@@ -105,6 +117,7 @@ export class ShadowMapPass implements Pass<ShadowMapResources>, ShadowSource {
       this.redraw = [];
       return [];
     }
+    if (++this.framesPlanned === 2) this.loadKeeper();
     const fresh = sunCascades(
       camera,
       towardsSun,
@@ -135,9 +148,9 @@ export class ShadowMapPass implements Pass<ShadowMapResources>, ShadowSource {
       return sliceCorners(camera, from, fresh[k].sliceFar);
     };
     this.under = under;
-    const plan = this.keeper.plan(fresh, corners, under, settings.cascadeUpdate);
-    this.cascades = plan.cascades;
-    this.redraw = plan.redraw;
+    const plan = this.keeper?.plan(fresh, corners, under, settings.cascadeUpdate);
+    this.cascades = plan?.cascades ?? fresh;
+    this.redraw = plan?.redraw ?? fresh.map(() => true);
     this.cameraView = mat4.clone(camera.view as mat4);
     // Every item casts, the player's own car too (its shadow shows in the driver's view); trees and lamps
     // only when they are drawn; never the ghost car (`castsShadow: false`).
@@ -189,14 +202,14 @@ export class ShadowMapPass implements Pass<ShadowMapResources>, ShadowSource {
       this.forget();
     }
     maps.forEach((map, i) => {
-      if (map.target !== this.storage[i]) this.memos[i].reset();
+      if (map.target !== this.storage[i]) this.memos?.[i].reset();
     });
     this.storage = maps.map((map) => map.target);
     maps.forEach((map, i) => {
       const view = views[i];
       if (!view) return;
       // Due, but its light camera and its casters are as when it was last drawn (a still camera): kept.
-      if (this.memos[i].unchanged(view.view.camera.viewProjection, view.view.batches, this.under)) return;
+      if (this.memos?.[i].unchanged(view.view.camera.viewProjection, view.view.batches, this.under)) return;
       map.target.bind();
       state.prepareClear();
       let bits = gl.DEPTH_BUFFER_BIT;
@@ -220,8 +233,8 @@ export class ShadowMapPass implements Pass<ShadowMapResources>, ShadowSource {
 
   /** Forgets every map drawn (their pictures were lost or made again): all drawn anew next frame. */
   private forget(): void {
-    this.keeper.reset();
-    for (const memo of this.memos) memo.reset();
+    this.keeper?.reset();
+    for (const memo of this.memos ?? []) memo.reset();
   }
 
   // THE RECEIVING HALF (ShadowSource), for the lit pass.
