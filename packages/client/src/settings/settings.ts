@@ -412,6 +412,12 @@ export const settingsSpec = {
     max: 4,
     step: 1,
   }),
+  cascadeUpdate: choice(['amortised', 'every'] as const, {
+    label: 'Cascade updates',
+    help: 'Every cascade drawn each frame, or the nearest each frame and the far ones in turn, each read with the camera that drew it (not in the book).',
+    introducedIn: '8',
+    default: 'amortised',
+  }),
   shadowVolumeMethod: choice(['zpass', 'zfail'] as const, {
     label: 'Shadow volume count',
     help: 'Count the volumes in front of each pixel (z-pass: wrong when the eye is inside a volume) or behind it, with the volumes capped (z-fail) (8.5 Shadow Volumes).',

@@ -9,6 +9,8 @@ import { cubeFaceAxes } from '../reflections/cube-faces';
 import localShadowReceiveShader from '../shaders/local-shadow-receive.glsl?raw';
 import { litTextureUnits } from '../texture-units';
 import type { ViewDefinition } from '../views';
+import { DrawnViewMemo } from './drawn-view-memo';
+import { LampShadowCache, lampKey } from './lamp-shadow-cache';
 import {
   closestLamps,
   eyeOf,
@@ -29,6 +31,17 @@ import { drawShadowCasters } from './shadow-casters';
 /** The atlases' targets, as `state().render.targets` and the inspector name them. */
 export const spotShadowTarget = 'shadow.headlights';
 export const lampShadowTarget = 'shadow.lamps';
+/** The lamps' static casters' depth, kept from frame to frame (`lamp-shadow-cache.ts`). */
+export const lampCacheTarget = 'shadow.lamps.static';
+
+/**
+ * The view drawing the static casters of face `face` of the `nth` row drawn anew this frame into the
+ * cache: named by that order, not by the row, so the few views a frame needs are the same few kept
+ * views (each view keeps its batches and vertex arrays from frame to frame, render/views.ts).
+ */
+export function lampStaticViewName(nth: number, face: number): string {
+  return `${lampShadowViewName(nth, face)}.static`;
+}
 
 /** Spotlights' maps per row of their atlas; a lamp's six faces make one row of its atlas (+y left empty). */
 const spotColumns = 4;
@@ -44,8 +57,12 @@ const drawOffset: [number, number] = [2, 2];
 interface LocalShadowResources {
   spots: TargetRef | null;
   lamps: TargetRef | null;
+  lampCache: TargetRef | null;
   spotViews: ViewRef[];
+  /** Per row, per drawn face: the cars reaching it (drawn each frame over the cached static depth). */
   lampViews: ViewRef[][];
+  /** Per row, per drawn face, for the rows drawn anew this frame: the static casters (else null). */
+  lampStaticViews: (ViewRef[] | null)[];
 }
 
 interface LocalShadowReads {
@@ -84,7 +101,23 @@ export class LocalShadowPass implements Pass<LocalShadowResources> {
   readonly name = 'localShadows';
   readonly receiverShader = localShadowReceiveShader;
   private spots: SpotLight[] = [];
+  /** The chosen lamps in their atlas rows (a lamp keeps its row while it stays chosen). */
   private lamps: ChosenLamp[] = [];
+  /** Per row, true when its static casters are drawn into the cache this frame. */
+  private freshRows: boolean[] = [];
+  private readonly lampCache = new LampShadowCache();
+  /** The cache's storage last drawn into: another (made again) invalidates it. */
+  private cacheStorage: unknown = null;
+  private listening = false;
+  /** What each headlight's tile and each lamp face's cars were last drawn from (drawn-view-memo.ts). */
+  private readonly spotMemos = Array.from({ length: maxSpotShadows }, () => new DrawnViewMemo());
+  private readonly faceMemos = Array.from(
+    { length: maxLampShadows * lampFaces.length },
+    () => new DrawnViewMemo(),
+  );
+  private spotStorage: unknown = null;
+  /** What the maps' casters depend on beyond the views (drawn anew when it changes). */
+  private under = '';
   private cameraView: mat4 = mat4.create();
   private readonly rotations = faceRotations();
   private readonly spotMatrices = new Float32Array(16 * maxSpotShadows);
@@ -115,10 +148,23 @@ export class LocalShadowPass implements Pass<LocalShadowResources> {
     this.cameraView = mat4.clone(camera.view as mat4);
     this.spots = settings.headlightShadows ? spots.slice(0, maxSpotShadows) : [];
     const lamps = points.filter((p) => p.name.startsWith('lamp.'));
-    this.lamps = closestLamps(lamps, eyeOf(camera.view), settings.lampShadows).map((index) => ({
-      index,
-      lamp: lamps[index],
-    }));
+    const chosen = closestLamps(lamps, eyeOf(camera.view), settings.lampShadows);
+    const byKey = new Map(chosen.map((index) => [lampKey(index, lamps[index]), index]));
+    // What the static casters depend on: the cache is drawn anew when one of these changes.
+    const under = JSON.stringify([
+      settings.treesAndLamps,
+      settings.backFaceCulling,
+      settings.shadowAlphaTest,
+      settings.glassPanel,
+      settings.instancing,
+    ]);
+    this.under = under;
+    const rows = this.lampCache.place([...byKey.keys()], lampFaces.length, under);
+    this.freshRows = rows.fresh;
+    this.lamps = rows.keys.map((key) => {
+      const index = byKey.get(key)!;
+      return { index, lamp: lamps[index] };
+    });
     const casts = (item: DrawItem) => settings.treesAndLamps || item.group !== 'treesAndLamps';
     const views: ViewDefinition[] = this.spots.map((spot, i) => ({
       name: spotShadowViewName(i),
@@ -127,38 +173,59 @@ export class LocalShadowPass implements Pass<LocalShadowResources> {
       instancing: settings.instancing,
       include: casts,
     }));
-    // The lamp's head hangs over its light: left out of its own cube (and the other lamps').
+    // The lamp's head hangs over its light: left out of its own cube (and the other lamps'). The static
+    // casters go into the cache (only in a row drawn anew), the moving ones (cars) into the atlas, each
+    // frame, over the static depth.
     const lampCasts = (item: DrawItem) => casts(item) && item.mesh.name !== 'lamp.head';
+    const staticCasts = (item: DrawItem) => lampCasts(item) && !item.dynamic;
+    const movingCasts = (item: DrawItem) => lampCasts(item) && item.dynamic === true;
+    let nth = 0;
     this.lamps.forEach(({ lamp }, k) => {
-      for (const face of lampFaces)
+      const fresh = this.freshRows[k] ? nth++ : -1;
+      for (const face of lampFaces) {
+        const faceCamera = lampFaceCamera(lamp, face);
         views.push({
           name: lampShadowViewName(k, face),
-          camera: lampFaceCamera(lamp, face),
+          camera: faceCamera,
           frustumCulling: settings.frustumCulling,
           instancing: settings.instancing,
-          include: lampCasts,
+          include: movingCasts,
         });
+        if (fresh >= 0)
+          views.push({
+            name: lampStaticViewName(fresh, face),
+            camera: faceCamera,
+            frustumCulling: settings.frustumCulling,
+            instancing: settings.instancing,
+            include: staticCasts,
+          });
+      }
     });
     return views;
   }
 
   setup(b: PassBuilder): LocalShadowResources {
     const spotRows = Math.ceil(this.spots.length / spotColumns);
+    // Not cleared by the frame graph: a headlight's tile is cleared and drawn only when its view changed.
     const spots =
       this.spots.length > 0
-        ? b.create(spotShadowTarget, atlasTarget(spotColumns, spotRows, spotShadowTexels), { depth: 1 })
+        ? b.create(spotShadowTarget, atlasTarget(spotColumns, spotRows, spotShadowTexels))
         : null;
-    const lamps =
-      this.lamps.length > 0
-        ? b.create(lampShadowTarget, atlasTarget(lampColumns, this.lamps.length, lampFaceTexels), {
-            depth: 1,
-          })
-        : null;
+    // Neither lamp atlas is cleared: the pass keeps them from frame to frame (lamp-shadow-cache.ts).
+    const lampAtlas = atlasTarget(lampColumns, this.lamps.length, lampFaceTexels);
+    const lamps = this.lamps.length > 0 ? b.create(lampShadowTarget, lampAtlas) : null;
+    const lampCache = this.lamps.length > 0 ? b.create(lampCacheTarget, lampAtlas) : null;
     return {
       spots,
       lamps,
+      lampCache,
       spotViews: this.spots.map((_, i) => b.view(spotShadowViewName(i))),
       lampViews: this.lamps.map((_, k) => lampFaces.map((face) => b.view(lampShadowViewName(k, face)))),
+      lampStaticViews: this.freshRows.map((fresh, k) => {
+        if (!fresh) return null;
+        const nth = this.freshRows.slice(0, k).filter(Boolean).length;
+        return lampFaces.map((face) => b.view(lampStaticViewName(nth, face)));
+      }),
     };
   }
 
@@ -183,16 +250,76 @@ export class LocalShadowPass implements Pass<LocalShadowResources> {
         },
       );
     };
-    if (resources.spots)
+    if (!this.listening) {
+      // A lost context loses the textures' contents: everything is drawn anew after it.
+      frame.context.onRestored(() => this.forget());
+      this.listening = true;
+    }
+    if (resources.spots) {
+      if (resources.spots.target !== this.spotStorage) for (const memo of this.spotMemos) memo.reset();
+      this.spotStorage = resources.spots.target;
       resources.spotViews.forEach((view, i) => {
-        drawTile(resources.spots!, view, i % spotColumns, Math.floor(i / spotColumns), spotShadowTexels);
+        const { camera, batches } = view.view;
+        // A headlight whose car and the cars it sees stand as they stood keeps its map.
+        if (this.spotMemos[i].unchanged(camera.viewProjection, batches, this.under)) return;
+        const column = i % spotColumns;
+        const row = Math.floor(i / spotColumns);
+        clearTile(frame, resources.spots!, column, row, spotShadowTexels, 1);
+        drawTile(resources.spots!, view, column, row, spotShadowTexels);
       });
-    if (resources.lamps)
-      resources.lampViews.forEach((faces, k) => {
-        faces.forEach((view, j) => {
-          drawTile(resources.lamps!, view, lampFaces[j], k, lampFaceTexels);
-        });
+    }
+
+    if (resources.lamps && resources.lampCache) this.drawLamps(frame, resources, drawTile);
+  }
+
+  /**
+   * The lamps' cube maps from the cache (lamp-shadow-cache.ts): a row drawn anew gets its static casters
+   * drawn into the cache; then each face a car reaches, or a car left, gets the cached depth copied into
+   * the atlas and the cars drawn over it. A face no car reaches keeps what it holds.
+   */
+  private drawLamps(
+    frame: Frame,
+    resources: LocalShadowResources,
+    drawTile: (target: TargetRef, view: ViewRef, column: number, row: number, texels: number) => void,
+  ): void {
+    const { state } = frame.context;
+    const atlas = resources.lamps!;
+    const cache = resources.lampCache!;
+    if (cache.target !== this.cacheStorage && this.freshRows.some((fresh) => !fresh)) {
+      // Storage made again under rows thought cached: draw them all next frame.
+      this.lampCache.reset();
+    }
+    this.cacheStorage = cache.target;
+    const texels = lampFaceTexels;
+    resources.lampStaticViews.forEach((faces, row) => {
+      if (!faces) return;
+      clearTile(frame, cache, 0, row, texels, lampColumns);
+      faces.forEach((view, j) => {
+        drawTile(cache, view, lampFaces[j], row, texels);
       });
+    });
+    const from = cache.target.framebuffer().framebuffer;
+    const to = atlas.target.framebuffer().framebuffer;
+    resources.lampViews.forEach((faces, row) => {
+      const fresh = this.freshRows[row];
+      faces.forEach((view, j) => {
+        const { camera, batches } = view.view;
+        const reach = batches.some((batch) => batch.count > 0);
+        const memo = this.faceMemos[row * lampFaces.length + j];
+        const still = memo.unchanged(camera.viewProjection, batches, this.under);
+        const work = this.lampCache.faceWork(row, j, fresh, reach, still);
+        const x = lampFaces[j] * texels;
+        const y = row * texels;
+        if (work.restore) state.blitDepthRegion(from, to, x, y, texels, texels);
+        if (work.drawCars) drawTile(atlas, view, lampFaces[j], row, texels);
+      });
+    });
+  }
+
+  /** Forgets every map drawn (their pictures were lost): all drawn anew next frame. */
+  private forget(): void {
+    this.lampCache.reset();
+    for (const memo of [...this.spotMemos, ...this.faceMemos]) memo.reset();
   }
 
   // THE RECEIVING HALF (ShadowSource), for the lit pass.
@@ -284,4 +411,23 @@ function compareOn(frame: Frame, texture: { bind(unit: number): void }, unit: nu
   gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_COMPARE_FUNC, gl.LEQUAL);
   gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.LINEAR);
   gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, gl.LINEAR);
+}
+
+/** Clears the depth of `columns` tiles from (column, row) of an atlas to 1 (the rest is kept). */
+function clearTile(
+  frame: Frame,
+  atlas: TargetRef,
+  column: number,
+  row: number,
+  texels: number,
+  columns: number,
+): void {
+  const { gl, state } = frame.context;
+  atlas.target.bind();
+  state.prepareClear();
+  gl.enable(gl.SCISSOR_TEST);
+  gl.scissor(column * texels, row * texels, columns * texels, texels);
+  gl.clearDepth(1);
+  gl.clear(gl.DEPTH_BUFFER_BIT);
+  gl.disable(gl.SCISSOR_TEST);
 }

@@ -7,9 +7,11 @@ import type { TargetDescription } from '../frame-resources';
 import shadowReceiveShader from '../shaders/shadow-receive.glsl?raw';
 import { litTextureUnits } from '../texture-units';
 import type { ViewDefinition } from '../views';
+import type { CascadeKeeper } from './cascade-schedule';
+import type { DrawnViewMemo } from './drawn-view-memo';
 import { drawShadowCasters } from './shadow-casters';
 import type { ShadowSource } from './shadow-source';
-import { type SunCascade, sunCascades } from './sun-cascades';
+import { type SunCascade, sliceCorners, sunCascades } from './sun-cascades';
 
 /** Farthest the sun's shadows reach from the camera, metres: beyond it the maps' texels are too coarse. */
 export const sunShadowDistance = 240;
@@ -47,7 +49,8 @@ export function shadowMapTarget(
 
 interface ShadowMapResources {
   maps: TargetRef[];
-  views: ViewRef[];
+  /** Per cascade, its view when its map is drawn this frame (else null: the map is kept). */
+  views: (ViewRef | null)[];
 }
 
 interface ShadowReads {
@@ -64,6 +67,27 @@ export class ShadowMapPass implements Pass<ShadowMapResources>, ShadowSource {
   readonly name = 'shadowMap';
   readonly receiverShader = shadowReceiveShader;
   private cascades: SunCascade[] = [];
+  /** Per cascade, true when its map is drawn this frame (cascade-schedule.ts). */
+  private redraw: boolean[] = [];
+  /** Loaded after the pass (kept out of the start bundle of the presets casting shadows): until then,
+   * every cascade is drawn every frame. */
+  private keeper: CascadeKeeper | null = null;
+  /** The maps' storage last drawn into: another (made again) means every map is drawn anew. */
+  private storage: unknown[] = [];
+  private listening = false;
+  /** What each cascade's map was last drawn from: drawn again the same, it is kept (drawn-view-memo.ts). */
+  private memos: DrawnViewMemo[] | null = null;
+
+  private framesPlanned = 0;
+
+  /** Loads the cascades' keeper and memos once the first frame is drawn (not in the start bundle). */
+  private loadKeeper(): void {
+    void Promise.all([import('./cascade-schedule'), import('./drawn-view-memo')]).then(([schedule, memo]) => {
+      this.keeper = new schedule.CascadeKeeper();
+      this.memos = Array.from({ length: 4 }, () => new memo.DrawnViewMemo());
+    });
+  }
+  private under = '';
   private cameraView: mat4 = mat4.create();
   private readonly inverseView = mat4.create();
   private readonly matrices = new Float32Array(64);
@@ -90,9 +114,11 @@ export class ShadowMapPass implements Pass<ShadowMapResources>, ShadowSource {
   ): ViewDefinition[] {
     if (!towardsSun) {
       this.cascades = [];
+      this.redraw = [];
       return [];
     }
-    this.cascades = sunCascades(
+    if (++this.framesPlanned === 2) this.loadKeeper();
+    const fresh = sunCascades(
       camera,
       towardsSun,
       sceneBox,
@@ -100,6 +126,31 @@ export class ShadowMapPass implements Pass<ShadowMapResources>, ShadowSource {
       Number(settings.shadowMapSize),
       sunShadowDistance,
     );
+    // What every map depends on beyond its light camera: the sun, the scene, the settings drawing it.
+    const under = JSON.stringify([
+      towardsSun,
+      sceneBox,
+      settings.shadowMapSize,
+      settings.shadowPacking,
+      settings.shadowCullFront,
+      settings.backFaceCulling,
+      settings.treesAndLamps,
+      settings.shadowAlphaTest,
+      settings.glassPanel,
+      settings.instancing,
+    ]);
+    // What cascade k shades now: its slice, and the end of the previous slice blended into it.
+    const corners = (k: number) => {
+      const previous = fresh[k - 1];
+      const from = previous
+        ? previous.sliceFar - blendFraction * (previous.sliceFar - previous.sliceNear)
+        : fresh[k].sliceNear;
+      return sliceCorners(camera, from, fresh[k].sliceFar);
+    };
+    this.under = under;
+    const plan = this.keeper?.plan(fresh, corners, under, settings.cascadeUpdate);
+    this.cascades = plan?.cascades ?? fresh;
+    this.redraw = plan?.redraw ?? fresh.map(() => true);
     this.cameraView = mat4.clone(camera.view as mat4);
     // Every item casts, the player's own car too (its shadow shows in the driver's view); trees and lamps
     // only when they are drawn; never the ghost car (`castsShadow: false`).
@@ -108,23 +159,26 @@ export class ShadowMapPass implements Pass<ShadowMapResources>, ShadowSource {
         ? (item: DrawItem) => item.castsShadow !== false && oneBitCaster(item)
         : (item: DrawItem) =>
             item.castsShadow !== false && (settings.treesAndLamps || item.group !== 'treesAndLamps');
-    return this.cascades.map((cascade, i) => ({
-      name: sunShadowViewName(i),
-      camera: cascade.camera,
-      frustumCulling: settings.frustumCulling,
-      instancing: settings.instancing,
-      include,
-    }));
+    return this.cascades
+      .map((cascade, i) => ({
+        name: sunShadowViewName(i),
+        camera: cascade.camera,
+        frustumCulling: settings.frustumCulling,
+        instancing: settings.instancing,
+        include,
+      }))
+      .filter((_, i) => this.redraw[i]);
   }
 
   setup(b: PassBuilder, frame: FrameSetup): ShadowMapResources {
     const description = shadowMapTarget(frame.settings);
-    const clear = description.colors ? { color: [1, 1, 1, 1], depth: 1 } : { depth: 1 };
+    // Not cleared by the frame graph: a map not drawn this frame keeps its picture (execute clears the
+    // ones it draws).
     const maps: TargetRef[] = [];
-    const views: ViewRef[] = [];
+    const views: (ViewRef | null)[] = [];
     this.cascades.forEach((_, i) => {
-      maps.push(b.create(sunShadowTargetName(i), description, clear));
-      views.push(b.view(sunShadowViewName(i)));
+      maps.push(b.create(sunShadowTargetName(i), description));
+      views.push(this.redraw[i] ? b.view(sunShadowViewName(i)) : null);
     });
     return { maps, views };
   }
@@ -137,24 +191,50 @@ export class ShadowMapPass implements Pass<ShadowMapResources>, ShadowSource {
       PACK_BASE: packing === 'rgba8-book' ? 256 : 255,
       ONE_BIT: packing === '1bit',
     };
+    const { gl, state } = frame.context;
+    if (!this.listening) {
+      // A lost context loses the maps' pictures: every one is drawn anew after it.
+      frame.context.onRestored(() => this.forget());
+      this.listening = true;
+    }
+    if (maps.some((map, i) => map.target !== this.storage[i] && !views[i])) {
+      // A map made again under a cascade thought kept (its picture is undefined): all drawn next frame.
+      this.forget();
+    }
     maps.forEach((map, i) => {
-      map.target.bind();
-      drawShadowCasters(
-        frame,
-        views[i].view.batches,
-        views[i].view.camera.viewProjection as Float32Array,
-        defines,
-        {
-          depthTest: true,
-          depthWrite: true,
-          depthFunc: 'less',
-          // Front faces culled: the map keeps the back faces (8.4.1.1 Avoid Acne in Closed Objects).
-          cullFace: settings.shadowCullFront ? 'front' : settings.backFaceCulling ? 'back' : 'none',
-          polygonOffset: null,
-          stencil: null,
-        },
-      );
+      if (map.target !== this.storage[i]) this.memos?.[i].reset();
     });
+    this.storage = maps.map((map) => map.target);
+    maps.forEach((map, i) => {
+      const view = views[i];
+      if (!view) return;
+      // Due, but its light camera and its casters are as when it was last drawn (a still camera): kept.
+      if (this.memos?.[i].unchanged(view.view.camera.viewProjection, view.view.batches, this.under)) return;
+      map.target.bind();
+      state.prepareClear();
+      let bits = gl.DEPTH_BUFFER_BIT;
+      if (map.target.description.colors) {
+        state.setClearColor(1, 1, 1, 1);
+        bits |= gl.COLOR_BUFFER_BIT;
+      }
+      gl.clearDepth(1);
+      gl.clear(bits);
+      drawShadowCasters(frame, view.view.batches, view.view.camera.viewProjection as Float32Array, defines, {
+        depthTest: true,
+        depthWrite: true,
+        depthFunc: 'less',
+        // Front faces culled: the map keeps the back faces (8.4.1.1 Avoid Acne in Closed Objects).
+        cullFace: settings.shadowCullFront ? 'front' : settings.backFaceCulling ? 'back' : 'none',
+        polygonOffset: null,
+        stencil: null,
+      });
+    });
+  }
+
+  /** Forgets every map drawn (their pictures were lost or made again): all drawn anew next frame. */
+  private forget(): void {
+    this.keeper?.reset();
+    for (const memo of this.memos ?? []) memo.reset();
   }
 
   // THE RECEIVING HALF (ShadowSource), for the lit pass.
