@@ -32,6 +32,9 @@
  * `9~treeImpostors=cloud`, `9~treeImpostors=lod`.
  *
  * Options: --seconds=N (default 10), --presets=2,3,4,5,6,6-night,full, --width=1280 --height=720,
+ * --camera=orbit|chase (orbit, the default: the scripted camera once round the race in the measured
+ * seconds, a view that changes fast, the worst case for what a frame can keep from the last; chase: the race
+ * under way with the autopilot driving the player's car and the app's own chase camera, what a player sees),
  * --client=DIR (serve a client already built there, e.g. main's, instead of building this checkout's),
  * --gl-calls (count the WebGL calls by name: the bench page alone wraps every method of the context's
  * prototype before the app starts, and each line gains `glCallsPerFrame` and the ten most frequent calls
@@ -66,6 +69,10 @@ const presets = option('presets', '2,3,4,5,6,6-night,full').split(',');
 const countGlCalls = process.argv.includes('--gl-calls');
 const prebuiltClient = option('client', '');
 const plainTiming = process.argv.includes('--no-trace');
+const camera = option('camera', 'orbit');
+if (camera !== 'orbit' && camera !== 'chase')
+  throw new Error(`bench:render: --camera must be orbit or chase, not ${camera}`);
+const chase = camera === 'chase';
 
 /** The URL of a bench case: a chapter preset, or chapter 6 at night or with a light sweep. */
 function caseQuery(name: string): { chapter: string; query: Record<string, string> } {
@@ -125,6 +132,11 @@ try {
     if (countGlCalls) await page.addInitScript(countWebGlCalls);
     const url = new URL(server.url);
     url.searchParams.set('race', raceName);
+    // The player's view: the race under way (past the countdown), the autopilot driving, the app's camera.
+    if (chase) {
+      url.searchParams.set('autopilot', '1');
+      url.searchParams.set('t', '6');
+    }
     const { chapter, query } = caseQuery(preset);
     url.searchParams.set('chapter', chapter);
     for (const [key, value] of Object.entries(query)) url.searchParams.set(key, value);
@@ -144,17 +156,28 @@ try {
     });
     await page.waitForTimeout(warmUpMs);
     // The path runs on simulation time from now; the stats count from now.
-    await page.evaluate((spec) => {
-      window.nvmc!.setCameraPath(spec);
-      window.nvmc!.clearRenderStats();
-      const counts = (window as unknown as { nvmcGlCalls?: Record<string, number> }).nvmcGlCalls;
-      for (const name of Object.keys(counts ?? {})) counts![name] = 0;
-    }, path);
+    await page.evaluate(
+      (spec) => {
+        if (spec) window.nvmc!.setCameraPath(spec);
+        window.nvmc!.clearRenderStats();
+        const counts = (window as unknown as { nvmcGlCalls?: Record<string, number> }).nvmcGlCalls;
+        for (const name of Object.keys(counts ?? {})) counts![name] = 0;
+      },
+      chase ? null : path,
+    );
     if (!plainTiming) await browser.startTracing(page, { categories: traceCategories });
-    await page.waitForFunction((duration) => (window.nvmc!.cameraPathTime() ?? 0) >= duration, seconds, {
-      timeout: (seconds * 4 + 30) * 1000,
-      polling: 250,
-    });
+    const startTime = await page.evaluate(() => window.nvmc!.state().time);
+    await page.waitForFunction(
+      ({ duration, from }) =>
+        from === null
+          ? (window.nvmc!.cameraPathTime() ?? 0) >= duration
+          : window.nvmc!.state().time - from >= duration,
+      { duration: seconds, from: chase ? startTime : null },
+      {
+        timeout: (seconds * 4 + 30) * 1000,
+        polling: 250,
+      },
+    );
     // Read together, so the calls and the frames cover the same frames.
     const { stats, glCalls } = await page.evaluate(() => ({
       stats: window.nvmc!.renderStats(),
@@ -174,6 +197,7 @@ try {
       JSON.stringify({
         bench: 'render',
         preset,
+        camera,
         pointLights: state.render.lights.point.length + state.render.lights.area.length * 6,
         width: state.canvas.width,
         height: state.canvas.height,
