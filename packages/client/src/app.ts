@@ -1,11 +1,11 @@
-import type { Race } from '@nvmc/core';
+import type { CarState, Race } from '@nvmc/core';
 import { carHeadlights, type SpotLight } from '@nvmc/scene';
 import { mat4 } from 'gl-matrix';
 import type { CameraRig } from './cameras/camera-rig';
 import type { RadiosityFigures } from './client-state';
 import type { GLContext } from './gl/context';
 import type { PlayerInput } from './input/player-input';
-import type { CarDrawItems, CarPose } from './render/car-hierarchy';
+import type { CarDrawItems, CarPose, PlacedCar } from './render/car-hierarchy';
 import { pickedPaint } from './render/car-paint';
 import { nearFarFromBoxes } from './render/culling/near-far';
 import type { CameraMatrices, DrawItem, Pass } from './render/frame';
@@ -101,6 +101,14 @@ function particleCount(passes: readonly Pass[]): number {
   return pass?.liveParticles ?? 0;
 }
 
+/** True when both poses put the car in the same place (or both are none); compares the frames' numbers. */
+function sameCarPose(a: CarPose | null, b: CarPose | null): boolean {
+  if (a === b) return true;
+  if (a === null || b === null || a.frame.length !== b.frame.length) return false;
+  for (let i = 0; i < a.frame.length; i++) if (a.frame[i] !== b.frame[i]) return false;
+  return true;
+}
+
 /** Time the cameras are given to settle after a jump of the clock (setTime): long enough for every follow. */
 const settleSeconds = 10;
 
@@ -165,6 +173,14 @@ export class ClientApp implements TestHookSource {
   private dirty = true;
   /** Where the ghost car is drawn (ghost/ghosts.ts), null for none. */
   private ghost: CarPose | null = null;
+  /** The cars as placed each frame, one object per car kept from frame to frame (no allocation per frame). */
+  private readonly placedCars: PlacedCar[] = [];
+  /** The cars' ids in the session's order, for the car impostors; kept from frame to frame. */
+  private readonly carIds: number[] = [];
+  /** Picked paints (`pickedPaint`) by colour: a colour is parsed once, not every frame. */
+  private readonly paints = new Map<string, ReturnType<typeof pickedPaint>>();
+  /** Called after each animation frame's work (`onEveryFrame`): the page's one animation-frame callback. */
+  private readonly frameListeners: (() => void)[] = [];
 
   constructor(options: ClientAppOptions) {
     this.options = {
@@ -315,6 +331,15 @@ export class ClientApp implements TestHookSource {
     return this.lastLights !== null && headlightsOn(this.currentSettings, this.lastLights.night);
   }
 
+  /**
+   * Calls `listener` once every animation frame, after the frame is drawn (the sound and the ghost
+   * follow the race so): one animation-frame callback for the whole page rather than one each. A
+   * listener that throws is reported as an uncaught error would be, and the frames go on.
+   */
+  onEveryFrame(listener: () => void): void {
+    this.frameListeners.push(listener);
+  }
+
   /** Starts the animation loop; resolves once the first frame is on the canvas. */
   start(): Promise<void> {
     return new Promise((firstFrame, failed) => {
@@ -329,6 +354,13 @@ export class ClientApp implements TestHookSource {
         }
         if (this.frameCount > 0) firstFrame();
         requestAnimationFrame(tick);
+        for (const listener of this.frameListeners) {
+          try {
+            listener();
+          } catch (error) {
+            reportError(error);
+          }
+        }
       };
       requestAnimationFrame(tick);
     });
@@ -466,9 +498,7 @@ export class ClientApp implements TestHookSource {
    * casting no shadow), or none; the next animation frame draws it, paused or not.
    */
   setGhost(pose: CarPose | null): void {
-    const same = (a: CarPose | null, b: CarPose | null) =>
-      a === b || (a !== null && b !== null && Array.from(a.frame).every((v, i) => v === b.frame[i]));
-    if (same(pose, this.ghost)) return;
+    if (sameCarPose(pose, this.ghost)) return;
     this.ghost = pose;
     this.dirty = true;
   }
@@ -501,16 +531,8 @@ export class ClientApp implements TestHookSource {
     // TAA (beyond the book): the scene's camera shifted by a sub-pixel Halton offset, another each frame.
     const jitter = settings.antialiasing === 'taa' && settings.lighting ? taaJitter(this.taaFrame++) : null;
     const drawn = jitter ? jitteredCamera(camera, jitter, width, height) : camera;
-    const playerId = this.session.playerCarId;
     const sessionCars = this.session.cars();
-    cars.place(
-      sessionCars.map((car) => {
-        const colour = this.session.carColour(car.id);
-        return { ...car, player: car.id === playerId, paint: colour ? pickedPaint(colour) : null };
-      }),
-      { animateWheels: settings.carHierarchy },
-      this.ghost,
-    );
+    cars.place(this.placeCars(sessionCars), { animateWheels: settings.carHierarchy }, this.ghost);
     const lit = settings.lighting && settings.scene === 'race';
     const lights = lit
       ? this.lightBuilder.build(settings, camera.view, {
@@ -544,7 +566,7 @@ export class ClientApp implements TestHookSource {
             carPosition: this.session.playerCar.frame.slice(12, 15),
             cars: {
               bodies: cars.bodyMatrices,
-              ids: sessionCars.map((car) => car.id),
+              ids: this.carIds,
               hysteresis: this.carImpostorSwitch,
               box: cars.model.box,
               heightPixels: height,
@@ -589,6 +611,40 @@ export class ClientApp implements TestHookSource {
     // A plain start-up frame is drawn again until the whole one can be, and until it is settled.
     this.dirty = !settled;
     return true;
+  }
+
+  /** The session's cars as the car hierarchy places them (and their ids in `carIds`), in reused objects. */
+  private placeCars(sessionCars: readonly CarState[]): readonly PlacedCar[] {
+    const playerId = this.session.playerCarId;
+    const placed = this.placedCars;
+    placed.length = sessionCars.length;
+    this.carIds.length = sessionCars.length;
+    for (let k = 0; k < sessionCars.length; k++) {
+      const car = sessionCars[k];
+      const colour = this.session.carColour(car.id);
+      let paint = colour ? this.paints.get(colour) : null;
+      if (colour && !paint) {
+        paint = pickedPaint(colour);
+        this.paints.set(colour, paint);
+      }
+      const into = placed[k] ?? {
+        id: 0,
+        player: false,
+        paint: null,
+        frame: car.frame,
+        steerAngle: 0,
+        wheelSpin: 0,
+      };
+      into.id = car.id;
+      into.player = car.id === playerId;
+      into.paint = paint ?? null;
+      into.frame = car.frame;
+      into.steerAngle = car.steerAngle;
+      into.wheelSpin = car.wheelSpin;
+      placed[k] = into;
+      this.carIds[k] = car.id;
+    }
+    return placed;
   }
 
   /** What the particles are made from (chapter 10): the clock, the rain, the cars. */

@@ -17,6 +17,8 @@ export interface SoundHost {
   session(): Session;
   /** Where the volume slider and the mute box go (the start screen), or null for none. */
   controlsParent: HTMLElement | null;
+  /** Calls `callback` once every animation frame, after the app's frame (the app's `onEveryFrame`). */
+  everyFrame(callback: () => void): void;
 }
 
 export interface Sound {
@@ -51,8 +53,6 @@ export function installSound(host: SoundHost): Sound {
   }
 
   const frame = () => {
-    // The next frame is asked for first: a frame that fails (and reports it) does not end the loop.
-    page.requestAnimationFrame(frame);
     const session = host.session();
     if (audio && context) {
       // A new session (Race again, another race) brings other cars: the old ones' engines go.
@@ -78,7 +78,7 @@ export function installSound(host: SoundHost): Sound {
     shownSession = host.session();
     if (settings.muted) void context.suspend();
     else void context.resume();
-    page.requestAnimationFrame(frame);
+    host.everyFrame(frame);
   };
   page.addEventListener('keydown', gesture, true);
   page.addEventListener('pointerdown', gesture, true);

@@ -34,13 +34,22 @@ export function installGameExtras(host: GameHost): GameExtras {
   const storage = pageStorage();
   // The start screen (ui/start-screen.ts) gets the volume and mute, and the ghost's switch and files.
   const startScreen = document.getElementById('nvmc-start');
-  const sound = installSound({ window, storage, session: host.session, controlsParent: startScreen });
+  // Both follow the race once every animation frame, in the app's frame callback.
+  const everyFrame = (callback: () => void) => host.app.onEveryFrame(callback);
+  const sound = installSound({
+    window,
+    storage,
+    session: host.session,
+    controlsParent: startScreen,
+    everyFrame,
+  });
   const ghosts = installGhosts({
     window,
     storage,
     session: host.session,
     showGhost: (pose) => host.app.setGhost(pose),
     controlsParent: startScreen,
+    everyFrame,
   });
   return { ui: () => ({ ...sound.ui(), ...ghosts.ui() }) };
 }

@@ -21,6 +21,8 @@ export interface GhostHost {
    * after the opaque, depth-tested, no shadow), or none.
    */
   showGhost(pose: GhostCarPose | null): void;
+  /** Calls `callback` once every animation frame, after the app's frame (the app's `onEveryFrame`). */
+  everyFrame(callback: () => void): void;
   /** Where the ghost's switch and its Export / Load buttons go (the start screen), or null. */
   controlsParent: HTMLElement | null;
 }
@@ -131,8 +133,6 @@ export function installGhosts(host: GhostHost): Ghosts {
   }
 
   const frame = () => {
-    // The next frame is asked for first: a frame that fails (and reports it) does not end the loop.
-    page.requestAnimationFrame(frame);
     const session = host.session();
     if (current?.session !== session) {
       const carModel = 'carModel' in session ? String(session.carModel) : null;
@@ -157,7 +157,7 @@ export function installGhosts(host: GhostHost): Ghosts {
       host.showGhost(shown && pose ? ghostCarPose(pose) : null);
     } else host.showGhost(null);
   };
-  page.requestAnimationFrame(frame);
+  host.everyFrame(frame);
   page.addEventListener('keydown', (event) => {
     if (event.code === ghostKeyCode && isClientKey(event)) setShown(!shown);
   });

@@ -204,19 +204,26 @@ export class ReplayViewer {
 
   /** Once a frame (main.ts's screens): the bar follows the session's clock; hidden when another session shows. */
   update(shown: Session): void {
+    // Told every frame: each node is written only when what it shows changed (reading these back
+    // costs no layout; writing them, even the same value, restyles the page).
     if (!this.session || shown !== this.session) {
-      this.element.hidden = true;
+      if (!this.element.hidden) this.element.hidden = true;
       return;
     }
-    this.element.hidden = false;
+    if (this.element.hidden) this.element.hidden = false;
     const session = this.session;
-    if (this.seekBar.ownerDocument.activeElement !== this.seekBar) this.seekBar.value = String(session.tick);
-    this.clock.textContent = `${formatRaceTime(session.tick)} / ${formatRaceTime(session.ticks)}`;
+    const tick = String(session.tick);
+    if (this.seekBar.ownerDocument.activeElement !== this.seekBar && this.seekBar.value !== tick)
+      this.seekBar.value = tick;
+    writeText(this.clock, `${formatRaceTime(session.tick)} / ${formatRaceTime(session.ticks)}`);
     const mismatch = session.timeline.mismatch;
-    this.warning.hidden = mismatch === null;
+    if (this.warning.hidden !== (mismatch === null)) this.warning.hidden = mismatch === null;
     if (mismatch)
-      this.warning.textContent = `differs from the recording from ${formatRaceTime(mismatch.tick)} (tick ${mismatch.tick}): recorded by another JavaScript engine, whose maths differs in the last bits`;
-    this.play.textContent = session.paused ? 'Play' : 'Pause';
+      writeText(
+        this.warning,
+        `differs from the recording from ${formatRaceTime(mismatch.tick)} (tick ${mismatch.tick}): recorded by another JavaScript engine, whose maths differs in the last bits`,
+      );
+    writeText(this.play, session.paused ? 'Play' : 'Pause');
   }
 
   /** `state().ui.replay`: null unless a replay is shown. */
@@ -255,4 +262,9 @@ export class ReplayViewer {
     // The download has started from the click; the address is freed a while later, not at once (some browsers still read it).
     setTimeout(() => URL.revokeObjectURL(url), 60_000);
   }
+}
+
+/** Sets a node's text unless it shows that text already. */
+function writeText(node: HTMLElement, text: string): void {
+  if (node.textContent !== text) node.textContent = text;
 }

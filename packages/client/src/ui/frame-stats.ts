@@ -77,6 +77,10 @@ export class FrameStats {
   readonly capacity: number;
   private readonly series: Record<FrameSeries, Ring>;
   private readonly scratch: Float64Array;
+  /** Frames recorded since the stats were made, never reset: a reader tells how many are new. */
+  private recordedFrames = 0;
+  /** Times `clear` has run: a reader that keeps a picture of the frames starts it again. */
+  private clears = 0;
 
   constructor({ capacity = 240 }: FrameStatsOptions = {}) {
     if (!(Number.isInteger(capacity) && capacity >= 1))
@@ -94,6 +98,7 @@ export class FrameStats {
 
   /** Records one frame; `gpuMs` null when there is no GPU timer (or no result yet). */
   record(frameMs: number, cpuMs: number, gpuMs: number | null, parts: FrameParts | null = null): void {
+    this.recordedFrames++;
     this.series.frameMs.push(frameMs);
     this.series.cpuMs.push(cpuMs);
     if (gpuMs !== null) this.series.gpuMs.push(gpuMs);
@@ -101,6 +106,16 @@ export class FrameStats {
       this.series.simulationMs.push(parts.simulationMs);
       this.series.drawMs.push(parts.drawMs);
     }
+  }
+
+  /** Frames recorded since the stats were made (`clear` does not reset it). */
+  get recorded(): number {
+    return this.recordedFrames;
+  }
+
+  /** How many times the stats were cleared. */
+  get clearCount(): number {
+    return this.clears;
   }
 
   /** Frames recorded in a series (at most `capacity`). */
@@ -151,6 +166,7 @@ export class FrameStats {
 
   /** Forgets every frame (the benchmark starts measuring after warming up). */
   clear(): void {
+    this.clears++;
     for (const ring of Object.values(this.series)) ring.clear();
   }
 }

@@ -7,6 +7,8 @@ import {
   type RaceStatus,
   SplitTimes,
 } from '@nvmc/core';
+import { HiddenWriter, TextWriter, TranslateWriter } from './dom-writes';
+import { MinimapLayers } from './minimap-layers';
 
 /** What the race HUD reads each frame. */
 export interface RaceHudView {
@@ -29,24 +31,40 @@ export interface RaceHudState {
 
 const minimapSize = 160;
 
+/** A rival's name tag: what was last written to its node. */
+interface NameTag {
+  text: TextWriter;
+  hidden: HiddenWriter;
+  place: TranslateWriter;
+  /** The frame (`RaceHud.frame`) it was last placed in. */
+  placedIn: number;
+}
+
 /**
  * The player's race HUD, a DOM overlay over the canvas (apart from the developer HUD on H): the
  * 3-2-1-GO countdown, position, lap n/N, current, last and best lap times, the gap to the car ahead, a
  * wrong-way warning, a minimap of the track's centreline with every car, and names over the rivals.
- * Every figure comes from the race's ticks (core's race-figures), none from the wall clock.
+ * Every figure comes from the race's ticks (core's race-figures), none from the wall clock. Updated
+ * every animation frame, it writes to the DOM only what changed (ui/dom-writes.ts): most frames, the
+ * lap clock's text, the name tags' transforms and the minimap's cars.
  */
 export class RaceHud {
   readonly element: HTMLElement;
-  private readonly countdownLine: HTMLElement;
-  private readonly position: HTMLElement;
-  private readonly laps: HTMLElement;
-  private readonly times: HTMLElement;
-  private readonly gap: HTMLElement;
-  private readonly wrongWay: HTMLElement;
-  private readonly minimap: HTMLCanvasElement;
+  private readonly countdownText: TextWriter;
+  private readonly countdownHidden: HiddenWriter;
+  private readonly position: TextWriter;
+  private readonly laps: TextWriter;
+  private readonly currentTime: TextWriter;
+  private readonly lastTime: TextWriter;
+  private readonly bestTime: TextWriter;
+  private readonly gap: TextWriter;
+  private readonly wrongWay: HiddenWriter;
+  private readonly minimap: MinimapLayers;
   private readonly names: HTMLElement;
-  private readonly nameTags = new Map<number, HTMLElement>();
+  private readonly nameTags = new Map<number, NameTag>();
   private readonly splits = new SplitTimes();
+  /** Frames updated so far: tells which name tags were placed in this one. */
+  private frame = 0;
   private shown: RaceHudState = { countdown: null, minimap: false };
 
   constructor(parent: HTMLElement) {
@@ -62,20 +80,33 @@ export class RaceHud {
     parent.append(this.element);
     this.names = make('div', 'race-hud-names');
     const panel = make('div', 'race-hud-panel');
-    this.position = make('div', 'race-hud-position', panel);
-    this.laps = make('div', 'race-hud-laps', panel);
-    this.times = make('div', 'race-hud-times', panel);
-    this.gap = make('div', 'race-hud-gap', panel);
-    this.countdownLine = make('div', 'race-hud-countdown');
-    this.wrongWay = make('div', 'race-hud-wrong-way');
-    this.wrongWay.textContent = 'WRONG WAY';
-    this.minimap = make('canvas', 'race-hud-minimap') as HTMLCanvasElement;
-    this.minimap.width = minimapSize;
-    this.minimap.height = minimapSize;
+    this.position = new TextWriter(make('div', 'race-hud-position', panel));
+    this.laps = new TextWriter(make('div', 'race-hud-laps', panel));
+    // The lap clock changes every tick, the last and best laps once a lap: each has a node of its own,
+    // so that a frame rewrites only the clock.
+    const times = make('div', 'race-hud-times', panel);
+    const time = (label: string) => {
+      times.append(label);
+      return new TextWriter(make('span', 'race-hud-time', times));
+    };
+    this.currentTime = time('Time ');
+    this.lastTime = time(' · Last ');
+    this.bestTime = time(' · Best ');
+    this.gap = new TextWriter(make('div', 'race-hud-gap', panel));
+    const countdown = make('div', 'race-hud-countdown');
+    this.countdownText = new TextWriter(countdown);
+    this.countdownHidden = new HiddenWriter(countdown);
+    const wrongWay = make('div', 'race-hud-wrong-way');
+    wrongWay.textContent = 'WRONG WAY';
+    this.wrongWay = new HiddenWriter(wrongWay);
+    const minimap = make('canvas', 'race-hud-minimap') as HTMLCanvasElement;
+    minimap.width = minimapSize;
+    minimap.height = minimapSize;
+    this.minimap = new MinimapLayers(minimap);
   }
 
   set visible(visible: boolean) {
-    this.element.hidden = !visible;
+    if (this.element.hidden !== !visible) this.element.hidden = !visible;
   }
 
   get visible(): boolean {
@@ -92,78 +123,65 @@ export class RaceHud {
     this.splits.observe(cars, status.tick);
     const player = cars.find((car) => car.id === playerCarId);
     const call = countdownCall(status);
-    this.countdownLine.textContent = call ?? '';
-    this.countdownLine.hidden = call === null;
+    this.countdownText.write(call ?? '');
+    this.countdownHidden.write(call === null);
     if (!player) return;
     const standing = status.standings.find((s) => s.carId === playerCarId);
     const rank = standing?.rank ?? 0;
-    this.position.textContent = `P${rank}/${cars.length}`;
+    this.position.write(`P${rank}/${cars.length}`);
     const lap = lapFigures(player, status.tick, status.laps);
-    this.laps.textContent = `Lap ${lap.lap}/${lap.laps}`;
-    const time = (ticks: number | null) => (ticks === null ? '–' : formatRaceTime(ticks));
-    this.times.textContent = `Time ${time(lap.currentTicks)} · Last ${time(lap.lastTicks)} · Best ${time(lap.bestTicks)}`;
+    this.laps.write(`Lap ${lap.lap}/${lap.laps}`);
+    this.currentTime.write(shownTime(lap.currentTicks));
+    this.lastTime.write(shownTime(lap.lastTicks));
+    this.bestTime.write(shownTime(lap.bestTicks));
     const ahead = status.standings.find((s) => s.rank === rank - 1);
     const gapTicks = ahead ? this.splits.gapTicks(playerCarId, ahead.carId) : null;
-    this.gap.textContent =
-      ahead && gapTicks !== null ? `+${(gapTicks / 60).toFixed(2)} s to ${ahead.name}` : '';
-    this.wrongWay.hidden = !player.wrongWay || status.phase !== 'racing';
-    this.drawMinimap(view);
+    this.gap.write(ahead && gapTicks !== null ? `+${(gapTicks / 60).toFixed(2)} s to ${ahead.name}` : '');
+    this.wrongWay.write(!player.wrongWay || status.phase !== 'racing');
+    this.minimap.draw(view.race, cars, playerCarId);
     this.placeNames(view);
-    this.shown = { countdown: call, minimap: true };
-  }
-
-  /** The track's centreline from above, every car a dot (the player's larger, in yellow). */
-  private drawMinimap({ race, cars, playerCarId }: RaceHudView): void {
-    const g = this.minimap.getContext('2d');
-    if (!g) return;
-    const [minX, , minZ, maxX, , maxZ] = race.bbox;
-    const margin = 8;
-    const scale = (minimapSize - 2 * margin) / Math.max(maxX - minX, maxZ - minZ, 1);
-    // Seen from above with x to the right and z down the page, as the top camera shows it.
-    const px = (x: number) => margin + (x - minX) * scale;
-    const pz = (z: number) => margin + (z - minZ) * scale;
-    g.clearRect(0, 0, minimapSize, minimapSize);
-    g.strokeStyle = 'rgba(230, 230, 230, 0.85)';
-    g.lineWidth = 3;
-    g.beginPath();
-    for (const [k, p] of race.track.centerline.entries()) {
-      if (k === 0) g.moveTo(px(p[0]), pz(p[2]));
-      else g.lineTo(px(p[0]), pz(p[2]));
-    }
-    g.closePath();
-    g.stroke();
-    for (const car of cars) {
-      const mine = car.id === playerCarId;
-      g.fillStyle = mine ? '#ffd54f' : '#4fc3f7';
-      g.beginPath();
-      g.arc(px(car.position[0]), pz(car.position[2]), mine ? 5 : 3.5, 0, 2 * Math.PI);
-      g.fill();
-    }
+    if (this.shown.countdown !== call || !this.shown.minimap) this.shown = { countdown: call, minimap: true };
   }
 
   /** A name tag over each rival in view, placed by projecting a point above the car. */
   private placeNames({ cars, playerCarId, viewProjection: m, canvasWidth, canvasHeight }: RaceHudView): void {
-    const seen = new Set<number>();
+    const frame = ++this.frame;
     for (const car of cars) {
       if (car.id === playerCarId || !m) continue;
-      const [x, y, z] = [car.position[0], car.position[1] + 2, car.position[2]];
+      const x = car.position[0];
+      const y = car.position[1] + 2;
+      const z = car.position[2];
       const w = m[3] * x + m[7] * y + m[11] * z + m[15];
       if (w <= 0.1) continue;
       const nx = (m[0] * x + m[4] * y + m[8] * z + m[12]) / w;
       const ny = (m[1] * x + m[5] * y + m[9] * z + m[13]) / w;
       if (Math.abs(nx) > 1 || Math.abs(ny) > 1) continue;
-      let tag = this.nameTags.get(car.id);
-      if (!tag) {
-        tag = this.element.ownerDocument.createElement('div');
-        tag.className = 'race-hud-name';
-        this.names.append(tag);
-        this.nameTags.set(car.id, tag);
-      }
-      tag.textContent = car.name;
-      tag.style.transform = `translate(${((nx + 1) / 2) * canvasWidth}px, ${((1 - ny) / 2) * canvasHeight}px) translate(-50%, -100%)`;
-      tag.hidden = false;
-      seen.add(car.id);
+      const tag = this.nameTags.get(car.id) ?? this.newNameTag(car.id);
+      tag.text.write(car.name);
+      tag.place.write(((nx + 1) / 2) * canvasWidth, ((1 - ny) / 2) * canvasHeight);
+      tag.hidden.write(false);
+      tag.placedIn = frame;
     }
-    for (const [id, tag] of this.nameTags) if (!seen.has(id)) tag.hidden = true;
+    for (const tag of this.nameTags.values()) if (tag.placedIn !== frame) tag.hidden.write(true);
   }
+
+  private newNameTag(carId: number): NameTag {
+    const node = this.element.ownerDocument.createElement('div');
+    node.className = 'race-hud-name';
+    this.names.append(node);
+    const tag: NameTag = {
+      text: new TextWriter(node),
+      hidden: new HiddenWriter(node),
+      // Centred over the point, standing on it.
+      place: new TranslateWriter(node.style, ' translate(-50%, -100%)'),
+      placedIn: 0,
+    };
+    this.nameTags.set(carId, tag);
+    return tag;
+  }
+}
+
+/** A lap time as the HUD shows it, a dash for none yet. */
+function shownTime(ticks: number | null): string {
+  return ticks === null ? '–' : formatRaceTime(ticks);
 }

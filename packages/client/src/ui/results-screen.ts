@@ -57,7 +57,8 @@ export class ResultsScreen {
 
   /** Shows the standings (kept up to date while the others finish), or hides the screen for null. */
   show(results: readonly Standing[] | null, playerCarId: number): void {
-    this.element.hidden = results === null;
+    // Told every frame: the DOM is written only when something changed.
+    if (this.element.hidden !== (results === null)) this.element.hidden = results === null;
     if (!results) {
       this.shownFor = null;
       return;
