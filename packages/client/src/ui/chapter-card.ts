@@ -25,6 +25,9 @@ export interface ChapterCardOptions {
 
 const seenKey = 'nvmc.chapterCard.seen';
 
+/** On the page's body while the chapter card is open. */
+const chapterCardOpenClass = 'nvmc-chapter-card-open';
+
 export class ChapterCard {
   readonly element: HTMLElement;
   private readonly document: Document;
@@ -56,6 +59,9 @@ export class ChapterCard {
 
   set visible(visible: boolean) {
     this.element.hidden = !visible;
+    // The photo button hides under the open card (client.css): a class on the body rather than a
+    // `body:has(…)` rule, which the browser checks again on every change of the page's text.
+    this.document.body.classList.toggle(chapterCardOpenClass, visible);
   }
 
   toggle(): void {

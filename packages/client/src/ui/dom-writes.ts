@@ -6,19 +6,30 @@
  * them reads the node back (a read of layout after a write would force a synchronous layout).
  */
 
-/** A node's text, written when it differs from the last text written. */
-export class TextWriter {
-  private readonly node: { textContent: string | null };
-  private shown: string | null = null;
+/**
+ * An empty text node appended to `element`, for a `TextWriter`: changing a text node's `data` only
+ * relays its line out, where `textContent` would replace the node (a style recalc and a new layout object).
+ */
+export function textIn(element: HTMLElement): Text {
+  const text = element.ownerDocument.createTextNode('');
+  element.append(text);
+  return text;
+}
 
-  constructor(node: { textContent: string | null }) {
+/** A text node's text, written when it differs from the last text written. */
+export class TextWriter {
+  private readonly node: { data: string };
+  private shown: string;
+
+  constructor(node: { data: string }) {
     this.node = node;
+    this.shown = node.data;
   }
 
   /** Shows `text`; true when the node was written. */
   write(text: string): boolean {
     if (text === this.shown) return false;
-    this.node.textContent = text;
+    this.node.data = text;
     this.shown = text;
     return true;
   }

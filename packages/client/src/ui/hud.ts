@@ -89,6 +89,7 @@ const rowLabels: Record<RowName, string> = {
 };
 
 const hudCss = `
+.nvmc-hud-layer { position: fixed; inset: 0; z-index: 10; contain: strict; pointer-events: none; }
 .nvmc-hud { position: fixed; top: 0.5rem; left: 0.5rem; z-index: 10; display: flex; flex-direction: column;
   gap: 0.25rem; padding: 0.4rem 0.5rem; background: rgb(10 12 16 / 0.72); border-radius: 4px; color: #e6e6e6;
   font: 12px / 1.35 ui-monospace, monospace; pointer-events: none; max-width: 22rem; }
@@ -134,9 +135,14 @@ function count(value: number): string {
  */
 export class Hud {
   readonly element: HTMLElement;
+  /**
+   * The page-sized box the HUD lies in: its size is never its text's (`contain: strict`), so a row's new
+   * text lays out the HUD alone rather than the whole page.
+   */
+  private readonly layer: HTMLElement;
   readonly graph: FrameGraph;
   readonly cameraMenu: CameraMenu | null;
-  private readonly rows = new Map<RowName, { row: HTMLElement; value: HTMLElement; text: string }>();
+  private readonly rows = new Map<RowName, { row: HTMLElement; value: Text; text: string }>();
   private readonly textIntervalMs: number;
   private lastTextAt = Number.NEGATIVE_INFINITY;
 
@@ -162,16 +168,22 @@ export class Hud {
       label.textContent = rowLabels[name];
       const value = document.createElement('span');
       value.className = name === 'paused' ? 'hud-value hud-paused' : 'hud-value';
+      // A text node of its own: changing its data relays the line out without replacing the node.
+      const text = document.createTextNode('');
+      value.append(text);
       row.append(label, value);
       row.hidden = true;
       this.element.append(row);
-      this.rows.set(name, { row, value, text: '' });
+      this.rows.set(name, { row, value: text, text: '' });
     }
     this.cameraMenu =
       cameras.length > 0 ? new CameraMenu(document, cameras, { onSelect: onSelectCamera }) : null;
     if (this.cameraMenu) this.element.append(this.cameraMenu.element);
     this.element.hidden = !visible;
-    parent.append(this.element);
+    this.layer = document.createElement('div');
+    this.layer.className = 'nvmc-hud-layer';
+    this.layer.append(this.element);
+    parent.append(this.layer);
   }
 
   get visible(): boolean {
@@ -257,13 +269,13 @@ export class Hud {
     const hidden = text === null;
     if (row.row.hidden !== hidden) row.row.hidden = hidden;
     if (text !== null && text !== row.text) {
-      row.value.textContent = text;
+      row.value.data = text;
       row.text = text;
     }
   }
 
   dispose(): void {
-    this.element.remove();
+    this.layer.remove();
   }
 }
 

@@ -7,7 +7,7 @@ import {
   type RaceStatus,
   SplitTimes,
 } from '@nvmc/core';
-import { HiddenWriter, TextWriter, TranslateWriter } from './dom-writes';
+import { HiddenWriter, TextWriter, TranslateWriter, textIn } from './dom-writes';
 import { MinimapLayers } from './minimap-layers';
 
 /** What the race HUD reads each frame. */
@@ -80,21 +80,21 @@ export class RaceHud {
     parent.append(this.element);
     this.names = make('div', 'race-hud-names');
     const panel = make('div', 'race-hud-panel');
-    this.position = new TextWriter(make('div', 'race-hud-position', panel));
-    this.laps = new TextWriter(make('div', 'race-hud-laps', panel));
+    this.position = new TextWriter(textIn(make('div', 'race-hud-position', panel)));
+    this.laps = new TextWriter(textIn(make('div', 'race-hud-laps', panel)));
     // The lap clock changes every tick, the last and best laps once a lap: each has a node of its own,
     // so that a frame rewrites only the clock.
     const times = make('div', 'race-hud-times', panel);
     const time = (label: string) => {
       times.append(label);
-      return new TextWriter(make('span', 'race-hud-time', times));
+      return new TextWriter(textIn(make('span', 'race-hud-time', times)));
     };
     this.currentTime = time('Time ');
     this.lastTime = time(' · Last ');
     this.bestTime = time(' · Best ');
-    this.gap = new TextWriter(make('div', 'race-hud-gap', panel));
+    this.gap = new TextWriter(textIn(make('div', 'race-hud-gap', panel)));
     const countdown = make('div', 'race-hud-countdown');
-    this.countdownText = new TextWriter(countdown);
+    this.countdownText = new TextWriter(textIn(countdown));
     this.countdownHidden = new HiddenWriter(countdown);
     const wrongWay = make('div', 'race-hud-wrong-way');
     wrongWay.textContent = 'WRONG WAY';
@@ -170,7 +170,7 @@ export class RaceHud {
     node.className = 'race-hud-name';
     this.names.append(node);
     const tag: NameTag = {
-      text: new TextWriter(node),
+      text: new TextWriter(textIn(node)),
       hidden: new HiddenWriter(node),
       // Centred over the point, standing on it.
       place: new TranslateWriter(node.style, ' translate(-50%, -100%)'),

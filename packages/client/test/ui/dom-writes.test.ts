@@ -4,16 +4,16 @@ import { HiddenWriter, TextWriter, TranslateWriter } from '../../src/ui/dom-writ
 /** A stand-in for a DOM node that counts the writes of each property. */
 function countingNode() {
   const writes = { text: 0, hidden: 0, transform: 0 };
-  let text: string | null = '';
+  let text = '';
   let hidden = false;
   let transform = '';
   return {
     writes,
     node: {
-      get textContent() {
+      get data() {
         return text;
       },
-      set textContent(value: string | null) {
+      set data(value: string) {
         writes.text++;
         text = value;
       },
@@ -43,7 +43,7 @@ describe('DOM writes only on change (ui/dom-writes.ts)', () => {
     const lap = new TextWriter(node);
     for (let frame = 0; frame < 600; frame++) lap.write(`Lap ${frame < 300 ? 1 : 2}/3`);
     expect(writes.text).toBe(2);
-    expect(node.textContent).toBe('Lap 2/3');
+    expect(node.data).toBe('Lap 2/3');
   });
 
   it('writes a clock in tenths ten times a second, not every frame', () => {
