@@ -395,6 +395,11 @@ export class ClientApp implements TestHookSource {
     this.options.screens?.update(this.session, this.lastCamera?.viewProjection ?? null);
   }
 
+  /** Tells the player's screens the race as it is now, without waiting for the next frame (one was added). */
+  updateScreens(): void {
+    this.options.screens?.update(this.session, this.lastCamera?.viewProjection ?? null);
+  }
+
   /** What the renderer did in the last frame: draw calls, triangles, objects drawn and culled, passes. */
   renderFigures(): RenderFigures {
     return {

@@ -46,7 +46,7 @@ import { fillHudFigures } from './ui/hud-figures';
 import { InspectorCaption } from './ui/inspector-caption';
 import { LogPanel } from './ui/log-panel';
 import { pickedColour, readProfile, rememberProfile } from './ui/player-profile';
-import { RaceHud } from './ui/race-hud';
+import type { RaceHud } from './ui/race-hud';
 import { ResultsScreen } from './ui/results-screen';
 import { screenshotFileName } from './ui/screenshot';
 import { StartScreen } from './ui/start-screen';
@@ -346,7 +346,9 @@ async function start(log: LogPanel): Promise<TestHookSource> {
   );
   // The player's screens over the race: the race HUD, and the results once the player has finished.
   const screensParent = element<HTMLElement>('nvmc-client');
-  const raceHud = new RaceHud(screensParent);
+  // The race HUD (ui/race-hud.ts, with its minimap) is a chunk of its own, in place just after the first
+  // frame (before `ready`), so the start bundle does not carry it.
+  let raceHud: RaceHud | null = null;
   const results = new ResultsScreen(screensParent, {
     raceAgain: () => {
       void owner.playLocal().catch((error: Error) => log.log(error.message, 'error'));
@@ -448,6 +450,7 @@ async function start(log: LogPanel): Promise<TestHookSource> {
       const watching = shown.kind === 'replay';
       replayViewer?.update(shown);
       results.show(over && !startScreen.visible && !watching ? status.standings : null, shown.playerCarId);
+      if (!raceHud) return;
       raceHud.visible = app.settings.scene === 'race' && !results.visible && !startScreen.visible;
       if (!raceHud.visible) return;
       raceHud.update({
@@ -468,8 +471,8 @@ async function start(log: LogPanel): Promise<TestHookSource> {
           : results.visible
             ? 'results'
             : 'race',
-      countdown: raceHud.visible ? raceHud.state.countdown : null,
-      minimap: raceHud.state.minimap,
+      countdown: raceHud?.visible ? raceHud.state.countdown : null,
+      minimap: raceHud?.state.minimap ?? false,
       autopilot: autopilot.on,
       photo: photo?.state ?? null,
       ...extras?.ui(),
@@ -687,6 +690,11 @@ async function start(log: LogPanel): Promise<TestHookSource> {
   // The physics library is not needed to draw the grid: it loads now, and the race runs once it is
   // here (window.nvmc.ready waits for it, so tests can step the world).
   const physics = loadPhysics();
+  const { RaceHud: LoadedRaceHud } = await import('./ui/race-hud');
+  raceHud = new LoadedRaceHud(screensParent);
+  // Where it was before it became a chunk: under the results and the start screen.
+  screensParent.insertBefore(raceHud.element, results.element);
+  app.updateScreens();
   extras = (await import('./game/game-extras')).installGameExtras({
     session: () => session,
     app,
