@@ -99,6 +99,8 @@ interface Trial {
   cpuPct: number;
   rssMB: number;
   loadCpuPct: number;
+  /** The load generator's CPU per connected client and second, ms: what a bot client costs, whatever the contention. */
+  loadCpuMsPerClientSecond: number;
   /** The machine's 1-minute load average during the trial (other work on the shared cores). */
   loadAvg1: number;
   ticksDropped: number;
@@ -144,10 +146,13 @@ function waitForLine(child: ChildProcess): Promise<{ ready: number; failed: numb
 
 /** The load generator, connected: its process and how many bots joined. */
 async function startLoad(url: string, clients: number) {
+  const profileDir = option('--load-cpu-prof-dir');
   const child = spawn(
     process.execPath,
     [
+      // The young generation nvmc's bin and `npm start` give the server and `nvmc bots` (see bin/nvmc.js).
       '--max-semi-space-size=64',
+      ...(profileDir ? ['--cpu-prof', `--cpu-prof-dir=${profileDir}`] : []),
       '--import',
       'tsx',
       fileURLToPath(import.meta.url),
@@ -278,6 +283,7 @@ async function clusterTrial(workers: number, clients: number, settleMs = SETTLE_
       cpuPct: round((serverCpuMicros / 1e6 / seconds) * 100, 0),
       rssMB: round(rss / 2 ** 20, 0),
       loadCpuPct: round((loadCpu / seconds) * 100, 0),
+      loadCpuMsPerClientSecond: round((loadCpu * 1000) / seconds / Math.max(1, ready), 3),
       loadAvg1: round(loadavg()[0], 1),
       ticksDropped: dropped,
       loopDelayP99Ms: 0,
@@ -321,22 +327,10 @@ async function trial(clients: number, settleMs = SETTLE_MS, workers = 1): Promis
     },
   });
   const multiplayer = server.multiplayer!;
-  const child = spawn(
-    process.execPath,
-    [
-      // The young generation nvmc's bin and `npm start` give the server and `nvmc bots` (see bin/nvmc.js).
-      '--max-semi-space-size=64',
-      '--import',
-      'tsx',
-      fileURLToPath(import.meta.url),
-      '--load',
-      `ws://127.0.0.1:${server.port}/ws`,
-      String(clients),
-    ],
-    { stdio: ['ignore', 'pipe', 'inherit'] },
-  );
+  let load: Awaited<ReturnType<typeof startLoad>> | undefined;
   try {
-    const { ready } = await waitForLine(child);
+    load = await startLoad(`ws://127.0.0.1:${server.port}/ws`, clients);
+    const { child, ready } = load;
     await new Promise((done) => setTimeout(done, settleMs));
     const rooms = multiplayer.context.lobby.all();
     const settleDeadline = performance.now() + 30_000;
@@ -412,6 +406,7 @@ async function trial(clients: number, settleMs = SETTLE_MS, workers = 1): Promis
       cpuPct: round(((cpu.user + cpu.system) / 1e6 / seconds) * 100, 0),
       rssMB: round(process.memoryUsage().rss / 2 ** 20, 0),
       loadCpuPct: round((loadCpu / seconds) * 100, 0),
+      loadCpuMsPerClientSecond: round((loadCpu * 1000) / seconds / Math.max(1, ready), 3),
       loadAvg1: round(loadavg()[0], 1),
       ticksDropped: dropped,
       loopDelayP99Ms: round(loopDelay.percentile(99) / 1e6, 1),
@@ -423,8 +418,11 @@ async function trial(clients: number, settleMs = SETTLE_MS, workers = 1): Promis
       v1DownBytesPerClientPerSec: v1Samples ? round((v1Bytes / v1Samples) * SNAP_HZ, 0) : 0,
     };
   } finally {
-    child.kill('SIGTERM');
-    await new Promise((done) => child.once('exit', done));
+    if (load) {
+      const { child } = load;
+      child.kill('SIGTERM');
+      await new Promise((done) => child.once('exit', done));
+    }
     await server.close();
   }
 }

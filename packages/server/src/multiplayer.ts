@@ -219,7 +219,7 @@ export function attachMultiplayer(http: Server, options: MultiplayerOptions): Mu
       const id = nextConnectionId++;
       const session: Session =
         protocol === 'v2'
-          ? new V2Session(ws, id, context, address)
+          ? new V2Session(ws, id, context, address, socket)
           : new V1Session(ws, id, context, undefined, address);
       sessions.add(session);
       log.info('connection.opened', { connection: id, endpoint: path, address });

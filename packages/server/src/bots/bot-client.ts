@@ -1,3 +1,4 @@
+import type { Duplex } from 'node:stream';
 import {
   type ClientMessage,
   decodeServerMessage,
@@ -14,6 +15,7 @@ import {
   snapshotState,
 } from '@nvmc/core';
 import WebSocket from 'ws';
+import { maskedBinaryFrame } from './client-frame';
 import { RoomView } from './room-view';
 
 /**
@@ -78,6 +80,11 @@ export class BotClient {
   readonly ready: Promise<void>;
   readonly closed: Promise<{ code: number; reason: string }>;
   private socket!: WebSocket;
+  /**
+   * The TCP socket under `socket` once the upgrade succeeded (the 'upgrade' event's response), which
+   * `send` writes its framed messages to; undefined when `ws` negotiated an extension (it then sends).
+   */
+  private stream: Duplex | undefined;
   /** The reconnection token of the welcome: a redirect to another worker or node carries the bot over with it. */
   private token: Uint8Array | undefined;
   /** Sent to another worker or node: the server there puts the bot in its room on hello. */
@@ -111,6 +118,12 @@ export class BotClient {
     const socket = new WebSocket(url);
     socket.binaryType = 'nodebuffer';
     this.socket = socket;
+    this.stream = undefined;
+    socket.on('upgrade', (response) => {
+      // Our own frames may go to the socket only while ws writes its frames at once (no extension).
+      if (this.socket === socket && !response.headers['sec-websocket-extensions'])
+        this.stream = response.socket;
+    });
     socket.on('close', (code, reason) => {
       if (this.socket !== socket) return;
       this.leaveView();
@@ -129,7 +142,9 @@ export class BotClient {
       }),
     );
     socket.on('message', (data: Buffer) => {
-      if (this.socket === socket) this.onFrame(new Uint8Array(data));
+      // A plain Uint8Array view of the bytes, not a copy (the codec's `slice` then copies what it keeps,
+      // which on a Buffer would be a view).
+      if (this.socket === socket) this.onFrame(new Uint8Array(data.buffer, data.byteOffset, data.length));
     });
   }
 
@@ -138,7 +153,9 @@ export class BotClient {
     const bytes = encodeClientMessage(message);
     this.stats.bytesOut += bytes.length;
     this.stats.messagesOut++;
-    this.socket.send(bytes);
+    // The same bytes on the wire as `ws`'s send of `bytes`, framed here in one buffer (client-frame.ts).
+    if (this.stream?.writable) this.stream.write(maskedBinaryFrame(bytes));
+    else this.socket.send(bytes);
   }
 
   private onFrame(bytes: Uint8Array): void {

@@ -1,8 +1,10 @@
+import type { Duplex } from 'node:stream';
 import type { WebSocket } from 'ws';
 import { cutToUtf8Bytes, type ServerLimits } from '../limits';
 import type { Logger } from '../log';
 import type { ServerMetrics } from '../metrics';
 import { TokenBucket } from '../token-bucket';
+import { framePayload } from './ws-frame';
 
 /** WebSocket close codes the server uses for its own failures and for a client it cannot serve. */
 export const closeCodes = {
@@ -38,6 +40,8 @@ export class Connection {
   resourcesServed = 0;
   /** Messages dropped because the socket was backed up. */
   dropped = 0;
+  /** Whether `sendFrame` writes frames to the socket itself (decided on its first frame). */
+  private framesWhole: boolean | undefined;
 
   constructor(
     readonly socket: WebSocket,
@@ -48,6 +52,11 @@ export class Connection {
     readonly log: Logger,
     /** The peer's IP address (for the logs and the per-address limits). */
     readonly address = '',
+    /**
+     * The TCP (or TLS) socket `ws` upgraded, for frames built whole (`sendFrame`); without it they go
+     * through `ws`'s `send`.
+     */
+    private readonly stream?: Duplex,
   ) {
     this.bucket = new TokenBucket(limits.messagesPerSecond, limits.messageBurst, performance.now());
     socket.on('pong', (data: Buffer) => {
@@ -136,6 +145,29 @@ export class Connection {
     }
     this.metrics.bytesOut += typeof data === 'string' ? Buffer.byteLength(data) : data.length;
     this.socket.send(data);
+    return true;
+  }
+
+  /**
+   * Queues a whole binary frame (`binaryFrame`), within the same caps as `send` (essential). Written
+   * straight to the socket `ws` upgraded: one buffer, one `write`, no header of `ws`'s own. That is
+   * safe while `ws` writes each of its frames at once too, i.e. with no extension (permessage-deflate
+   * would queue frames while it compresses): then frames written here and by `ws` keep their order,
+   * and `bufferedAmount` counts both (it is the socket's queue). Otherwise `ws` sends the payload.
+   */
+  sendFrame(frame: Uint8Array): boolean {
+    if (this.closed || this.socket.readyState !== this.socket.OPEN) return false;
+    const queued = this.socket.bufferedAmount;
+    if (queued > this.limits.sendCloseBytes) {
+      this.kick(closeCodes.policy, `${queued} bytes queued unread`, 'send_queue');
+      return false;
+    }
+    const payload = framePayload(frame);
+    this.metrics.bytesOut += payload.length;
+    // Extensions are negotiated in the handshake, before the first frame: asked once.
+    this.framesWhole ??= this.stream !== undefined && this.socket.extensions === '';
+    if (this.framesWhole && this.stream!.writable) this.stream!.write(frame);
+    else this.socket.send(payload);
     return true;
   }
 

@@ -1,3 +1,4 @@
+import type { Duplex } from 'node:stream';
 import {
   type ClientMessage,
   decodeClientMessage,
@@ -51,8 +52,19 @@ export class V2Session implements RoomMember {
     id: number,
     private readonly context: ServerContext,
     address = '',
+    /** The socket `ws` upgraded (snapshot frames are written to it whole; see `Connection.sendFrame`). */
+    stream?: Duplex,
   ) {
-    this.connection = new Connection(socket, id, 'v2', context.limits, context.metrics, context.log, address);
+    this.connection = new Connection(
+      socket,
+      id,
+      'v2',
+      context.limits,
+      context.metrics,
+      context.log,
+      address,
+      stream,
+    );
     // Every handler runs inside the connection's error boundary: a throw closes this socket (1011).
     socket.on('message', (data, isBinary) =>
       this.connection.guard('frame', () => this.onFrame(data, isBinary)),
@@ -527,7 +539,7 @@ export class V2Session implements RoomMember {
         baseline,
       );
     } else {
-      this.connection.send(frames.bytesFor(baseline, lastInputSeq));
+      this.connection.sendFrame(frames.frameFor(baseline, lastInputSeq));
     }
     this.context.metrics.snapshotsSent++;
   }

@@ -450,7 +450,12 @@ export class Room {
     for (const { state, events } of queued) {
       const frames = new SnapshotFrames(state, events);
       for (const member of this.members) {
-        this.tell(member, 'onSnapshot', () => member.onSnapshot(this, state, events, frames));
+        // `tell`'s boundary, without a closure per member and snapshot (this is the hottest call).
+        try {
+          member.onSnapshot(this, state, events, frames);
+        } catch (error) {
+          member.onFailure?.('onSnapshot', error);
+        }
       }
     }
   }
