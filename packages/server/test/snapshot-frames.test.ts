@@ -7,6 +7,7 @@ import {
   protocolLimits,
 } from '@nvmc/core';
 import { describe, expect, it } from 'vitest';
+import { Sender } from 'ws';
 import { SnapshotFrames } from '../src/rooms/snapshot-frames';
 
 function car(id: number, x: number): NetCarState {
@@ -58,6 +59,26 @@ describe('SnapshotFrames', () => {
         expect(decodeServerMessage(bytes, lookup)).toEqual(message);
       }
     }
+  });
+
+  it('gives each client its snapshot as the WebSocket frame ws would make of its bytes', () => {
+    // 40 cars make a full snapshot longer than 125 bytes: the frame's 16-bit length form too.
+    const big: NetSnapshotState = { ...now, cars: Array.from({ length: 40 }, (_, i) => car(i + 1, i * 700)) };
+    for (const snapshot of [now, big]) {
+      const frames = new SnapshotFrames(snapshot, events);
+      for (const baseline of snapshot === now ? [undefined, baseA, baseB] : [undefined]) {
+        for (const lastInputSeq of [0, 7, 300, 2 ** 33]) {
+          const payload = Buffer.from(frames.bytesFor(baseline, lastInputSeq));
+          const frame = frames.frameFor(baseline, lastInputSeq);
+          const reference = Buffer.concat(
+            Sender.frame(payload, { fin: true, opcode: 2, mask: false, readOnly: false, rsv1: false }),
+          );
+          expect(frame.equals(reference), `seq ${lastInputSeq}, ${payload.length} bytes`).toBe(true);
+        }
+      }
+    }
+    expect(new SnapshotFrames(big, []).bytesFor(undefined, 0).length).toBeGreaterThan(125);
+    expect(() => new SnapshotFrames(now, events).frameFor(undefined, -1)).toThrow(/lastInputSeq: -1/);
   });
 
   it('keeps only the newest events that fit in one snapshot', () => {
