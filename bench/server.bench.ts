@@ -77,6 +77,14 @@ async function loadGenerator(url: string, count: number): Promise<void> {
   const ready = results ? results.filter((r) => r.status === 'fulfilled').length : 0;
   process.stdout.write(`${JSON.stringify({ ready, failed: count - ready })}\n`);
   process.once('SIGTERM', () => {
+    // How often a bot found its snapshot decoded already by another bot of its room (stderr: a note).
+    let snapshots = 0;
+    let sharedDecodes = 0;
+    for (const bot of bots) {
+      snapshots += bot.stats.snapshots;
+      sharedDecodes += bot.stats.sharedDecodes;
+    }
+    process.stderr.write(`${JSON.stringify({ loadGenerator: { snapshots, sharedDecodes } })}\n`);
     for (const bot of bots) bot.close();
     setTimeout(() => process.exit(0), 300);
   });
@@ -99,7 +107,11 @@ interface Trial {
   cpuPct: number;
   rssMB: number;
   loadCpuPct: number;
-  /** The load generator's CPU per connected client and second, ms: what a bot client costs, whatever the contention. */
+  /**
+   * The load generator's CPU per client and second of play (60 room ticks), ms: what a bot client
+   * costs, whatever the contention (a slowed room sends fewer snapshots, so the figure is per tick
+   * its room ran, not per second of the clock).
+   */
   loadCpuMsPerClientSecond: number;
   /** The machine's 1-minute load average during the trial (other work on the shared cores). */
   loadAvg1: number;
@@ -283,7 +295,19 @@ async function clusterTrial(workers: number, clients: number, settleMs = SETTLE_
       cpuPct: round((serverCpuMicros / 1e6 / seconds) * 100, 0),
       rssMB: round(rss / 2 ** 20, 0),
       loadCpuPct: round((loadCpu / seconds) * 100, 0),
-      loadCpuMsPerClientSecond: round((loadCpu * 1000) / seconds / Math.max(1, ready), 3),
+      loadCpuMsPerClientSecond: round(
+        (loadCpu * 1000) /
+          Math.max(
+            1e-9,
+            (ready * ticksRun) /
+              Math.max(
+                1,
+                roomsPerWorker.reduce((a, b) => a + b, 0),
+              ) /
+              TICK_HZ,
+          ),
+        3,
+      ),
       loadAvg1: round(loadavg()[0], 1),
       ticksDropped: dropped,
       loopDelayP99Ms: 0,
@@ -406,7 +430,10 @@ async function trial(clients: number, settleMs = SETTLE_MS, workers = 1): Promis
       cpuPct: round(((cpu.user + cpu.system) / 1e6 / seconds) * 100, 0),
       rssMB: round(process.memoryUsage().rss / 2 ** 20, 0),
       loadCpuPct: round((loadCpu / seconds) * 100, 0),
-      loadCpuMsPerClientSecond: round((loadCpu * 1000) / seconds / Math.max(1, ready), 3),
+      loadCpuMsPerClientSecond: round(
+        (loadCpu * 1000) / Math.max(1e-9, (ready * ticksRun) / Math.max(1, rooms.length) / TICK_HZ),
+        3,
+      ),
       loadAvg1: round(loadavg()[0], 1),
       ticksDropped: dropped,
       loopDelayP99Ms: round(loopDelay.percentile(99) / 1e6, 1),

@@ -7,8 +7,8 @@ import {
   protocolLimits,
 } from '@nvmc/core';
 import { describe, expect, it } from 'vitest';
-import { Sender } from 'ws';
 import { SnapshotFrames } from '../src/rooms/snapshot-frames';
+import { Sender } from './helpers/ws-framing';
 
 function car(id: number, x: number): NetCarState {
   return {

@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
-import { Receiver, Sender } from 'ws';
 import { maskedBinaryFrame } from '../src/bots/client-frame';
 import { binaryFrame, frameHeaderLength, framePayload } from '../src/endpoints/ws-frame';
+import { Receiver, Sender } from './helpers/ws-framing';
 
 /** What `ws`'s receiver of one side makes of `bytes`: the binary messages it read, or its error. */
 function receive(bytes: Uint8Array, isServer: boolean): { messages: Buffer[]; error?: Error } {

@@ -43,11 +43,17 @@ export class BotClientShared {
   readonly races = new Map<string, Promise<Race>>();
   readonly views = new Map<number, RoomView>();
   /**
-   * The newest snapshot decoded in each room: its bots get the same bytes but for their own
-   * `lastInputSeq`, so one decoding serves them all (`snapshotParts` finds the shared part).
+   * The snapshots decoded lately in each room, one per tick and baseline the bots acknowledged: its
+   * bots get the same bytes but for their own `lastInputSeq` (`snapshotParts` finds the shared part),
+   * so one decoding per tick and baseline serves them all. Keeping only the newest one, 30 % of the
+   * snapshots were shared at 48 clients rather than 7 in 8: a server catching up sends a room's
+   * snapshots two at a time, so each bot's second replaced the first before the next bot read it.
    */
-  readonly decoded = new Map<number, DecodedSnapshot>();
+  readonly decoded = new Map<number, DecodedSnapshot[]>();
 }
+
+/** Decodings kept per room (a few snapshots' worth, a few baselines each). */
+const DECODES_KEPT = 16;
 
 interface DecodedSnapshot {
   tick: number;
@@ -162,19 +168,15 @@ export class BotClient {
     this.stats.bytesIn += bytes.length;
     const parts = this.view ? snapshotParts(bytes) : null;
     if (parts) {
-      const decoded = this.shared.decoded.get(this.roomId);
       const tail = Buffer.from(
         bytes.buffer,
         bytes.byteOffset + parts.tailOffset,
         bytes.length - parts.tailOffset,
       );
-      if (
-        decoded &&
-        decoded.tick === parts.tick &&
-        decoded.baseDistance === parts.baseDistance &&
-        decoded.tail.equals(tail) &&
-        (parts.baseDistance === 0 || this.baselines.has(parts.tick - parts.baseDistance))
-      ) {
+      const decoded = this.shared.decoded
+        .get(this.roomId)
+        ?.find((d) => d.tick === parts.tick && d.baseDistance === parts.baseDistance && d.tail.equals(tail));
+      if (decoded && (parts.baseDistance === 0 || this.baselines.has(parts.tick - parts.baseDistance))) {
         // Another bot of this process decoded these very bytes (its own sequence number aside).
         this.stats.snapshots++;
         this.stats.sharedDecodes++;
@@ -217,7 +219,13 @@ export class BotClient {
         this.stats.snapshots++;
         const state = snapshotState(message);
         if (parts && this.view) {
-          this.shared.decoded.set(this.roomId, {
+          let kept = this.shared.decoded.get(this.roomId);
+          if (!kept) {
+            kept = [];
+            this.shared.decoded.set(this.roomId, kept);
+          }
+          if (kept.length === DECODES_KEPT) kept.shift();
+          kept.push({
             tick: parts.tick,
             baseDistance: parts.baseDistance,
             tail: Buffer.from(bytes.subarray(parts.tailOffset)),
