@@ -48,4 +48,27 @@ describe('bot clients in one process', () => {
     for (const bot of bots) bot.close();
     watcher.close();
   });
+
+  it('share decodings when the server sends them snapshots two at a time (catching up)', async () => {
+    const shared = new BotClientShared();
+    const bots = [1, 2, 3].map((i) => new BotClient({ url: server.wsUrl, name: `Paired ${i}`, shared }));
+    await ticks.until(Promise.all(bots.map((bot) => bot.ready)), 30, 'the bots driving');
+    const before = bots.map((bot) => bot.stats.snapshots);
+    const reusedBefore = bots.reduce((sum, bot) => sum + bot.stats.sharedDecodes, 0);
+    // A pass of a loop that owes two snapshots' ticks: six ticks of every room, then one flush, so
+    // each bot's socket carries two snapshots back to back.
+    const rooms = server.multiplayer!.context.lobby.all();
+    for (let k = 1; k <= 10; k++) {
+      for (let t = 0; t < 6; t++) for (const room of rooms) room.tick();
+      for (const room of rooms) room.flush();
+      await settle(() => bots.every((bot, i) => bot.stats.snapshots >= before[i] + 2 * k), `pair ${k}`);
+    }
+    const snapshots = bots.reduce((sum, bot, i) => sum + bot.stats.snapshots - before[i], 0);
+    const reused = bots.reduce((sum, bot) => sum + bot.stats.sharedDecodes, 0) - reusedBefore;
+    expect(snapshots).toBe(60);
+    // Three bots, one decoding per snapshot: two in three reused (keeping only the newest decoding,
+    // each bot's second snapshot pushed out the first before the next bot read it: none).
+    expect(reused / snapshots).toBeGreaterThan(0.5);
+    for (const bot of bots) bot.close();
+  });
 });
