@@ -15,6 +15,10 @@
  * `{"bench":"server.ceiling","workers":N,…}`; `--fixed-trials K` then runs the 1000-client trial K
  * times with the default worker count (`server.fixed`); `--search-seconds S` bounds each search
  * (default 270); `--redis-cost` measures the Redis room directory's cost per join and room-second.
+ * `--load-cpu-prof-dir DIR` writes the load generator's CPU profiles there (`node --cpu-prof`; profile
+ * the server by running this file with `node --cpu-prof`). Each trial reports the load generator's
+ * CPU per client and second of play (`loadCpuMsPerClientSecond`) beside the server's per room tick,
+ * and the generator notes on stderr how many snapshots its bots found decoded already.
  * `npm run bench:server` runs it with the young generation `npm start` gives the server
  * (`--max-semi-space-size=64`, see packages/cli/bin/nvmc.js); the warm-up line reports the flags.
  * Child role: `tsx bench/server.bench.ts --load URL COUNT` (prints {"ready":…} once connected).
