@@ -126,8 +126,18 @@ async function sender(): Promise<void> {
     }
   }
   const median = (xs: number[]) => [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)];
-  const result: Record<string, unknown> = { bench: 'server.frames', sockets: SOCKETS, payloadBytes: PAYLOAD, passes, blocks };
-  for (const [way, xs] of Object.entries(micros)) result[way] = { cpuMicrosPerMessageMedian: Math.round(median(xs) * 100) / 100, blocks: xs.map((x) => Math.round(x * 100) / 100) };
+  const result: Record<string, unknown> = {
+    bench: 'server.frames',
+    sockets: SOCKETS,
+    payloadBytes: PAYLOAD,
+    passes,
+    blocks,
+  };
+  for (const [way, xs] of Object.entries(micros))
+    result[way] = {
+      cpuMicrosPerMessageMedian: Math.round(median(xs) * 100) / 100,
+      blocks: xs.map((x) => Math.round(x * 100) / 100),
+    };
   console.log(JSON.stringify(result));
   child.kill();
   process.exit(0);
