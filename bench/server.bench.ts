@@ -15,6 +15,10 @@
  * `{"bench":"server.ceiling","workers":N,…}`; `--fixed-trials K` then runs the 1000-client trial K
  * times with the default worker count (`server.fixed`); `--search-seconds S` bounds each search
  * (default 270); `--redis-cost` measures the Redis room directory's cost per join and room-second.
+ * `--load-cpu-prof-dir DIR` writes the load generator's CPU profiles there (`node --cpu-prof`; profile
+ * the server by running this file with `node --cpu-prof`). Each trial reports the load generator's
+ * CPU per client and second of play (`loadCpuMsPerClientSecond`) beside the server's per room tick,
+ * and the generator notes on stderr how many snapshots its bots found decoded already.
  * `npm run bench:server` runs it with the young generation `npm start` gives the server
  * (`--max-semi-space-size=64`, see packages/cli/bin/nvmc.js); the warm-up line reports the flags.
  * Child role: `tsx bench/server.bench.ts --load URL COUNT` (prints {"ready":…} once connected).
@@ -77,6 +81,14 @@ async function loadGenerator(url: string, count: number): Promise<void> {
   const ready = results ? results.filter((r) => r.status === 'fulfilled').length : 0;
   process.stdout.write(`${JSON.stringify({ ready, failed: count - ready })}\n`);
   process.once('SIGTERM', () => {
+    // How often a bot found its snapshot decoded already by another bot of its room (stderr: a note).
+    let snapshots = 0;
+    let sharedDecodes = 0;
+    for (const bot of bots) {
+      snapshots += bot.stats.snapshots;
+      sharedDecodes += bot.stats.sharedDecodes;
+    }
+    process.stderr.write(`${JSON.stringify({ loadGenerator: { snapshots, sharedDecodes } })}\n`);
     for (const bot of bots) bot.close();
     setTimeout(() => process.exit(0), 300);
   });
@@ -99,6 +111,12 @@ interface Trial {
   cpuPct: number;
   rssMB: number;
   loadCpuPct: number;
+  /**
+   * The load generator's CPU per client and second of play (60 room ticks), ms: what a bot client
+   * costs, whatever the contention (a slowed room sends fewer snapshots, so the figure is per tick
+   * its room ran, not per second of the clock).
+   */
+  loadCpuMsPerClientSecond: number;
   /** The machine's 1-minute load average during the trial (other work on the shared cores). */
   loadAvg1: number;
   ticksDropped: number;
@@ -144,10 +162,13 @@ function waitForLine(child: ChildProcess): Promise<{ ready: number; failed: numb
 
 /** The load generator, connected: its process and how many bots joined. */
 async function startLoad(url: string, clients: number) {
+  const profileDir = option('--load-cpu-prof-dir');
   const child = spawn(
     process.execPath,
     [
+      // The young generation nvmc's bin and `npm start` give the server and `nvmc bots` (see bin/nvmc.js).
       '--max-semi-space-size=64',
+      ...(profileDir ? ['--cpu-prof', `--cpu-prof-dir=${profileDir}`] : []),
       '--import',
       'tsx',
       fileURLToPath(import.meta.url),
@@ -278,6 +299,19 @@ async function clusterTrial(workers: number, clients: number, settleMs = SETTLE_
       cpuPct: round((serverCpuMicros / 1e6 / seconds) * 100, 0),
       rssMB: round(rss / 2 ** 20, 0),
       loadCpuPct: round((loadCpu / seconds) * 100, 0),
+      loadCpuMsPerClientSecond: round(
+        (loadCpu * 1000) /
+          Math.max(
+            1e-9,
+            (ready * ticksRun) /
+              Math.max(
+                1,
+                roomsPerWorker.reduce((a, b) => a + b, 0),
+              ) /
+              TICK_HZ,
+          ),
+        3,
+      ),
       loadAvg1: round(loadavg()[0], 1),
       ticksDropped: dropped,
       loopDelayP99Ms: 0,
@@ -321,22 +355,10 @@ async function trial(clients: number, settleMs = SETTLE_MS, workers = 1): Promis
     },
   });
   const multiplayer = server.multiplayer!;
-  const child = spawn(
-    process.execPath,
-    [
-      // The young generation nvmc's bin and `npm start` give the server and `nvmc bots` (see bin/nvmc.js).
-      '--max-semi-space-size=64',
-      '--import',
-      'tsx',
-      fileURLToPath(import.meta.url),
-      '--load',
-      `ws://127.0.0.1:${server.port}/ws`,
-      String(clients),
-    ],
-    { stdio: ['ignore', 'pipe', 'inherit'] },
-  );
+  let load: Awaited<ReturnType<typeof startLoad>> | undefined;
   try {
-    const { ready } = await waitForLine(child);
+    load = await startLoad(`ws://127.0.0.1:${server.port}/ws`, clients);
+    const { child, ready } = load;
     await new Promise((done) => setTimeout(done, settleMs));
     const rooms = multiplayer.context.lobby.all();
     const settleDeadline = performance.now() + 30_000;
@@ -412,6 +434,10 @@ async function trial(clients: number, settleMs = SETTLE_MS, workers = 1): Promis
       cpuPct: round(((cpu.user + cpu.system) / 1e6 / seconds) * 100, 0),
       rssMB: round(process.memoryUsage().rss / 2 ** 20, 0),
       loadCpuPct: round((loadCpu / seconds) * 100, 0),
+      loadCpuMsPerClientSecond: round(
+        (loadCpu * 1000) / Math.max(1e-9, (ready * ticksRun) / Math.max(1, rooms.length) / TICK_HZ),
+        3,
+      ),
       loadAvg1: round(loadavg()[0], 1),
       ticksDropped: dropped,
       loopDelayP99Ms: round(loopDelay.percentile(99) / 1e6, 1),
@@ -423,8 +449,11 @@ async function trial(clients: number, settleMs = SETTLE_MS, workers = 1): Promis
       v1DownBytesPerClientPerSec: v1Samples ? round((v1Bytes / v1Samples) * SNAP_HZ, 0) : 0,
     };
   } finally {
-    child.kill('SIGTERM');
-    await new Promise((done) => child.once('exit', done));
+    if (load) {
+      const { child } = load;
+      child.kill('SIGTERM');
+      await new Promise((done) => child.once('exit', done));
+    }
     await server.close();
   }
 }

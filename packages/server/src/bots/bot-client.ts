@@ -1,3 +1,4 @@
+import type { Duplex } from 'node:stream';
 import {
   type ClientMessage,
   decodeServerMessage,
@@ -14,6 +15,7 @@ import {
   snapshotState,
 } from '@nvmc/core';
 import WebSocket from 'ws';
+import { maskedBinaryFrame } from './client-frame';
 import { RoomView } from './room-view';
 
 /**
@@ -41,11 +43,17 @@ export class BotClientShared {
   readonly races = new Map<string, Promise<Race>>();
   readonly views = new Map<number, RoomView>();
   /**
-   * The newest snapshot decoded in each room: its bots get the same bytes but for their own
-   * `lastInputSeq`, so one decoding serves them all (`snapshotParts` finds the shared part).
+   * The snapshots decoded lately in each room, one per tick and baseline the bots acknowledged: its
+   * bots get the same bytes but for their own `lastInputSeq` (`snapshotParts` finds the shared part),
+   * so one decoding per tick and baseline serves them all. Keeping only the newest one, 30 % of the
+   * snapshots were shared at 48 clients rather than 7 in 8: a server catching up sends a room's
+   * snapshots two at a time, so each bot's second replaced the first before the next bot read it.
    */
-  readonly decoded = new Map<number, DecodedSnapshot>();
+  readonly decoded = new Map<number, DecodedSnapshot[]>();
 }
+
+/** Decodings kept per room (a few snapshots' worth, a few baselines each). */
+const DECODES_KEPT = 16;
 
 interface DecodedSnapshot {
   tick: number;
@@ -78,6 +86,11 @@ export class BotClient {
   readonly ready: Promise<void>;
   readonly closed: Promise<{ code: number; reason: string }>;
   private socket!: WebSocket;
+  /**
+   * The TCP socket under `socket` once the upgrade succeeded (the 'upgrade' event's response), which
+   * `send` writes its framed messages to; undefined when `ws` negotiated an extension (it then sends).
+   */
+  private stream: Duplex | undefined;
   /** The reconnection token of the welcome: a redirect to another worker or node carries the bot over with it. */
   private token: Uint8Array | undefined;
   /** Sent to another worker or node: the server there puts the bot in its room on hello. */
@@ -111,6 +124,12 @@ export class BotClient {
     const socket = new WebSocket(url);
     socket.binaryType = 'nodebuffer';
     this.socket = socket;
+    this.stream = undefined;
+    socket.on('upgrade', (response) => {
+      // Our own frames may go to the socket only while ws writes its frames at once (no extension).
+      if (this.socket === socket && !response.headers['sec-websocket-extensions'])
+        this.stream = response.socket;
+    });
     socket.on('close', (code, reason) => {
       if (this.socket !== socket) return;
       this.leaveView();
@@ -129,7 +148,9 @@ export class BotClient {
       }),
     );
     socket.on('message', (data: Buffer) => {
-      if (this.socket === socket) this.onFrame(new Uint8Array(data));
+      // A plain Uint8Array view of the bytes, not a copy (the codec's `slice` then copies what it keeps,
+      // which on a Buffer would be a view).
+      if (this.socket === socket) this.onFrame(new Uint8Array(data.buffer, data.byteOffset, data.length));
     });
   }
 
@@ -138,26 +159,24 @@ export class BotClient {
     const bytes = encodeClientMessage(message);
     this.stats.bytesOut += bytes.length;
     this.stats.messagesOut++;
-    this.socket.send(bytes);
+    // The same bytes on the wire as `ws`'s send of `bytes`, framed here in one buffer (client-frame.ts).
+    if (this.stream?.writable) this.stream.write(maskedBinaryFrame(bytes));
+    else this.socket.send(bytes);
   }
 
   private onFrame(bytes: Uint8Array): void {
     this.stats.bytesIn += bytes.length;
     const parts = this.view ? snapshotParts(bytes) : null;
     if (parts) {
-      const decoded = this.shared.decoded.get(this.roomId);
       const tail = Buffer.from(
         bytes.buffer,
         bytes.byteOffset + parts.tailOffset,
         bytes.length - parts.tailOffset,
       );
-      if (
-        decoded &&
-        decoded.tick === parts.tick &&
-        decoded.baseDistance === parts.baseDistance &&
-        decoded.tail.equals(tail) &&
-        (parts.baseDistance === 0 || this.baselines.has(parts.tick - parts.baseDistance))
-      ) {
+      const decoded = this.shared.decoded
+        .get(this.roomId)
+        ?.find((d) => d.tick === parts.tick && d.baseDistance === parts.baseDistance && d.tail.equals(tail));
+      if (decoded && (parts.baseDistance === 0 || this.baselines.has(parts.tick - parts.baseDistance))) {
         // Another bot of this process decoded these very bytes (its own sequence number aside).
         this.stats.snapshots++;
         this.stats.sharedDecodes++;
@@ -200,7 +219,13 @@ export class BotClient {
         this.stats.snapshots++;
         const state = snapshotState(message);
         if (parts && this.view) {
-          this.shared.decoded.set(this.roomId, {
+          let kept = this.shared.decoded.get(this.roomId);
+          if (!kept) {
+            kept = [];
+            this.shared.decoded.set(this.roomId, kept);
+          }
+          if (kept.length === DECODES_KEPT) kept.shift();
+          kept.push({
             tick: parts.tick,
             baseDistance: parts.baseDistance,
             tail: Buffer.from(bytes.subarray(parts.tailOffset)),
