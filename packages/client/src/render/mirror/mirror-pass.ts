@@ -2,6 +2,7 @@ import { mat3 } from 'gl-matrix';
 import type { Frame, FrameSetup, Pass, PassBuilder } from '../frame';
 import type { TargetRef, ViewRef } from '../frame-graph';
 import type { TargetDescription } from '../frame-resources';
+import type { FrameLights } from '../lighting/frame-lights';
 import { lightsInView } from '../lighting/lights-in-view';
 import type { LitPass } from '../passes/lit-pass';
 import type { SkyPass } from '../passes/sky-pass';
@@ -38,6 +39,9 @@ export class MirrorPass implements Pass<MirrorResources> {
   lit: LitPass | null = null;
   /** The sky pass, when the frame has a sky. */
   sky: SkyPass | null = null;
+  /** The lights in the mirror's view, refilled every frame (lightsInView). */
+  private lightsThere: FrameLights | null = null;
+  private readonly rotation = mat3.create();
 
   setup(b: PassBuilder, frame: FrameSetup): MirrorResources {
     const sky = frame.lights?.sky ?? [0, 0, 0];
@@ -51,8 +55,9 @@ export class MirrorPass implements Pass<MirrorResources> {
     const lights = frame.lights;
     if (!lights) throw new Error('render: pass "mirror" needs the frame\'s lights (FrameInput.lights)');
     const view = mirror.view;
-    const mirrored = mat3.determinant(mat3.fromMat4(mat3.create(), view.camera.view)) < 0;
-    const lightsThere = lightsInView(lights, camera.view.camera.view, view.camera.view);
+    const mirrored = mat3.determinant(mat3.fromMat4(this.rotation, view.camera.view)) < 0;
+    const lightsThere = lightsInView(lights, camera.view.camera.view, view.camera.view, this.lightsThere);
+    this.lightsThere = lightsThere;
     this.lit.drawView(frame, view, lightsThere, mirrored ? 'cw' : 'ccw');
     this.sky?.drawSky(frame, view.camera, lightsThere);
     picture.target.bind();

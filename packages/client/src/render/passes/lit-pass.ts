@@ -31,6 +31,12 @@ import {
 } from '../lighting/frame-lights';
 import { headlightPattern, headlightPatternSize } from '../lighting/headlight-pattern';
 import { binLights, type LightTiles, tileTextureWidth } from '../lighting/light-tiles';
+import {
+  MaterialBlock,
+  type MaterialValues,
+  materialBlockBinding,
+  materialBlockName,
+} from '../lighting/material-block';
 import { brdfOfItem } from '../lighting/material-class';
 import { spotProjectors } from '../lighting/spot-projectors';
 import { MotionHistory } from '../post/motion-history';
@@ -91,12 +97,41 @@ export class LitPass implements Pass<LitResources> {
    * and looked up (`ProgramCache.get` sorts and joins them) once per variant, not once per draw.
    */
   private readonly programsOfCall = new Map<number, Program>();
+  /**
+   * The other views' programs (the mirror, the cube's faces: drawView), by variant, for the whole frame
+   * `viewsFrame`: those views all draw with the same defines (no shadows, no reflections, no screen
+   * buffers, no tiles), so each variant is looked up once a frame however many views draw it.
+   */
+  private readonly programsOfViews = new Map<number, Program>();
+  private viewsFrame: Frame | null = null;
+  /** The batches of the view being drawn, opaque and see-through (splitBatches), and the latter's depths. */
+  private readonly opaque: DrawBatch[] = [];
+  private readonly blended: DrawBatch[] = [];
+  private readonly blendedDepths: number[] = [];
+  /** The map the batches being drawn take their programs from (one of the two above). */
+  private programsInUse = this.programsOfCall;
   private readonly polygonOffset: [number, number] = [1, 1];
   /** The draw's pipeline state and material colours, filled in place (no allocation per draw). */
   private readonly pipeline: PipelineState = {};
   private readonly drawOffset: [number, number] = [1, 1];
   private readonly emission: [number, number, number] = [0, 0, 0];
+  /** Each drawn item's material constants (the lit shaders' `Material` block), and the draw's values. */
+  private readonly materialBlock: MaterialBlock;
+  private readonly materialValues: MaterialValues = {
+    baseColor: white,
+    opacity: 1,
+    emission: this.emission,
+    roughness: 0,
+    metalness: 0,
+    specular: 0,
+    reflectance: 0,
+  };
+  /** The programs whose `Material` block reads the block's binding point. */
+  private readonly withMaterialBlock = new WeakSet<Program>();
   private readonly directions = new Float32Array(6);
+  /** The view's rotation and its inverse, filled in place when a program gets the frame's values. */
+  private readonly viewRotation = mat3.create();
+  private readonly worldFromView = mat3.create();
   private readonly irradiances = new Float32Array(6);
   /** The sun's shadow maps to sample (chapter 8), handed over by the frame plan; null: no shadows. */
   shadows: ShadowSource | null = null;
@@ -146,6 +181,7 @@ export class LitPass implements Pass<LitResources> {
     this.texturing = texturing;
     this.lightTexture = new DataTexture(context, { format: 'rgba32f', width: tileTextureWidth });
     this.tileTexture = new DataTexture(context, { format: 'r32f', width: tileTextureWidth });
+    this.materialBlock = new MaterialBlock(context);
   }
 
   /** The last frame's tiles (how many light references they hold, for the figures). */
@@ -286,7 +322,19 @@ export class LitPass implements Pass<LitResources> {
     this.reflecting = null;
     this.frameTexturing = frame.settings.textures ? this.texturing : null;
     this.lightTexture.upload(lights.points, Math.max(1, lights.pointCount) * floatsPerPointLight);
-    this.drawBatches(frame, view, lights, { brdf: null, tiled: false, frontFace });
+    if (this.viewsFrame !== frame) {
+      this.viewsFrame = frame;
+      this.programsOfViews.clear();
+    }
+    this.drawBatches(
+      frame,
+      view,
+      lights,
+      { brdf: null, tiled: false, frontFace },
+      null,
+      null,
+      this.programsOfViews,
+    );
     this.frameTexturing?.textures.endFrame();
     this.frameTexturing = null;
     // The camera's programs get their own lights again the next time the main view draws.
@@ -309,7 +357,9 @@ export class LitPass implements Pass<LitResources> {
     scene: TargetRef,
   ): void {
     this.programsOfCall.clear();
-    const { opaque, blended } = opaqueAndBlended(view);
+    this.programsInUse = this.programsOfCall;
+    const { opaque, blended } = this;
+    splitBatches(view, opaque, blended, this.blendedDepths);
     const options = { brdf: null, tiled, frontFace: 'ccw' } as const;
     const [mapped, local] = [this.shadowing, this.localShadowing];
     // The surfaces need no light: their programs go without the shadow receivers.
@@ -375,9 +425,16 @@ export class LitPass implements Pass<LitResources> {
     /** The sun's shadow volumes to count for these batches (8.5), and the shadow maps otherwise. */
     volumes: StencilShadowSource | null = null,
     mapped: { source: ShadowSource; reads: unknown } | null = this.shadowing,
+    /** Where the programs of the batches' variants are kept: this call's alone unless given. */
+    programs: Map<number, Program> | null = null,
   ): void {
-    this.programsOfCall.clear();
-    const { opaque, blended } = opaqueAndBlended(view);
+    if (programs) this.programsInUse = programs;
+    else {
+      this.programsOfCall.clear();
+      this.programsInUse = this.programsOfCall;
+    }
+    const { opaque, blended } = this;
+    splitBatches(view, opaque, blended, this.blendedDepths);
     // With volumes: the scene without the sun, the volumes counted, the sun added where none covers it
     // (8.5); see-through surfaces after, lit by the sun unshadowed (they are not in the stencil's count).
     this.shadowing = volumes ? { source: volumes, reads: null } : mapped;
@@ -441,7 +498,7 @@ export class LitPass implements Pass<LitResources> {
     // Exercise 8.6.2 #2's glass panel: its picture's coverage in the panel's alpha.
     const coverage = batch.item.coverage !== undefined;
     const variant = batchVariant(brdfDefine[brdf], step, instanced, baked, coverage, detailNoise);
-    let program = this.programsOfCall.get(variant);
+    let program = this.programsInUse.get(variant);
     if (!program) {
       program = frame.programs.get({
         name: texturing ? 'lit.textured' : 'lit',
@@ -477,9 +534,13 @@ export class LitPass implements Pass<LitResources> {
             surface && this.deferred ? this.deferred.emissionLocation(this.buffers) + 1 : false,
         },
       });
-      this.programsOfCall.set(variant, program);
+      this.programsInUse.set(variant, program);
     }
     program.use();
+    if (!this.withMaterialBlock.has(program)) {
+      program.bindBlock(materialBlockName, materialBlockBinding);
+      this.withMaterialBlock.add(program);
+    }
     // Uniforms belong to a program: each variant used this frame gets the lights once.
     if (!this.lit.has(program)) {
       this.setLights(program, frame, camera, lights, tiled);
@@ -488,14 +549,14 @@ export class LitPass implements Pass<LitResources> {
       texturing?.textures.beginFrame(
         program,
         settings.filtering,
-        mat3.fromMat4(mat3.create(), camera.view as mat4) as Float32Array,
+        mat3.fromMat4(this.viewRotation, camera.view as mat4) as Float32Array,
       );
       if (this.reflecting) {
         this.reflecting.bind(environmentUnit);
         program.setInt(this.reflecting.mode === 'cube' ? 'uEnvironment' : 'uSphereMap', environmentUnit);
         const worldFromView = mat3.transpose(
-          mat3.create(),
-          mat3.fromMat4(mat3.create(), camera.view as mat4),
+          this.worldFromView,
+          mat3.fromMat4(this.viewRotation, camera.view as mat4),
         );
         program.setMat3('uWorldFromView', worldFromView as Float32Array);
       }
@@ -535,20 +596,23 @@ export class LitPass implements Pass<LitResources> {
       ) ?? false;
     // Lit per vertex, a textured surface is lit white and the texture modulates the light.
     const gouraud = settings.shading === 'gouraud';
-    program.setVec3('uBaseColor', textured && gouraud ? white : litBaseColor(m, settings.displaySpace));
-    program.setFloat('uOpacity', blended ? (m.opacity ?? 1) : 1);
     if (batch.item.coverage) {
       batch.item.coverage.bind(coverageUnit);
       program.setInt('uCoverage', coverageUnit);
     }
-    program.setFloat('uRoughness', m.roughness);
-    program.setFloat('uMetalness', m.metalness);
-    program.setFloat('uSpecular', m.specular);
+    // The material's constants in its item's slot of the uniform block (one bind per draw): the same in
+    // every view, so the mirror's and the cube's draws bind the slots the camera's wrote.
+    const values = this.materialValues;
+    values.baseColor = textured && gouraud ? white : litBaseColor(m, settings.displaySpace);
+    values.opacity = blended ? (m.opacity ?? 1) : 1;
+    values.roughness = m.roughness;
+    values.metalness = m.metalness;
+    values.specular = m.specular;
     this.emission[0] = m.emission[0] * k;
     this.emission[1] = m.emission[1] * k;
     this.emission[2] = m.emission[2] * k;
-    program.setVec3('uEmission', this.emission);
-    if (this.reflecting) program.setFloat('uReflectance', reflectance(batch.item));
+    values.reflectance = reflectance(batch.item);
+    this.materialBlock.use(batch.item, values);
     // The 1-bit sun map's casters, the cars (shadow-map-pass.ts, `oneBitCaster`), receive none from it.
     if (shadowing && settings.shadowPacking === '1bit')
       program.setFloat('uShadowReceiver', batch.item.group === 'cars' ? 0 : 1);
@@ -638,7 +702,10 @@ export class LitPass implements Pass<LitResources> {
     if (this.ibl && frame.settings.ibl && frame.settings.shading !== 'gouraud')
       this.ibl.bind(
         program,
-        mat3.transpose(mat3.create(), mat3.fromMat4(mat3.create(), camera.view as mat4)) as Float32Array,
+        mat3.transpose(
+          this.worldFromView,
+          mat3.fromMat4(this.viewRotation, camera.view as mat4),
+        ) as Float32Array,
       );
     program.setMat4('uViewMatrix', camera.view as Float32Array);
     program.setMat4('uProjectionMatrix', camera.projection as Float32Array);
@@ -703,15 +770,30 @@ interface LitResources {
   gbuffer: TargetRef | null;
 }
 
-/** A view's batches with copies to draw: the opaque ones, and the see-through ones back to front. */
-function opaqueAndBlended(view: View): { opaque: DrawBatch[]; blended: DrawBatch[] } {
-  const opaque = view.batches.filter((b) => b.count > 0 && !isBlended(b.item.material));
-  const blended = view.batches
-    .filter((b) => b.count > 0 && isBlended(b.item.material))
-    .map((b) => ({ batch: b, depth: viewDepth(view.camera.view, b.matrices) }))
-    .sort((a, b) => a.depth - b.depth)
-    .map((b) => b.batch);
-  return { opaque, blended };
+/**
+ * A view's batches with copies to draw, into `opaque` and `blended` (emptied first; the lit pass's own
+ * arrays, so a view allocates none): the see-through ones back to front by `depths` (insertion keeps
+ * equal depths in the view's order).
+ */
+function splitBatches(view: View, opaque: DrawBatch[], blended: DrawBatch[], depths: number[]): void {
+  opaque.length = 0;
+  blended.length = 0;
+  depths.length = 0;
+  for (const batch of view.batches) {
+    if (batch.count === 0) continue;
+    if (!isBlended(batch.item.material)) {
+      opaque.push(batch);
+      continue;
+    }
+    const depth = viewDepth(view.camera.view, batch.matrices);
+    let i = blended.length;
+    for (; i > 0 && depths[i - 1] > depth; i--) {
+      blended[i] = blended[i - 1];
+      depths[i] = depths[i - 1];
+    }
+    blended[i] = batch;
+    depths[i] = depth;
+  }
 }
 
 /** Glass and whatever else the model says is see-through: blended over the opaque scene. */
@@ -721,6 +803,8 @@ function isBlended(material: Material): boolean {
 
 /** The eye's distance to a batch (its first instance's origin), for drawing see-through ones back to front. */
 function viewDepth(view: ArrayLike<number>, matrices: Float32Array): number {
-  const [x, y, z] = [matrices[12], matrices[13], matrices[14]];
+  const x = matrices[12];
+  const y = matrices[13];
+  const z = matrices[14];
   return view[2] * x + view[6] * y + view[10] * z + view[14];
 }

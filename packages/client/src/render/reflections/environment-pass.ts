@@ -3,6 +3,7 @@ import type { Frame, FrameSetup, Pass, PassBuilder } from '../frame';
 import type { TargetRef, ViewRef } from '../frame-graph';
 import type { RenderTarget, TargetDescription } from '../frame-resources';
 import { FullScreenTriangle } from '../full-screen-triangle';
+import type { FrameLights } from '../lighting/frame-lights';
 import { lightsInView } from '../lighting/lights-in-view';
 import type { LitPass } from '../passes/lit-pass';
 import { SkyPass } from '../passes/sky-pass';
@@ -61,6 +62,8 @@ export class EnvironmentPass implements Pass<EnvironmentResources>, Restorable {
   /** The cube target last drawn into, and whether all six of its faces have been drawn since it came. */
   private drawnInto: RenderTarget | null = null;
   private complete = false;
+  /** The lights in the face's view being drawn, refilled for each face (lightsInView). */
+  private lightsThere: FrameLights | null = null;
 
   constructor(context: GLContext) {
     this.context = context;
@@ -110,7 +113,8 @@ export class EnvironmentPass implements Pass<EnvironmentResources>, Restorable {
         state.prepareClear();
         state.setClearColor(lights.sky[0], lights.sky[1], lights.sky[2], 1);
         gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
-        const there = lightsInView(lights, cameraView.view, view.view.camera.view);
+        const there = lightsInView(lights, cameraView.view, view.view.camera.view, this.lightsThere);
+        this.lightsThere = there;
         this.lit.drawView(frame, view.view, there, 'ccw');
         sky.drawSky(frame, view.view.camera, there);
         this.lastFaces.push(face);

@@ -4,13 +4,20 @@
 // the interpolated normal is renormalised and every light evaluated per pixel. The material's emission
 // is added (the lamps' heads glow at night).
 precision highp float;
-uniform vec3 uBaseColor;
-uniform float uRoughness;
-uniform float uMetalness;
-uniform float uSpecular;
-uniform vec3 uEmission;
-// 1 for opaque surfaces; glass's opacity, blended over what is behind it.
-uniform float uOpacity;
+// The material's constants: the book's uniforms as one WebGL2 uniform block, a slot per drawn item bound
+// with one call (render/lighting/material-block.ts packs them at these std140 offsets; lit.vert.glsl
+// declares the same block, member for member).
+layout(std140) uniform Material {
+  vec3 uBaseColor;
+  // 1 for opaque surfaces; glass's opacity, blended over what is behind it.
+  float uOpacity;
+  vec3 uEmission;
+  float uRoughness;
+  float uMetalness;
+  float uSpecular;
+  // How much of the environment the surface reflects head-on (read with REFLECTIONS).
+  float uReflectance;
+};
 in vec3 vViewPosition;
 in vec3 vViewNormal;
 #ifdef BAKED_LIGHT
@@ -25,7 +32,6 @@ in vec3 vRadiance;
 // Chapter 7's reflections on the cars (book 7.7.4, Listing 7.8): the view ray reflected about the normal,
 // turned to world space, looks up the environment — a cube map (the sky, or the cube drawn round the car)
 // or with SPHERE_MAP the book's sphere map (7.7.1) — mixed in by Schlick's Fresnel from uReflectance.
-uniform float uReflectance;
 uniform mat3 uWorldFromView;
 #ifdef SPHERE_MAP
 uniform sampler2D uSphereMap;

@@ -41,10 +41,16 @@ out vec2 vCoverageUv;
 #endif
 #ifdef GOURAUD
 #define VERTEX_LIGHTING
-uniform vec3 uBaseColor;
-uniform float uRoughness;
-uniform float uMetalness;
-uniform float uSpecular;
+// The material's constants, the block lit.frag.glsl declares (the same members in the same order).
+layout(std140) uniform Material {
+  vec3 uBaseColor;
+  float uOpacity;
+  vec3 uEmission;
+  float uRoughness;
+  float uMetalness;
+  float uSpecular;
+  float uReflectance;
+};
 out vec3 vRadiance;
 #include <lighting>
 #endif

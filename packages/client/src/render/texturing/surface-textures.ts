@@ -55,6 +55,9 @@ export class SurfaceTextures {
   private readonly context: GLContext;
   /** The ground's 3D detail noise (book 7.10), r8 with its mip levels (the samplers filter through them). */
   private readonly detailNoise: Texture3D;
+  /** A draw's uniform vectors, filled in place (bindMaterial runs on every draw). */
+  private readonly albedoSize = new Float32Array(2);
+  private readonly emissiveStrength = new Float32Array(3);
 
   constructor(context: GLContext, images: RaceTextureImages) {
     this.context = context;
@@ -149,7 +152,9 @@ export class SurfaceTextures {
     if (!albedo) return false;
     albedo.texture.bind(units.albedo);
     program.setVec2('uUvScale', raceTextures[albedo.name].uvScale);
-    program.setVec2('uAlbedoSize', [albedo.texture.width, albedo.texture.height]);
+    this.albedoSize[0] = albedo.texture.width;
+    this.albedoSize[1] = albedo.texture.height;
+    program.setVec2('uAlbedoSize', this.albedoSize);
     const mapped = this.texture(material, 'normal');
     // The book's object-space map is the street's (7.8.3); the façades have theirs in tangent space only.
     const objectSpace = normalMap === 'object' && mapped?.name === 'asphalt.normal';
@@ -180,8 +185,8 @@ export class SurfaceTextures {
     if (emissive) emissive.texture.bind(units.emissive);
     else albedo.texture.bind(units.emissive);
     if (detailNoise) this.bindDetailNoise(program);
-    const glow = windowGlow * night;
-    program.setVec3('uEmissiveStrength', [glow, glow, glow]);
+    this.emissiveStrength.fill(windowGlow * night);
+    program.setVec3('uEmissiveStrength', this.emissiveStrength);
     return true;
   }
 

@@ -111,4 +111,30 @@ describe('the lights moved into another view (the mirror, a cube face)', () => {
       expect(winding(moved.areas)).toBe(winding(lightsIn(camera).areas));
     }
   });
+
+  it('refills the last result in place to the same values a fresh call gives (no new arrays per frame)', () => {
+    const camera = mat4.lookAt(mat4.create(), [10, 2, -4], [0, 1, 0], [0, 1, 0]);
+    const first = mat4.lookAt(mat4.create(), [-3, 5, 8], [1, 0, 2], [0, 1, 0]);
+    const second = mat4.lookAt(mat4.create(), [4, 3, -9], [0, 2, 1], [0, 1, 0]);
+    const lights = lightsIn(camera);
+    const reused = lightsInView(lights, camera, first);
+    const arrays = [reused.points, reused.spheres, reused.spots.position, reused.areas.corners, reused.up];
+    const again = lightsInView(lights, camera, second, reused);
+    expect(again).toBe(reused);
+    const after = [again.points, again.spheres, again.spots.position, again.areas.corners, again.up];
+    after.forEach((array, i) => {
+      expect(array).toBe(arrays[i]);
+    });
+    const fresh = lightsInView(lights, camera, second);
+    expectClose(again.points, fresh.points);
+    expectClose(again.spheres, fresh.spheres);
+    expectClose(again.spots.position, fresh.spots.position);
+    expectClose(again.spots.axis, fresh.spots.axis);
+    expectClose(again.areas.corners, fresh.areas.corners);
+    expectClose(again.areas.side, fresh.areas.side);
+    expectClose(again.directional[0].direction, fresh.directional[0].direction);
+    expectClose(again.up, fresh.up);
+    // The frame's own lights are left as they were.
+    expectClose(lights.points, lightsIn(camera).points);
+  });
 });

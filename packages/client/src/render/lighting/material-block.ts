@@ -1,0 +1,167 @@
+import type { GLContext, Restorable } from '../../gl/context';
+
+/**
+ * A material's constants for the lit shaders (book chapter 6: the reflection models' parameters — base
+ * colour, roughness, metalness, specular — plus emission, opacity and chapter 7's reflectance). The book
+ * sends them as separate uniforms before each draw; WebGL2's way of the same thing is a uniform block
+ * (`uniform Material { … }` in lit.vert.glsl and lit.frag.glsl): each drawn item's values sit in their
+ * own slot of one buffer, written when they change, and a draw binds its slot with one call instead of
+ * setting four to seven uniforms.
+ *
+ * The floats of one slot, at their std140 offsets (a vec3 takes 16 bytes' alignment and 12 of size, so
+ * the float after it shares its last four bytes): the block in the shaders must declare the same order.
+ */
+export const materialLayout = {
+  baseColor: 0,
+  opacity: 3,
+  emission: 4,
+  roughness: 7,
+  metalness: 8,
+  specular: 9,
+  reflectance: 10,
+} as const;
+
+/** Floats of one slot's data (three vec4s; the last float is padding). */
+export const materialFloats = 12;
+
+/** The block's name in the lit shaders, and the binding point its buffer is bound to. */
+export const materialBlockName = 'Material';
+export const materialBlockBinding = 1;
+
+/** The values of one material as the lit pass draws it, before they are packed. */
+export interface MaterialValues {
+  baseColor: ArrayLike<number>;
+  opacity: number;
+  emission: ArrayLike<number>;
+  roughness: number;
+  metalness: number;
+  specular: number;
+  reflectance: number;
+}
+
+/** Writes `values` into `out` from float `at` on, each field at its std140 offset (materialLayout). */
+export function packMaterial(out: Float32Array, at: number, values: MaterialValues): void {
+  const l = materialLayout;
+  out[at + l.baseColor] = values.baseColor[0];
+  out[at + l.baseColor + 1] = values.baseColor[1];
+  out[at + l.baseColor + 2] = values.baseColor[2];
+  out[at + l.opacity] = values.opacity;
+  out[at + l.emission] = values.emission[0];
+  out[at + l.emission + 1] = values.emission[1];
+  out[at + l.emission + 2] = values.emission[2];
+  out[at + l.roughness] = values.roughness;
+  out[at + l.metalness] = values.metalness;
+  out[at + l.specular] = values.specular;
+  out[at + l.reflectance] = values.reflectance;
+  out[at + 11] = 0;
+}
+
+/** Slots kept before the block starts over (a new race's items take the place of the old ones). */
+const maxSlots = 4096;
+
+/**
+ * The buffer of the material slots: one per drawn thing (`key`, the lit pass's draw item), kept from
+ * frame to frame, so a frame whose materials did not change uploads nothing and each draw costs one
+ * `bindBufferRange` (none when the slot is already bound). Keeps its floats on the CPU: after a context
+ * loss it uploads them again.
+ */
+export class MaterialBlock implements Restorable {
+  private readonly context: GLContext;
+  /** Floats from one slot's start to the next (the offset alignment GL asks of a bound range). */
+  private readonly stride: number;
+  private data: Float32Array;
+  private slots = new WeakMap<object, number>();
+  private used = 0;
+  private handle!: WebGLBuffer;
+  /** The slot bound to the binding point, -1 when unknown. */
+  private bound = -1;
+  /** Scratch for the values of the draw at hand. */
+  private readonly packed = new Float32Array(materialFloats);
+
+  constructor(context: GLContext, initialSlots = 64) {
+    this.context = context;
+    const gl = context.gl;
+    const alignment = Math.max(4, gl.getParameter(gl.UNIFORM_BUFFER_OFFSET_ALIGNMENT) as number);
+    this.stride = Math.ceil((materialFloats * 4) / alignment) * (alignment / 4);
+    this.data = new Float32Array(this.stride * initialSlots);
+    this.restore();
+    context.track(this);
+  }
+
+  /** Slots in use (the tests). */
+  get slotCount(): number {
+    return this.used;
+  }
+
+  /** Floats between slots (the tests). */
+  get slotStride(): number {
+    return this.stride;
+  }
+
+  restore(): void {
+    const gl = this.context.gl;
+    this.handle = gl.createBuffer();
+    gl.bindBuffer(gl.UNIFORM_BUFFER, this.handle);
+    gl.bufferData(gl.UNIFORM_BUFFER, this.data, gl.DYNAMIC_DRAW);
+    this.bound = -1;
+  }
+
+  /** Binds `key`'s slot holding `values` to the block's binding point, uploading them if they changed. */
+  use(key: object, values: MaterialValues): void {
+    const packed = this.packed;
+    packMaterial(packed, 0, values);
+    let slot = this.slots.get(key);
+    if (slot === undefined) {
+      if (this.used === maxSlots) this.startOver();
+      slot = this.used++;
+      this.slots.set(key, slot);
+      if (slot * this.stride + this.stride > this.data.length) this.grow();
+      this.write(slot);
+    } else if (!this.holds(slot)) this.write(slot);
+    if (this.bound === slot) return;
+    const gl = this.context.gl;
+    gl.bindBufferRange(
+      gl.UNIFORM_BUFFER,
+      materialBlockBinding,
+      this.handle,
+      slot * this.stride * 4,
+      materialFloats * 4,
+    );
+    this.bound = slot;
+  }
+
+  dispose(): void {
+    this.context.gl.deleteBuffer(this.handle);
+    this.context.untrack(this);
+  }
+
+  /** True when the slot already holds the packed values. */
+  private holds(slot: number): boolean {
+    const at = slot * this.stride;
+    for (let i = 0; i < materialFloats; i++) if (this.data[at + i] !== this.packed[i]) return false;
+    return true;
+  }
+
+  private write(slot: number): void {
+    const at = slot * this.stride;
+    this.data.set(this.packed, at);
+    const gl = this.context.gl;
+    gl.bindBuffer(gl.UNIFORM_BUFFER, this.handle);
+    gl.bufferSubData(gl.UNIFORM_BUFFER, at * 4, this.data, at, materialFloats);
+  }
+
+  /** Twice the slots: a new buffer with every slot so far (the old one is deleted). */
+  private grow(): void {
+    const data = new Float32Array(this.data.length * 2);
+    data.set(this.data);
+    this.data = data;
+    this.context.gl.deleteBuffer(this.handle);
+    this.restore();
+  }
+
+  private startOver(): void {
+    this.slots = new WeakMap();
+    this.used = 0;
+    this.bound = -1;
+  }
+}
