@@ -272,6 +272,17 @@ export class GLState {
   }
 
   /**
+   * Binds a texture that is only sampled from here on: no call at all when it is already bound to
+   * `unit`, not even the switch of the active unit `bindTexture` makes (a draw binds its three or four
+   * maps, most of them where the last draw left them). Nothing may upload to or set parameters of "the
+   * bound texture" after this: the active unit may be another one (bindTexture is for that).
+   */
+  bindTextureForSampling(unit: number, target: number, texture: WebGLTexture | null): void {
+    if (this.textures.get(unit) === texture) return;
+    this.bindTexture(unit, target, texture);
+  }
+
+  /**
    * Makes every buffer writable for a clear (colour, depth and all stencil bits): a clear obeys the
    * write masks the last draw left.
    */

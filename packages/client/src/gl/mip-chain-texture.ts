@@ -78,6 +78,11 @@ export class MipChainTexture implements Restorable {
     this.context.state.bindTexture(unit, this.context.gl.TEXTURE_2D, this.handle);
   }
 
+  /** Binds it to a unit for sampling alone (GLState.bindTextureForSampling: nothing if it is there). */
+  bindForSampling(unit: number): void {
+    this.context.state.bindTextureForSampling(unit, this.context.gl.TEXTURE_2D, this.handle);
+  }
+
   dispose(): void {
     this.context.gl.deleteTexture(this.handle);
     this.context.untrack(this);

@@ -26,6 +26,24 @@ function recordingGl() {
 }
 
 describe('GLState, the one cache every state change goes through', () => {
+  it('binds a texture for sampling with no call at all where it is already bound, and binds it elsewhere', () => {
+    const { gl, calls, constant } = recordingGl();
+    const state = new GLState(gl);
+    const [albedo, normal] = [{ id: 'albedo' }, { id: 'normal' }] as unknown as WebGLTexture[];
+    state.bindTexture(2, constant('TEXTURE_2D'), albedo);
+    state.bindTexture(3, constant('TEXTURE_2D'), normal);
+    calls.length = 0;
+    // Unit 3 is active: bindTexture would switch to unit 2 even though the albedo is bound there.
+    state.bindTextureForSampling(2, constant('TEXTURE_2D'), albedo);
+    state.bindTextureForSampling(3, constant('TEXTURE_2D'), normal);
+    expect(calls).toEqual([]);
+    state.bindTextureForSampling(2, constant('TEXTURE_2D'), normal);
+    expect(calls).toEqual([
+      ['activeTexture', constant('TEXTURE0') + 2],
+      ['bindTexture', constant('TEXTURE_2D'), normal],
+    ]);
+  });
+
   it('sets a stencil test once and skips the same state the next time', () => {
     const { gl, calls, constant } = recordingGl();
     const state = new GLState(gl);

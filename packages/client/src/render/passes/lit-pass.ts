@@ -650,7 +650,7 @@ export class LitPass implements Pass<LitResources> {
     program.setInt('uPointLights', 0);
     program.setInt('uPointCount', lights.pointCount);
     if (tiled && this.tiles) {
-      this.tileTexture.bind(1);
+      this.tileTexture.bindForSampling(1);
       program.setInt('uLightTiles', 1);
       program.setInt('uTileSize', lightTileSize);
       program.setInt('uTileColumns', this.tiles.columns);

@@ -150,7 +150,7 @@ export class SurfaceTextures {
     const albedo = this.texture(material, 'baseColor');
     program.setInt('uTextured', albedo !== null ? 1 : 0);
     if (!albedo) return false;
-    albedo.texture.bind(units.albedo);
+    albedo.texture.bindForSampling(units.albedo);
     program.setVec2('uUvScale', raceTextures[albedo.name].uvScale);
     this.albedoSize[0] = albedo.texture.width;
     this.albedoSize[1] = albedo.texture.height;
@@ -178,12 +178,12 @@ export class SurfaceTextures {
     const occluded = occlusionMap && mapped?.name === 'asphalt.normal' ? mapped : null;
     program.setInt('uHasOcclusionMap', occluded !== null ? 1 : 0);
     const onNormalUnit = normal ?? occluded;
-    if (onNormalUnit) onNormalUnit.texture.bind(units.normal);
-    else albedo.texture.bind(units.normal);
+    if (onNormalUnit) onNormalUnit.texture.bindForSampling(units.normal);
+    else albedo.texture.bindForSampling(units.normal);
     const emissive = this.texture(material, 'emissive');
     program.setInt('uHasEmissiveMap', emissive !== null ? 1 : 0);
-    if (emissive) emissive.texture.bind(units.emissive);
-    else albedo.texture.bind(units.emissive);
+    if (emissive) emissive.texture.bindForSampling(units.emissive);
+    else albedo.texture.bindForSampling(units.emissive);
     if (detailNoise) this.bindDetailNoise(program);
     this.emissiveStrength.fill(windowGlow * night);
     program.setVec3('uEmissiveStrength', this.emissiveStrength);
