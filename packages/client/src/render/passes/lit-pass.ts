@@ -32,6 +32,12 @@ import {
 import { headlightPattern, headlightPatternSize } from '../lighting/headlight-pattern';
 import { binLights, type LightTiles, tileTextureWidth } from '../lighting/light-tiles';
 import {
+  LightsBlock,
+  lightsBlockBinding,
+  lightsBlockName,
+  maxProjectedSpots,
+} from '../lighting/lights-block';
+import {
   MaterialBlock,
   type MaterialValues,
   materialBlockBinding,
@@ -128,11 +134,12 @@ export class LitPass implements Pass<LitResources> {
   };
   /** The programs whose `Material` block reads the block's binding point. */
   private readonly withMaterialBlock = new WeakSet<Program>();
-  private readonly directions = new Float32Array(6);
+  /** The view's lights (the lit shaders' `Lights` block), and the programs whose block reads it. */
+  private readonly lightsBlock: LightsBlock;
+  private readonly withLightsBlock = new WeakSet<Program>();
   /** The view's rotation and its inverse, filled in place when a program gets the frame's values. */
   private readonly viewRotation = mat3.create();
   private readonly worldFromView = mat3.create();
-  private readonly irradiances = new Float32Array(6);
   /** The sun's shadow maps to sample (chapter 8), handed over by the frame plan; null: no shadows. */
   shadows: ShadowSource | null = null;
   /** The rectangle lights' table (`areaLights=ltc`), handed over by the frame plan; null: none. */
@@ -182,6 +189,7 @@ export class LitPass implements Pass<LitResources> {
     this.lightTexture = new DataTexture(context, { format: 'rgba32f', width: tileTextureWidth });
     this.tileTexture = new DataTexture(context, { format: 'r32f', width: tileTextureWidth });
     this.materialBlock = new MaterialBlock(context);
+    this.lightsBlock = new LightsBlock(context);
   }
 
   /** The last frame's tiles (how many light references they hold, for the figures). */
@@ -256,7 +264,7 @@ export class LitPass implements Pass<LitResources> {
       this.tileTexture.upload(this.tiles.data, this.tiles.length);
     } else this.tiles = null;
     // The table's texture (rectangle lights) is uploaded on unit 0 by its pass; bound with the lights.
-    this.lightTexture.upload(lights.points, Math.max(1, lights.pointCount) * floatsPerPointLight);
+    this.writeLights(frame, lights);
 
     const gl = frame.context.gl;
     this.lit.clear();
@@ -321,7 +329,7 @@ export class LitPass implements Pass<LitResources> {
     // Without reflections: a cube face must not sample the cube it is drawn into.
     this.reflecting = null;
     this.frameTexturing = frame.settings.textures ? this.texturing : null;
-    this.lightTexture.upload(lights.points, Math.max(1, lights.pointCount) * floatsPerPointLight);
+    this.writeLights(frame, lights);
     if (this.viewsFrame !== frame) {
       this.viewsFrame = frame;
       this.programsOfViews.clear();
@@ -636,6 +644,24 @@ export class LitPass implements Pass<LitResources> {
     }
   }
 
+  /**
+   * A view's lights into the light texture and the Lights block, before the view draws: once per view
+   * for every program (chapter 7's exercise 7.7.5 adds each projected spotlight's view-projection).
+   */
+  private writeLights(frame: Frame, lights: FrameLights): void {
+    this.lightTexture.upload(lights.points, Math.max(1, lights.pointCount) * floatsPerPointLight);
+    const projected = frame.settings.projectiveHeadlights && frame.settings.shading !== 'gouraud';
+    if (projected)
+      spotProjectors(
+        lights.spots.position,
+        lights.spots.axis,
+        Math.min(lights.spots.count, maxProjectedSpots),
+        lights.up,
+        this.projectors,
+      );
+    this.lightsBlock.write(lights, projected ? this.projectors : null);
+  }
+
   /** The frame's lights on a program (uniforms are per program: each variant gets them). */
   private setLights(
     program: Program,
@@ -648,40 +674,18 @@ export class LitPass implements Pass<LitResources> {
     // bound for the rest of the pass: nothing else binds a texture).
     this.lightTexture.bind(0);
     program.setInt('uPointLights', 0);
-    program.setInt('uPointCount', lights.pointCount);
+    if (!this.withLightsBlock.has(program)) {
+      program.bindBlock(lightsBlockName, lightsBlockBinding);
+      this.withLightsBlock.add(program);
+    }
     if (tiled && this.tiles) {
       this.tileTexture.bindForSampling(1);
       program.setInt('uLightTiles', 1);
       program.setInt('uTileSize', lightTileSize);
       program.setInt('uTileColumns', this.tiles.columns);
     }
-    // The sun and the moon, filled in place (a uniform array of two vec3s each).
-    const directions = this.directions.fill(0);
-    const irradiances = this.irradiances.fill(0);
-    lights.directional.forEach((light, i) => {
-      directions.set(light.direction, i * 3);
-      irradiances.set(light.irradiance, i * 3);
-    });
-    program.setFloatArray('uDirectionalDirection', directions, 3);
-    program.setFloatArray('uDirectionalIrradiance', irradiances, 3);
-    program.setInt('uDirectionalCount', lights.directional.length);
-    program.setVec3('uAmbient', lights.ambient);
-    program.setVec3('uAmbientGround', lights.ambientGround);
-    program.setVec3('uUp', lights.up);
-    program.setFloatArray('uSpotPosition', lights.spots.position, 4);
-    program.setFloatArray('uSpotAxis', lights.spots.axis, 4);
-    program.setFloatArray('uSpotColor', lights.spots.color, 4);
-    program.setInt('uSpotCount', lights.spots.count);
+    // The view's lights themselves are in the Lights block (writeLights, once per view).
     if (frame.settings.projectiveHeadlights && frame.settings.shading !== 'gouraud') {
-      // Chapter 7's exercise (7.7.5): the pattern projected from each spotlight's view-projection.
-      spotProjectors(
-        lights.spots.position,
-        lights.spots.axis,
-        Math.min(lights.spots.count, maxProjectedSpots),
-        lights.up,
-        this.projectors,
-      );
-      program.setMat4Array('uSpotProjector', this.projectors);
       this.headlightPattern ??= new Texture(frame.context, {
         width: headlightPatternSize,
         height: headlightPatternSize,
@@ -731,10 +735,6 @@ function batchVariant(
 /** The sun's step draws where no shadow volume counted (8.5). */
 const sunStencil = { mode: 'equal', ref: 0 } as const;
 const white = [1, 1, 1] as const;
-
-/** The spotlights that project the pattern: the player's car's and the next car's headlights (listed
- * first); a projector's matrix takes four uniform vectors, the others keep their smooth fall-off. */
-const maxProjectedSpots = 4;
 
 const headlightPatternUnit = litTextureUnits.headlightPattern;
 const coverageUnit = litTextureUnits.glassPanelPicture;

@@ -7,29 +7,34 @@
 #ifdef AREA_LTC
 #include <area-lights>
 #endif
-uniform vec3 uDirectionalDirection[2];
-uniform vec3 uDirectionalIrradiance[2];
-uniform int uDirectionalCount;
-uniform vec3 uAmbient;
-uniform vec3 uAmbientGround;
-uniform vec3 uUp;
+// The view's lights, one uniform block for every program (render/lighting/lights-block.ts packs them at
+// these std140 offsets): the spotlights and their projectors, the sun and the moon, the hemisphere light.
+layout(std140) uniform Lights {
+  vec4 uSpotPosition[MAX_SPOTS];
+  vec4 uSpotAxis[MAX_SPOTS];
+  vec4 uSpotColor[MAX_SPOTS];
+  mat4 uSpotProjector[MAX_PROJECTED];
+  vec3 uDirectionalDirection[2];
+  vec3 uDirectionalIrradiance[2];
+  vec3 uAmbient;
+  highp int uDirectionalCount;
+  vec3 uAmbientGround;
+  highp int uPointCount;
+  vec3 uUp;
+  highp int uSpotCount;
+};
 uniform highp sampler2D uPointLights;
-uniform int uPointCount;
 #if defined(TILED) && !defined(VERTEX_LIGHTING)
 uniform highp sampler2D uLightTiles;
 uniform int uTileSize;
 uniform int uTileColumns;
 #endif
-uniform vec4 uSpotPosition[MAX_SPOTS];
-uniform vec4 uSpotAxis[MAX_SPOTS];
-uniform vec4 uSpotColor[MAX_SPOTS];
-uniform int uSpotCount;
 #if defined(PROJECTIVE_HEADLIGHTS) && !defined(VERTEX_LIGHTING)
 // Chapter 7's projective headlights (7.7.5, projective texture mapping): each spotlight's view-projection
 // (render/lighting/spot-projectors.ts) takes the point to the light's clip space, where the pattern's
 // picture (render/lighting/headlight-pattern.ts) is looked up like a slide in a projector.
-// The first MAX_PROJECTED spots only (the player's car first): a matrix each costs four uniform vectors.
-uniform mat4 uSpotProjector[MAX_PROJECTED];
+// The first MAX_PROJECTED spots only (the player's car first): a matrix each costs four vectors of the
+// Lights block.
 uniform sampler2D uHeadlightPattern;
 float projectedPattern(int i, vec3 P) {
   vec4 clip = uSpotProjector[i] * vec4(P, 1.0);

@@ -9,40 +9,10 @@ import {
   packMaterial,
 } from '../../../src/render/lighting/material-block';
 import { recordingContext } from '../../helpers/recording-gl';
+import { blockMembers, std140Offsets } from '../../helpers/std140';
 
 const shader = (name: string) =>
   readFileSync(new URL(`../../../src/render/shaders/${name}`, import.meta.url), 'utf8');
-
-/** The members of `uniform Material { … }` in a GLSL source, comments left out: [type, name] in order. */
-function blockMembers(source: string): [string, string][] {
-  const body = /uniform\s+Material\s*\{([^}]*)\}/.exec(source.replace(/\/\/.*$/gm, ''));
-  if (!body) throw new Error('no Material block');
-  return [...body[1].matchAll(/(\w+)\s+(\w+)\s*;/g)].map((m) => [m[1], m[2]]);
-}
-
-/**
- * std140's offsets (OpenGL ES 3.0 §2.12.6.4, the rules the GPU reads the block by), in floats: a float
- * aligns to 4 bytes, a vec2 to 8, a vec3 and a vec4 to 16 (a vec3 is 12 bytes, so a float may follow in
- * its last 4).
- */
-function std140Offsets(members: [string, string][]): Record<string, number> {
-  const rule: Record<string, { align: number; size: number }> = {
-    float: { align: 1, size: 1 },
-    vec2: { align: 2, size: 2 },
-    vec3: { align: 4, size: 3 },
-    vec4: { align: 4, size: 4 },
-  };
-  const offsets: Record<string, number> = {};
-  let at = 0;
-  for (const [type, name] of members) {
-    const r = rule[type];
-    if (!r) throw new Error(`type ${type} not handled`);
-    at = Math.ceil(at / r.align) * r.align;
-    offsets[name] = at;
-    at += r.size;
-  }
-  return offsets;
-}
 
 const uniformOf: Record<keyof typeof materialLayout, string> = {
   baseColor: 'uBaseColor',
@@ -66,16 +36,15 @@ const paint: MaterialValues = {
 
 describe("the lit shaders' Material block", () => {
   it('packs each field at the std140 offset the shaders declare it at', () => {
-    const members = blockMembers(shader('lit.frag.glsl'));
-    const offsets = std140Offsets(members);
+    const members = blockMembers(shader('lit.frag.glsl'), 'Material');
+    const { offsets, floats } = std140Offsets(members);
     for (const [field, uniform] of Object.entries(uniformOf))
       expect([field, materialLayout[field as keyof typeof materialLayout]]).toEqual([
         field,
         offsets[uniform],
       ]);
     // Everything the block declares fits one slot.
-    const last = members[members.length - 1][1];
-    expect(offsets[last] + 1).toBeLessThanOrEqual(materialFloats);
+    expect(floats).toBe(materialFloats);
     const out = new Float32Array(materialFloats).fill(-1);
     packMaterial(out, 0, paint);
     const at = (uniform: string, k = 0) => out[offsets[uniform] + k];
@@ -92,7 +61,9 @@ describe("the lit shaders' Material block", () => {
 
   it('is declared the same, member for member, by the vertex and the fragment shader', () => {
     // GLSL ES links a block two stages declare only if the declarations match.
-    expect(blockMembers(shader('lit.vert.glsl'))).toEqual(blockMembers(shader('lit.frag.glsl')));
+    expect(blockMembers(shader('lit.vert.glsl'), 'Material')).toEqual(
+      blockMembers(shader('lit.frag.glsl'), 'Material'),
+    );
   });
 });
 
