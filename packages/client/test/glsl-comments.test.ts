@@ -2,7 +2,7 @@ import { describe, expect, it } from 'vitest';
 import { stripGlslComments } from '../build/glsl-comments';
 
 describe('stripGlslComments (the bundle ships the shaders without their comments)', () => {
-  it('drops line and block comments and empty lines, keeps the code and the preprocessor lines', () => {
+  it('drops line and block comments, empty lines and indentation, keeps the code and the preprocessor lines', () => {
     const source = [
       '#version 300 es',
       '// Book 6.2: why this is here.',
@@ -12,6 +12,7 @@ describe('stripGlslComments (the bundle ships the shaders without their comments
       '   over lines */',
       '#ifdef SHADOWS // the sun only',
       'uniform float uBias; /* inline */ uniform float uTexel;',
+      '  float x = 1.0;',
       '#endif',
     ].join('\n');
     expect(stripGlslComments(source)).toBe(
@@ -20,6 +21,7 @@ describe('stripGlslComments (the bundle ships the shaders without their comments
         'precision highp float;',
         '#ifdef SHADOWS',
         'uniform float uBias;  uniform float uTexel;',
+        'float x = 1.0;',
         '#endif',
         '',
       ].join('\n'),

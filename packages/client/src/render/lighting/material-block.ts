@@ -41,23 +41,20 @@ export interface MaterialValues {
 
 /** Writes `values` into `out` from float `at` on, each field at its std140 offset (materialLayout). */
 export function packMaterial(out: Float32Array, at: number, values: MaterialValues): void {
-  const l = materialLayout;
-  out[at + l.baseColor] = values.baseColor[0];
-  out[at + l.baseColor + 1] = values.baseColor[1];
-  out[at + l.baseColor + 2] = values.baseColor[2];
-  out[at + l.opacity] = values.opacity;
-  out[at + l.emission] = values.emission[0];
-  out[at + l.emission + 1] = values.emission[1];
-  out[at + l.emission + 2] = values.emission[2];
-  out[at + l.roughness] = values.roughness;
-  out[at + l.metalness] = values.metalness;
-  out[at + l.specular] = values.specular;
-  out[at + l.reflectance] = values.reflectance;
+  // The offsets of materialLayout, written out (the layout object itself is for the tests).
+  out[at] = values.baseColor[0];
+  out[at + 1] = values.baseColor[1];
+  out[at + 2] = values.baseColor[2];
+  out[at + 3] = values.opacity;
+  out[at + 4] = values.emission[0];
+  out[at + 5] = values.emission[1];
+  out[at + 6] = values.emission[2];
+  out[at + 7] = values.roughness;
+  out[at + 8] = values.metalness;
+  out[at + 9] = values.specular;
+  out[at + 10] = values.reflectance;
   out[at + 11] = 0;
 }
-
-/** Slots kept before the block starts over (a new race's items take the place of the old ones). */
-const maxSlots = 4096;
 
 /**
  * The buffer of the material slots: one per drawn thing (`key`, the lit pass's draw item), kept from
@@ -69,7 +66,7 @@ export class MaterialBlock implements Restorable {
   private readonly context: GLContext;
   /** Floats from one slot's start to the next (the offset alignment GL asks of a bound range). */
   private readonly stride: number;
-  private data: Float32Array;
+  private readonly data: Float32Array;
   private slots = new WeakMap<object, number>();
   private used = 0;
   private handle!: WebGLBuffer;
@@ -78,12 +75,13 @@ export class MaterialBlock implements Restorable {
   /** Scratch for the values of the draw at hand. */
   private readonly packed = new Float32Array(materialFloats);
 
-  constructor(context: GLContext, initialSlots = 64) {
+  /** `slots`: how many items it holds before it starts over (a new race's items take the old ones' place). */
+  constructor(context: GLContext, slots = 1024) {
     this.context = context;
     const gl = context.gl;
     const alignment = Math.max(4, gl.getParameter(gl.UNIFORM_BUFFER_OFFSET_ALIGNMENT) as number);
     this.stride = Math.ceil((materialFloats * 4) / alignment) * (alignment / 4);
-    this.data = new Float32Array(this.stride * initialSlots);
+    this.data = new Float32Array(this.stride * slots);
     this.restore();
     context.track(this);
   }
@@ -112,10 +110,9 @@ export class MaterialBlock implements Restorable {
     packMaterial(packed, 0, values);
     let slot = this.slots.get(key);
     if (slot === undefined) {
-      if (this.used === maxSlots) this.startOver();
+      if (this.used * this.stride === this.data.length) this.startOver();
       slot = this.used++;
       this.slots.set(key, slot);
-      if (slot * this.stride + this.stride > this.data.length) this.grow();
       this.write(slot);
     } else if (!this.holds(slot)) this.write(slot);
     if (this.bound === slot) return;
@@ -128,11 +125,6 @@ export class MaterialBlock implements Restorable {
       materialFloats * 4,
     );
     this.bound = slot;
-  }
-
-  dispose(): void {
-    this.context.gl.deleteBuffer(this.handle);
-    this.context.untrack(this);
   }
 
   /** True when the slot already holds the packed values. */
@@ -148,15 +140,6 @@ export class MaterialBlock implements Restorable {
     const gl = this.context.gl;
     gl.bindBuffer(gl.UNIFORM_BUFFER, this.handle);
     gl.bufferSubData(gl.UNIFORM_BUFFER, at * 4, this.data, at, materialFloats);
-  }
-
-  /** Twice the slots: a new buffer with every slot so far (the old one is deleted). */
-  private grow(): void {
-    const data = new Float32Array(this.data.length * 2);
-    data.set(this.data);
-    this.data = data;
-    this.context.gl.deleteBuffer(this.handle);
-    this.restore();
   }
 
   private startOver(): void {

@@ -3,6 +3,7 @@ import { describe, expect, it } from 'vitest';
 import { type FrameLights, maxSpotLights } from '../../../src/render/lighting/frame-lights';
 import {
   LightsBlock,
+  lightsBlockBinding,
   lightsFloats,
   lightsLayout,
   maxProjectedSpots,
@@ -78,17 +79,15 @@ describe("the lit shaders' Lights block", () => {
     expect([n[offsets.uDirectionalCount], n[offsets.uPointCount], n[offsets.uSpotCount]]).toEqual([2, 23, 5]);
   });
 
-  it('uploads a view whose lights changed and skips one equal to what the buffer holds', () => {
-    const { context, count } = recordingContext();
+  it("uploads each view's lights, packed, to the block's binding point", () => {
+    const { context, calls } = recordingContext();
     const block = new LightsBlock(context);
-    const uploads = () => count('bufferSubData');
+    calls.length = 0;
     block.write(lights(), null);
-    expect(uploads()).toBe(1);
-    block.write(lights(), null);
-    expect(uploads()).toBe(1);
-    const moved = lights();
-    moved.up = [0, 1, 0];
-    block.write(moved, null);
-    expect(uploads()).toBe(2);
+    expect(calls.map(([name]) => name)).toEqual(['bindBufferBase', 'bufferSubData']);
+    expect(calls[0][2]).toBe(lightsBlockBinding);
+    const uploaded = calls[1][3] as Float32Array;
+    expect(uploaded.length).toBe(lightsFloats);
+    expect(uploaded[lightsLayout.spotColor]).toBe(300);
   });
 });

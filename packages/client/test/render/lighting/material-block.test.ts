@@ -101,17 +101,21 @@ describe('MaterialBlock', () => {
     expect([...(upload[3] as Float32Array).subarray(0, materialFloats)]).toEqual([...expected]);
   });
 
-  it('uploads again when a value changed, and grows past its first slots keeping the old ones', () => {
-    const { block: b, count } = block();
+  it('uploads again when a value changed, and starts over in its first slot when all are taken', () => {
+    const { block: b, calls, count } = block();
     const items = [{}, {}, {}];
     b.use(items[0], paint);
     b.use(items[0], { ...paint, emission: [0, 0, 1] });
     expect(count('bufferSubData')).toBe(2);
     b.use(items[1], paint);
-    b.use(items[2], paint);
-    expect(b.slotCount).toBe(3);
-    // Two slots at first: the third made a larger buffer.
-    expect(count('bufferData')).toBe(1);
-    expect(count('deleteBuffer')).toBe(1);
+    expect(b.slotCount).toBe(2);
+    // Two slots: the third item takes the first one again, and the first item a new slot after it.
+    b.use(items[2], { ...paint, roughness: 1 });
+    expect(b.slotCount).toBe(1);
+    b.use(items[0], paint);
+    expect(b.slotCount).toBe(2);
+    const offsets = calls.filter(([name]) => name === 'bindBufferRange').map((c) => c[4]);
+    expect(offsets).toEqual([0, b.slotStride * 4, 0, b.slotStride * 4]);
+    expect(count('bufferData')).toBe(0);
   });
 });
