@@ -31,6 +31,18 @@ import {
 } from '../lighting/frame-lights';
 import { headlightPattern, headlightPatternSize } from '../lighting/headlight-pattern';
 import { binLights, type LightTiles, tileTextureWidth } from '../lighting/light-tiles';
+import {
+  LightsBlock,
+  lightsBlockBinding,
+  lightsBlockName,
+  maxProjectedSpots,
+} from '../lighting/lights-block';
+import {
+  MaterialBlock,
+  type MaterialValues,
+  materialBlockBinding,
+  materialBlockName,
+} from '../lighting/material-block';
 import { brdfOfItem } from '../lighting/material-class';
 import { spotProjectors } from '../lighting/spot-projectors';
 import { MotionHistory, maxPreviousModels } from '../post/motion-history';
@@ -91,13 +103,43 @@ export class LitPass implements Pass<LitResources> {
    * and looked up (`ProgramCache.get` sorts and joins them) once per variant, not once per draw.
    */
   private readonly programsOfCall = new Map<number, Program>();
+  /**
+   * The other views' programs (the mirror, the cube's faces: drawView), by variant, for the whole frame
+   * `viewsFrame`: those views all draw with the same defines (no shadows, no reflections, no screen
+   * buffers, no tiles), so each variant is looked up once a frame however many views draw it.
+   */
+  private readonly programsOfViews = new Map<number, Program>();
+  private viewsFrame: Frame | null = null;
+  /** The batches of the view being drawn, opaque and see-through (splitBatches), and the latter's depths. */
+  private readonly opaque: DrawBatch[] = [];
+  private readonly blended: DrawBatch[] = [];
+  private readonly blendedDepths: number[] = [];
+  /** The map the batches being drawn take their programs from (one of the two above). */
+  private programsInUse = this.programsOfCall;
   private readonly polygonOffset: [number, number] = [1, 1];
   /** The draw's pipeline state and material colours, filled in place (no allocation per draw). */
   private readonly pipeline: PipelineState = {};
   private readonly drawOffset: [number, number] = [1, 1];
   private readonly emission: [number, number, number] = [0, 0, 0];
-  private readonly directions = new Float32Array(6);
-  private readonly irradiances = new Float32Array(6);
+  /** Each drawn item's material constants (the lit shaders' `Material` block), and the draw's values. */
+  private readonly materialBlock: MaterialBlock;
+  private readonly materialValues: MaterialValues = {
+    baseColor: white,
+    opacity: 1,
+    emission: this.emission,
+    roughness: 0,
+    metalness: 0,
+    specular: 0,
+    reflectance: 0,
+  };
+  /** The programs whose `Material` block reads the block's binding point. */
+  private readonly withMaterialBlock = new WeakSet<Program>();
+  /** The view's lights (the lit shaders' `Lights` block), and the programs whose block reads it. */
+  private readonly lightsBlock: LightsBlock;
+  private readonly withLightsBlock = new WeakSet<Program>();
+  /** The view's rotation and its inverse, filled in place when a program gets the frame's values. */
+  private readonly viewRotation = mat3.create();
+  private readonly worldFromView = mat3.create();
   /** The sun's shadow maps to sample (chapter 8), handed over by the frame plan; null: no shadows. */
   shadows: ShadowSource | null = null;
   /** The rectangle lights' table (`areaLights=ltc`), handed over by the frame plan; null: none. */
@@ -146,6 +188,8 @@ export class LitPass implements Pass<LitResources> {
     this.texturing = texturing;
     this.lightTexture = new DataTexture(context, { format: 'rgba32f', width: tileTextureWidth });
     this.tileTexture = new DataTexture(context, { format: 'r32f', width: tileTextureWidth });
+    this.materialBlock = new MaterialBlock(context);
+    this.lightsBlock = new LightsBlock(context);
   }
 
   /** The last frame's tiles (how many light references they hold, for the figures). */
@@ -220,7 +264,7 @@ export class LitPass implements Pass<LitResources> {
       this.tileTexture.upload(this.tiles.data, this.tiles.length);
     } else this.tiles = null;
     // The table's texture (rectangle lights) is uploaded on unit 0 by its pass; bound with the lights.
-    this.lightTexture.upload(lights.points, Math.max(1, lights.pointCount) * floatsPerPointLight);
+    this.writeLights(frame, lights);
 
     const gl = frame.context.gl;
     this.lit.clear();
@@ -285,8 +329,20 @@ export class LitPass implements Pass<LitResources> {
     // Without reflections: a cube face must not sample the cube it is drawn into.
     this.reflecting = null;
     this.frameTexturing = frame.settings.textures ? this.texturing : null;
-    this.lightTexture.upload(lights.points, Math.max(1, lights.pointCount) * floatsPerPointLight);
-    this.drawBatches(frame, view, lights, { brdf: null, tiled: false, frontFace });
+    this.writeLights(frame, lights);
+    if (this.viewsFrame !== frame) {
+      this.viewsFrame = frame;
+      this.programsOfViews.clear();
+    }
+    this.drawBatches(
+      frame,
+      view,
+      lights,
+      { brdf: null, tiled: false, frontFace },
+      null,
+      null,
+      this.programsOfViews,
+    );
     this.frameTexturing?.textures.endFrame();
     this.frameTexturing = null;
     // The camera's programs get their own lights again the next time the main view draws.
@@ -309,7 +365,9 @@ export class LitPass implements Pass<LitResources> {
     scene: TargetRef,
   ): void {
     this.programsOfCall.clear();
-    const { opaque, blended } = opaqueAndBlended(view);
+    this.programsInUse = this.programsOfCall;
+    const { opaque, blended } = this;
+    splitBatches(view, opaque, blended, this.blendedDepths);
     const options = { brdf: null, tiled, frontFace: 'ccw' } as const;
     const [mapped, local] = [this.shadowing, this.localShadowing];
     // The surfaces need no light: their programs go without the shadow receivers.
@@ -375,9 +433,16 @@ export class LitPass implements Pass<LitResources> {
     /** The sun's shadow volumes to count for these batches (8.5), and the shadow maps otherwise. */
     volumes: StencilShadowSource | null = null,
     mapped: { source: ShadowSource; reads: unknown } | null = this.shadowing,
+    /** Where the programs of the batches' variants are kept: this call's alone unless given. */
+    programs: Map<number, Program> | null = null,
   ): void {
-    this.programsOfCall.clear();
-    const { opaque, blended } = opaqueAndBlended(view);
+    if (programs) this.programsInUse = programs;
+    else {
+      this.programsOfCall.clear();
+      this.programsInUse = this.programsOfCall;
+    }
+    const { opaque, blended } = this;
+    splitBatches(view, opaque, blended, this.blendedDepths);
     // With volumes: the scene without the sun, the volumes counted, the sun added where none covers it
     // (8.5); see-through surfaces after, lit by the sun unshadowed (they are not in the stencil's count).
     this.shadowing = volumes ? { source: volumes, reads: null } : mapped;
@@ -443,7 +508,7 @@ export class LitPass implements Pass<LitResources> {
     // Exercise 8.6.2 #2's glass panel: its picture's coverage in the panel's alpha.
     const coverage = batch.item.coverage !== undefined;
     const variant = batchVariant(brdfDefine[brdf], step, instanced, baked, coverage, detailNoise);
-    let program = this.programsOfCall.get(variant);
+    let program = this.programsInUse.get(variant);
     if (!program) {
       program = frame.programs.get({
         name: texturing ? 'lit.textured' : 'lit',
@@ -480,9 +545,13 @@ export class LitPass implements Pass<LitResources> {
             surface && this.deferred ? this.deferred.emissionLocation(this.buffers) + 1 : false,
         },
       });
-      this.programsOfCall.set(variant, program);
+      this.programsInUse.set(variant, program);
     }
     program.use();
+    if (!this.withMaterialBlock.has(program)) {
+      program.bindBlock(materialBlockName, materialBlockBinding);
+      this.withMaterialBlock.add(program);
+    }
     // Uniforms belong to a program: each variant used this frame gets the lights once.
     if (!this.lit.has(program)) {
       this.setLights(program, frame, camera, lights, tiled);
@@ -491,14 +560,14 @@ export class LitPass implements Pass<LitResources> {
       texturing?.textures.beginFrame(
         program,
         settings.filtering,
-        mat3.fromMat4(mat3.create(), camera.view as mat4) as Float32Array,
+        mat3.fromMat4(this.viewRotation, camera.view as mat4) as Float32Array,
       );
       if (this.reflecting) {
         this.reflecting.bind(environmentUnit);
         program.setInt(this.reflecting.mode === 'cube' ? 'uEnvironment' : 'uSphereMap', environmentUnit);
         const worldFromView = mat3.transpose(
-          mat3.create(),
-          mat3.fromMat4(mat3.create(), camera.view as mat4),
+          this.worldFromView,
+          mat3.fromMat4(this.viewRotation, camera.view as mat4),
         );
         program.setMat3('uWorldFromView', worldFromView as Float32Array);
       }
@@ -538,20 +607,23 @@ export class LitPass implements Pass<LitResources> {
       ) ?? false;
     // Lit per vertex, a textured surface is lit white and the texture modulates the light.
     const gouraud = settings.shading === 'gouraud';
-    program.setVec3('uBaseColor', textured && gouraud ? white : litBaseColor(m, settings.displaySpace));
-    program.setFloat('uOpacity', blended ? (m.opacity ?? 1) : 1);
     if (batch.item.coverage) {
       batch.item.coverage.bind(coverageUnit);
       program.setInt('uCoverage', coverageUnit);
     }
-    program.setFloat('uRoughness', m.roughness);
-    program.setFloat('uMetalness', m.metalness);
-    program.setFloat('uSpecular', m.specular);
+    // The material's constants in its item's slot of the uniform block (one bind per draw): the same in
+    // every view, so the mirror's and the cube's draws bind the slots the camera's wrote.
+    const values = this.materialValues;
+    values.baseColor = textured && gouraud ? white : litBaseColor(m, settings.displaySpace);
+    values.opacity = blended ? (m.opacity ?? 1) : 1;
+    values.roughness = m.roughness;
+    values.metalness = m.metalness;
+    values.specular = m.specular;
     this.emission[0] = m.emission[0] * k;
     this.emission[1] = m.emission[1] * k;
     this.emission[2] = m.emission[2] * k;
-    program.setVec3('uEmission', this.emission);
-    if (this.reflecting) program.setFloat('uReflectance', reflectance(batch.item));
+    values.reflectance = reflectance(batch.item);
+    this.materialBlock.use(batch.item, values);
     // The 1-bit sun map's casters, the cars (shadow-map-pass.ts, `oneBitCaster`), receive none from it.
     if (shadowing && settings.shadowPacking === '1bit')
       program.setFloat('uShadowReceiver', batch.item.group === 'cars' ? 0 : 1);
@@ -583,6 +655,24 @@ export class LitPass implements Pass<LitResources> {
     }
   }
 
+  /**
+   * A view's lights into the light texture and the Lights block, before the view draws: once per view
+   * for every program (chapter 7's exercise 7.7.5 adds each projected spotlight's view-projection).
+   */
+  private writeLights(frame: Frame, lights: FrameLights): void {
+    this.lightTexture.upload(lights.points, Math.max(1, lights.pointCount) * floatsPerPointLight);
+    const projected = frame.settings.projectiveHeadlights && frame.settings.shading !== 'gouraud';
+    if (projected)
+      spotProjectors(
+        lights.spots.position,
+        lights.spots.axis,
+        Math.min(lights.spots.count, maxProjectedSpots),
+        lights.up,
+        this.projectors,
+      );
+    this.lightsBlock.write(lights, projected ? this.projectors : null);
+  }
+
   /** The frame's lights on a program (uniforms are per program: each variant gets them). */
   private setLights(
     program: Program,
@@ -595,40 +685,18 @@ export class LitPass implements Pass<LitResources> {
     // bound for the rest of the pass: nothing else binds a texture).
     this.lightTexture.bind(0);
     program.setInt('uPointLights', 0);
-    program.setInt('uPointCount', lights.pointCount);
+    if (!this.withLightsBlock.has(program)) {
+      program.bindBlock(lightsBlockName, lightsBlockBinding);
+      this.withLightsBlock.add(program);
+    }
     if (tiled && this.tiles) {
-      this.tileTexture.bind(1);
+      this.tileTexture.bindForSampling(1);
       program.setInt('uLightTiles', 1);
       program.setInt('uTileSize', lightTileSize);
       program.setInt('uTileColumns', this.tiles.columns);
     }
-    // The sun and the moon, filled in place (a uniform array of two vec3s each).
-    const directions = this.directions.fill(0);
-    const irradiances = this.irradiances.fill(0);
-    lights.directional.forEach((light, i) => {
-      directions.set(light.direction, i * 3);
-      irradiances.set(light.irradiance, i * 3);
-    });
-    program.setFloatArray('uDirectionalDirection', directions, 3);
-    program.setFloatArray('uDirectionalIrradiance', irradiances, 3);
-    program.setInt('uDirectionalCount', lights.directional.length);
-    program.setVec3('uAmbient', lights.ambient);
-    program.setVec3('uAmbientGround', lights.ambientGround);
-    program.setVec3('uUp', lights.up);
-    program.setFloatArray('uSpotPosition', lights.spots.position, 4);
-    program.setFloatArray('uSpotAxis', lights.spots.axis, 4);
-    program.setFloatArray('uSpotColor', lights.spots.color, 4);
-    program.setInt('uSpotCount', lights.spots.count);
+    // The view's lights themselves are in the Lights block (writeLights, once per view).
     if (frame.settings.projectiveHeadlights && frame.settings.shading !== 'gouraud') {
-      // Chapter 7's exercise (7.7.5): the pattern projected from each spotlight's view-projection.
-      spotProjectors(
-        lights.spots.position,
-        lights.spots.axis,
-        Math.min(lights.spots.count, maxProjectedSpots),
-        lights.up,
-        this.projectors,
-      );
-      program.setMat4Array('uSpotProjector', this.projectors);
       this.headlightPattern ??= new Texture(frame.context, {
         width: headlightPatternSize,
         height: headlightPatternSize,
@@ -649,7 +717,10 @@ export class LitPass implements Pass<LitResources> {
     if (this.ibl && frame.settings.ibl && frame.settings.shading !== 'gouraud')
       this.ibl.bind(
         program,
-        mat3.transpose(mat3.create(), mat3.fromMat4(mat3.create(), camera.view as mat4)) as Float32Array,
+        mat3.transpose(
+          this.worldFromView,
+          mat3.fromMat4(this.viewRotation, camera.view as mat4),
+        ) as Float32Array,
       );
     program.setMat4('uViewMatrix', camera.view as Float32Array);
     program.setMat4('uProjectionMatrix', camera.projection as Float32Array);
@@ -675,10 +746,6 @@ function batchVariant(
 /** The sun's step draws where no shadow volume counted (8.5). */
 const sunStencil = { mode: 'equal', ref: 0 } as const;
 const white = [1, 1, 1] as const;
-
-/** The spotlights that project the pattern: the player's car's and the next car's headlights (listed
- * first); a projector's matrix takes four uniform vectors, the others keep their smooth fall-off. */
-const maxProjectedSpots = 4;
 
 const headlightPatternUnit = litTextureUnits.headlightPattern;
 const coverageUnit = litTextureUnits.glassPanelPicture;
@@ -714,15 +781,30 @@ interface LitResources {
   gbuffer: TargetRef | null;
 }
 
-/** A view's batches with copies to draw: the opaque ones, and the see-through ones back to front. */
-function opaqueAndBlended(view: View): { opaque: DrawBatch[]; blended: DrawBatch[] } {
-  const opaque = view.batches.filter((b) => b.count > 0 && !isBlended(b.item.material));
-  const blended = view.batches
-    .filter((b) => b.count > 0 && isBlended(b.item.material))
-    .map((b) => ({ batch: b, depth: viewDepth(view.camera.view, b.matrices) }))
-    .sort((a, b) => a.depth - b.depth)
-    .map((b) => b.batch);
-  return { opaque, blended };
+/**
+ * A view's batches with copies to draw, into `opaque` and `blended` (emptied first; the lit pass's own
+ * arrays, so a view allocates none): the see-through ones back to front by `depths` (insertion keeps
+ * equal depths in the view's order).
+ */
+function splitBatches(view: View, opaque: DrawBatch[], blended: DrawBatch[], depths: number[]): void {
+  opaque.length = 0;
+  blended.length = 0;
+  depths.length = 0;
+  for (const batch of view.batches) {
+    if (batch.count === 0) continue;
+    if (!isBlended(batch.item.material)) {
+      opaque.push(batch);
+      continue;
+    }
+    const depth = viewDepth(view.camera.view, batch.matrices);
+    let i = blended.length;
+    for (; i > 0 && depths[i - 1] > depth; i--) {
+      blended[i] = blended[i - 1];
+      depths[i] = depths[i - 1];
+    }
+    blended[i] = batch;
+    depths[i] = depth;
+  }
 }
 
 /** Glass and whatever else the model says is see-through: blended over the opaque scene. */
@@ -732,6 +814,8 @@ function isBlended(material: Material): boolean {
 
 /** The eye's distance to a batch (its first instance's origin), for drawing see-through ones back to front. */
 function viewDepth(view: ArrayLike<number>, matrices: Float32Array): number {
-  const [x, y, z] = [matrices[12], matrices[13], matrices[14]];
+  const x = matrices[12];
+  const y = matrices[13];
+  const z = matrices[14];
   return view[2] * x + view[6] * y + view[10] * z + view[14];
 }
