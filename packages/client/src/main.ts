@@ -341,6 +341,7 @@ async function start(log: LogPanel): Promise<TestHookSource> {
     new InspectorPass({
       selected: settings.inspector === 'none' ? null : settings.inspector,
       onCaption: (text) => inspectorCaption.show(text),
+      onPictureReady: () => app.redraw(),
     }),
     { hudVisible: settings.hud },
   );

@@ -1,12 +1,7 @@
-import { mat4 } from 'gl-matrix';
-import { Framebuffer } from '../../gl/framebuffer';
-import type { Texture } from '../../gl/texture';
 import type { Frame, FrameSetup, Pass, PassBuilder } from '../frame';
 import { canvasTarget, type TargetRef, type ViewRef } from '../frame-graph';
-import { attachmentNames, type RenderTarget, type TargetDescription } from '../frame-resources';
-import { FullScreenTriangle } from '../full-screen-triangle';
-import fillFragment from '../shaders/fill.frag.glsl?raw';
-import inspectFragment from '../shaders/inspect.frag.glsl?raw';
+import { attachmentNames, type TargetDescription } from '../frame-resources';
+import type { InspectorPicture } from './inspector-picture';
 
 /** How an attachment's texels are shown (see `shaders/inspect.frag.glsl`). */
 export type InspectKind = 'color' | 'depth' | 'mask' | 'channel' | 'cube';
@@ -18,15 +13,6 @@ export const inspectorShortcuts = {
   color: 'screen.color',
 } as const;
 
-/** What each kind of picture means, for the caption. */
-const meanings: Record<InspectKind, string> = {
-  color: 'the colours as drawn',
-  depth: 'distance from the camera, linearised: near white, far black, nothing drawn black',
-  mask: 'white where the stencil is set, black where it is 0',
-  channel: 'one channel in grey, 0 black to 1 white',
-  cube: 'the six faces unfolded as a cross',
-};
-
 export interface InspectorPassOptions {
   /** Width of the picture-in-picture as a fraction of the canvas's. */
   size?: number;
@@ -36,11 +22,19 @@ export interface InspectorPassOptions {
   selected?: string | null;
   /** Told the caption whenever it changes (the page shows it over the picture). */
   onCaption?: ((caption: string | null) => void) | null;
+  /** Told when the picture's chunk has arrived (the app draws again, even paused). */
+  onPictureReady?: (() => void) | null;
 }
 
-interface InspectorResources {
-  /** The attachment shown, its target, and how. */
-  shown: { attachment: string; ref: TargetRef; kind: InspectKind } | null;
+/** The attachment shown, its target, and how. */
+export interface ShownAttachment {
+  attachment: string;
+  ref: TargetRef;
+  kind: InspectKind;
+}
+
+export interface InspectorResources {
+  shown: ShownAttachment | null;
   mask: TargetRef | null;
   camera: ViewRef | null;
 }
@@ -61,18 +55,28 @@ export class InspectorPass implements Pass<InspectorResources> {
   private readonly size: number;
   private readonly margin: number;
   private selectedName: string | null;
-  private maskFramebuffer: { fb: Framebuffer; color: Texture; depth: Texture } | null = null;
-  private readonly inverseProjection = mat4.create();
+  private picture: InspectorPicture | null = null;
+  private pictureLoading: Promise<void> | null = null;
+  /** Whether the last frame had an attachment to show. */
+  private showing = false;
+  private readonly onPictureReady: (() => void) | null;
   private captionText: string | null = null;
   private readonly onCaption: ((caption: string | null) => void) | null;
   /** Every attachment of the last frame's targets but the inspector's own (what the I key cycles through). */
   private available: string[] = [];
 
-  constructor({ size = 1 / 3, margin = 8, selected = null, onCaption = null }: InspectorPassOptions = {}) {
+  constructor({
+    size = 1 / 3,
+    margin = 8,
+    selected = null,
+    onCaption = null,
+    onPictureReady = null,
+  }: InspectorPassOptions = {}) {
     if (!(size > 0 && size <= 1)) throw new Error(`render: inspector: size ${size} is not in (0, 1]`);
     this.size = size;
     this.margin = margin;
     this.onCaption = onCaption;
+    this.onPictureReady = onPictureReady;
     this.selectedName = null;
     this.select(selected);
   }
@@ -172,95 +176,27 @@ export class InspectorPass implements Pass<InspectorResources> {
     return { shown: { attachment, ref, kind }, mask, camera };
   }
 
-  execute(frame: Frame, { shown, mask, camera }: InspectorResources): void {
-    if (!shown) return;
-    const { state } = frame.context;
-    const target = shown.ref.target;
-    const attachmentKind = shown.attachment.slice(target.name.length + 1);
-    const format =
-      attachmentKind === 'stencil' || attachmentKind === 'depth'
-        ? target.formats[target.formats.length - 1]
-        : target.formats[Number(attachmentKind.slice(5)) || 0];
-    this.setCaption(
-      `${shown.attachment} (${format}, ${target.width}×${target.height}): ${meanings[shown.kind]}`,
-    );
-    let texture: Texture | null =
-      attachmentKind === 'depth' || attachmentKind === 'stencil'
-        ? target.depth
-        : (target.colors[Number(attachmentKind.slice(5)) || 0] ?? null);
-    if (!texture) {
-      this.setCaption(`${shown.attachment}: multisampled, cannot be shown before it is resolved`);
-      return;
-    }
-    if (shown.kind === 'mask' && mask) texture = this.drawMask(frame, target, mask.target);
-
-    // THE PICTURE-IN-PICTURE in the bottom-right corner, the canvas's aspect.
-    const width = Math.max(1, Math.round(frame.width * this.size));
-    const height = Math.max(1, Math.round(frame.height * this.size));
-    state.bindFramebuffer(null);
-    state.setViewport({ x: frame.width - width - this.margin, y: this.margin, width, height });
-    state.applyPipeline({ depthTest: false, depthWrite: false });
-    const defines = {
-      DEPTH: shown.kind === 'depth',
-      MASK: shown.kind === 'mask',
-      CHANNEL: shown.kind === 'channel',
-      CUBE: shown.kind === 'cube',
-    };
-    const program = frame.programs.get({
-      name: 'inspect',
-      vertex: FullScreenTriangle.vertexShader,
-      fragment: inspectFragment,
-      defines,
-    });
-    program.use();
-    texture.bind(0);
-    program.setInt(shown.kind === 'cube' ? 'uCube' : 'uTexture', 0);
-    if (shown.kind === 'channel') program.setInt('uChannel', 0);
-    if (shown.kind === 'depth') {
-      const projection = camera?.view.camera.projection ?? mat4.create();
-      if (!mat4.invert(this.inverseProjection, projection))
-        throw new Error("render: inspector: the depth's projection is not invertible");
-      program.setMat4('uInverseProjection', this.inverseProjection as Float32Array);
-      program.setFloat('uNear', eyeDistance(this.inverseProjection, -1));
-      program.setFloat('uFar', eyeDistance(this.inverseProjection, 1));
-    }
-    frame.fullScreen.draw();
-    state.setViewport({ x: 0, y: 0, width: frame.width, height: frame.height });
+  /** Settled when the last frame showed nothing, or once the picture's chunk (fetched on the first frame that shows something) is here. */
+  settled(): boolean {
+    return !this.showing || this.picture !== null;
   }
 
-  /**
-   * The stencil as a picture: the mask target is cleared to black and painted white where the screen's
-   * stencil is not 0, drawing with the screen's own depth-stencil attached (GL cannot sample a stencil).
-   */
-  private drawMask(frame: Frame, screen: RenderTarget, mask: RenderTarget): Texture {
-    const { state } = frame.context;
-    const color = mask.colors[0];
-    const depth = screen.depth!;
-    if (
-      !this.maskFramebuffer ||
-      this.maskFramebuffer.color !== color ||
-      this.maskFramebuffer.depth !== depth
-    ) {
-      this.maskFramebuffer?.fb.dispose();
-      const fb = new Framebuffer(frame.context, {
-        attachments: { colors: [{ texture: color }], depth: { texture: depth } },
-      });
-      this.maskFramebuffer = { fb, color, depth };
+  execute(frame: Frame, resources: InspectorResources): void {
+    this.showing = resources.shown !== null;
+    if (!resources.shown) return;
+    if (this.picture) {
+      this.picture.draw(frame, resources, (text) => this.setCaption(text));
+      return;
     }
-    this.maskFramebuffer.fb.bind();
-    const program = frame.programs.get({
-      name: 'inspect-fill',
-      vertex: FullScreenTriangle.vertexShader,
-      fragment: fillFragment,
-    });
-    program.use();
-    state.applyPipeline({ depthTest: false, depthWrite: false });
-    program.setVec4('uColor', [0, 0, 0, 1]);
-    frame.fullScreen.draw();
-    state.applyPipeline({ depthTest: false, depthWrite: false, stencil: { mode: 'notEqual', ref: 0 } });
-    program.setVec4('uColor', [1, 1, 1, 1]);
-    frame.fullScreen.draw();
-    return color;
+    // The drawing (its shaders, the stencil's mask) is a chunk of its own: a learner's tool is not part of
+    // every player's start bundle. The frames go on without the picture for the moment it takes.
+    this.pictureLoading ??= import('./inspector-picture').then(
+      ({ InspectorPicture }) => {
+        this.picture = new InspectorPicture(this.size, this.margin);
+        this.onPictureReady?.();
+      },
+      (error: Error) => this.setCaption(`inspector: its picture did not load: ${error.message}`),
+    );
   }
 }
 
@@ -275,12 +211,4 @@ function inspectKind(attachment: string, description: TargetDescription): Inspec
   if ((description.kind ?? '2d') === 'cube') return 'cube';
   const format = description.colors?.[Number(attachment.slice('color'.length)) || 0] ?? 'rgba8';
   return format.startsWith('rgba') ? 'color' : 'channel';
-}
-
-/** Distance from the eye of the point at normalised depth z on the view axis, through the inverse
- * projection. */
-function eyeDistance(inverseProjection: mat4, z: number): number {
-  const m = inverseProjection;
-  const w = m[11] * z + m[15];
-  return -(m[10] * z + m[14]) / w;
 }
