@@ -165,7 +165,9 @@ export class LocalShadowPass implements Pass<LocalShadowResources> {
       const index = byKey.get(key)!;
       return { index, lamp: lamps[index] };
     });
-    const casts = (item: DrawItem) => settings.treesAndLamps || item.group !== 'treesAndLamps';
+    // As the sun's maps (shadow-map-pass.ts): trees and lamps only when drawn, never the ghost car.
+    const casts = (item: DrawItem) =>
+      item.castsShadow !== false && (settings.treesAndLamps || item.group !== 'treesAndLamps');
     const views: ViewDefinition[] = this.spots.map((spot, i) => ({
       name: spotShadowViewName(i),
       camera: spotShadowCamera(spot),
