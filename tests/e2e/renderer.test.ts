@@ -126,4 +126,15 @@ describe('the renderer: frame graph, views, programs on first use', () => {
     expect(state.render.inspectorDrawCalls).toBe(0);
     expect(state.render.targets.map((t) => t.name)).toEqual(['screen']);
   });
+
+  it('?frameClock=20 advances the race by three ticks an animation frame, however long the frame took', async () => {
+    const page = await open({ chapter: 2, paused: 0, frameClock: 20 });
+    const read = () =>
+      page.evaluate(() => ({ frames: window.nvmc!.frames(), tick: window.nvmc!.state().tick }));
+    const first = await read();
+    await page.waitForFunction((from) => window.nvmc!.frames() >= from + 20, first.frames, waits);
+    const last = await read();
+    expect(last.frames - first.frames).toBeGreaterThanOrEqual(20);
+    expect(last.tick - first.tick).toBe(3 * (last.frames - first.frames));
+  });
 });

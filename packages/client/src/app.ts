@@ -65,6 +65,8 @@ export interface ClientAppOptions {
   carRequest?: { requested: string | null; error: string | null };
   /** The player's screens (race HUD, results): told each animation frame, asked for `state().ui`. */
   screens?: AppScreens | null;
+  /** `?frameClock`: milliseconds of race time each animation frame advances (null: the real time between frames). */
+  frameClockMs?: number | null;
 }
 
 /** The player's screens over the canvas (main.ts makes them): updated once a frame after the draw. */
@@ -186,6 +188,7 @@ export class ClientApp implements TestHookSource {
     this.options = {
       clearColor: [0.114, 0.129, 0.153],
       tools: null,
+      frameClockMs: null,
       onFrameGraph: null,
       carRequest: { requested: null, error: null },
       screens: null,
@@ -448,7 +451,8 @@ export class ClientApp implements TestHookSource {
 
   private animate(timestamp: number): void {
     this.options.tools?.frameStart(timestamp);
-    const elapsed = this.lastTimestamp === null ? 0 : timestamp - this.lastTimestamp;
+    const realElapsed = this.lastTimestamp === null ? 0 : timestamp - this.lastTimestamp;
+    const elapsed = this.lastTimestamp === null ? 0 : (this.options.frameClockMs ?? realElapsed);
     this.lastTimestamp = timestamp;
     if (this.resizeCanvas()) this.dirty = true;
     // The key ramps follow real time even when paused, so a test can hold a key and then seek.

@@ -557,6 +557,7 @@ async function start(log: LogPanel): Promise<TestHookSource> {
     },
     paused: params.paused,
     tools,
+    frameClockMs: params.frameClock === null ? null : 1000 / params.frameClock,
   });
   started = app;
   // Local play ↔ a server without reloading: a session on another race brings its geometry and cameras.

@@ -53,6 +53,13 @@ export interface ClientParams {
    * relative to the page. Null: none.
    */
   replay: string | null;
+  /**
+   * Frames a second of race time (`?frameClock=60`): each animation frame then advances the race, the
+   * cameras and the controls by 1/frameClock s however long it took, as a video capture does, so a frame
+   * does what a frame of a client at that rate does even on a machine that draws slower (bench:render on
+   * SwiftShader). Null: real time, the game's way.
+   */
+  frameClock: number | null;
 }
 
 export const defaultParams: Readonly<ClientParams> = {
@@ -72,6 +79,7 @@ export const defaultParams: Readonly<ClientParams> = {
   car: null,
   autopilot: false,
   replay: null,
+  frameClock: null,
 };
 
 /** Most bots a local race takes (as LocalSession). */
@@ -141,6 +149,16 @@ export function parseClientParams(search: string): ParamsResult {
     if (autopilot === '1' || autopilot === 'true') params.autopilot = true;
     else if (autopilot === '0' || autopilot === 'false') params.autopilot = false;
     else errors.push(`url: ?autopilot=${JSON.stringify(autopilot)} is not one of 1, 0, true, false`);
+  }
+
+  const frameClock = query.get('frameClock');
+  if (frameClock !== null) {
+    const value = /^\d+(\.\d+)?$/.test(frameClock) ? Number(frameClock) : Number.NaN;
+    if (value >= 1 && value <= 240) params.frameClock = value;
+    else
+      errors.push(
+        `url: ?frameClock=${JSON.stringify(frameClock)} is not a number of frames a second in [1, 240]`,
+      );
   }
 
   const model = query.get('model');

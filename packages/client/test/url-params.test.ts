@@ -27,7 +27,18 @@ describe('client URL parameters', () => {
       car: null,
       autopilot: false,
       replay: null,
+      frameClock: null,
     });
+  });
+
+  it('takes ?frameClock= (frames a second of race time) in [1, 240] and names a bad value', () => {
+    expect(parseClientParams('?frameClock=60')).toMatchObject({ ok: true, params: { frameClock: 60 } });
+    expect(parseClientParams('?frameClock=29.97')).toMatchObject({ ok: true, params: { frameClock: 29.97 } });
+    for (const bad of ['0', '500', '-60', 'fast', ''])
+      expect(parseClientParams(`?frameClock=${bad}`)).toEqual({
+        ok: false,
+        errors: [`url: ?frameClock=${JSON.stringify(bad)} is not a number of frames a second in [1, 240]`],
+      });
   });
 
   it('takes ?botSkill= in [0, 1] and names a bad value', () => {
