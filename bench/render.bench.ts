@@ -35,6 +35,9 @@
  * --camera=orbit|chase (orbit, the default: the scripted camera once round the race in the measured
  * seconds, a view that changes fast, the worst case for what a frame can keep from the last; chase: the race
  * under way with the autopilot driving the player's car and the app's own chase camera, what a player sees),
+ * --frame-clock=N (each animation frame advances the race by 1/N s, `?frameClock`: a frame then does the
+ * work of a frame of an N-fps client, one fixed tick at 60, where real time on SwiftShader's slow frames
+ * runs several ticks and moves the camera further per frame; --seconds is then race time, N frames a second),
  * --client=DIR (serve a client already built there, e.g. main's, instead of building this checkout's),
  * --gl-calls (count the WebGL calls by name: the bench page alone wraps every method of the context's
  * prototype before the app starts, and each line gains `glCallsPerFrame` and the ten most frequent calls
@@ -73,6 +76,10 @@ const camera = option('camera', 'orbit');
 if (camera !== 'orbit' && camera !== 'chase')
   throw new Error(`bench:render: --camera must be orbit or chase, not ${camera}`);
 const chase = camera === 'chase';
+const frameClockOption = option('frame-clock', '');
+const frameClock = frameClockOption === '' ? null : Number(frameClockOption);
+if (frameClock !== null && !(frameClock >= 1 && frameClock <= 240))
+  throw new Error(`bench:render: --frame-clock must be frames a second in [1, 240], not ${frameClockOption}`);
 
 /** The URL of a bench case: a chapter preset, or chapter 6 at night or with a light sweep. */
 function caseQuery(name: string): { chapter: string; query: Record<string, string> } {
@@ -133,6 +140,7 @@ try {
     const url = new URL(server.url);
     url.searchParams.set('race', raceName);
     // The player's view: the race under way (past the countdown), the autopilot driving, the app's camera.
+    if (frameClock !== null) url.searchParams.set('frameClock', String(frameClock));
     if (chase) {
       url.searchParams.set('autopilot', '1');
       url.searchParams.set('t', '6');
@@ -198,6 +206,7 @@ try {
         bench: 'render',
         preset,
         camera,
+        frameClock,
         pointLights: state.render.lights.point.length + state.render.lights.area.length * 6,
         width: state.canvas.width,
         height: state.canvas.height,
