@@ -1,26 +1,27 @@
 import type { GLContext, Restorable } from './context';
 
 /**
- * A uniform buffer: a block of uniforms (`uniform Lights { … };`) shared by every program that binds
- * the same binding point, written once a frame instead of once per program (the scene's lights,
- * §6.7, light source types). Keeps its floats on the CPU, so it refills itself after context loss.
- * The layout is std140: the caller packs vec3s into four floats.
+ * A uniform buffer: the storage behind a block of uniforms (`uniform Lights { … };`) that every program
+ * binding the same binding point shares, written once instead of once per program — the WebGL2 form of the
+ * book's uniforms (render/lighting/lights-block.ts, material-block.ts). Keeps its contents on the CPU
+ * (`floats`, and `ints` over the same bytes for the block's int members), so it refills itself after a
+ * context loss. The layout is std140: the caller packs vec3s into four floats.
  */
 export class UniformBuffer implements Restorable {
-  readonly binding: number;
+  readonly floats: Float32Array;
+  readonly ints: Int32Array;
   private readonly context: GLContext;
-  private data: Float32Array;
+  private readonly onRestore: (() => void) | null;
   private handle!: WebGLBuffer;
 
-  constructor(context: GLContext, { binding, floats }: { binding: number; floats: number }) {
-    const max = context.gl.getParameter(context.gl.MAX_UNIFORM_BUFFER_BINDINGS) as number;
-    if (!Number.isInteger(binding) || binding < 0 || binding >= max)
-      throw new Error(`gl: uniform buffer binding ${binding} is not in 0–${max - 1}`);
+  /** `floats` long; `onRestore` is told after a context loss made the buffer anew (nothing bound to it). */
+  constructor(context: GLContext, floats: number, onRestore: (() => void) | null = null) {
     if (!Number.isInteger(floats) || floats < 4 || floats % 4 !== 0)
       throw new Error(`gl: a uniform buffer holds whole vec4s (std140), got ${floats} floats`);
     this.context = context;
-    this.binding = binding;
-    this.data = new Float32Array(floats);
+    this.floats = new Float32Array(floats);
+    this.ints = new Int32Array(this.floats.buffer);
+    this.onRestore = onRestore;
     this.restore();
     context.track(this);
   }
@@ -29,22 +30,31 @@ export class UniformBuffer implements Restorable {
     const gl = this.context.gl;
     this.handle = gl.createBuffer();
     gl.bindBuffer(gl.UNIFORM_BUFFER, this.handle);
-    gl.bufferData(gl.UNIFORM_BUFFER, this.data, gl.DYNAMIC_DRAW);
-    gl.bindBufferBase(gl.UNIFORM_BUFFER, this.binding, this.handle);
-    gl.bindBuffer(gl.UNIFORM_BUFFER, null);
+    gl.bufferData(gl.UNIFORM_BUFFER, this.floats, gl.DYNAMIC_DRAW);
+    this.onRestore?.();
   }
 
-  /** Writes `values` from float `offset` on and uploads them. */
-  write(values: ArrayLike<number>, offset = 0): void {
-    if (offset + values.length > this.data.length)
-      throw new Error(
-        `gl: uniform buffer: ${values.length} floats at ${offset} overflow its ${this.data.length}`,
-      );
-    this.data.set(values, offset);
+  /** Uploads `count` floats from float `offset` on (all of it by default). */
+  upload(offset = 0, count = this.floats.length - offset): void {
     const gl = this.context.gl;
     gl.bindBuffer(gl.UNIFORM_BUFFER, this.handle);
-    gl.bufferSubData(gl.UNIFORM_BUFFER, offset * 4, this.data, offset, values.length);
-    gl.bindBuffer(gl.UNIFORM_BUFFER, null);
+    gl.bufferSubData(gl.UNIFORM_BUFFER, offset * 4, this.floats, offset, count);
+  }
+
+  /**
+   * Binds the whole buffer to `binding` and uploads all of it (`bindBufferBase` also makes it the bound
+   * UNIFORM_BUFFER, so the upload needs no bind of its own): a block written whole, once a view.
+   */
+  uploadAt(binding: number): void {
+    const gl = this.context.gl;
+    gl.bindBufferBase(gl.UNIFORM_BUFFER, binding, this.handle);
+    gl.bufferSubData(gl.UNIFORM_BUFFER, 0, this.floats);
+  }
+
+  /** Binds `count` floats from float `offset` on to `binding` (the offset aligned as GL asks). */
+  bindRange(binding: number, offset: number, count: number): void {
+    const gl = this.context.gl;
+    gl.bindBufferRange(gl.UNIFORM_BUFFER, binding, this.handle, offset * 4, count * 4);
   }
 
   dispose(): void {

@@ -1,4 +1,5 @@
-import type { GLContext, Restorable } from '../../gl/context';
+import type { GLContext } from '../../gl/context';
+import { UniformBuffer } from '../../gl/uniform-buffer';
 import { type FrameLights, maxSpotLights } from './frame-lights';
 
 /**
@@ -76,33 +77,17 @@ export function packLights(
  * The lights' uniform buffer: one block, rewritten by each view that draws (the camera's, the mirror's,
  * a cube face's) before its draws: one upload a view.
  */
-export class LightsBlock implements Restorable {
-  private readonly context: GLContext;
-  private readonly bytes = new ArrayBuffer(lightsFloats * 4);
-  private readonly floats = new Float32Array(this.bytes);
-  private readonly ints = new Int32Array(this.bytes);
-  private handle!: WebGLBuffer;
+export class LightsBlock {
+  private readonly buffer: UniformBuffer;
 
   constructor(context: GLContext) {
-    this.context = context;
-    this.restore();
-    context.track(this);
-  }
-
-  restore(): void {
-    const gl = this.context.gl;
-    this.handle = gl.createBuffer();
-    gl.bindBuffer(gl.UNIFORM_BUFFER, this.handle);
-    gl.bufferData(gl.UNIFORM_BUFFER, this.floats, gl.DYNAMIC_DRAW);
-    gl.bindBufferBase(gl.UNIFORM_BUFFER, lightsBlockBinding, this.handle);
+    this.buffer = new UniformBuffer(context, lightsFloats);
   }
 
   /** The view's lights into the buffer (and its binding point bound to it: another buffer may have been
    * bound to the point since). */
   write(lights: FrameLights, projectors: Float32Array | null): void {
-    packLights(this.floats, this.ints, lights, projectors);
-    const gl = this.context.gl;
-    gl.bindBufferBase(gl.UNIFORM_BUFFER, lightsBlockBinding, this.handle);
-    gl.bufferSubData(gl.UNIFORM_BUFFER, 0, this.floats);
+    packLights(this.buffer.floats, this.buffer.ints, lights, projectors);
+    this.buffer.uploadAt(lightsBlockBinding);
   }
 }

@@ -1,4 +1,5 @@
-import type { GLContext, Restorable } from '../../gl/context';
+import type { GLContext } from '../../gl/context';
+import { UniformBuffer } from '../../gl/uniform-buffer';
 
 /**
  * A material's constants for the lit shaders (book chapter 6: the reflection models' parameters — base
@@ -62,14 +63,12 @@ export function packMaterial(out: Float32Array, at: number, values: MaterialValu
  * `bindBufferRange` (none when the slot is already bound). Keeps its floats on the CPU: after a context
  * loss it uploads them again.
  */
-export class MaterialBlock implements Restorable {
-  private readonly context: GLContext;
+export class MaterialBlock {
   /** Floats from one slot's start to the next (the offset alignment GL asks of a bound range). */
   private readonly stride: number;
-  private readonly data: Float32Array;
+  private readonly buffer: UniformBuffer;
   private slots = new WeakMap<object, number>();
   private used = 0;
-  private handle!: WebGLBuffer;
   /** The slot bound to the binding point, -1 when unknown. */
   private bound = -1;
   /** Scratch for the values of the draw at hand. */
@@ -77,13 +76,13 @@ export class MaterialBlock implements Restorable {
 
   /** `slots`: how many items it holds before it starts over (a new race's items take the old ones' place). */
   constructor(context: GLContext, slots = 1024) {
-    this.context = context;
     const gl = context.gl;
     const alignment = Math.max(4, gl.getParameter(gl.UNIFORM_BUFFER_OFFSET_ALIGNMENT) as number);
     this.stride = Math.ceil((materialFloats * 4) / alignment) * (alignment / 4);
-    this.data = new Float32Array(this.stride * slots);
-    this.restore();
-    context.track(this);
+    // A new buffer after a context loss has nothing bound.
+    this.buffer = new UniformBuffer(context, this.stride * slots, () => {
+      this.bound = -1;
+    });
   }
 
   /** Slots in use (the tests). */
@@ -96,50 +95,34 @@ export class MaterialBlock implements Restorable {
     return this.stride;
   }
 
-  restore(): void {
-    const gl = this.context.gl;
-    this.handle = gl.createBuffer();
-    gl.bindBuffer(gl.UNIFORM_BUFFER, this.handle);
-    gl.bufferData(gl.UNIFORM_BUFFER, this.data, gl.DYNAMIC_DRAW);
-    this.bound = -1;
-  }
-
   /** Binds `key`'s slot holding `values` to the block's binding point, uploading them if they changed. */
   use(key: object, values: MaterialValues): void {
     const packed = this.packed;
     packMaterial(packed, 0, values);
     let slot = this.slots.get(key);
     if (slot === undefined) {
-      if (this.used * this.stride === this.data.length) this.startOver();
+      if (this.used * this.stride === this.buffer.floats.length) this.startOver();
       slot = this.used++;
       this.slots.set(key, slot);
       this.write(slot);
     } else if (!this.holds(slot)) this.write(slot);
     if (this.bound === slot) return;
-    const gl = this.context.gl;
-    gl.bindBufferRange(
-      gl.UNIFORM_BUFFER,
-      materialBlockBinding,
-      this.handle,
-      slot * this.stride * 4,
-      materialFloats * 4,
-    );
+    this.buffer.bindRange(materialBlockBinding, slot * this.stride, materialFloats);
     this.bound = slot;
   }
 
   /** True when the slot already holds the packed values. */
   private holds(slot: number): boolean {
     const at = slot * this.stride;
-    for (let i = 0; i < materialFloats; i++) if (this.data[at + i] !== this.packed[i]) return false;
+    const floats = this.buffer.floats;
+    for (let i = 0; i < materialFloats; i++) if (floats[at + i] !== this.packed[i]) return false;
     return true;
   }
 
   private write(slot: number): void {
     const at = slot * this.stride;
-    this.data.set(this.packed, at);
-    const gl = this.context.gl;
-    gl.bindBuffer(gl.UNIFORM_BUFFER, this.handle);
-    gl.bufferSubData(gl.UNIFORM_BUFFER, at * 4, this.data, at, materialFloats);
+    this.buffer.floats.set(this.packed, at);
+    this.buffer.upload(at, materialFloats);
   }
 
   private startOver(): void {
